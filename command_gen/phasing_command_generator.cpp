@@ -221,6 +221,30 @@ PhasingPlan generate_phasing_plan(const PhasingProblem& problem, const CommandGe
   const double tol_rate = options.arrival_margin * options.station_keeping.box_rate_rad_s;
   std::vector<Row> u;
   std::size_t n_star = std::clamp<std::size_t>(std::max(n_lb, n_c), 1, horizon);
+  // Continuation of the previous plan at its own arrival step (repaired there if the state has moved off it).
+  std::vector<Row> continuation;
+  std::size_t n_continuation = 0;
+  if (options.initial == InitialSchedule::kPreviousPlan && options.previous_phasing_steps > 0 && n > 0) {
+    const std::size_t n_prev = std::clamp<std::size_t>(options.previous_phasing_steps, 1, horizon);
+    // A repair, not a new search: a cold start (low temperature) keeps the annealer near the previous schedule.
+    AnnealingSettings repair = options.annealing;
+    repair.t0 = options.annealing.t0 * 0.01;
+    CommandAnnealer keep(dyn, n_prev, x0, targets, tol_theta, tol_rate, repair);
+    keep.load(from_previous(options.previous, n, n_prev));
+    if (!keep.feasible()) plan.iterations += keep.run(local);
+    if (keep.feasible()) {
+      continuation = keep.commands();
+      n_continuation = n_prev;
+    }
+  }
+  // A new plan must beat the continuation by the margin: search only below this step.
+  const std::size_t n_search_limit =
+      n_continuation == 0
+          ? horizon + 1  // no continuation: no limit
+          : n_continuation - std::min(n_continuation,
+                                      std::max<std::size_t>(options.replan_min_gain_steps,
+                                                            static_cast<std::size_t>(std::ceil(
+                                                                options.replan_min_gain_fraction * n_continuation))));
   const std::size_t growth =
       std::max<std::size_t>(1, static_cast<std::size_t>(std::llround(options.growth_per_attempt * n_star)));
   bool converged = n == 0;
@@ -231,6 +255,7 @@ PhasingPlan generate_phasing_plan(const PhasingProblem& problem, const CommandGe
       }
       n_star = std::min(horizon, n_star + growth);
     }
+    if (n_star >= n_search_limit) break;  // no gain worth a change of plan left
     if (options.initial == InitialSchedule::kCoupledWindows) {
       u = coupled_window_schedule(dyn, n_star, x0, targets, tol_theta, tol_rate);
     } else if (attempt == 0) {
@@ -259,6 +284,12 @@ PhasingPlan generate_phasing_plan(const PhasingProblem& problem, const CommandGe
       converged = true;
       break;
     }
+  }
+  if (!converged && n_continuation > 0) {
+    u = std::move(continuation);
+    n_star = n_continuation;
+    converged = true;
+    plan.continued_previous = true;
   }
   if (n == 0) {
     n_star = 0;

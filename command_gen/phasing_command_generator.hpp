@@ -86,6 +86,15 @@ struct CommandGenOptions {
   StationKeepingOptions station_keeping;
   InitialSchedule initial = InitialSchedule::kCoupledWindows;
   CommandSchedule previous;          //!< kPreviousPlan: duty >= 0.5 counts as high drag; padded/truncated
+  /// kPreviousPlan continuity (receding-horizon planning with a warm start): the previous plan's arrival step N*,
+  /// counted from the new epoch (0 = unknown). The previous schedule is re-evaluated from the present state at that
+  /// step and, if needed, repaired there by annealing; a new plan replaces this continuation only when it arrives
+  /// earlier by more than max(replan_min_gain_fraction * N*, replan_min_gain_steps). Without it, a daily re-plan
+  /// picks one of many near-equal schedules afresh each day and the commands flown mix them (the fleet never
+  /// arrives: every plan keeps its satellites 'on the way').
+  std::size_t previous_phasing_steps = 0;
+  double replan_min_gain_fraction = 0.10;
+  std::size_t replan_min_gain_steps = 10;
 };
 
 enum class PlanStatus {
@@ -115,6 +124,7 @@ struct PhasingPlan {
   double lower_bound_s = 0.0;           //!< flip-flop bound: max over the pairs of the two-satellite optimum
   double coupled_lower_bound_s = 0.0;   //!< coupled bound (command_gen/coupled_reachability.hpp), >= lower_bound_s
   std::size_t phasing_steps = 0;        //!< N*
+  bool continued_previous = false;      //!< kPreviousPlan: the (repaired) previous plan was kept
   std::size_t attempts = 0;
   double final_cost = 0.0;              //!< J at N* of the returned schedule
   std::uint64_t seed = 0;               //!< seed of the annealing's generator (drawn from the caller's)

@@ -1,6 +1,7 @@
 #include "sim/fleet_simulator.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <atomic>
 #include <cmath>
 #include <ctime>
@@ -143,7 +144,8 @@ std::vector<estimator::SatelliteOd> deployment_states(const Scenario& s, std::mt
 }
 
 SimulationResult run_phasing_simulation(const Scenario& scenario, std::shared_ptr<const astro::SpaceWeather> space_weather,
-                                        int days, std::optional<unsigned long long> seed, const ProgressFn& progress) {
+                                        int days, std::optional<unsigned long long> seed, const ProgressFn& progress,
+                                        ExternalPhasingController* external) {
   scenario.validate();
   const int n_days = days > 0 ? days : scenario.days;
   const unsigned long long run_seed = seed.value_or(scenario.seed);
@@ -198,10 +200,14 @@ SimulationResult run_phasing_simulation(const Scenario& scenario, std::shared_pt
   copt.step_s = kSecondsPerDay;
   copt.commands.annealing.k_max = static_cast<std::uint64_t>(scenario.annealing_iterations);
   copt.commands.station_keeping.duty_cycle = scenario.station_keeping_duty;
+  copt.authority_margin = scenario.authority_margin;
+  copt.allocation.hysteresis.min_relative_improvement = scenario.reallocation_min_gain_fraction;
+  copt.allocation.hysteresis.min_absolute_improvement_s = scenario.reallocation_min_gain_days * kSecondsPerDay;
   copt.commands.station_keeping.box_half_width_rad = 0.5 * scenario.slot_tolerance_deg * kDegToRad;
   copt.commands.station_keeping.box_rate_rad_s =
       0.5 * scenario.rate_tolerance_deg_per_day * kDegToRad / kSecondsPerDay;
   PhasingController controller(configs, scenario_slots(scenario), base_atmosphere, copt);
+  if (external) external->configure(configs, scenario_slots(scenario), copt);
 
   SimulationResult result;
   auto& summary = result.summary;
@@ -212,6 +218,7 @@ SimulationResult run_phasing_simulation(const Scenario& scenario, std::shared_pt
 
   std::map<std::string, OdHistory> od_history;
   std::optional<PhasingCyclePlan> plan;  // the plan in force
+  double plan_day = 0.0;                 // day of the plan in force
   std::vector<std::vector<bool>> phased_flags;
   double cpu_sum = 0.0;
   bool lower_bound_set = false;
@@ -243,14 +250,21 @@ SimulationResult run_phasing_simulation(const Scenario& scenario, std::shared_pt
     // 2. The controller cycle.
     CycleRecord rec;
     rec.day = static_cast<int>(day_c);
-    const double cpu0 = thread_cpu_seconds();
-    PhasingCyclePlan next = controller.run_cycle(t_c, od, plan ? &*plan : nullptr, rng);
-    rec.cpu_s = thread_cpu_seconds() - cpu0;
+    PhasingCyclePlan next;
+    if (external) {
+      const auto wall0 = std::chrono::steady_clock::now();
+      next = external->run_cycle(t_c, od);
+      rec.cpu_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+    } else {
+      const double cpu0 = thread_cpu_seconds();
+      next = controller.run_cycle(t_c, od, plan ? &*plan : nullptr, rng);
+      rec.cpu_s = thread_cpu_seconds() - cpu0;
+    }
     // Ballistic-coefficient estimation (Planet's mitigation): each satellite's numerically averaged mean a at
     // this cycle (from the controller's own fit propagation of its OD) against the modelled drag integrals of the
     // commands it flew since the previous cycle; a batch fit over the window updates the controller's BCs for
     // the next cycle.
-    if (!next.estimate.satellites.empty()) {
+    if (!external && !next.estimate.satellites.empty()) {
       std::map<std::string, std::vector<estimator::DecayObservation>> windows;
       for (const auto& est : next.estimate.satellites) {
         TruthSatellite* t = nullptr;
@@ -332,9 +346,9 @@ SimulationResult run_phasing_simulation(const Scenario& scenario, std::shared_pt
     summary.controller_cpu_s_max = std::max(summary.controller_cpu_s_max, rec.cpu_s);
     if (next.status == CycleStatus::kPlanned) {
       rec.predicted_phasing_days = next.fleet_phasing_time_s / kSecondsPerDay;
-      rec.lower_bound_days = next.lower_bound_s / kSecondsPerDay;
+      rec.lower_bound_days = next.nominal_lower_bound_s / kSecondsPerDay;
       if (!lower_bound_set && static_cast<int>(od.size()) == n) {
-        summary.lower_bound_days = day_c + next.lower_bound_s / kSecondsPerDay;
+        summary.lower_bound_days = day_c + next.nominal_lower_bound_s / kSecondsPerDay;
         lower_bound_set = true;
       }
       // Commands take effect as uploaded, from the cycle epoch on.
@@ -347,6 +361,7 @@ SimulationResult run_phasing_simulation(const Scenario& scenario, std::shared_pt
         }
       }
       plan = std::move(next);
+      plan_day = day_c;
     } else if (next.status == CycleStatus::kRefusedStale) {
       ++summary.cycles_refused;
     } else {
@@ -408,6 +423,7 @@ SimulationResult run_phasing_simulation(const Scenario& scenario, std::shared_pt
           const SatelliteCommandPlan* sp = plan->find(truth[i].id);
           d.slot_deg = sp->slot_rad * kRadToDeg;
           d.slot_error_deg = estimator::wrap_to_pi(fit.intercept - sp->slot_rad) * kRadToDeg;
+          d.predicted_phasing_days = std::max(0.0, sp->phasing_time_s / kSecondsPerDay - (day_c - plan_day));
         }
         const bool ok = d.controlled && std::abs(d.slot_error_deg) < scenario.slot_tolerance_deg &&
                         std::abs(d.theta_dot_deg_per_day) < scenario.rate_tolerance_deg_per_day;

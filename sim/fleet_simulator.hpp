@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "astro/spaceweather/space_weather.hpp"
+#include "sim/external_phasing_controller.hpp"
 #include "sim/phasing_controller.hpp"
 #include "sim/scenario.hpp"
 
@@ -28,6 +29,7 @@ struct DailyRecord {
   bool controlled = false;        //!< commissioned and under control
   double bc_low_estimate_kg_m2 = 0.0;  //!< the controller's current BC_L / BC_H for this satellite
   double bc_high_estimate_kg_m2 = 0.0;
+  double predicted_phasing_days = 0.0;  //!< the plan in force: days from this record's day to its slot (0 without plan)
 };
 
 struct CycleRecord {
@@ -73,9 +75,13 @@ using ProgressFn = std::function<void(int day_done, int days_total)>;
 /// Runs the scenario (validated) for `days` (<= 0: the scenario's) with seed `seed` (the scenario's if empty
 /// optional). `space_weather` drives the truth (and the controller's forecast) when the scenario asks for "cssi";
 /// pass nullptr for a scenario that uses "constant".
+/// With `external`, the cycles are that controller's (e.g. dragfleetd over HTTP) instead of the in-process one;
+/// the simulator's own ballistic-coefficient estimation is then off (it is the controller's business), and
+/// controller_cpu_s is the wall time of the external cycle.
 SimulationResult run_phasing_simulation(const Scenario& scenario, std::shared_ptr<const astro::SpaceWeather> space_weather,
                                         int days = 0, std::optional<unsigned long long> seed = std::nullopt,
-                                        const ProgressFn& progress = {});
+                                        const ProgressFn& progress = {},
+                                        ExternalPhasingController* external = nullptr);
 
 /// Initial ECI states of the deployment (satellite k gets an along-track delta-v from the pattern), ids "sat-01"...
 std::vector<estimator::SatelliteOd> deployment_states(const Scenario& scenario, std::mt19937_64& rng);

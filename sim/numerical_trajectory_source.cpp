@@ -6,7 +6,7 @@ namespace dragfleet::sim {
 
 astro::PropagatorOptions fleet_propagator_options() {
   astro::PropagatorOptions o;
-  o.method = astro::IntegrationMethod::kDormandPrince54;
+  o.method = astro::IntegrationMethod::kRungeKuttaFehlberg78;
   o.rel_tolerance = 1e-10;
   o.abs_tolerance = 1e-4;
   o.max_step_s = 300.0;

@@ -28,6 +28,9 @@ void PhasingControllerOptions::validate() const {
   if (horizon_steps < 2) throw InvalidArgument("controller: horizon_steps must be >= 2");
   if (!(max_od_age_s > 0.0)) throw InvalidArgument("controller: max_od_age_s must be > 0");
   if (authority_samples_per_orbit < 4) throw InvalidArgument("controller: authority_samples_per_orbit must be >= 4");
+  if (!(authority_margin >= 0.0 && authority_margin < 0.9)) {
+    throw InvalidArgument("controller: authority_margin = " + std::to_string(authority_margin) + " must be in [0, 0.9)");
+  }
 }
 
 const SatelliteCommandPlan* PhasingCyclePlan::find(const std::string& id) const {
@@ -173,11 +176,17 @@ PhasingCyclePlan PhasingController::run_cycle(const astro::Epoch& epoch, const s
     ca.samples_per_orbit = options_.authority_samples_per_orbit;
     plan.authority = estimator::compute_control_authority(ref_mean, config(plan.reference_id).bc_low_kg_m2,
                                                           *atmosphere_, ballistics, ca);
-    auto authority_of = [&](const std::string& id) -> const std::vector<double>& {
+    auto model_authority_of = [&](const std::string& id) -> const std::vector<double>& {
       for (std::size_t i = 0; i < plan.authority.ids.size(); ++i) {
         if (plan.authority.ids[i] == id) return plan.authority.theta_ddot_rad_s2[i];
       }
       throw Error("no authority profile for '" + id + "'");
+    };
+    // The planning authority: the model's, less the margin.
+    auto authority_of = [&](const std::string& id) {
+      std::vector<double> a = model_authority_of(id);
+      for (double& x : a) x *= 1.0 - options_.authority_margin;
+      return a;
     };
     // Mean decay of the reference in low drag over the horizon; others scale with their BC_L, BC_H.
     const double horizon_s = options_.step_s * (plan.authority.reference_a_m.size() - 1);
@@ -214,6 +223,16 @@ PhasingCyclePlan PhasingController::run_cycle(const astro::Epoch& epoch, const s
     if (plan.allocation.status == allocator::AllocationStatus::kInfeasible) {
       throw Error("slot allocation infeasible: some satellite can reach no free slot");
     }
+    plan.nominal_lower_bound_s = plan.allocation.new_max_phasing_time_s;
+    if (options_.authority_margin > 0.0) {
+      // The bound with the model as it is (no margin, no hysteresis): what an ideal controller could do.
+      allocator::AllocationProblem nominal = problem;
+      nominal.reference.theta_ddot_profile_rad_s2 = model_authority_of(plan.reference_id);
+      for (auto& s : nominal.satellites) s.theta_ddot_profile_rad_s2 = model_authority_of(s.id);
+      allocator::AllocationOptions nominal_opt = options_.allocation;
+      nominal_opt.hysteresis.previous.clear();
+      plan.nominal_lower_bound_s = allocator::allocate(nominal, nominal_opt, rng).new_max_phasing_time_s;
+    }
 
     // 4. Coupled command generation (Algorithm 3 + station keeping).
     command_gen::PhasingProblem pp;
@@ -231,6 +250,8 @@ PhasingCyclePlan PhasingController::run_cycle(const astro::Epoch& epoch, const s
       if (auto prev = shifted_commands(*previous, epoch, plan.reference_id, non_ref, options_.step_s)) {
         cg.initial = command_gen::InitialSchedule::kPreviousPlan;
         cg.previous = std::move(*prev);
+        const auto elapsed = static_cast<std::size_t>(std::lround((epoch - previous->epoch) / options_.step_s));
+        cg.previous_phasing_steps = previous->phasing_steps > elapsed ? previous->phasing_steps - elapsed : 0;
       }
     }
     const command_gen::PhasingPlan cmd = command_gen::generate_phasing_plan(pp, cg, rng);
@@ -238,6 +259,8 @@ PhasingCyclePlan PhasingController::run_cycle(const astro::Epoch& epoch, const s
     plan.fleet_phasing_time_s = cmd.fleet_phasing_time_s;
     plan.lower_bound_s = cmd.lower_bound_s;
     plan.seed = cmd.seed;
+    plan.phasing_steps = cmd.phasing_steps;
+    plan.continued_previous = cmd.continued_previous;
     plan.commands = cmd.commands;
 
     const double period = astro::constants::kTwoPi *
@@ -265,8 +288,9 @@ PhasingCyclePlan PhasingController::run_cycle(const astro::Epoch& epoch, const s
       plan.satellites.push_back(std::move(s));
     }
     plan.status = CycleStatus::kPlanned;
-    plan.message = std::string("command generator: ") +
-                   (cmd.status == command_gen::PlanStatus::kConverged ? "converged" : "best effort (not converged)");
+    plan.message = "command generator: ";
+    plan.message += cmd.status == command_gen::PlanStatus::kConverged ? "converged" : "best effort (not converged)";
+    if (cmd.continued_previous) plan.message += ", previous plan continued";
   } catch (const std::exception& e) {
     plan.status = CycleStatus::kFailed;
     plan.message = e.what();

@@ -43,6 +43,11 @@ struct PhasingControllerOptions {
     o.hysteresis.min_absolute_improvement_s = 10.0 * 86400.0;
     return o;
   }();
+  /// Planning margin on the control authority: slot allocation and command generation use (1 - margin) times the
+  /// modelled authority, so that braking starts early enough when the true authority falls short of the model (an
+  /// unmodelled density fluctuation, BC estimates still settling). Overshooting a slot costs a second flip-flop;
+  /// arriving early costs a few days of station keeping. 0 = plan with the model as it is.
+  double authority_margin = 0.0;
   command_gen::CommandGenOptions commands;  //!< step/horizon are overwritten from the two fields above
   void validate() const;
 };
@@ -77,8 +82,11 @@ struct PhasingCyclePlan {
   std::string reference_id;
   double step_s = 86400.0;
   double fleet_phasing_time_s = 0.0;
-  double lower_bound_s = 0.0;
+  double lower_bound_s = 0.0;          //!< the command generator's flip-flop bound (with the planning margin)
+  double nominal_lower_bound_s = 0.0;  //!< largest flip-flop time of the exact assignment with the unscaled model
   std::uint64_t seed = 0;               //!< command generator's annealing seed
+  std::size_t phasing_steps = 0;        //!< the plan's arrival step N* (command_gen), from this plan's epoch
+  bool continued_previous = false;      //!< the previous plan was continued (repaired), not replaced
   command_gen::PlanStatus command_status = command_gen::PlanStatus::kNotConverged;
   estimator::RelativeStateEstimate estimate;
   estimator::ControlAuthorityProfile authority;

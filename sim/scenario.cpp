@@ -215,6 +215,10 @@ Scenario parse_scenario(std::string_view json_text, std::string_view source) {
     s.rate_tolerance_deg_per_day = r.number("rate_tolerance_deg_per_day", s.rate_tolerance_deg_per_day, 1e-5, 10.0);
     s.station_keeping_duty = r.number("station_keeping_duty", s.station_keeping_duty, 0.0, 1.0);
     s.annealing_iterations = r.integer("annealing_iterations", s.annealing_iterations, 0, 100000000);
+    s.authority_margin = r.number("authority_margin", s.authority_margin, 0.0, 0.8);
+    s.reallocation_min_gain_fraction =
+        r.number("reallocation_min_gain_fraction", s.reallocation_min_gain_fraction, 0.0, 10.0);
+    s.reallocation_min_gain_days = r.number("reallocation_min_gain_days", s.reallocation_min_gain_days, 0.0, 10000.0);
     if (const json* so = r.object("slots")) {
       ObjectReader sr(*so, "controller.slots", source);
       const std::string kind = sr.string("kind", "equal", {"equal", "equal_with_pair", "fixed", "custom"});

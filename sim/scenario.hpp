@@ -84,6 +84,9 @@ struct Scenario {
   double rate_tolerance_deg_per_day = 0.05;  //!< ... and |theta_dot| below this, for every satellite
   double station_keeping_duty = 0.25;
   int annealing_iterations = 200000;
+  double authority_margin = 0.0;                //!< PhasingControllerOptions::authority_margin
+  double reallocation_min_gain_fraction = 0.10;  //!< hysteresis: re-assign slots only when the optimum is faster
+  double reallocation_min_gain_days = 10.0;      //!< ... by both this fraction and these days
 
   void validate() const;
 };

@@ -38,12 +38,12 @@ nlohmann::json summary_json(const SimulationSummary& s) {
 std::string daily_csv(const SimulationResult& r) {
   std::ostringstream out;
   out << "day,satellite,theta_deg,theta_dot_deg_per_day,slot_deg,slot_error_deg,high_drag_fraction,altitude_km,"
-         "controlled,bc_low_estimate_kg_m2,bc_high_estimate_kg_m2\n";
+         "controlled,bc_low_estimate_kg_m2,bc_high_estimate_kg_m2,predicted_phasing_days\n";
   for (const auto& d : r.daily) {
     out << d.day << ',' << d.id << ',' << num(d.theta_deg) << ',' << num(d.theta_dot_deg_per_day) << ','
         << num(d.slot_deg) << ',' << num(d.slot_error_deg) << ',' << num(d.high_drag_fraction) << ','
         << num(d.altitude_km) << ',' << (d.controlled ? 1 : 0) << ',' << num(d.bc_low_estimate_kg_m2) << ','
-        << num(d.bc_high_estimate_kg_m2) << '\n';
+        << num(d.bc_high_estimate_kg_m2) << ',' << num(d.predicted_phasing_days) << '\n';
   }
   return out.str();
 }

@@ -228,6 +228,71 @@ TEST(PhasingCommandGenerator, TimeVaryingAuthorityAndPreviousPlanWarmStart) {
   EXPECT_LE(again.fleet_phasing_time_s, plan.fleet_phasing_time_s);  // a day closer to the goal
 }
 
+// Receding-horizon continuity: the next day's cycle from exactly the predicted state keeps the previous plan (the
+// same commands, arriving one step earlier) unless a new plan is faster by the margin; from a state pushed off
+// the prediction (a day of 2 % weaker drag than modelled) it repairs the previous plan at the same arrival step (a
+// plan at its bound has no slack: 10 % weaker already costs a day, which is what the controller's authority margin
+// is for).
+// The kept commands are checked against an independent integration of Eq. 6 (check_plan).
+TEST(PhasingCommandGenerator, PreviousPlanIsContinuedOrRepairedAtItsArrivalStep) {
+  const auto fleet = testing::deployed_fleet(12, 0.5, 5.0, 4);
+  Scenario sc = make_scenario(fleet, allocator::fixed_spacing_slots(12, -5.0 * kDeg));
+  const std::size_t horizon = 450;
+  std::mt19937_64 rng(5);
+  const PhasingPlan plan = generate_phasing_plan(sc.problem, options(horizon), rng);
+  ASSERT_EQ(plan.status, PlanStatus::kConverged) << plan.lower_bound_s / kDay;
+  ASSERT_GT(plan.phasing_steps, 20u);
+  auto next_day = [&](double authority_factor) {
+    Scenario n = sc;
+    const double r = sc.problem.reference.theta_ddot_rad_s2[0];
+    for (std::size_t i = 0; i < n.problem.satellites.size(); ++i) {
+      auto& s = n.problem.satellites[i];
+      const double g = authority_factor * (s.theta_ddot_rad_s2[0] * plan.commands.satellites[i][0] -
+                                           r * plan.commands.reference[0]);
+      s.theta_rad += s.theta_dot_rad_s * kDay + 0.5 * g * kDay * kDay;
+      s.theta_dot_rad_s += g * kDay;
+    }
+    CommandGenOptions o = options(horizon);
+    o.initial = InitialSchedule::kPreviousPlan;
+    o.previous.reference.assign(plan.commands.reference.begin() + 1, plan.commands.reference.end());
+    for (const auto& row : plan.commands.satellites) o.previous.satellites.emplace_back(row.begin() + 1, row.end());
+    o.previous_phasing_steps = plan.phasing_steps - 1;
+    return std::make_pair(n, o);
+  };
+  {
+    auto [n, o] = next_day(1.0);
+    const PhasingPlan again = generate_phasing_plan(n.problem, o, rng);
+    ASSERT_EQ(again.status, PlanStatus::kConverged);
+    EXPECT_TRUE(again.continued_previous);
+    EXPECT_EQ(again.phasing_steps, plan.phasing_steps - 1);
+    for (std::size_t k = 0; k + 1 < plan.phasing_steps; ++k) {
+      ASSERT_EQ(again.commands.reference[k], plan.commands.reference[k + 1]) << k;
+      for (std::size_t i = 0; i < plan.commands.satellites.size(); ++i) {
+        ASSERT_EQ(again.commands.satellites[i][k], plan.commands.satellites[i][k + 1]) << i << " " << k;
+      }
+    }
+    n.allocator_max_s = again.lower_bound_s;  // check_plan's bound check is for fresh scenarios
+    check_plan(n, again, horizon);
+  }
+  {
+    auto [n, o] = next_day(0.98);
+    const PhasingPlan repaired = generate_phasing_plan(n.problem, o, rng);
+    ASSERT_EQ(repaired.status, PlanStatus::kConverged);
+    EXPECT_TRUE(repaired.continued_previous);
+    EXPECT_EQ(repaired.phasing_steps, plan.phasing_steps - 1);
+    n.allocator_max_s = repaired.lower_bound_s;
+    check_plan(n, repaired, horizon);
+  }
+  {
+    // Without the arrival step the generator plans afresh (the earlier behaviour).
+    auto [n, o] = next_day(1.0);
+    o.previous_phasing_steps = 0;
+    const PhasingPlan fresh = generate_phasing_plan(n.problem, o, rng);
+    EXPECT_FALSE(fresh.continued_previous);
+    EXPECT_EQ(fresh.status, PlanStatus::kConverged);
+  }
+}
+
 TEST(PhasingCommandGenerator, OutputsWindowsAndDecay) {
   const auto fleet = testing::deployed_fleet(6, 0.5, 5.0, 2);
   Scenario sc = make_scenario(fleet, allocator::fixed_spacing_slots(6, -5.0 * kDeg));
