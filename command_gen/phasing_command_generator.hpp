@@ -94,7 +94,7 @@ struct CommandGenOptions {
   /// arrives: every plan keeps its satellites 'on the way').
   std::size_t previous_phasing_steps = 0;
   double replan_min_gain_fraction = 0.10;
-  std::size_t replan_min_gain_steps = 10;
+  std::size_t replan_min_gain_steps = 2;
 };
 
 enum class PlanStatus {

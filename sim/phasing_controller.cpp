@@ -251,7 +251,9 @@ PhasingCyclePlan PhasingController::run_cycle(const astro::Epoch& epoch, const s
         cg.initial = command_gen::InitialSchedule::kPreviousPlan;
         cg.previous = std::move(*prev);
         const auto elapsed = static_cast<std::size_t>(std::lround((epoch - previous->epoch) / options_.step_s));
-        cg.previous_phasing_steps = previous->phasing_steps > elapsed ? previous->phasing_steps - elapsed : 0;
+        if (options_.plan_continuity) {
+          cg.previous_phasing_steps = previous->phasing_steps > elapsed ? previous->phasing_steps - elapsed : 0;
+        }
       }
     }
     const command_gen::PhasingPlan cmd = command_gen::generate_phasing_plan(pp, cg, rng);

@@ -48,6 +48,11 @@ struct PhasingControllerOptions {
   /// unmodelled density fluctuation, BC estimates still settling). Overshooting a slot costs a second flip-flop;
   /// arriving early costs a few days of station keeping. 0 = plan with the model as it is.
   double authority_margin = 0.0;
+  /// Continue (or repair) the previous plan at its arrival step unless a new plan is faster by a margin
+  /// (command_gen::CommandGenOptions::previous_phasing_steps): stable uploads from day to day. Off by default: on
+  /// the smoke scenario it phases at day 35 instead of 27 (a repaired plan keeps a late arrival the fresh search
+  /// would beat by less than the margin), and it does not make flock2p phase (docs/VALIDATION.md).
+  bool plan_continuity = false;
   command_gen::CommandGenOptions commands;  //!< step/horizon are overwritten from the two fields above
   void validate() const;
 };
