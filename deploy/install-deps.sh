@@ -10,7 +10,14 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev libcli11-dev
   coinor-libipopt-dev libtomlplusplus-dev libssl-dev
   curl ca-certificates
+  chromium chromium-driver fonts-dejavu-core
 )
+# The web front end (web/) is built with Node.js >= 18 and npm (its packages come from npm ci during the build,
+# pinned by web/package-lock.json). Debian 12's nodejs is 18.x; a Node.js already installed otherwise (with its own
+# npm) is kept, since Debian's npm package would conflict with it.
+if ! command -v node >/dev/null 2>&1 || ! command -v npm >/dev/null 2>&1; then
+  packages+=(nodejs npm)
+fi
 
 missing=()
 for p in "${packages[@]}"; do

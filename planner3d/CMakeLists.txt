@@ -19,6 +19,7 @@ add_custom_command(
 dragfleet_library(dragfleet_planner3d
   SOURCES
     lgr.cpp
+    bernstein_enclosure.cpp
     mesh.cpp
     collocated_trajectory.cpp
     lgr_transcription.cpp

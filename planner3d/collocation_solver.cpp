@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <memory>
 #include <string>
 
 #include "astro/core/errors.hpp"
@@ -24,10 +25,13 @@ CollocationResult solve_optimal_control(const OptimalControlProblem& problem, co
   settings.refinement.validate();
   settings.ipopt.validate();
   settings.ipopt_refined.validate();
+  settings.ipopt_after_warmup.validate();
 
   CollocationResult result;
   Mesh mesh = settings.initial_mesh;
   const int max_mesh_iterations = settings.refine ? settings.refinement.max_iterations : 0;
+  std::unique_ptr<LgrTranscription> previous;  // the last successful mesh and its solution (multiplier mapping)
+  NlpSolution previous_solution;
   for (int it = 0; it <= max_mesh_iterations; ++it) {
     if (is_cancelled(cancel)) {
       result.status = NlpStatus::kCancelled;
@@ -35,8 +39,16 @@ CollocationResult solve_optimal_control(const OptimalControlProblem& problem, co
       return result;
     }
     if (observer != nullptr) observer->on_mesh_start(it, mesh);
-    LgrTranscription nlp(problem, mesh);
+    auto nlp_ptr = std::make_unique<LgrTranscription>(problem, mesh);
+    LgrTranscription& nlp = *nlp_ptr;
     if (result.has_trajectory) nlp.set_guess(result.trajectory);
+    // Refined meshes: multipliers mapped from the previous solution (costate mapping), if asked for.
+    NlpWarmStart warm;
+    const bool use_warm = it > 0 && settings.warm_start_multipliers && previous && previous_solution.lambda.size() > 0;
+    if (use_warm) {
+      nlp.map_multipliers(*previous, previous_solution.lambda, previous_solution.z_lower, previous_solution.z_upper,
+                          warm.lambda, warm.z_lower, warm.z_upper);
+    }
     const auto t0 = std::chrono::steady_clock::now();
     int warmup_iterations = 0;
     const bool warmup = it == 0 && settings.warmup_iterations > 0 && settings.ipopt.hessian == HessianMode::kExact;
@@ -55,8 +67,9 @@ CollocationResult solve_optimal_control(const OptimalControlProblem& problem, co
       // Whatever the warm-up's status (it usually stops at its iteration limit), its iterate is the start.
       if (pre.x.size() == nlp.num_variables() && pre.x.allFinite()) nlp.set_initial_point(pre.x);
     }
-    const NlpSolution sol = solve_with_ipopt(
-        nlp, it == 0 ? (warmup ? settings.ipopt_refined : settings.ipopt) : settings.ipopt_refined, observer, cancel);
+    const IpoptSettings& ipopt_settings =
+        it == 0 ? (warmup ? settings.ipopt_after_warmup : settings.ipopt) : settings.ipopt_refined;
+    const NlpSolution sol = solve_with_ipopt(nlp, ipopt_settings, observer, cancel, use_warm ? &warm : nullptr);
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
     MeshIterationReport rep;
@@ -101,6 +114,8 @@ CollocationResult solve_optimal_control(const OptimalControlProblem& problem, co
     if (observer != nullptr) observer->on_mesh_done(rep);
 
     if (!succeeded(sol.status)) return result;
+    previous = std::move(nlp_ptr);
+    previous_solution = sol;
     std::vector<bool> split(violations.size());
     for (std::size_t k = 0; k < violations.size(); ++k) split[k] = violations[k] > settings.refinement.path_tolerance;
     result.mesh_converged = result.max_interval_error <= settings.refinement.tolerance &&

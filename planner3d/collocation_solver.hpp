@@ -17,9 +17,13 @@ namespace dragfleet::planner3d {
 struct CollocationSettings {
   Mesh initial_mesh = Mesh::uniform(10, 6);
   MeshRefinementSettings refinement;
-  IpoptSettings ipopt;          //!< first solve
-  IpoptSettings ipopt_refined;  //!< solves on refined meshes (warm started from the interpolated solution)
-  bool refine = true;           //!< false: one solve on the initial mesh
+  IpoptSettings ipopt;               //!< first solve
+  IpoptSettings ipopt_after_warmup;  //!< first solve when it starts from the warm-up's iterate (see below)
+  IpoptSettings ipopt_refined;       //!< solves on refined meshes (started from the interpolated solution)
+  /// Refined meshes also start from the previous solution's multipliers, mapped by LgrTranscription::
+  /// map_multipliers (Ipopt warm_start_init_point); otherwise Ipopt initialises them itself.
+  bool warm_start_multipliers = false;
+  bool refine = true;  //!< false: one solve on the initial mesh
   /// Globalisation phase before the first solve: a limited-memory (L-BFGS) Ipopt run of at most
   /// warmup_iterations from the initial guess, whose iterate starts the exact-Hessian solve. Far from the solution
   /// the exact Lagrangian Hessian is strongly indefinite and Ipopt's inertia correction then takes tiny steps;

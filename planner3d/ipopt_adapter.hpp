@@ -34,7 +34,11 @@ struct IpoptSettings {
   /// 11x the estimate at every factorisation, which costs more than the factorisation on collocation KKT systems).
   int mumps_mem_percent = 50;
   /// MUMPS fill-reducing ordering ("mumps_pivot_order": 0 AMD, 2 AMF, 3 SCOTCH, 4 PORD, 5 METIS, 6 QAMD, 7 auto).
-  int mumps_pivot_order = 7;
+  /// AMD: on the collocation KKT systems of planner3d it was the fastest (Traub case 3: 19 s against 23 s for METIS
+  /// and 28-31 s for AMF, QAMD and MUMPS' automatic choice, which picked SCOTCH) and it is deterministic; with the
+  /// automatic choice two identical runs differed in the last digits from the second mesh on and then took
+  /// different numbers of iterations (80 / 84 in case 3, 130 / 181 in case 1).
+  int mumps_pivot_order = 0;
   bool gradient_based_scaling = false;  //!< "nlp_scaling_method": gradient-based or none (the NLP is pre-scaled)
   /// Bound push/frac of a warm start with multipliers ("warm_start_init_point", see NlpWarmStart).
   double warm_start_bound_push = 1e-6;

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "astro/core/errors.hpp"
+#include "planner3d/bernstein_enclosure.hpp"
 #include "planner3d/lgr.hpp"
 
 namespace dragfleet::planner3d {
@@ -20,8 +21,12 @@ void require_size(const char* what, Eigen::Index got, Eigen::Index want) {
   }
 }
 
-/// Interior bound points per gap between consecutive state support points (interior_bounded_states).
-constexpr int kInteriorPerGap = 3;
+/// The enclosure rows are bounded this fraction of the bound's half range (of its magnitude for a one-sided bound)
+/// inside the bound: Ipopt relaxes every bound by bound_relax_factor (1e-8 relative) and accepts constraint
+/// violations up to constr_viol_tol (1e-8 absolute on these rows, whose scaled values are O(1)), and the delivered
+/// polynomial must satisfy the bound itself, not the relaxed one. The node values need no margin: Ipopt projects the
+/// variables back into their original bounds (honor_original_bounds).
+constexpr double kEnclosureMargin = 1e-7;
 
 bool same_point(const std::vector<double>& cache, const double* z, int n) {
   return static_cast<int>(cache.size()) == n && std::memcmp(cache.data(), z, sizeof(double) * n) == 0;
@@ -85,13 +90,6 @@ LgrTranscription::LgrTranscription(const OptimalControlProblem& problem, Mesh me
   n_coll_ = mesh_.collocation_points();
   n_points_ = n_coll_ + 1;
   n_vars_ = n_coll_ * (nx_ + nu_) + nx_ + 1;
-  for (int r : problem_.interior_bounded_states()) {
-    if (r < 0 || r >= nx_) throw InvalidArgument("LgrTranscription: interior-bounded state index out of range");
-    if (std::isfinite(bounds_.x_lower(r)) || std::isfinite(bounds_.x_upper(r))) interior_states_.push_back(r);
-  }
-  // kInteriorPerGap points in each of the N gaps between the N + 1 support points of an interval.
-  n_interior_ = static_cast<int>(interior_states_.size()) * n_coll_ * kInteriorPerGap;
-  n_cons_ = n_coll_ * nx_ + ne_ + n_interior_;
   intervals_.resize(mesh_.intervals());
   interval_of_point_.resize(n_coll_);
   int first = 0;
@@ -103,19 +101,71 @@ LgrTranscription::LgrTranscription(const OptimalControlProblem& problem, Mesh me
     info.d = &lgr_table(info.n).differentiation;
     for (int i = 0; i < info.n; ++i) interval_of_point_[first + i] = k;
     first += info.n;
-    const Eigen::VectorXd& sup = lgr_table(info.n).state_support;
-    Eigen::VectorXd mid(info.n * kInteriorPerGap);
-    for (int i = 0; i < info.n; ++i) {
-      for (int q = 0; q < kInteriorPerGap; ++q) {
-        mid(i * kInteriorPerGap + q) = sup(i) + (sup(i + 1) - sup(i)) * (q + 1.0) / (kInteriorPerGap + 1.0);
-      }
-    }
-    midpoint_interp_.push_back(lagrange_interpolation_matrix(sup, mid));
   }
+  build_enclosures();
+  n_cons_ = n_coll_ * nx_ + ne_ + n_enclosure_;
   f_values_.setZero(nx_, n_coll_);
   jacobians_.assign(n_coll_, Eigen::MatrixXd::Zero(nx_, nx_ + nu_));
   build_structures();
   set_guess_from_problem();
+}
+
+void LgrTranscription::build_enclosures() {
+  enclosures_.clear();
+  n_enclosure_ = 0;
+  // collocated_only: the polynomial through the values at the N collocation points only (the time derivative of a
+  // kinematic partner's state polynomial, rate_state_of); controls always have that support.
+  auto add = [&](bool control, int index, PathBoundEnforcement mode, bool collocated_only) {
+    if (mode == PathBoundEnforcement::kNodes) return;
+    const double lo = control ? bounds_.u_lower(index) : bounds_.x_lower(index);
+    const double hi = control ? bounds_.u_upper(index) : bounds_.x_upper(index);
+    if (!std::isfinite(lo) && !std::isfinite(hi)) return;
+    const double margin = kEnclosureMargin * (std::isfinite(lo) && std::isfinite(hi)
+                                                  ? 0.5 * (hi - lo)
+                                                  : std::max(1.0, std::abs(std::isfinite(lo) ? lo : hi)));
+    const double scale = control ? scaling_.u_scale(index) : scaling_.x_scale(index);
+    const double offset = control ? 0.0 : scaling_.x_offset(index);
+    const double inf = std::numeric_limits<double>::infinity();
+    for (const IntervalInfo& iv : intervals_) {
+      const LgrTable& t = lgr_table(iv.n);
+      // The polynomial's own support (state: LGR points and +1; control: LGR points) and the pieces it is bounded on.
+      const Eigen::VectorXd& support = control || collocated_only ? t.points : t.state_support;
+      std::vector<std::pair<double, double>> pieces;
+      if (mode == PathBoundEnforcement::kInterval) {
+        pieces.emplace_back(-1.0, 1.0);
+      } else {
+        for (int g = 0; g < iv.n; ++g) pieces.emplace_back(t.state_support(g), t.state_support(g + 1));
+      }
+      auto is_node = [&](double tau) { return (support.array() == tau).any(); };
+      std::vector<Eigen::RowVectorXd> rows;
+      for (const auto& [a, b] : pieces) {
+        const Eigen::MatrixXd m = bernstein_coefficient_matrix(support, a, b);
+        // c_0 = p(a) and c_n = p(b): node values (already variable-bounded) when a, b are support points.
+        const Eigen::Index k0 = is_node(a) ? 1 : 0;
+        const Eigen::Index k1 = is_node(b) ? m.rows() - 1 : m.rows();
+        for (Eigen::Index k = k0; k < k1; ++k) rows.push_back(m.row(k));
+      }
+      if (rows.empty()) continue;
+      EnclosureBlock blk;
+      blk.first = iv.first;
+      blk.control = control;
+      blk.index = index;
+      blk.rows.resize(static_cast<Eigen::Index>(rows.size()), support.size());
+      for (std::size_t k = 0; k < rows.size(); ++k) blk.rows.row(static_cast<Eigen::Index>(k)) = rows[k];
+      blk.lower = std::isfinite(lo) ? (lo + margin - offset) / scale : -inf;
+      blk.upper = std::isfinite(hi) ? (hi - margin - offset) / scale : inf;
+      n_enclosure_ += static_cast<int>(blk.rows.rows());
+      enclosures_.push_back(std::move(blk));
+    }
+  };
+  for (int r = 0; r < nx_; ++r) add(false, r, problem_.state_bound_enforcement(r), false);
+  for (int q = 0; q < nu_; ++q) add(true, q, problem_.control_bound_enforcement(q), true);
+  for (int r = 0; r < nx_; ++r) {
+    const int s = problem_.rate_state_of(r);
+    if (s < 0) continue;
+    if (s >= nx_) throw InvalidArgument("LgrTranscription: rate_state_of(" + std::to_string(r) + ") out of range");
+    add(false, s, problem_.state_bound_enforcement(s), true);
+  }
 }
 
 void LgrTranscription::build_structures() {
@@ -200,6 +250,75 @@ void LgrTranscription::set_initial_point(const Eigen::VectorXd& z) {
   z0_ = z;
 }
 
+void LgrTranscription::collocation_point_info(int c, double& s, double& weight, double& ds) const {
+  const IntervalInfo& iv = intervals_[interval_of_point_[c]];
+  const LgrTable& t = lgr_table(iv.n);
+  const int i = c - iv.first;
+  const int k = interval_of_point_[c];
+  s = mesh_time(mesh_, k, t.points(i));
+  weight = t.weights(i);
+  ds = iv.ds;
+}
+
+namespace {
+/// Piecewise-linear interpolation of samples (ascending times, one column per time), constant beyond the ends.
+Eigen::VectorXd interpolate_columns(const std::vector<double>& times, const Eigen::MatrixXd& values, double t) {
+  const auto it = std::upper_bound(times.begin(), times.end(), t);
+  if (it == times.begin()) return values.col(0);
+  if (it == times.end()) return values.col(values.cols() - 1);
+  const std::size_t j = static_cast<std::size_t>(it - times.begin());
+  const double w = (t - times[j - 1]) / (times[j] - times[j - 1]);
+  return (1.0 - w) * values.col(static_cast<Eigen::Index>(j - 1)) + w * values.col(static_cast<Eigen::Index>(j));
+}
+}  // namespace
+
+void LgrTranscription::map_multipliers(const LgrTranscription& from, const Eigen::VectorXd& lambda,
+                                       const Eigen::VectorXd& z_lower, const Eigen::VectorXd& z_upper,
+                                       Eigen::VectorXd& lambda_out, Eigen::VectorXd& z_lower_out,
+                                       Eigen::VectorXd& z_upper_out) const {
+  if (from.nx_ != nx_ || from.nu_ != nu_ || from.ne_ != ne_) {
+    throw InvalidArgument("LgrTranscription::map_multipliers: the other transcription has another problem size");
+  }
+  require_size("multipliers", lambda.size(), from.n_cons_);
+  require_size("lower-bound multipliers", z_lower.size(), from.n_vars_);
+  require_size("upper-bound multipliers", z_upper.size(), from.n_vars_);
+  const int nxu = nx_ + nu_;
+  // Net bound force on every old variable: z_U - z_L plus what the enclosure rows exert (J_rows^T lambda_rows).
+  Eigen::VectorXd force = z_upper - z_lower;
+  int row = from.n_coll_ * nx_ + ne_;
+  for (const EnclosureBlock& b : from.enclosures_) {
+    for (Eigen::Index i = 0; i < b.rows.rows(); ++i, ++row) {
+      for (Eigen::Index j = 0; j < b.rows.cols(); ++j) {
+        force(from.enclosure_variable(b, static_cast<int>(j))) += lambda(row) * b.rows(i, j);
+      }
+    }
+  }
+  // Samples at the old collocation points: costate (nx) and force density (nx + nu).
+  std::vector<double> times(static_cast<std::size_t>(from.n_coll_));
+  Eigen::MatrixXd costate(nx_, from.n_coll_), density(nxu, from.n_coll_);
+  for (int c = 0; c < from.n_coll_; ++c) {
+    double s, w, ds;
+    from.collocation_point_info(c, s, w, ds);
+    times[static_cast<std::size_t>(c)] = s;
+    costate.col(c) = lambda.segment(c * nx_, nx_) / w;
+    density.col(c) = force.segment(from.state_variable(c), nxu) / (0.5 * w * ds);
+  }
+  lambda_out.setZero(n_cons_);
+  Eigen::VectorXd f_new = Eigen::VectorXd::Zero(n_vars_);
+  for (int c = 0; c < n_coll_; ++c) {
+    double s, w, ds;
+    collocation_point_info(c, s, w, ds);
+    lambda_out.segment(c * nx_, nx_) = w * interpolate_columns(times, costate, s);
+    f_new.segment(state_variable(c), nxu) = (0.5 * w * ds) * interpolate_columns(times, density, s);
+  }
+  lambda_out.segment(n_coll_ * nx_, ne_) = lambda.segment(from.n_coll_ * nx_, ne_);
+  // The final point (not collocated) and t_f keep their multipliers.
+  f_new.segment(state_variable(n_points_ - 1), nx_) = force.segment(from.state_variable(from.n_points_ - 1), nx_);
+  f_new(final_time_variable()) = force(from.final_time_variable());
+  z_upper_out = f_new.cwiseMax(0.0);
+  z_lower_out = (-f_new).cwiseMax(0.0);
+}
+
 void LgrTranscription::variable_bounds(Eigen::VectorXd& lower, Eigen::VectorXd& upper) const {
   lower.resize(n_vars_);
   upper.resize(n_vars_);
@@ -235,12 +354,10 @@ void LgrTranscription::constraint_bounds(Eigen::VectorXd& lower, Eigen::VectorXd
     upper(n_coll_ * nx_ + e) = event_upper_(e) / scaling_.event_scale(e);
   }
   int row = n_coll_ * nx_ + ne_;
-  for (const IntervalInfo& iv : intervals_) {
-    for (int r : interior_states_) {
-      for (int m = 0; m < iv.n * kInteriorPerGap; ++m, ++row) {
-        lower(row) = (bounds_.x_lower(r) - scaling_.x_offset(r)) / scaling_.x_scale(r);
-        upper(row) = (bounds_.x_upper(r) - scaling_.x_offset(r)) / scaling_.x_scale(r);
-      }
+  for (const EnclosureBlock& b : enclosures_) {
+    for (Eigen::Index k = 0; k < b.rows.rows(); ++k, ++row) {
+      lower(row) = b.lower;
+      upper(row) = b.upper;
     }
   }
 }
@@ -315,14 +432,11 @@ void LgrTranscription::constraints(const double* z, double* g) {
     for (int k = 0; k < ne_; ++k) g[n_coll_ * nx_ + k] = e(k) / scaling_.event_scale(k);
   }
   int row = n_coll_ * nx_ + ne_;
-  for (std::size_t k = 0; k < intervals_.size(); ++k) {
-    const IntervalInfo& iv = intervals_[k];
-    for (int r : interior_states_) {
-      for (int m = 0; m < iv.n * kInteriorPerGap; ++m, ++row) {
-        double acc = 0.0;
-        for (int j = 0; j <= iv.n; ++j) acc += midpoint_interp_[k](m, j) * z[state_variable(iv.first + j) + r];
-        g[row] = acc;
-      }
+  for (const EnclosureBlock& b : enclosures_) {
+    for (Eigen::Index k = 0; k < b.rows.rows(); ++k, ++row) {
+      double acc = 0.0;
+      for (Eigen::Index j = 0; j < b.rows.cols(); ++j) acc += b.rows(k, j) * z[enclosure_variable(b, static_cast<int>(j))];
+      g[row] = acc;
     }
   }
 }
@@ -394,12 +508,9 @@ void LgrTranscription::fill_jacobian(double* values, bool structure_only) {
     }
   }
   int row = n_coll_ * nx_ + ne_;
-  for (std::size_t q = 0; q < intervals_.size(); ++q) {
-    const IntervalInfo& iv = intervals_[q];
-    for (int r : interior_states_) {
-      for (int m = 0; m < iv.n * kInteriorPerGap; ++m, ++row) {
-        for (int j = 0; j <= iv.n; ++j) put(row, state_variable(iv.first + j) + r, midpoint_interp_[q](m, j));
-      }
+  for (const EnclosureBlock& b : enclosures_) {
+    for (Eigen::Index i = 0; i < b.rows.rows(); ++i, ++row) {
+      for (Eigen::Index j = 0; j < b.rows.cols(); ++j) put(row, enclosure_variable(b, static_cast<int>(j)), b.rows(i, j));
     }
   }
 }

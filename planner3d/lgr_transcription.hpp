@@ -9,10 +9,14 @@
 // The state support of interval k is its N_k collocation points plus the first point of interval k+1 (continuity
 // by shared variables). Constraints: for every collocation point c of interval k, in z units,
 //     sum_j D^k_ij z_{p_j} - h_k(t_f) f(x_c, u_c) ./ x_scale = 0,     h_k = t_f (s_k - s_{k-1}) / 2,
-// then the event constraints e(x_0, x_P, t_f) ./ event_scale, then for every state the problem lists in
-// interior_bounded_states() and every interval the linear rows x(tau_m) = sum_j L_j(tau_m) x_j at three equally
-// spaced points tau_m inside each gap between consecutive support points, bounded like the state. Path bounds
-// become variable bounds (the initial and final state bounds intersected with them at the first and last point).
+// then the event constraints e(x_0, x_P, t_f) ./ event_scale, then the path-bound enclosure rows: for every state
+// and control whose bounds the problem asks to enforce between the nodes (PathBoundEnforcement) and every interval,
+// the Bernstein coefficients c = M y of its polynomial on each piece (the whole interval or each gap between nodes;
+// bernstein_enclosure.hpp), bounded like the variable, without the coefficients that are node values themselves;
+// likewise for the polynomial through the collocation-point values of every state named by rate_state_of (the time
+// derivative of its kinematic partner's polynomial).
+// Path bounds become variable bounds (the initial and final state bounds intersected with them at the first and
+// last point).
 // Objective phi / objective_scale.
 // Jacobian and Hessian structures are computed once in the constructor; the dynamics and their derivatives are
 // evaluated once per new point (cached on the bytes of x).
@@ -36,6 +40,17 @@ class LgrTranscription final : public NonlinearProgram {
   void set_guess_from_problem();
   void set_guess(const CollocatedTrajectory& previous);
   void set_initial_point(const Eigen::VectorXd& z);
+
+  /// Multipliers for a warm start on this mesh from a solution of the same problem on another mesh (`from`), by the
+  /// costate mapping of LGR collocation (Garg et al., Automatica 46 (2010), and Comput. Optim. Appl. 49 (2011)
+  /// Sec. 4: the defect multiplier of collocation point i is w_i lambda(t_i), w_i the LGR weight of its interval,
+  /// independent of the interval length). The costate lambda(t) = Lambda_i / w_i and the path-bound "force
+  /// density" nu(t) = (z_U - z_L + enclosure-row terms)_i / (w_i ds_k / 2) of every state and control are
+  /// interpolated linearly in time between the old collocation points and weighted back on this mesh; event and
+  /// final-point multipliers are copied; the enclosure rows start at zero (their force sits on the node bounds).
+  void map_multipliers(const LgrTranscription& from, const Eigen::VectorXd& lambda, const Eigen::VectorXd& z_lower,
+                       const Eigen::VectorXd& z_upper, Eigen::VectorXd& lambda_out, Eigen::VectorXd& z_lower_out,
+                       Eigen::VectorXd& z_upper_out) const;
 
   // NonlinearProgram.
   int num_variables() const override { return n_vars_; }
@@ -75,6 +90,9 @@ class LgrTranscription final : public NonlinearProgram {
   };
 
   void build_structures();
+  void build_enclosures();
+  /// Normalised time s of collocation point c, its LGR weight on [-1, 1] and its interval length ds.
+  void collocation_point_info(int c, double& s, double& weight, double& ds) const;
   void unscale_point(const double* z, int point, bool with_control, Eigen::VectorXd& x, Eigen::VectorXd& u) const;
   void evaluate_dynamics(const double* z, bool with_jacobian);
   void fill_jacobian(double* values, bool structure_only);
@@ -88,9 +106,19 @@ class LgrTranscription final : public NonlinearProgram {
   int n_coll_ = 0, n_points_ = 0, n_vars_ = 0, n_cons_ = 0;
   std::vector<IntervalInfo> intervals_;
   std::vector<int> interval_of_point_;            // collocation point -> interval
-  std::vector<int> interior_states_;              // states bounded between the nodes
-  std::vector<Eigen::MatrixXd> midpoint_interp_;  // per interval: 3N x (N+1) interpolation to the interior points
-  int n_interior_ = 0;                            // rows of interior bounds
+  /// Enclosure rows of one state or control on one interval: rows = coefficients x polynomial values.
+  struct EnclosureBlock {
+    int first = 0;       // first collocation point of the interval
+    bool control = false;
+    int index = 0;       // state or control index
+    Eigen::MatrixXd rows;
+    double lower = 0.0, upper = 0.0;  // scaled bounds of every row
+  };
+  int enclosure_variable(const EnclosureBlock& b, int j) const {
+    return b.control ? control_variable(b.first + j) + b.index : state_variable(b.first + j) + b.index;
+  }
+  std::vector<EnclosureBlock> enclosures_;
+  int n_enclosure_ = 0;  // enclosure rows
   OcpBounds bounds_;
   OcpScaling scaling_;
   Eigen::VectorXd control_scale_full_;  // (x_scale, u_scale)

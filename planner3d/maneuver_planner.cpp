@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <ctime>
+#include <cstdlib> // TEMP
 #include <string>
 
 #include "astro/aero/named_shapes.hpp"
@@ -12,6 +13,7 @@
 #include "astro/elements/kepler_equation.hpp"
 #include "astro/relative/relative_position_map.hpp"
 #include "astro/spaceweather/constant_space_weather.hpp"
+#include "planner3d/bernstein_enclosure.hpp"
 #include "planner3d/collocation_solver.hpp"
 #include "planner3d/traub_maneuver_problem.hpp"
 
@@ -211,13 +213,23 @@ ManeuverResult plan_maneuver(const ManeuverRequest& request, ManeuverObserver* o
   cs.warmup_iterations = request.solver.warmup_iterations;
   cs.ipopt_warmup = cs.ipopt;
   cs.ipopt_warmup.hessian = HessianMode::kLimitedMemory;
-  // Refined meshes (and the exact solve after the warm-up) start from a nearby point: monotone barrier from a
-  // small mu, start kept in place.
-  cs.ipopt_refined = cs.ipopt;
-  cs.ipopt_refined.adaptive_mu = false;
-  cs.ipopt_refined.mu_init = 1e-5;
-  cs.ipopt_refined.bound_push = 1e-8;
+  // The exact-Hessian solve after the L-BFGS warm-up starts from a point that is near but not at an optimum:
+  // monotone barrier from mu = 1e-5, start kept in place.
+  cs.ipopt_after_warmup = cs.ipopt;
+  cs.ipopt_after_warmup.adaptive_mu = false;
+  cs.ipopt_after_warmup.mu_init = 1e-5;
+  cs.ipopt_after_warmup.bound_push = 1e-8;
+  // Refined meshes start from the interpolated previous solution WITH its multipliers (costate mapping,
+  // LgrTranscription::map_multipliers) and at the barrier parameter where the previous solve ended (Ipopt reaches
+  // tol = 1e-5 at mu = 1e-6). Started at mu = 1e-5 instead, every refined solve first walked the iterate away from
+  // the active yaw-rate bounds along the mu = 1e-5 central path and back again (Delta a_C up by ~8 m, then down),
+  // which cost about half of its iterations; without the multipliers Ipopt re-estimates them from scratch.
+  cs.ipopt_refined = cs.ipopt_after_warmup;
+  cs.ipopt_refined.mu_init = 1e-6;
+  cs.warm_start_multipliers = true;
 
+  if (const char* e = std::getenv("P3D_ORDER")) cs.ipopt.mumps_pivot_order = cs.ipopt_refined.mumps_pivot_order = cs.ipopt_warmup.mumps_pivot_order = cs.ipopt_after_warmup.mumps_pivot_order = std::atoi(e);  // TEMPHACK
+  if (const char* e = std::getenv("P3D_PRINT")) cs.ipopt.print_level = cs.ipopt_refined.print_level = cs.ipopt_warmup.print_level = cs.ipopt_after_warmup.print_level = std::atoi(e);  // TEMPHACK
   Bridge bridge(observer);
   const std::clock_t cpu0 = std::clock();
   CollocationResult sol;
@@ -247,9 +259,8 @@ ManeuverResult plan_maneuver(const ManeuverRequest& request, ManeuverObserver* o
   out.terminal_formation_error_m =
       formation_error_m(xf.segment<6>(kChief), xf.segment<6>(kDeltaE), target(xf.segment<6>(kChief)));
 
-  // Profiles and the path-constraint check on a dense grid.
+  // Profiles.
   const double step = std::min(environment.sample_step_s, tf);
-  double max_psi = 0.0, max_rate = 0.0, max_u = 0.0;
   for (double t = 0.0;; t += step) {
     const double tt = std::min(t, tf);
     const Eigen::Matrix<double, 16, 1> x = sol.trajectory.state(tt);
@@ -274,21 +285,38 @@ ManeuverResult plan_maneuver(const ManeuverRequest& request, ManeuverObserver* o
     out.samples.push_back(s);
     if (tt >= tf) break;
   }
-  for (double t = 0.0; t <= tf; t += std::min(5.0, tf)) {
-    const Eigen::Matrix<double, 16, 1> x = sol.trajectory.state(t);
-    const Eigen::Vector2d u = sol.trajectory.control(t);
-    max_psi = std::max({max_psi, std::abs(x(kPsiC)), std::abs(x(kPsiD))});
-    max_rate = std::max({max_rate, std::abs(x(kPsiDotC)), std::abs(x(kPsiDotD))});
-    max_u = std::max(
-        max_u, std::max(std::abs(u(kUC)) / spec.chief_torque_max_n_m, std::abs(u(kUD)) / spec.deputy_torque_max_n_m));
+
+  // Path constraints Eq. 40-42 on the whole trajectory (dense grid and Bernstein enclosures).
+  {
+    PathConstraintCheck& pc = out.path;
+    bool ok = true;
+    auto abs_of = [](const PolynomialRange& r, bool enclosure) {
+      return enclosure ? std::max(std::abs(r.enclosure_min), std::abs(r.enclosure_max))
+                       : std::max(std::abs(r.sampled_min), std::abs(r.sampled_max));
+    };
+    auto check = [&](TrajectoryComponent c, int index, double limit, double& grid_max, double& enclosure_max) {
+      const PolynomialRange r = polynomial_range(sol.trajectory, c, index, pc.min_points_per_interval);
+      pc.grid_points = r.samples;
+      grid_max = std::max(grid_max, abs_of(r, false));
+      enclosure_max = std::max(enclosure_max, abs_of(r, true));
+      ok = ok && r.enclosure_max <= limit && r.enclosure_min >= -limit;
+    };
+    check(TrajectoryComponent::kState, kPsiC, spec.psi_max_rad, pc.max_abs_psi_rad, pc.enclosure_abs_psi_rad);
+    check(TrajectoryComponent::kState, kPsiD, spec.psi_max_rad, pc.max_abs_psi_rad, pc.enclosure_abs_psi_rad);
+    check(TrajectoryComponent::kState, kPsiDotC, spec.psi_dot_max_rad_s, pc.max_abs_psi_dot_rad_s,
+          pc.enclosure_abs_psi_dot_rad_s);
+    check(TrajectoryComponent::kState, kPsiDotD, spec.psi_dot_max_rad_s, pc.max_abs_psi_dot_rad_s,
+          pc.enclosure_abs_psi_dot_rad_s);
+    check(TrajectoryComponent::kControl, kUC, spec.chief_torque_max_n_m, pc.max_abs_torque_n_m,
+          pc.enclosure_abs_torque_n_m);
+    check(TrajectoryComponent::kControl, kUD, spec.deputy_torque_max_n_m, pc.max_abs_torque_n_m,
+          pc.enclosure_abs_torque_n_m);
+    check(TrajectoryComponent::kStateTimeRate, kPsiC, spec.psi_dot_max_rad_s, pc.max_abs_yaw_profile_rate_rad_s,
+          pc.enclosure_abs_yaw_profile_rate_rad_s);
+    check(TrajectoryComponent::kStateTimeRate, kPsiD, spec.psi_dot_max_rad_s, pc.max_abs_yaw_profile_rate_rad_s,
+          pc.enclosure_abs_yaw_profile_rate_rad_s);
+    pc.satisfied = ok;
   }
-  out.path.max_abs_psi_rad = max_psi;
-  out.path.max_abs_psi_dot_rad_s = max_rate;
-  out.path.max_abs_torque_n_m = max_u * std::max(spec.chief_torque_max_n_m, spec.deputy_torque_max_n_m);
-  // Satisfied: within the mesh refinement's path tolerance between the nodes (at the nodes exactly).
-  const double slack = 1.0 + 2.0 * cs.refinement.path_tolerance;
-  out.path.satisfied =
-      max_psi <= spec.psi_max_rad * slack && max_rate <= spec.psi_dot_max_rad_s * slack && max_u <= slack;
 
   if (status != ManeuverStatus::kOptimal && status != ManeuverStatus::kAcceptable) {
     std::string msg = sol.message;

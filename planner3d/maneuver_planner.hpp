@@ -58,10 +58,22 @@ struct ManeuverSample {
   double chief_mean_a_m = 0.0;
 };
 
+/// Eq. 40-42 on the delivered trajectory (the collocation polynomials, which the verification re-integrates and the
+/// truth model flies), both satellites. Every gap between consecutive nodes is cut into ceil(20 / N_k) equal pieces
+/// (at least 20 per mesh interval); on each piece the polynomial is sampled at the piece ends and enclosed by its
+/// Bernstein coefficients (bernstein_enclosure.hpp), which bound it on the whole piece.
 struct PathConstraintCheck {
-  double max_abs_psi_rad = 0.0, max_abs_psi_dot_rad_s = 0.0, max_abs_torque_n_m = 0.0;  //!< on a dense grid
-  /// Within the bounds up to the refinement's path tolerance between the nodes (the bounds hold exactly at the
-  /// collocation points; the polynomials between them are what MeshRefinementSettings::path_tolerance controls).
+  int min_points_per_interval = 20;
+  int grid_points = 0;  //!< samples per component (interval ends counted in both intervals)
+  // Largest values on the dense grid (which includes every node).
+  double max_abs_psi_rad = 0.0, max_abs_psi_dot_rad_s = 0.0, max_abs_torque_n_m = 0.0;
+  // Largest Bernstein coefficients: upper bounds of the polynomials over the whole trajectory.
+  double enclosure_abs_psi_rad = 0.0, enclosure_abs_psi_dot_rad_s = 0.0, enclosure_abs_torque_n_m = 0.0;
+  /// d/dt of the yaw polynomial on the same grid and its enclosure: the rate of the yaw profile itself (at the
+  /// collocation points it equals the psi' state to the defect tolerance; between them it is another polynomial).
+  double max_abs_yaw_profile_rate_rad_s = 0.0, enclosure_abs_yaw_profile_rate_rad_s = 0.0;
+  /// All enclosures (psi, psi', d psi/dt, u) are within the bounds of each satellite, with no tolerance: the bounds
+  /// hold everywhere on the delivered trajectory.
   bool satisfied = false;
 };
 

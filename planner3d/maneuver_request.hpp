@@ -16,8 +16,8 @@
 //              "t_f_min_orbits": 15.5, "t_f_max_orbits": 16.5, "t_f_guess_orbits": 16},
 //              (or t_f_min_h / t_f_max_h / t_f_guess_h; one orbit = 2 pi sqrt(a^3/mu) of the initial chief)
 //   "space_weather": {"model": "constant", "f107_sfu": 140, "f107a_sfu": 140, "ap": 15},   (ISO 14222 default)
-//   "solver": {"hessian": "exact" | "limited-memory", "intervals_per_orbit": 4, "points_per_interval": 6,
-//              "min_points": 4, "max_points": 10, "mesh_tolerance": 1.0, "max_mesh_iterations": 4,
+//   "solver": {"hessian": "exact" | "limited-memory", "intervals_per_orbit": 8, "points_per_interval": 4,
+//              "min_points": 4, "max_points": 8, "mesh_tolerance": 1.0, "max_mesh_iterations": 4,
 //              "warmup_iterations": 15,
 //              "ipopt_tolerance": 1e-5, "constraint_tolerance": 1e-8, "max_iterations": 1000,
 //              "max_cpu_time_s": 600,
@@ -42,10 +42,12 @@ struct SatelliteRequest {
 
 struct SolverRequest {
   bool exact_hessian = true;
-  int intervals_per_orbit = 4;
-  int points_per_interval = 6;
+  // Many short low-order intervals: the KKT fronts of an LGR interval are dense, so the factorisation costs grow
+  // like N^2 per collocation point (docs/performance/planner3d.md).
+  int intervals_per_orbit = 8;
+  int points_per_interval = 4;
   int min_points = 4;
-  int max_points = 10;
+  int max_points = 8;
   double mesh_tolerance = 1.0;  //!< on the error estimate in units of the problem's error scale
   int warmup_iterations = 15;   //!< L-BFGS globalisation iterations before the exact-Hessian solve (0: none)
   int max_mesh_iterations = 4;

@@ -16,6 +16,18 @@ namespace dragfleet::planner3d {
 
 using MatrixXb = Eigen::Matrix<bool, Eigen::Dynamic, Eigen::Dynamic>;
 
+/// How a finite path bound of a state or control is imposed by the transcription. At the collocation points it is
+/// always a variable bound; between them the polynomial can bulge past it (an optimiser riding a bound exploits
+/// that: a faster slew than the limit). The two enclosing modes add linear rows that bound every Bernstein
+/// coefficient of the polynomial (bernstein_enclosure.hpp), which makes the bound hold on the WHOLE polynomial:
+enum class PathBoundEnforcement {
+  kNodes,     //!< at the collocation points only
+  kInterval,  //!< coefficients on each whole mesh interval (few rows; the polynomial can touch the bound only at
+              //!< the interval ends or where it is constant: for bounds that are not expected to be active)
+  kNodeGaps,  //!< coefficients on every gap between consecutive nodes (the bound can be reached at every node: for
+              //!< bounds that the optimum rides)
+};
+
 struct OcpBounds {
   Eigen::VectorXd x_lower, x_upper;    //!< path bounds on the state
   Eigen::VectorXd u_lower, u_upper;    //!< path bounds on the control
@@ -105,10 +117,18 @@ class OptimalControlProblem {
   virtual double guess_final_time() const = 0;
   virtual void guess(double s, Eigen::VectorXd& x, Eigen::VectorXd& u) const = 0;
 
-  /// States whose path bounds are also imposed BETWEEN the collocation points (at the midpoints of the state
-  /// support), as linear constraints on the state polynomial. Bounds at the nodes alone let the polynomial of a
-  /// bound-riding state bulge past the bound between them, which the optimiser exploits (a faster slew).
-  virtual std::vector<int> interior_bounded_states() const { return {}; }
+  /// Where the finite path bounds of a state / a control are imposed (see PathBoundEnforcement); default: at the
+  /// collocation points only.
+  virtual PathBoundEnforcement state_bound_enforcement(int /*state*/) const { return PathBoundEnforcement::kNodes; }
+  virtual PathBoundEnforcement control_bound_enforcement(int /*control*/) const {
+    return PathBoundEnforcement::kNodes;
+  }
+  /// For a kinematic pair dx_r/dt = x_s in the dynamics (exactly): s, else -1. The time derivative of the state
+  /// polynomial of x_r is then, by the collocation conditions, the polynomial through the values of x_s at the N_k
+  /// collocation points of each interval (degree N_k - 1, extrapolated to the interval end), a different polynomial
+  /// from x_s's own state polynomial (degree N_k); x_s's bound enforcement is applied to it as well, so that the x_r
+  /// profile itself changes no faster than x_s's bounds allow.
+  virtual int rate_state_of(int /*state*/) const { return -1; }
 
   /// Per-state size of an acceptable local error for mesh refinement (same units as x); default: x_scale.
   virtual Eigen::VectorXd error_scale() const { return scaling().x_scale; }

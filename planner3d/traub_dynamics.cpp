@@ -67,29 +67,30 @@ void traub_rates_jacobian(const TraubModel& model, const Eigen::Matrix<double, 1
 
 namespace {
 
+/// Second-order forward scalar over N inputs (value, gradient, Hessian).
 template <int N>
-using Inner = Eigen::AutoDiffScalar<Eigen::Matrix<double, N, 1>>;
-template <int N>
-using Outer = Eigen::AutoDiffScalar<Eigen::Matrix<Inner<N>, N, 1>>;
+using Outer = SecondOrderScalar<N>;
 
-/// Seeds x(k) as a second-order variable (inner and outer derivative along k).
+/// Seeds x(k) as input number k.
 template <int N>
 Outer<N> seed2(double value, int k) {
-  Eigen::Matrix<Inner<N>, N, 1> d;
-  for (int j = 0; j < N; ++j) d(j) = Inner<N>(j == k ? 1.0 : 0.0, Eigen::Matrix<double, N, 1>::Zero());
-  return Outer<N>(Inner<N>(value, N, k), d);
+  return Outer<N>::variable(value, k);
 }
 
 template <int N>
 Eigen::Matrix<double, N, N> hessian_of(const Outer<N>& y) {
   Eigen::Matrix<double, N, N> h;
-  for (int a = 0; a < N; ++a) h.row(a) = y.derivatives()(a).derivatives().transpose();
+  for (int a = 0; a < N; ++a) {
+    for (int b = 0; b < N; ++b) h(a, b) = y.hessian(a, b);
+  }
   return h;
 }
 
 template <int N>
 Eigen::Matrix<double, N, 1> gradient_of(const Outer<N>& y) {
-  return y.value().derivatives();
+  Eigen::Matrix<double, N, 1> g;
+  for (int a = 0; a < N; ++a) g(a) = y.gradient(a);
+  return g;
 }
 
 }  // namespace

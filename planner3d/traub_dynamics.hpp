@@ -39,6 +39,7 @@
 #include "astro/relative/gauss_variational_nonsingular.hpp"
 #include "astro/relative/j2_secular_rates.hpp"
 #include "planner3d/mean_to_osculating_state.hpp"
+#include "planner3d/second_order_scalar.hpp"
 
 namespace dragfleet::planner3d {
 
@@ -66,10 +67,18 @@ struct is_autodiff<Eigen::AutoDiffScalar<D>> : std::true_type {};
 
 /// y = phi(x) on a scalar type from the values phi(x0), phi'(x0), phi''(x0), ... (d[0..]) at x0 = value of x:
 /// plain doubles take d[0]; a forward-mode scalar gets d[1] times its derivatives; a nested one recurses (its
-/// derivative part is phi'(x) as the inner type times the derivatives of x). Exact to the order supplied.
+/// derivative part is phi'(x) as the inner type times the derivatives of x); a SecondOrderScalar takes d[0..2].
+/// Exact to the order supplied.
+template <class T>
+struct is_second_order : std::false_type {};
+template <int N>
+struct is_second_order<SecondOrderScalar<N>> : std::true_type {};
+
 template <class T>
 T compose(const T& x, const double* d, int order) {
-  if constexpr (!is_autodiff<T>::value) {
+  if constexpr (is_second_order<T>::value) {
+    return x.apply(d[0], order >= 1 ? d[1] : 0.0, order >= 2 ? d[2] : 0.0);
+  } else if constexpr (!is_autodiff<T>::value) {
     (void)x;
     (void)order;
     return T(d[0]);
@@ -251,8 +260,8 @@ Eigen::Matrix<double, 16, 1> traub_rates(const TraubModel& model, const Eigen::M
 void traub_rates_jacobian(const TraubModel& model, const Eigen::Matrix<double, 16, 1>& x, const Eigen::Vector2d& u,
                           Eigen::Matrix<double, 16, 1>& f, Eigen::Matrix<double, 16, 18>& jac);
 
-/// Hessian of sum_r w_r f_r with respect to (x, u) (18 x 18), by nested forward-mode automatic differentiation on
-/// the structure of Eq. 34-36: with c = (E_C, psi_C), d = (E_D, psi_D) = (E_C + delta E, psi_D) and
+/// Hessian of sum_r w_r f_r with respect to (x, u) (18 x 18), by second-order forward-mode automatic differentiation
+/// (second_order_scalar.hpp) on the structure of Eq. 34-36: with c = (E_C, psi_C), d = (E_D, psi_D) = (E_C + delta E, psi_D) and
 ///   L = w1^T A(E_C) delta E + g(c)^T F_D(d) + (w2 - w1)^T P(c) F_C(c) + w2^T f_J2(E_C),   g = P^T w1,
 /// the chief part (7 inputs) and the deputy part (7 inputs) are differentiated twice separately, the coupling
 /// is grad g (x) grad F_D, and the linear map (delta E, E_C, psi) -> (c, d) carries the blocks to the state.

@@ -71,9 +71,26 @@ class TraubManeuverProblem final : public OptimalControlProblem {
                         const Eigen::VectorXd& mu, Eigen::MatrixXd& hess) const override;
   MatrixXb boundary_hessian_sparsity() const override;
 
-  /// The yaw rates of both satellites: their bound (Eq. 41) is the one the optimum rides, so it is imposed between
-  /// the nodes too (the yaw bound of Eq. 40 stays far from active in Traub's cases and is checked after the solve).
-  std::vector<int> interior_bounded_states() const override { return {traub_index::kPsiDotC, traub_index::kPsiDotD}; }
+  /// Eq. 40-42 must hold along the whole trajectory, not only at the collocation points. The yaw-rate bound (Eq. 41)
+  /// is the one the optimum rides (the slews run at the limit), so it is enclosed on every gap between nodes, for the
+  /// psi' polynomial and for the time derivative of the psi polynomial (rate_state_of); the yaw
+  /// (Eq. 40) and torque (Eq. 42) bounds stay far from active in Traub's cases and are enclosed per interval (fewer
+  /// rows, same guarantee).
+  PathBoundEnforcement state_bound_enforcement(int state) const override {
+    if (state == traub_index::kPsiDotC || state == traub_index::kPsiDotD) return PathBoundEnforcement::kNodeGaps;
+    if (state == traub_index::kPsiC || state == traub_index::kPsiD) return PathBoundEnforcement::kInterval;
+    return PathBoundEnforcement::kNodes;
+  }
+  PathBoundEnforcement control_bound_enforcement(int /*control*/) const override {
+    return PathBoundEnforcement::kInterval;
+  }
+  /// psi' = psi_dot (Eq. 38): the rate of the yaw profile that the satellites fly (the psi polynomial) obeys Eq. 41
+  /// too.
+  int rate_state_of(int state) const override {
+    if (state == traub_index::kPsiC) return traub_index::kPsiDotC;
+    if (state == traub_index::kPsiD) return traub_index::kPsiDotD;
+    return -1;
+  }
 
   double guess_final_time() const override { return spec_.tf_guess_s; }
   void guess(double s, Eigen::VectorXd& x, Eigen::VectorXd& u) const override;

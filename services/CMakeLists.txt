@@ -6,17 +6,19 @@ add_executable(dragfleet
   cli/main.cpp cli/cli_common.cpp cli/output_directory.cpp cli/cmd_elements.cpp cli/cmd_propagate.cpp
   cli/cmd_simulate.cpp cli/cmd_atmosphere.cpp cli/cmd_aero.cpp cli/space_weather_option.cpp
   cli/cmd_allocate.cpp cli/allocation_input.cpp cli/cmd_plan.cpp cli/cmd_plan3d.cpp
-  cli/cmd_daemon_common.cpp cli/cmd_post_oem.cpp cli/cmd_fleet.cpp cli/cmd_commands.cpp cli/cmd_ack.cpp
+  cli/cmd_daemon_common.cpp cli/daemon_phasing_controller.cpp cli/cmd_post_oem.cpp cli/cmd_fleet.cpp cli/cmd_commands.cpp cli/cmd_ack.cpp
   cli/cmd_maneuver.cpp cli/cmd_upload.cpp)
 target_include_directories(dragfleet PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(dragfleet PRIVATE dragfleet_sim dragfleet_astro_elements dragfleet_astro_propagation dragfleet_astro_aero dragfleet_allocator dragfleet_command_gen
-                                        dragfleet_planner3d dragfleet_service_client
+                                        dragfleet_planner3d dragfleet_service_client dragfleet_report
                                         CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_compile_definitions(dragfleet PRIVATE DRAGFLEET_DATA_DIR="${DRAGFLEET_DATA_DIR}"
                                           DRAGFLEET_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/sim/scenarios")
 dragfleet_target_options(dragfleet)
 
 # ---- dragfleetd service (helper "service"): OD readers, service library, daemon; see services/daemon/ ----
+add_subdirectory(web_assets)
+add_subdirectory(report)
 add_subdirectory(ingest)
 add_subdirectory(daemon)
 add_subdirectory(client)

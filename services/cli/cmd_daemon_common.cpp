@@ -78,7 +78,7 @@ nlohmann::json wait_for_job(client::HttpClient& daemon, std::int64_t job_id, dou
     if (std::chrono::steady_clock::now() > deadline) {
       throw std::runtime_error("job " + std::to_string(job_id) + " still " + status + " after the wait limit");
     }
-    std::this_thread::sleep_for(std::chrono::milliseconds(200));
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
   }
 }
 

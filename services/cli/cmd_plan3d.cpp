@@ -1,7 +1,7 @@
 // dragfleet plan3d: optimal 3D formation maneuver with differential lift and drag via yaw (Traub et al.), the thin
 // edge over planner3d::plan_maneuver. Reads a built-in case or a request file, writes DIR/result.json and the CSV
-// profiles (yaw_profiles.csv, relative_trajectory.csv, truth_relative_trajectory.csv), progress on stderr. DIR is
-// written all or nothing (output_directory.hpp: a sibling temporary directory renamed at the end). Ctrl-C cancels
+// profiles (yaw_profiles.csv, relative_trajectory.csv, truth_relative_trajectory.csv) and report.html (their charts,
+// self-contained), progress on stderr. DIR is written all or nothing (output_directory.hpp: a sibling temporary directory renamed at the end). Ctrl-C cancels
 // the plan (the solver stops within an iteration; nothing is written). Exit codes: 0 optimal/acceptable, 2 a user's
 // mistake (bad option, malformed or invalid request), 1 anything else (infeasible, not converged, failed;
 // result.json is still written for those, with status and message).
@@ -20,6 +20,7 @@
 #include "planner3d/maneuver_request.hpp"
 #include "services/cli/cli_common.hpp"
 #include "services/cli/output_directory.hpp"
+#include "services/report/report_page.hpp"
 
 namespace dragfleet::cli {
 
@@ -100,10 +101,20 @@ nlohmann::json result_json(const planner3d::ManeuverResult& r) {
                                  {"max_error_estimate", m.max_interval_error},
                                  {"solve_s", m.solve_seconds}});
   }
+  // Eq. 40-42 on the delivered polynomials: maxima on a dense grid (every node gap cut so that each mesh interval
+  // has at least min_points_per_interval pieces) and Bernstein enclosures (bounds valid on the whole trajectory).
   j["path_constraints"] = {{"satisfied", r.path.satisfied},
+                           {"min_points_per_interval", r.path.min_points_per_interval},
+                           {"grid_points", r.path.grid_points},
                            {"max_abs_psi_deg", r.path.max_abs_psi_rad * kRadToDeg},
                            {"max_abs_psi_dot_deg_s", r.path.max_abs_psi_dot_rad_s * kRadToDeg},
-                           {"max_abs_torque_n_m", r.path.max_abs_torque_n_m}};
+                           {"max_abs_torque_n_m", r.path.max_abs_torque_n_m},
+                           {"enclosure_abs_psi_deg", r.path.enclosure_abs_psi_rad * kRadToDeg},
+                           {"enclosure_abs_psi_dot_deg_s", r.path.enclosure_abs_psi_dot_rad_s * kRadToDeg},
+                           {"enclosure_abs_torque_n_m", r.path.enclosure_abs_torque_n_m},
+                           {"max_abs_yaw_profile_rate_deg_s", r.path.max_abs_yaw_profile_rate_rad_s * kRadToDeg},
+                           {"enclosure_abs_yaw_profile_rate_deg_s",
+                            r.path.enclosure_abs_yaw_profile_rate_rad_s * kRadToDeg}};
   j["terminal_formation_error_m"] = r.terminal_formation_error_m;
   j["target_formation"] = formation_json(r.target_formation);
   nlohmann::json v;
@@ -215,6 +226,8 @@ void run(const Plan3dArgs& args) {
     files["relative_trajectory.csv"] = relative_csv(result);
     if (result.truth_model_run) files["truth_relative_trajectory.csv"] = truth_csv(result);
   }
+  // The charts of the plan (services/report): a self-contained page next to the files it plots.
+  files["report.html"] = report::report_html(report::ReportKind::kManeuver, request.name, files, {{"request.json", text}});
   write_output_directory(args.out_dir, files);
   std::fprintf(stderr, "plan3d: %s: t_f = %.3f h, delta a_C = %.2f m, %d Ipopt iterations, %.1f s -> %s\n",
                planner3d::to_string(result.status), result.t_f_s / 3600.0, result.delta_a_chief_m,

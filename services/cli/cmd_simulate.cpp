@@ -1,13 +1,18 @@
 // dragfleet simulate: closed-loop runs of the truth-model simulator (sim/), writing summary.json, daily.csv,
-// cycles.csv and commands.csv into --out (all or nothing). Progress on stderr.
+// cycles.csv, commands.csv and report.html (their charts, self-contained) into --out (all or nothing). Progress on
+// stderr.
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <map>
 
 #include "astro/spaceweather/cssi_space_weather.hpp"
 #include "services/cli/cli_common.hpp"
+#include "services/cli/cmd_daemon_common.hpp"
+#include "services/cli/daemon_phasing_controller.hpp"
 #include "services/cli/output_directory.hpp"
+#include "services/report/report_page.hpp"
 #include "sim/fleet_simulator.hpp"
 #include "sim/lqr/lqr_scenario.hpp"
 #include "sim/lqr/lqr_simulation_output.hpp"
@@ -20,12 +25,14 @@ namespace {
 
 struct SimulateArgs {
   std::string scenario, out, days, seed;
+  std::string against, fleet;  //!< --against URL: the cycles are dragfleetd's, over its API
+  DaemonOptions daemon;
   std::string space_weather = std::string(DRAGFLEET_DATA_DIR) + "/spaceweather/SpaceWeather-All-v1.2.txt";
 };
 
 std::string scenario_path(const std::string& name_or_file) {
   namespace fs = std::filesystem;
-  if (fs::exists(name_or_file)) return name_or_file;
+  if (fs::is_regular_file(name_or_file)) return name_or_file;
   const fs::path bundled = fs::path(DRAGFLEET_SCENARIO_DIR) / (name_or_file + ".json");
   if (fs::exists(bundled)) return bundled.string();
   std::string known;
@@ -82,8 +89,10 @@ void run_lqr(const SimulateArgs& args, const std::string& path, const std::strin
                                        : sim::lqr_constant_space_weather(sc);
   const sim::LqrSimulationResult result = sim::run_lqr_simulation(sc, *sw, progress_printer(sc.name));
   const std::string summary = sim::lqr_summary_text(result);
-  write_output_directory(args.out,
-                         {{"summary.json", summary}, {"steps.csv", sim::lqr_steps_csv(result)}, {"scenario.json", text}});
+  std::map<std::string, std::string> files = {
+      {"summary.json", summary}, {"steps.csv", sim::lqr_steps_csv(result)}, {"scenario.json", text}};
+  files["report.html"] = report::report_html(report::ReportKind::kLqrSimulation, sc.name, files);  // the charts
+  write_output_directory(args.out, files);
   std::cout << summary;
 }
 
@@ -118,14 +127,25 @@ void run(const SimulateArgs& args) {
   }
   const auto print = progress_printer(scenario.name);
   auto progress = [&](int done, int total) { print(done, total); };
-  const sim::SimulationResult result = sim::run_phasing_simulation(scenario, sw, days, seed, progress);
+  std::unique_ptr<DaemonPhasingController> remote;
+  if (!args.against.empty()) {
+    DaemonOptions d = args.daemon;
+    d.url = args.against;
+    const std::string fleet = args.fleet.empty() ? "sim-" + scenario.name : args.fleet;
+    remote = std::make_unique<DaemonPhasingController>(connect_daemon(d), fleet);
+    std::fprintf(stderr, "simulate %s: cycles by %s at %s\n", scenario.name.c_str(), remote->name().c_str(),
+                 args.against.c_str());
+  }
+  const sim::SimulationResult result = sim::run_phasing_simulation(scenario, sw, days, seed, progress, remote.get());
   nlohmann::json summary = sim::summary_json(result.summary);
   require_finite(summary);
-  write_output_directory(args.out, {{"summary.json", summary.dump(2) + "\n"},
-                                    {"daily.csv", sim::daily_csv(result)},
-                                    {"cycles.csv", sim::cycles_csv(result)},
-                                    {"commands.csv", sim::commands_csv(result)},
-                                    {"scenario.json", text}});
+  std::map<std::string, std::string> files = {{"summary.json", summary.dump(2) + "\n"},
+                                               {"daily.csv", sim::daily_csv(result)},
+                                               {"cycles.csv", sim::cycles_csv(result)},
+                                               {"commands.csv", sim::commands_csv(result)},
+                                               {"scenario.json", text}};
+  files["report.html"] = report::report_html(report::ReportKind::kPhasingSimulation, scenario.name, files);  // the charts
+  write_output_directory(args.out, files);
   std::cout << summary.dump(2) << '\n';
 }
 
@@ -139,6 +159,12 @@ void register_simulate(CLI::App& app) {
   sub->add_option("--days", args->days, "Simulated days (default: the scenario's)");
   sub->add_option("--seed", args->seed, "Random seed (default: the scenario's)");
   sub->add_option("--space-weather", args->space_weather, "CSSI space-weather file");
+  sub->add_option("--against", args->against,
+                  "Close the loop through a running dragfleetd (http://HOST:PORT): post OD, run its cycles, fly the "
+                  "commands downloaded from it");
+  sub->add_option("--fleet", args->fleet, "With --against: the fleet to create there (default sim-SCENARIO)");
+  sub->add_option("--token", args->daemon.token, "With --against: operator token (default $DRAGFLEET_TOKEN)");
+  sub->add_option("--token-file", args->daemon.token_file, "With --against: file holding the token");
   sub->callback([args] { run(*args); });
 }
 

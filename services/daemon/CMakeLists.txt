@@ -21,10 +21,12 @@ dragfleet_library(dragfleet_service
   SOURCES http_message.cpp api_error.cpp clock.cpp auth.cpp router.cpp json_io.cpp metrics.cpp config.cpp
           runner_registry.cpp test_double_runners.cpp job_queue.cpp api_json.cpp fleet_api.cpp ephemeris_api.cpp
           cycle_executor.cpp plan_api.cpp maneuver_api.cpp job_api.cpp system_api.cpp scheduler.cpp service.cpp
-          http_server.cpp logging.cpp runner_wiring.cpp phasing_cycle_runner.cpp ${openapi_source}
+          http_server.cpp logging.cpp runner_wiring.cpp phasing_cycle_runner.cpp formation_maneuver_runner.cpp dashboard_api.cpp
+          lqr_cycle_runner.cpp space_weather_file.cpp
+          ${openapi_source}
   PUBLIC_LINKS dragfleet_storage dragfleet_ingest dragfleet_estimator nlohmann_json::nlohmann_json spdlog::spdlog
                Threads::Threads
-  PRIVATE_LINKS OpenSSL::Crypto PkgConfig::TOMLPLUSPLUS dragfleet_sim)
+  PRIVATE_LINKS OpenSSL::Crypto PkgConfig::TOMLPLUSPLUS dragfleet_sim dragfleet_planner3d dragfleet_command_gen dragfleet_web_assets)
 target_compile_definitions(dragfleet_service PRIVATE DRAGFLEET_DATA_DIR="${DRAGFLEET_DATA_DIR}")
 
 add_executable(dragfleetd main.cpp)

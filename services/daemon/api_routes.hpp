@@ -13,6 +13,7 @@ void register_ephemeris_routes(Router& router, ServiceContext& ctx);  // OD inge
 void register_plan_routes(Router& router, ServiceContext& ctx);       // cycles, plans, commands, acks, predictions
 void register_maneuver_routes(Router& router, ServiceContext& ctx);   // 3D maneuvers
 void register_job_routes(Router& router, ServiceContext& ctx);        // job status, cancel
+void register_dashboard_routes(Router& router, ServiceContext& ctx);  // the web dashboard and its read-only views
 
 /// Fleet by name or 404.
 storage::FleetRecord fleet_or_404(storage::Database& db, const std::string& name);

@@ -1,14 +1,12 @@
 #include "services/daemon/phasing_cycle_runner.hpp"
 
-#include <fstream>
+#include <optional>
 #include <random>
-#include <sstream>
 
 #include "allocator/slot_vector.hpp"
 #include "astro/atmosphere/nrlmsise00_atmosphere.hpp"
 #include "astro/core/constants.hpp"
 #include "astro/core/errors.hpp"
-#include "astro/spaceweather/cssi_space_weather.hpp"
 #include "sim/phasing_controller.hpp"
 
 namespace dragfleet::service {
@@ -22,22 +20,58 @@ double setting(const nlohmann::json& s, const char* key, double fallback) {
   if (!s.at(key).is_number()) throw InvalidArgument(std::string("fleet setting '") + key + "' must be a number");
   return s.at(key).get<double>();
 }
+/// What the next cycle needs of this plan (sim::PhasingController::run_cycle's `previous`).
+nlohmann::json warm_start_json(const sim::PhasingCyclePlan& plan) {
+  nlohmann::json sats = nlohmann::json::array();
+  std::size_t row = 0;
+  for (const auto& sp : plan.satellites) {
+    nlohmann::json j = {{"id", sp.id}, {"is_reference", sp.is_reference}, {"slot_index", sp.slot_index}};
+    j["commands"] = sp.is_reference ? plan.commands.reference : plan.commands.satellites.at(row++);
+    sats.push_back(std::move(j));
+  }
+  return {{"epoch_tai_s", plan.epoch.tai_seconds_since_j2000()},
+          {"step_s", plan.step_s},
+          {"reference", plan.reference_id},
+          {"phasing_steps", plan.phasing_steps},
+          {"satellites", sats}};
+}
+
+/// The previous plan for the controller from the stored outputs of the plan in force; none if it has no warm-start
+/// record (a plan of an older version, another runner) or the record is malformed (then the cycle starts afresh).
+std::optional<sim::PhasingCyclePlan> warm_start_of(const std::optional<nlohmann::json>& previous) {
+  if (!previous || !previous->is_object() || !previous->contains("details")) return std::nullopt;
+  const nlohmann::json& d = previous->at("details");
+  if (!d.is_object() || !d.contains("warm_start")) return std::nullopt;
+  try {
+    const nlohmann::json& w = d.at("warm_start");
+    sim::PhasingCyclePlan p;
+    p.status = sim::CycleStatus::kPlanned;
+    p.epoch = astro::Epoch::from_tai_seconds_since_j2000(w.at("epoch_tai_s").get<double>());
+    p.step_s = w.at("step_s").get<double>();
+    p.reference_id = w.at("reference").get<std::string>();
+    p.phasing_steps = w.at("phasing_steps").get<std::size_t>();
+    for (const auto& j : w.at("satellites")) {
+      sim::SatelliteCommandPlan sp;
+      sp.id = j.at("id").get<std::string>();
+      sp.is_reference = j.at("is_reference").get<bool>();
+      sp.slot_index = j.at("slot_index").get<std::size_t>();
+      auto commands = j.at("commands").get<std::vector<double>>();
+      if (sp.is_reference) {
+        p.commands.reference = std::move(commands);
+      } else {
+        p.commands.satellites.push_back(std::move(commands));
+      }
+      p.satellites.push_back(std::move(sp));
+    }
+    return p;
+  } catch (const std::exception&) {
+    return std::nullopt;
+  }
+}
+
 }  // namespace
 
-PhasingCycleRunner::PhasingCycleRunner(std::string space_weather_file)
-    : space_weather_file_(std::move(space_weather_file)) {}
-
-std::shared_ptr<const astro::SpaceWeather> PhasingCycleRunner::space_weather() {
-  std::lock_guard<std::mutex> lock(mutex_);
-  if (!space_weather_) {
-    std::ifstream in(space_weather_file_, std::ios::binary);
-    if (!in) throw DataUnavailable("cannot read the space-weather file '" + space_weather_file_ + "'");
-    std::ostringstream ss;
-    ss << in.rdbuf();
-    space_weather_ = std::make_shared<astro::CssiSpaceWeather>(astro::parse_cssi_space_weather(ss.str(), space_weather_file_));
-  }
-  return space_weather_;
-}
+PhasingCycleRunner::PhasingCycleRunner(std::string space_weather_file) : space_weather_(std::move(space_weather_file)) {}
 
 CycleOutcome PhasingCycleRunner::run(const FleetCycleRequest& request, JobControl& control) {
   CycleOutcome out;
@@ -65,14 +99,43 @@ CycleOutcome PhasingCycleRunner::run(const FleetCycleRequest& request, JobContro
   opt.horizon_steps = static_cast<int>(setting(request.settings, "horizon_days", 200.0));
   opt.commands.annealing.k_max = static_cast<std::uint64_t>(setting(request.settings, "annealing_iterations", 3e5));
   opt.max_od_age_s = setting(request.settings, "max_od_age_days", 3.0) * kDay;
+  opt.fit.sample_step_s = setting(request.settings, "fit_sample_step_s", opt.fit.sample_step_s);
+  opt.authority_margin = setting(request.settings, "authority_margin", opt.authority_margin);
+  if (request.settings.is_object() && request.settings.contains("plan_continuity")) {
+    if (!request.settings.at("plan_continuity").is_boolean()) {
+      throw InvalidArgument("fleet setting 'plan_continuity' must be true or false");
+    }
+    opt.plan_continuity = request.settings.at("plan_continuity").get<bool>();
+  }
+  opt.allocation.hysteresis.min_relative_improvement =
+      setting(request.settings, "reallocation_min_gain_fraction", opt.allocation.hysteresis.min_relative_improvement);
+  opt.allocation.hysteresis.min_absolute_improvement_s =
+      setting(request.settings, "reallocation_min_gain_days", opt.allocation.hysteresis.min_absolute_improvement_s / kDay) *
+      kDay;
+  opt.commands.station_keeping.duty_cycle =
+      setting(request.settings, "station_keeping_duty", opt.commands.station_keeping.duty_cycle);
+  // The station-keeping box: half the phasing tolerances (as the simulator's scenarios define them).
+  if (request.settings.is_object() && request.settings.contains("slot_tolerance_deg")) {
+    opt.commands.station_keeping.box_half_width_rad = 0.5 * setting(request.settings, "slot_tolerance_deg", 0.0) * kDeg;
+  }
+  if (request.settings.is_object() && request.settings.contains("rate_tolerance_deg_per_day")) {
+    opt.commands.station_keeping.box_rate_rad_s =
+        0.5 * setting(request.settings, "rate_tolerance_deg_per_day", 0.0) * kDeg / kDay;
+  }
+  opt.validate();
   if (request.reference_satellite) opt.fit.reference_id = *request.reference_satellite;
   const auto seed = static_cast<std::uint64_t>(setting(request.settings, "seed", 1.0));
-  auto atmosphere = std::make_shared<astro::Nrlmsise00Atmosphere>(space_weather());
+  auto atmosphere = std::make_shared<astro::Nrlmsise00Atmosphere>(space_weather_.get());
   const sim::PhasingController controller(sats, slots, atmosphere, opt);
   control.report_progress({{"stage", "planning"}, {"satellites", n}});
   std::mt19937_64 rng(seed);
-  // The plan in force is kept by the service as JSON; the controller starts each cycle afresh (no warm start).
-  const sim::PhasingCyclePlan plan = controller.run_cycle(request.cycle_epoch, request.od, nullptr, rng);
+  // The plan in force is kept by the service as JSON; its "warm_start" details (written below) give the controller
+  // the previous reference, slot assignment, command schedule and arrival step, so that the daily cycle continues
+  // the campaign (slot hysteresis, plan continuity) exactly as the simulator's closed loop does.
+  const std::optional<sim::PhasingCyclePlan> previous = warm_start_of(request.previous_plan);
+  const sim::PhasingCyclePlan plan =
+      controller.run_cycle(request.cycle_epoch, request.od, previous ? &*previous : nullptr, rng);
+  out.details["warm_start_from_previous_plan"] = previous.has_value();
   out.message = plan.message;
   out.details["seed"] = seed;
   out.details["command_generator_seed"] = plan.seed;
@@ -140,7 +203,9 @@ CycleOutcome PhasingCycleRunner::run(const FleetCycleRequest& request, JobContro
     bc.push_back({{"satellite", s.id}, {"bc_low_kg_m2", s.bc_low_kg_m2}, {"bc_high_kg_m2", s.bc_high_kg_m2}});
   }
   out.details["bc_estimates"] = bc;
-  out.details["lower_bound_days"] = plan.lower_bound_s / kDay;
+  out.details["lower_bound_days"] = plan.nominal_lower_bound_s / kDay;
+  out.details["continued_previous_plan"] = plan.continued_previous;
+  out.details["warm_start"] = warm_start_json(plan);
   return out;
 }
 

@@ -3,13 +3,15 @@
 // code the closed-loop simulator runs) behind the service's CycleRunner seam. The controller's models: EGM96 10x10
 // and NRLMSISE-00 driven by the CSSI space-weather file (its predictions are the forecast), each satellite's
 // configured BC_L, BC_H. Settings read from the fleet: horizon_days (default 200), annealing_iterations (3e5),
-// seed (1), max_od_age_days (3).
-#include <memory>
-#include <mutex>
+// seed (1), max_od_age_days (3), fit_sample_step_s (60), authority_margin (0), plan_continuity (false),
+// reallocation_min_gain_fraction (0.1) and reallocation_min_gain_days (10) of the slot hysteresis,
+// station_keeping_duty (0.25), and slot_tolerance_deg / rate_tolerance_deg_per_day (the station-keeping box is half
+// of each, as in sim/ scenarios). Each cycle is warm-started from the plan in force (its "warm_start" details):
+// same reference, slot hysteresis against its assignment, its commands as the annealer's start.
 #include <string>
 
-#include "astro/spaceweather/space_weather.hpp"
 #include "services/daemon/cycle_runner.hpp"
+#include "services/daemon/space_weather_file.hpp"
 
 namespace dragfleet::service {
 
@@ -21,10 +23,7 @@ class PhasingCycleRunner final : public CycleRunner {
   CycleOutcome run(const FleetCycleRequest& request, JobControl& control) override;
 
  private:
-  std::shared_ptr<const astro::SpaceWeather> space_weather();
-  std::string space_weather_file_;
-  std::mutex mutex_;
-  std::shared_ptr<const astro::SpaceWeather> space_weather_;
+  SpaceWeatherFile space_weather_;
 };
 
 }  // namespace dragfleet::service

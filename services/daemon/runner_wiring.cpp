@@ -2,6 +2,8 @@
 
 #include <spdlog/spdlog.h>
 
+#include "services/daemon/formation_maneuver_runner.hpp"
+#include "services/daemon/lqr_cycle_runner.hpp"
 #include "services/daemon/phasing_cycle_runner.hpp"
 #include "services/daemon/test_double_runners.hpp"
 
@@ -9,9 +11,11 @@ namespace dragfleet::service {
 
 RunnerRegistry wire_runners(const DaemonConfig& config) {
   RunnerRegistry registry;
-  // Real runners. LQR and formation3d are not wired yet (their fleets get 501).
-  registry.set_cycle_runner("phasing", std::make_shared<PhasingCycleRunner>(std::string(DRAGFLEET_DATA_DIR) +
-                                                                            "/spaceweather/SpaceWeather-All-v1.2.txt"));
+  // Real runners: the Planet phasing cycle, the Mazal LQR pitch cycle and the Traub 3D maneuver planner.
+  const std::string space_weather = std::string(DRAGFLEET_DATA_DIR) + "/spaceweather/SpaceWeather-All-v1.2.txt";
+  registry.set_cycle_runner("phasing", std::make_shared<PhasingCycleRunner>(space_weather));
+  registry.set_cycle_runner("lqr", std::make_shared<LqrCycleRunner>(space_weather));
+  registry.set_maneuver_runner(std::make_shared<FormationManeuverRunner>());
   if (config.test_double_runners) {
     spdlog::warn("TEST DOUBLE RUNNERS ENABLED: cycles and maneuvers produce fixed patterns, not control solutions "
                  "(plans record runner \"test-double\"). Never use this setting in operations.");

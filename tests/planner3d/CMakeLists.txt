@@ -1,8 +1,10 @@
 dragfleet_test(test_planner3d
   SOURCES
     test_lgr.cpp
+    test_bernstein_enclosure.cpp
     test_double_integrator.cpp
     test_traub_dynamics.cpp
+    test_second_order_scalar.cpp
     test_mesh.cpp
     test_maneuver_request.cpp
     test_short_maneuver.cpp

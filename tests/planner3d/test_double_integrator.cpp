@@ -117,9 +117,17 @@ TEST(DoubleIntegrator, MeshRefinementLocatesTheSwitch) {
 }
 
 /// van der Pol with control and a free final time, a terminal event x1(tf)^2 + x2(tf)^2 = 0.25 and a nonlinear
-/// objective: exercises every nonlinear term of the transcription for the derivative checks.
+/// objective: exercises every nonlinear term of the transcription for the derivative checks; with the path-bound
+/// enclosure rows of every kind (x2 on every node gap, also as the derivative of x1 since x1' = x2; u per interval).
 class VanDerPol final : public OptimalControlProblem {
  public:
+  PathBoundEnforcement state_bound_enforcement(int state) const override {
+    return state == 1 ? PathBoundEnforcement::kNodeGaps : PathBoundEnforcement::kNodes;
+  }
+  PathBoundEnforcement control_bound_enforcement(int /*control*/) const override {
+    return PathBoundEnforcement::kInterval;
+  }
+  int rate_state_of(int state) const override { return state == 0 ? 1 : -1; }
   int state_dim() const override { return 2; }
   int control_dim() const override { return 1; }
   void dynamics(const Eigen::VectorXd& x, const Eigen::VectorXd& u, Eigen::VectorXd& f) const override {
@@ -220,6 +228,13 @@ TEST(LgrTranscription, JacobianMatchesFiniteDifferences) {
   Mesh mesh = Mesh::with_breaks({0.0, 0.3, 0.45, 1.0}, 3);
   mesh.points = {3, 5, 2};
   LgrTranscription nlp(p, mesh);
+  // Rows: defects 2 x 10, one event, and the enclosures (bernstein_enclosure.hpp) per interval with N points:
+  // x2 on N gaps of its degree-N polynomial, N - 1 inner coefficients each; the derivative of x1 (degree N - 1
+  // through the LGR points) on the same gaps, (N - 1)(N - 2) inner coefficients plus N - 1 on the last gap, whose
+  // end is no node; u on [-1, 1], N - 1 coefficients past the first.
+  int enclosure_rows = 0;
+  for (int n : mesh.points) enclosure_rows += n * (n - 1) + (n - 1) * (n - 1) + (n - 1);
+  EXPECT_EQ(nlp.num_constraints(), 2 * 10 + 1 + enclosure_rows);
   const Eigen::VectorXd z = nlp.initial_point();
   const Eigen::MatrixXd j = dense_jacobian(nlp, z);
   const double h = 1e-6;
@@ -288,6 +303,43 @@ TEST(LgrTranscription, SolvesTheNonlinearProblemAndReportsDefects) {
   const Eigen::VectorXd xf = r.trajectory.state(r.trajectory.final_time());
   EXPECT_NEAR(xf.squaredNorm(), 0.25, 1e-8);
   EXPECT_LT(r.max_scaled_defect, 1e-8);
+}
+
+TEST(LgrTranscription, MappedMultipliersMatchTheSolutionOnTheOtherMesh) {
+  // The costate mapping (Garg et al. 2010/2011: defect multiplier = LGR weight x costate) is mesh independent: the
+  // multipliers of the van der Pol solution on one mesh, mapped to another mesh, agree with the multipliers Ipopt
+  // finds on that other mesh (an independent solve), and a warm start from them converges to the same solution.
+  const VanDerPol p;
+  IpoptSettings ip;
+  ip.tolerance = 1e-10;
+  ip.constraint_tolerance = 1e-10;
+  LgrTranscription a(p, Mesh::uniform(6, 6));
+  const NlpSolution sa = solve_with_ipopt(a, ip);
+  ASSERT_TRUE(succeeded(sa.status)) << sa.message;
+  Mesh mb = Mesh::with_breaks({0.0, 0.1, 0.25, 0.3, 0.5, 0.65, 0.8, 0.9, 1.0}, 5);
+  mb.points = {5, 6, 4, 5, 7, 5, 4, 6};
+  LgrTranscription b(p, mb);
+  b.set_guess(a.trajectory(sa.x));
+  const NlpSolution sb = solve_with_ipopt(b, ip);
+  ASSERT_TRUE(succeeded(sb.status)) << sb.message;
+  Eigen::VectorXd lambda, zl, zu;
+  b.map_multipliers(a, sa.lambda, sa.z_lower, sa.z_upper, lambda, zl, zu);
+  ASSERT_EQ(lambda.size(), b.num_constraints());
+  ASSERT_EQ(zl.size(), b.num_variables());
+  const int defects = 2 * b.collocation_points();
+  const double scale = sb.lambda.head(defects).cwiseAbs().maxCoeff();
+  ASSERT_GT(scale, 1e-3);
+  EXPECT_LT((lambda.head(defects) - sb.lambda.head(defects)).cwiseAbs().maxCoeff(), 1e-2 * scale);
+  // The event multiplier: the two meshes' solutions themselves differ at the 1e-2 level there.
+  EXPECT_NEAR(lambda(defects), sb.lambda(defects), 1e-2 * std::abs(sb.lambda(defects)));
+  // Warm start on mesh b from the mapped multipliers: same solution.
+  NlpWarmStart warm{zl, zu, lambda};
+  IpoptSettings iw = ip;
+  iw.adaptive_mu = false;
+  iw.mu_init = 1e-8;
+  const NlpSolution sw = solve_with_ipopt(b, iw, nullptr, nullptr, &warm);
+  ASSERT_TRUE(succeeded(sw.status)) << sw.message;
+  EXPECT_NEAR(sw.objective, sb.objective, 1e-8);
 }
 
 class CancelAtFirstIteration final : public CollocationObserver {

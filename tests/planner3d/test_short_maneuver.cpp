@@ -6,6 +6,7 @@
 // the truth model runs; plus the failure paths (unreachable target, cancellation) returning a status.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <atomic>
 #include <cmath>
 
@@ -46,9 +47,21 @@ TEST(ShortManeuver, PlansVerifiesAndMeetsTheTerminalFormation) {
   EXPECT_LT(r.reintegration_yaw.max_relative_position_error_m, 1.0);
   EXPECT_LT(r.reintegration_yaw.final_formation_error_m, 1.0);
   EXPECT_LT(r.reintegration_torque.final_formation_error_m, 1.0);
-  // Eq. 40-42 on a 5 s grid of the collocation polynomials.
+  // Eq. 40-42 on the delivered polynomials between the nodes: a dense grid (every node gap cut so that each mesh
+  // interval has at least 20 pieces) and the Bernstein enclosures, which bound the polynomials everywhere.
   EXPECT_TRUE(r.path.satisfied) << r.path.max_abs_psi_rad << " " << r.path.max_abs_psi_dot_rad_s << " "
                                 << r.path.max_abs_torque_n_m;
+  EXPECT_GE(r.path.grid_points, 20 * r.final_intervals);
+  EXPECT_LE(r.path.max_abs_psi_dot_rad_s, req.psi_dot_max_rad_s);  // Eq. 41, no tolerance
+  EXPECT_LE(r.path.enclosure_abs_psi_dot_rad_s, req.psi_dot_max_rad_s);
+  EXPECT_GE(r.path.enclosure_abs_psi_dot_rad_s, r.path.max_abs_psi_dot_rad_s);  // a bound, not a sample
+  EXPECT_GT(r.path.max_abs_psi_dot_rad_s, 0.9 * req.psi_dot_max_rad_s);  // the slews run close to the limit
+  // The yaw profile the satellites fly changes no faster than Eq. 41 either (its derivative is enclosed through
+  // the psi' values at the collocation points, equal to it up to the defect tolerance).
+  EXPECT_LE(r.path.enclosure_abs_yaw_profile_rate_rad_s, req.psi_dot_max_rad_s);
+  EXPECT_LE(r.path.enclosure_abs_psi_rad, req.psi_max_rad);  // Eq. 40
+  EXPECT_LE(r.path.enclosure_abs_torque_n_m,
+            std::min(req.chief.max_wheel_torque_n_m, req.deputy.max_wheel_torque_n_m));  // Eq. 42
   // Boundary yaw conditions psi = psi' = 0 at both ends (Traub Table 1).
   ASSERT_FALSE(r.samples.empty());
   EXPECT_NEAR(r.samples.front().psi_chief_rad, 0.0, 1e-9);

@@ -6,6 +6,9 @@ dragfleet_test(test_services_ingest
 dragfleet_test(test_services_daemon
   SOURCES test_service.cpp
   LINKS dragfleet_service)
+dragfleet_test(test_services_dashboard
+  SOURCES test_dashboard_api.cpp
+  LINKS dragfleet_service dragfleet_web_assets)
 dragfleet_test(test_services_phasing_runner
   SOURCES test_phasing_cycle_runner.cpp
   LINKS dragfleet_service dragfleet_sim)
@@ -28,3 +31,14 @@ dragfleet_test(test_services_cli
 add_dependencies(test_services_cli dragfleetd dragfleet)
 target_compile_definitions(test_services_cli PRIVATE DRAGFLEETD_PATH="$<TARGET_FILE:dragfleetd>"
                                                      DRAGFLEET_CLI_PATH="$<TARGET_FILE:dragfleet>")
+
+# The real dragfleetd with its real runners: planner3d maneuver job, LQR cycle, and the smoke scenario's closed loop
+# through the daemon (dragfleet simulate --against).
+dragfleet_test(test_services_real_runners
+  SOURCES test_daemon_real_runners.cpp
+  LINKS dragfleet_service_client dragfleet_storage dragfleet_astro_elements dragfleet_astro_frames
+        nlohmann_json::nlohmann_json SQLite::SQLite3
+  LABELS integration)
+add_dependencies(test_services_real_runners dragfleetd dragfleet)
+target_compile_definitions(test_services_real_runners PRIVATE DRAGFLEETD_PATH="$<TARGET_FILE:dragfleetd>"
+                                                              DRAGFLEET_CLI_PATH="$<TARGET_FILE:dragfleet>")

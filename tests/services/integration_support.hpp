@@ -27,9 +27,9 @@ inline json body_json(const client::HttpResult& r) {
   }
 }
 
-/// Polls GET /api/v1/jobs/{id} until the job has finished (or 60 s passed).
-inline json wait_for_job(client::HttpClient& c, std::int64_t id) {
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+/// Polls GET /api/v1/jobs/{id} until the job has finished (or `timeout_s` passed).
+inline json wait_for_job(client::HttpClient& c, std::int64_t id, int timeout_s = 60) {
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(timeout_s);
   json job;
   while (std::chrono::steady_clock::now() < deadline) {
     job = body_json(c.get("/api/v1/jobs/" + std::to_string(id)));

@@ -267,8 +267,8 @@ TEST(DaemonIntegration, FleetOdCycleCommandsAckManeuverAndRestart) {
   EXPECT_EQ(fleet["plan_in_force"]["version"], 3);
   EXPECT_EQ(fleet["last_cycle"]["status"], "refused");
 
-  // A method without a wired runner: 501, nothing started.
-  post_json(op, "/api/v1/fleets", {{"name", "pair"}, {"method", "lqr"}}, 201);
+  // A method without a cycle runner (formation3d fleets are steered by maneuver jobs): 501, nothing started.
+  post_json(op, "/api/v1/fleets", {{"name", "pair"}, {"method", "formation3d"}}, 201);
   EXPECT_EQ(post_json(op, "/api/v1/fleets/pair/cycles", json::object(), 501)["error"]["code"], "not_implemented");
 
   // Metrics.

@@ -1,0 +1,263 @@
+// End to end: the dashboard served by a real dragfleetd (ephemeral port, temporary database, real runners) in
+// headless Chromium. A demo fleet is built over the API: four satellites with OD from the CLI's propagator (two days
+// at 30 min), a fifth without OD, a real phasing cycle, a stale-OD cycle that is refused; a real 2-orbit maneuver
+// (planner3d) and one that fails. Checked: sign-in with a viewer token, load time, one theta series per satellite
+// and the slot lines, the command timeline against GET /commands, the polar, authority, BC and freshness charts, the
+// maneuver charts, and the messages for missing data (no OD, job running, job failed, stale OD). Screenshots go to
+// DRAGFLEET_E2E_ARTIFACTS.
+import assert from 'node:assert/strict';
+import { writeFileSync } from 'node:fs';
+import { join } from 'node:path';
+import { after, before, test } from 'node:test';
+
+import { api, chart, checkEnvironment, demoOd, env, expectStatus, launchBrowser, screenshot, startDaemon, stateVectorsDoc,
+  waitJob } from './support.mjs';
+
+let daemon;
+let browser;
+let page;
+const timings = {};
+const pageErrors = [];
+const SATS = [
+  { satellite: 'sat-1', offset_deg: 0.0, area_m2: 0.0379 },
+  { satellite: 'sat-2', offset_deg: 1.0, area_m2: 0.0379 },
+  { satellite: 'sat-3', offset_deg: 2.5, area_m2: 0.0400 },
+  { satellite: 'sat-4', offset_deg: 4.0, area_m2: 0.0360 },
+];
+let lastOdEpoch;
+
+before(async () => {
+  checkEnvironment();
+  daemon = await startDaemon();
+  browser = await launchBrowser();
+  page = await browser.newPage({ viewport: { width: 1440, height: 900 } });
+  page.on('pageerror', (e) => pageErrors.push(e.message));
+});
+
+after(async () => {
+  assert.deepEqual(pageErrors, [], 'errors in the page');
+  writeFileSync(join(env.artifacts, 'dashboard-timings.json'), `${JSON.stringify(timings, null, 2)}\n`);
+  if (browser) await browser.close();
+  if (daemon) await daemon.stop();
+});
+
+/// Signs in with the viewer token if the page asks for one (so that each test can run on its own).
+async function signedIn() {
+  await page.waitForSelector('form#login, header.top');
+  if (await page.$('form#login')) {
+    await page.fill('#token', daemon.viewer);
+    await page.click('form#login button[type="submit"]');
+    await page.waitForSelector('header.top');
+  }
+}
+
+async function openFleet(name) {
+  const target = `${daemon.url}/#/fleet/${name}`;
+  if (page.url() === target) await page.reload();
+  else await page.goto(target);
+  await signedIn();
+  await page.waitForSelector(`main[data-view="fleet"][data-fleet="${name}"]`);
+  await page.waitForFunction(() => document.body.dataset.ready === 'true');
+  await page.waitForFunction(() => Object.values(window.dragfleet.charts || {}).every((c) => !c.node.isConnected || c.instance));
+}
+
+test('the page loads in under a second and asks for a token; a wrong one is refused, a viewer token signs in', async () => {
+  // The first load of a fresh browser also starts its renderer; recorded, not held to the limit. The figure that
+  // counts: loads of the page with the browser cache disabled (every byte from the daemon, as on a first visit),
+  // the median of five; return visits (cache on: the content-addressed assets come from the cache) are recorded too.
+  let t0 = Date.now();
+  await page.goto(`${daemon.url}/`);
+  await page.waitForSelector('form#login input#token');
+  timings.cold_browser_login_form_ms = Date.now() - t0;
+  const cdp = await page.context().newCDPSession(page);
+  const measure = async () => {
+    t0 = Date.now();
+    await page.reload();
+    await page.waitForSelector('form#login input#token');
+    const visible = Date.now() - t0;
+    const nav = await page.evaluate(() => {
+      const e = performance.getEntriesByType('navigation')[0];
+      const js = performance.getEntriesByType('resource').find((r) => r.name.endsWith('.js'));
+      return { dom_content_loaded_ms: e.domContentLoadedEventEnd, load_ms: e.loadEventEnd,
+        bundle_bytes: js ? js.decodedBodySize : null, bundle_transfer_bytes: js ? js.transferSize : null,
+        bundle_received_ms: js ? js.responseEnd : null };
+    });
+    return { ...nav, login_form_visible_ms: visible };
+  };
+  await cdp.send('Network.enable');
+  await cdp.send('Network.setCacheDisabled', { cacheDisabled: true });
+  const loads = [];
+  for (let k = 0; k < 5; ++k) loads.push(await measure());
+  await cdp.send('Network.setCacheDisabled', { cacheDisabled: false });
+  await measure();
+  const returns = [];
+  for (let k = 0; k < 3; ++k) returns.push(await measure());
+  timings.page_loads_uncached = loads;
+  timings.page_loads_cached = returns;
+  const median = (xs) => [...xs].sort((a, b) => a - b)[Math.floor(xs.length / 2)];
+  timings.median_load_ms = median(loads.map((l) => l.load_ms));
+  timings.median_login_form_visible_ms = median(loads.map((l) => l.login_form_visible_ms));
+  timings.median_cached_load_ms = median(returns.map((l) => l.load_ms));
+  assert.ok(loads.every((l) => l.bundle_transfer_bytes > 100000), 'the bundle came from the daemon, not the cache');
+  assert.ok(timings.median_load_ms < 1000, `median page load ${timings.median_load_ms} ms`);
+  assert.ok(timings.median_login_form_visible_ms < 1000, `median time to the sign-in form ${timings.median_login_form_visible_ms} ms`);
+  await page.fill('#token', 'dft_0000000000000000000000000000000000000000000000000000000000000000');
+  await page.click('form#login button[type="submit"]');
+  await page.waitForSelector('.login-error:has-text("Unknown or revoked token")');
+  await page.fill('#token', daemon.viewer);
+  await page.click('form#login button[type="submit"]');
+  await page.waitForSelector('header.top .who:has-text("viewer")');
+  assert.equal(await page.evaluate(() => sessionStorage.getItem('dragfleet.token')), daemon.viewer);
+});
+
+test('a fleet without OD or plan shows messages instead of empty charts', async () => {
+  await expectStatus(api(daemon, daemon.operator, 'POST', '/api/v1/fleets', { name: 'new-fleet', method: 'phasing' }), 201);
+  for (const s of ['a', 'b']) {
+    await expectStatus(api(daemon, daemon.operator, 'PUT', `/api/v1/fleets/new-fleet/satellites/${s}`,
+      { mass_kg: 5, bc_low_kg_m2: 60, bc_high_kg_m2: 20 }), 201);
+  }
+  await openFleet('new-fleet');
+  for (const p of ['theta', 'polar', 'commands', 'authority', 'bc']) {
+    assert.ok(await page.$(`[data-panel="${p}"] [data-message]`), `panel ${p} has no message`);
+    assert.equal(await page.$(`[data-panel="${p}"] [data-chart]`), null, `panel ${p} draws an empty chart`);
+  }
+  assert.match(await page.textContent('[data-panel="od"]'), /No OD received for any satellite/);
+  assert.match(await page.textContent('[data-panel="status"]'), /No cycle has run yet/);
+  await screenshot(page, 'fleet-without-od');
+});
+
+test('demo fleet: real OD, a real phasing cycle', async () => {
+  const t0 = Date.now();
+  await expectStatus(api(daemon, daemon.operator, 'POST', '/api/v1/fleets', { name: 'demo', method: 'phasing', reference_satellite: 'sat-1',
+    settings: { horizon_days: 60, annealing_iterations: 50000 } }), 201);
+  for (const s of [...SATS.map((x) => x.satellite), 'sat-5']) {
+    await expectStatus(api(daemon, daemon.operator, 'PUT', `/api/v1/fleets/demo/satellites/${s}`, { mass_kg: 5, bc_low_kg_m2: 60, bc_high_kg_m2: 20 }), 201);
+  }
+  await expectStatus(api(daemon, daemon.operator, 'PUT', '/api/v1/fleets/demo/slots', { kind: 'fixed', spacing_deg: 5 }), 201);
+  const hour = 3600000;
+  const start = new Date(Math.floor(Date.now() / hour) * hour - 48 * hour).toISOString();
+  const states = await demoOd({ satellites: SATS, start, durationS: 46 * 3600, stepS: 1800 });
+  timings.od_generation_ms = Date.now() - t0;
+  const posted = await expectStatus(api(daemon, daemon.operator, 'POST', '/api/v1/ephemerides', stateVectorsDoc('demo', states)), 201);
+  assert.equal(posted.accepted, 4 * 93);
+  lastOdEpoch = states['sat-1'][states['sat-1'].length - 1].epoch;
+  const t1 = Date.now();
+  const job = await expectStatus(api(daemon, daemon.operator, 'POST', '/api/v1/fleets/demo/cycles', { cycle_epoch: lastOdEpoch }), 202);
+  const done = await waitJob(daemon, daemon.operator, job.job_id);
+  timings.real_cycle_ms = Date.now() - t1;
+  assert.equal(done.status, 'succeeded', JSON.stringify(done));
+});
+
+test('fleet view: one theta series per satellite, the slot lines, polar, freshness, authority and BC charts', async () => {
+  const t0 = Date.now();
+  await openFleet('demo');
+  timings.fleet_view_render_ms = Date.now() - t0;
+  const theta = await chart(page, 'theta');
+  assert.ok(theta, 'no theta chart');
+  const names = ['sat-1', 'sat-2', 'sat-3', 'sat-4'];
+  assert.deepEqual([...new Set(theta.series.map((s) => s.name))].sort(), names);
+  for (const n of names) {
+    const od = theta.series.find((s) => s.id === `${n}/OD`);
+    assert.ok(od && od.points >= 90, `${n}: OD series with ${od && od.points} points`);
+    const predicted = theta.series.find((s) => s.id === `${n}/predicted`);
+    assert.ok(predicted && predicted.points > 10, `${n}: predicted series`);
+  }
+  // The reference (sat-1) has no slot; each other satellite has its slot line.
+  const slots = theta.series.filter((s) => s.id.endsWith('/slot'));
+  assert.deepEqual(slots.map((s) => s.name).sort(), ['sat-2', 'sat-3', 'sat-4']);
+  for (const s of slots) assert.ok(s.points >= 2);
+  // sat-5 has no OD: named in a message, not drawn.
+  assert.match(await page.textContent('[data-panel="theta"] [data-message="no-data"]'), /sat-5/);
+  const polar = await chart(page, 'polar');
+  assert.deepEqual([...new Set(polar.series.map((s) => s.name))].sort(), names);
+  const fresh = await chart(page, 'od-freshness');
+  assert.deepEqual(fresh.series[0].points, 4);
+  assert.match(await page.textContent('[data-panel="od"] table'), /sat-5\s*none\s*no OD/);
+  const authority = await chart(page, 'authority');
+  assert.ok(authority.series.length >= 3 && authority.series.every((s) => s.points > 10));
+  const bc = await chart(page, 'bc');
+  assert.ok(bc.series.length >= 8 && bc.series.every((s) => s.points >= 1));
+  assert.match(await page.textContent('[data-panel="status"]'), /succeeded/);
+  await screenshot(page, 'fleet-view');
+});
+
+test('the commands timeline shows exactly the windows of GET /commands', async () => {
+  await openFleet('demo');
+  const from = await page.getAttribute('[data-panel="commands"]', 'data-from');
+  const to = await page.getAttribute('[data-panel="commands"]', 'data-to');
+  const windows = (await expectStatus(api(daemon, daemon.viewer, 'GET',
+    `/api/v1/fleets/demo/commands?from=${encodeURIComponent(from)}&to=${encodeURIComponent(to)}`), 200)).commands;
+  assert.ok(windows.length > 0, 'the plan has windows in the range');
+  const c = await chart(page, 'commands');
+  const rows = await page.evaluate(() => window.dragfleet.charts.commands.instance.getOption().yAxis[0].data);
+  const shown = c.series[0].data.map(([row, start, end]) => `${rows[row]} ${start} ${end}`).sort();
+  const expected = windows.map((w) => `${w.satellite} ${Date.parse(w.start)} ${Date.parse(w.end)}`).sort();
+  assert.deepEqual(shown, expected);
+  await page.locator('[data-panel="commands"]').screenshot({ path: join(env.artifacts, 'commands-timeline.png') });
+});
+
+test('a cycle refused for stale OD shows a clear warning', async () => {
+  const epoch = new Date(Date.parse(lastOdEpoch) + 2.5 * 86400000).toISOString();
+  const job = await expectStatus(api(daemon, daemon.operator, 'POST', '/api/v1/fleets/demo/cycles', { cycle_epoch: epoch }), 202);
+  const done = await waitJob(daemon, daemon.operator, job.job_id);
+  assert.equal(done.status, 'failed');
+  await openFleet('demo');
+  const alarm = await page.textContent('[data-panel="status"] [data-message="stale-od"]');
+  assert.match(alarm, /REFUSED: stale OD/);
+  assert.match(alarm, /stays in force/);
+  // The plan in force is still drawn.
+  assert.ok((await chart(page, 'theta')).series.length >= 4);
+  await screenshot(page, 'fleet-stale-od');
+});
+
+test('maneuver view: progress while the job runs, then trajectory, yaw, AoA and decay', async () => {
+  const m = await expectStatus(api(daemon, daemon.operator, 'POST', '/api/v1/maneuvers', {
+    fleet: 'demo', chief: 'sat-1', deputy: 'sat-2', start: lastOdEpoch,
+    // The 2-orbit case of tests/planner3d scaled to the demo fleet's 400 km (less density, so less authority than
+    // at Traub's 300 km): 40 m along-track and 2 m cross-track closed in 1.5-2.5 orbits.
+    initial: { rho_m: 0, alpha0_deg: 0, rho_z_m: 2, beta0_deg: 90, d_m: 40, v_d_m_s: 0 },
+    final: { rho_m: 0, alpha0_deg: 0, rho_z_m: 0, beta0_deg: 0, d_m: 0, v_d_m_s: 0 },
+    options: { bounds: { t_f_min_orbits: 1.5, t_f_max_orbits: 2.5, t_f_guess_orbits: 2.0 }, solver: { max_mesh_iterations: 4 } },
+  }), 202);
+  const t0 = Date.now();
+  await page.goto(`${daemon.url}/#/maneuver/${m.maneuver_id}`);
+  await signedIn();
+  await page.waitForSelector('main[data-view="maneuver"]');
+  const status = await page.getAttribute('main[data-view="maneuver"]', 'data-status');
+  if (status === 'planning') {
+    assert.match(await page.textContent('[data-panel="maneuver"] [data-message="running"]'), /Planning: job \d+ is (queued|running)/);
+    assert.equal(await page.$('[data-chart="lvlh-along"]'), null);
+    await screenshot(page, 'maneuver-running');
+  }
+  const final = await waitJob(daemon, daemon.operator, m.job_id, { timeoutMs: 90000 });
+  const stored = (await api(daemon, daemon.viewer, 'GET', `/api/v1/maneuvers/${m.maneuver_id}`)).json;
+  assert.equal(final.status, 'succeeded', `maneuver job: ${JSON.stringify(final)}; maneuver status ${stored.status}`);
+  await page.waitForSelector('[data-chart="lvlh-along"][data-rendered="true"]', { timeout: 10000 });
+  timings.maneuver_plan_ms = Date.now() - t0;
+  for (const id of ['lvlh-along', 'lvlh-cross', 'yaw', 'aoa', 'decay']) {
+    const c = await chart(page, id);
+    assert.ok(c && c.series.length && c.series.some((s) => s.points > 50), `chart ${id} carries data`);
+  }
+  assert.deepEqual((await chart(page, 'yaw')).series.map((s) => s.name), ['sat-1 (chief)', 'sat-2 (deputy)']);
+  await screenshot(page, 'maneuver-planned');
+});
+
+test('a failed maneuver job shows why, not charts', async () => {
+  const m = await expectStatus(api(daemon, daemon.operator, 'POST', '/api/v1/maneuvers', {
+    fleet: 'demo', chief: 'sat-1', deputy: 'sat-2', start: lastOdEpoch,
+    initial: { rho_m: 0, alpha0_deg: 0, rho_z_m: 10, beta0_deg: 90, d_m: 300, v_d_m_s: 0 },
+    final: { rho_m: 0, alpha0_deg: 0, rho_z_m: 0, beta0_deg: 0, d_m: 0, v_d_m_s: 0 },
+    options: { solver: { no_such_option: 1 } },
+  }), 202);
+  await waitJob(daemon, daemon.operator, m.job_id);
+  await page.goto(`${daemon.url}/#/maneuver/${m.maneuver_id}`);
+  await signedIn();
+  await page.waitForSelector('main[data-view="maneuver"][data-status="failed"]');
+  assert.match(await page.textContent('[data-message="failed"]'), /Planning FAILED: .*invalid maneuver request/);
+  assert.equal(await page.$('[data-chart]'), null);
+  await screenshot(page, 'maneuver-failed');
+  // The list shows both.
+  await page.goto(`${daemon.url}/#/maneuvers`);
+  await page.waitForSelector('table.maneuvers');
+  assert.equal(await page.locator('table.maneuvers tbody tr').count(), 2);
+});
