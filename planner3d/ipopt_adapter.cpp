@@ -5,7 +5,6 @@
 #include <IpTNLP.hpp>
 #include <algorithm>
 #include <cmath>
-#include <cstdlib>
 #include <exception>
 #include <string>
 
@@ -338,31 +337,6 @@ NlpSolution solve_with_ipopt(NonlinearProgram& nlp, const IpoptSettings& setting
     opts->SetNumericValue("warm_start_mult_bound_push", settings.warm_start_bound_push);
   }
 
-  if (const char* env = std::getenv("P3D_OPTS")) {  // TEMP experiment hook
-    std::string all(env);
-    std::size_t pos = 0;
-    while (pos < all.size()) {
-      std::size_t end = all.find(';', pos);
-      if (end == std::string::npos) end = all.size();
-      const std::string kv = all.substr(pos, end - pos);
-      const std::size_t eq = kv.find('=');
-      if (eq != std::string::npos) {
-        const std::string k = kv.substr(0, eq), v = kv.substr(eq + 1);
-        char* e = nullptr;
-        const double d = std::strtod(v.c_str(), &e);
-        if (e && *e == 0) {
-          if (v.find('.') == std::string::npos && v.find('e') == std::string::npos) {
-            if (!opts->SetIntegerValue(k, static_cast<int>(d))) opts->SetNumericValue(k, d);
-          } else {
-            opts->SetNumericValue(k, d);
-          }
-        } else {
-          opts->SetStringValue(k, v);
-        }
-      }
-      pos = end + 1;
-    }
-  }
   NlpSolution out;
   const Ipopt::ApplicationReturnStatus init = app->Initialize("");
   if (init != Ipopt::Solve_Succeeded) {

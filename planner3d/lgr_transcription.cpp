@@ -284,7 +284,16 @@ void LgrTranscription::map_multipliers(const LgrTranscription& from, const Eigen
   require_size("upper-bound multipliers", z_upper.size(), from.n_vars_);
   const int nxu = nx_ + nu_;
   // Net bound force on every old variable: z_U - z_L plus what the enclosure rows exert (J_rows^T lambda_rows).
+  // Fixed variables (the initial state) carry the boundary condition's force, not a path bound's: left out, so that
+  // the interpolation does not spread it onto the free neighbours.
   Eigen::VectorXd force = z_upper - z_lower;
+  {
+    Eigen::VectorXd lo, hi;
+    from.variable_bounds(lo, hi);
+    for (int v = 0; v < from.n_vars_; ++v) {
+      if (lo(v) == hi(v)) force(v) = 0.0;
+    }
+  }
   int row = from.n_coll_ * nx_ + ne_;
   for (const EnclosureBlock& b : from.enclosures_) {
     for (Eigen::Index i = 0; i < b.rows.rows(); ++i, ++row) {
@@ -435,7 +444,8 @@ void LgrTranscription::constraints(const double* z, double* g) {
   for (const EnclosureBlock& b : enclosures_) {
     for (Eigen::Index k = 0; k < b.rows.rows(); ++k, ++row) {
       double acc = 0.0;
-      for (Eigen::Index j = 0; j < b.rows.cols(); ++j) acc += b.rows(k, j) * z[enclosure_variable(b, static_cast<int>(j))];
+      for (Eigen::Index j = 0; j < b.rows.cols(); ++j)
+        acc += b.rows(k, j) * z[enclosure_variable(b, static_cast<int>(j))];
       g[row] = acc;
     }
   }
@@ -510,7 +520,8 @@ void LgrTranscription::fill_jacobian(double* values, bool structure_only) {
   int row = n_coll_ * nx_ + ne_;
   for (const EnclosureBlock& b : enclosures_) {
     for (Eigen::Index i = 0; i < b.rows.rows(); ++i, ++row) {
-      for (Eigen::Index j = 0; j < b.rows.cols(); ++j) put(row, enclosure_variable(b, static_cast<int>(j)), b.rows(i, j));
+      for (Eigen::Index j = 0; j < b.rows.cols(); ++j)
+        put(row, enclosure_variable(b, static_cast<int>(j)), b.rows(i, j));
     }
   }
 }

@@ -105,12 +105,12 @@ class LgrTranscription final : public NonlinearProgram {
   int nx_ = 0, nu_ = 0, ne_ = 0;
   int n_coll_ = 0, n_points_ = 0, n_vars_ = 0, n_cons_ = 0;
   std::vector<IntervalInfo> intervals_;
-  std::vector<int> interval_of_point_;            // collocation point -> interval
+  std::vector<int> interval_of_point_;  // collocation point -> interval
   /// Enclosure rows of one state or control on one interval: rows = coefficients x polynomial values.
   struct EnclosureBlock {
-    int first = 0;       // first collocation point of the interval
+    int first = 0;  // first collocation point of the interval
     bool control = false;
-    int index = 0;       // state or control index
+    int index = 0;  // state or control index
     Eigen::MatrixXd rows;
     double lower = 0.0, upper = 0.0;  // scaled bounds of every row
   };

@@ -4,7 +4,6 @@
 #include <chrono>
 #include <cmath>
 #include <ctime>
-#include <cstdlib> // TEMP
 #include <string>
 
 #include "astro/aero/named_shapes.hpp"
@@ -228,8 +227,6 @@ ManeuverResult plan_maneuver(const ManeuverRequest& request, ManeuverObserver* o
   cs.ipopt_refined.mu_init = 1e-6;
   cs.warm_start_multipliers = true;
 
-  if (const char* e = std::getenv("P3D_ORDER")) cs.ipopt.mumps_pivot_order = cs.ipopt_refined.mumps_pivot_order = cs.ipopt_warmup.mumps_pivot_order = cs.ipopt_after_warmup.mumps_pivot_order = std::atoi(e);  // TEMPHACK
-  if (const char* e = std::getenv("P3D_PRINT")) cs.ipopt.print_level = cs.ipopt_refined.print_level = cs.ipopt_warmup.print_level = cs.ipopt_after_warmup.print_level = std::atoi(e);  // TEMPHACK
   Bridge bridge(observer);
   const std::clock_t cpu0 = std::clock();
   CollocationResult sol;

@@ -10,7 +10,7 @@
 // implementation is the reference: tests/planner3d/test_traub_dynamics.cpp checks this template against
 // astro::mean_to_cartesian to rounding. Angles are never wrapped here (only their sines and cosines are used).
 // The true anomaly comes from Kepler's equation in (q1, q2) (true_argument_of_latitude.hpp: exact first and second
-// derivatives under nested automatic differentiation). Singular for e = 0 exactly (omega = atan2(q2, q1)); the
+// derivatives under second-order automatic differentiation). Singular for e = 0 exactly (omega = atan2(q2, q1)); the
 // planner's orbits have e ~ 1e-3.
 //
 // Osculating position and velocity from the osculating (a, lambda, i, q1, q2, Omega), u the true argument of

@@ -33,9 +33,10 @@ struct MeshRefinementSettings {
   int max_points = 12;                //!< N_max: p-refinement limit
   int max_iterations = 5;             //!< mesh iterations (solves) after the first
   int max_collocation_points = 4000;  //!< refuse to grow the mesh beyond this
-  /// Path bounds are imposed at the collocation points only; between them the state and control polynomials may
-  /// overshoot (near corners of a bound-riding profile). An interval whose polynomials leave a finite bound by more
-  /// than this fraction of the bound's range on a fine sampling is split in two (h-refinement).
+  /// Path bounds that the problem does not enclose (PathBoundEnforcement::kNodes) hold at the collocation points
+  /// only; between them the state and control polynomials may overshoot (near corners of a bound-riding profile).
+  /// An interval whose polynomials leave a finite bound by more than this fraction of the bound's range on a fine
+  /// sampling is split in two (h-refinement).
   double path_tolerance = 0.01;
   void validate() const;
 };

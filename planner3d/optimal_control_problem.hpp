@@ -120,9 +120,7 @@ class OptimalControlProblem {
   /// Where the finite path bounds of a state / a control are imposed (see PathBoundEnforcement); default: at the
   /// collocation points only.
   virtual PathBoundEnforcement state_bound_enforcement(int /*state*/) const { return PathBoundEnforcement::kNodes; }
-  virtual PathBoundEnforcement control_bound_enforcement(int /*control*/) const {
-    return PathBoundEnforcement::kNodes;
-  }
+  virtual PathBoundEnforcement control_bound_enforcement(int /*control*/) const { return PathBoundEnforcement::kNodes; }
   /// For a kinematic pair dx_r/dt = x_s in the dynamics (exactly): s, else -1. The time derivative of the state
   /// polynomial of x_r is then, by the collocation conditions, the polynomial through the values of x_s at the N_k
   /// collocation points of each interval (degree N_k - 1, extrapolated to the interval end), a different polynomial

@@ -261,7 +261,8 @@ void traub_rates_jacobian(const TraubModel& model, const Eigen::Matrix<double, 1
                           Eigen::Matrix<double, 16, 1>& f, Eigen::Matrix<double, 16, 18>& jac);
 
 /// Hessian of sum_r w_r f_r with respect to (x, u) (18 x 18), by second-order forward-mode automatic differentiation
-/// (second_order_scalar.hpp) on the structure of Eq. 34-36: with c = (E_C, psi_C), d = (E_D, psi_D) = (E_C + delta E, psi_D) and
+/// (second_order_scalar.hpp) on the structure of Eq. 34-36: with c = (E_C, psi_C), d = (E_D, psi_D) = (E_C + delta E,
+/// psi_D) and
 ///   L = w1^T A(E_C) delta E + g(c)^T F_D(d) + (w2 - w1)^T P(c) F_C(c) + w2^T f_J2(E_C),   g = P^T w1,
 /// the chief part (7 inputs) and the deputy part (7 inputs) are differentiated twice separately, the coupling
 /// is grad g (x) grad F_D, and the linear map (delta E, E_C, psi) -> (c, d) carries the blocks to the state.

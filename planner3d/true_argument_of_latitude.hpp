@@ -1,12 +1,12 @@
 #pragma once
 // True argument of latitude u(lambda, q1, q2) from Kepler's equation in nearly-nonsingular elements (Traub Appendix
-// A uses u while the state carries the mean lambda), with derivatives exact to SECOND order for nested automatic
-// differentiation.
+// A uses u while the state carries the mean lambda), with derivatives exact to SECOND order for second-order
+// forward automatic differentiation (nested Eigen::AutoDiffScalar or second_order_scalar.hpp).
 //
 // astro/relative/argument_of_latitude.hpp solves lambda = F - q1 sin F + q2 cos F (K1) by Newton on plain values and
 // takes ONE final Newton step on the scalar type: that carries exact first derivatives (the implicit function
 // theorem), but the second derivatives of one step from a derivative-free start are wrong (the step's error is
-// O(delta^2) as a function of the inputs). The planner's exact Hessian (nested Eigen::AutoDiffScalar) needs two
+// O(delta^2) as a function of the inputs). The planner's exact Hessian (second_order_scalar.hpp) needs two
 // steps: the error is then O(delta^4), exact through third derivatives. tests/planner3d/test_traub_dynamics.cpp
 // shows the difference on the Hessian. The value and the position map (K2) are those of the astro header:
 //     X/a = (1 - q2^2 beta) cos F + q1 q2 beta sin F - q1,   Y/a = (1 - q1^2 beta) sin F + q1 q2 beta cos F - q2,

@@ -68,7 +68,8 @@ TraubManeuverSpec case_spec() {
   return s;
 }
 
-/// NLP evaluations on the initial mesh of the Traub cases (64 intervals x 6 points).
+/// NLP evaluations on a 16-orbit Traub mesh of 64 intervals x 6 points (384 collocation points; the cases now start
+/// on 8 intervals per orbit x 4 points, 512 points, see planner3d/maneuver_request.hpp).
 void BM_TranscriptionEvaluation(benchmark::State& state) {
   const TraubManeuverProblem p(case_spec());
   LgrTranscription nlp(p, Mesh::uniform(64, 6));

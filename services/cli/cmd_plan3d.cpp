@@ -103,18 +103,18 @@ nlohmann::json result_json(const planner3d::ManeuverResult& r) {
   }
   // Eq. 40-42 on the delivered polynomials: maxima on a dense grid (every node gap cut so that each mesh interval
   // has at least min_points_per_interval pieces) and Bernstein enclosures (bounds valid on the whole trajectory).
-  j["path_constraints"] = {{"satisfied", r.path.satisfied},
-                           {"min_points_per_interval", r.path.min_points_per_interval},
-                           {"grid_points", r.path.grid_points},
-                           {"max_abs_psi_deg", r.path.max_abs_psi_rad * kRadToDeg},
-                           {"max_abs_psi_dot_deg_s", r.path.max_abs_psi_dot_rad_s * kRadToDeg},
-                           {"max_abs_torque_n_m", r.path.max_abs_torque_n_m},
-                           {"enclosure_abs_psi_deg", r.path.enclosure_abs_psi_rad * kRadToDeg},
-                           {"enclosure_abs_psi_dot_deg_s", r.path.enclosure_abs_psi_dot_rad_s * kRadToDeg},
-                           {"enclosure_abs_torque_n_m", r.path.enclosure_abs_torque_n_m},
-                           {"max_abs_yaw_profile_rate_deg_s", r.path.max_abs_yaw_profile_rate_rad_s * kRadToDeg},
-                           {"enclosure_abs_yaw_profile_rate_deg_s",
-                            r.path.enclosure_abs_yaw_profile_rate_rad_s * kRadToDeg}};
+  j["path_constraints"] = {
+      {"satisfied", r.path.satisfied},
+      {"min_points_per_interval", r.path.min_points_per_interval},
+      {"grid_points", r.path.grid_points},
+      {"max_abs_psi_deg", r.path.max_abs_psi_rad * kRadToDeg},
+      {"max_abs_psi_dot_deg_s", r.path.max_abs_psi_dot_rad_s * kRadToDeg},
+      {"max_abs_torque_n_m", r.path.max_abs_torque_n_m},
+      {"enclosure_abs_psi_deg", r.path.enclosure_abs_psi_rad * kRadToDeg},
+      {"enclosure_abs_psi_dot_deg_s", r.path.enclosure_abs_psi_dot_rad_s * kRadToDeg},
+      {"enclosure_abs_torque_n_m", r.path.enclosure_abs_torque_n_m},
+      {"max_abs_yaw_profile_rate_deg_s", r.path.max_abs_yaw_profile_rate_rad_s * kRadToDeg},
+      {"enclosure_abs_yaw_profile_rate_deg_s", r.path.enclosure_abs_yaw_profile_rate_rad_s * kRadToDeg}};
   j["terminal_formation_error_m"] = r.terminal_formation_error_m;
   j["target_formation"] = formation_json(r.target_formation);
   nlohmann::json v;

@@ -101,12 +101,12 @@ TEST(BernsteinEnclosure, PolynomialRangeOfATrajectory) {
   const PolynomialRange rx = polynomial_range(traj, TrajectoryComponent::kState, 0, 20);
   EXPECT_NEAR(rx.sampled_max, 1.0, 1e-3);  // the grid comes close to the vertex
   EXPECT_LE(rx.sampled_max, 1.0 + 1e-15);
-  EXPECT_GE(rx.enclosure_max, 1.0);  // a valid upper bound ...
+  EXPECT_GE(rx.enclosure_max, 1.0);         // a valid upper bound ...
   EXPECT_LT(rx.enclosure_max, 1.0 + 1e-3);  // ... that the subdivision makes tight
   EXPECT_NEAR(rx.sampled_min, 0.0, 1e-15);  // x(0) = 0 at the first node
   const PolynomialRange ru = polynomial_range(traj, TrajectoryComponent::kControl, 0, 20);
   EXPECT_NEAR(ru.sampled_min, -0.5, 1e-14);
-  EXPECT_NEAR(ru.sampled_max, 1.5, 1e-14);  // the extrapolated end
+  EXPECT_NEAR(ru.sampled_max, 1.5, 1e-14);    // the extrapolated end
   EXPECT_NEAR(ru.enclosure_max, 1.5, 1e-14);  // linear: the coefficients are the end values
   // d/dt x = -2 (t - 1): from 2 at t = 0 to -2 at t = 2.
   const PolynomialRange rd = polynomial_range(traj, TrajectoryComponent::kStateTimeRate, 0, 20);

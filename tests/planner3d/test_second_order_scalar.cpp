@@ -47,8 +47,9 @@ T composite(const T& x, const T& y, const T& z) {
 TEST(SecondOrderScalar, MatchesNestedAutoDiffOnEveryOperation) {
   constexpr int n = 3;
   const double v[n] = {0.7, -0.4, 1.3};
-  const SecondOrderScalar<n> s = composite(SecondOrderScalar<n>::variable(v[0], 0), SecondOrderScalar<n>::variable(v[1], 1),
-                                           SecondOrderScalar<n>::variable(v[2], 2));
+  const SecondOrderScalar<n> s =
+      composite(SecondOrderScalar<n>::variable(v[0], 0), SecondOrderScalar<n>::variable(v[1], 1),
+                SecondOrderScalar<n>::variable(v[2], 2));
   const Nested<n> r = composite(nested_variable<n>(v[0], 0), nested_variable<n>(v[1], 1), nested_variable<n>(v[2], 2));
   EXPECT_NEAR(s.value(), r.value().value(), 1e-14 * std::abs(r.value().value()));
   for (int i = 0; i < n; ++i) {

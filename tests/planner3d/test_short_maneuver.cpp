@@ -55,7 +55,7 @@ TEST(ShortManeuver, PlansVerifiesAndMeetsTheTerminalFormation) {
   EXPECT_LE(r.path.max_abs_psi_dot_rad_s, req.psi_dot_max_rad_s);  // Eq. 41, no tolerance
   EXPECT_LE(r.path.enclosure_abs_psi_dot_rad_s, req.psi_dot_max_rad_s);
   EXPECT_GE(r.path.enclosure_abs_psi_dot_rad_s, r.path.max_abs_psi_dot_rad_s);  // a bound, not a sample
-  EXPECT_GT(r.path.max_abs_psi_dot_rad_s, 0.9 * req.psi_dot_max_rad_s);  // the slews run close to the limit
+  EXPECT_GT(r.path.max_abs_psi_dot_rad_s, 0.9 * req.psi_dot_max_rad_s);         // the slews run close to the limit
   // The yaw profile the satellites fly changes no faster than Eq. 41 either (its derivative is enclosed through
   // the psi' values at the collocation points, equal to it up to the defect tolerance).
   EXPECT_LE(r.path.enclosure_abs_yaw_profile_rate_rad_s, req.psi_dot_max_rad_s);

@@ -1,7 +1,7 @@
 // The Traub plant (planner3d/traub_dynamics.hpp) and its derivatives.
 // References: astro::mean_to_cartesian (the double-only Brouwer-Lyddane map of astro/elements, Schaub & Junkins
 // Appendix F) for the templated mean -> osculating map; central finite differences for the AD Jacobian and the
-// nested-AD Hessian (an independent code path); astro::dcm_body_eci and astro::velocity_relative_to_atmosphere_eci
+// second-order-AD Hessian (an independent code path); astro::dcm_body_eci and astro::velocity_relative_to_atmosphere_eci
 // (astro/frames) for the body axes and the angle of attack; Traub Eq. 38 read as I_z psi'' = u for the sign.
 #include <gtest/gtest.h>
 
@@ -136,7 +136,7 @@ TEST(TraubDynamics, AutomaticJacobianMatchesCentralDifferences) {
   }
 }
 
-TEST(TraubDynamics, NestedAutomaticHessianMatchesDifferencesOfTheJacobian) {
+TEST(TraubDynamics, StructuredAutomaticHessianMatchesDifferencesOfTheJacobian) {
   const TraubModel model = test::simple_model();
   const Eigen::Matrix<double, 16, 1> x = test::sample_state();
   const Eigen::Vector2d u(1e-5, -2e-5);
