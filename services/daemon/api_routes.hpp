@@ -15,6 +15,8 @@ void register_maneuver_routes(Router& router, ServiceContext& ctx);   // 3D mane
 void register_job_routes(Router& router, ServiceContext& ctx);        // job status, cancel
 void register_dashboard_routes(Router& router, ServiceContext& ctx);  // the web dashboard and its read-only views
 
+/// An integer query parameter in [1, max] (`fallback` when absent); 422 naming the parameter otherwise.
+std::int64_t integer_query(const RequestContext& rc, const char* name, std::int64_t fallback, std::int64_t max);
 /// Fleet by name or 404.
 storage::FleetRecord fleet_or_404(storage::Database& db, const std::string& name);
 /// Satellite of the fleet by name or 404.

@@ -61,21 +61,6 @@ HttpResponse serve_asset(const RequestContext& rc, std::string_view path) {
 
 // ---- helpers ----
 
-std::int64_t limit_of(const RequestContext& rc, const char* name, std::int64_t fallback, std::int64_t max) {
-  const auto v = rc.query_value(name);
-  if (!v) return fallback;
-  std::int64_t n = 0;
-  try {
-    std::size_t used = 0;
-    n = std::stoll(*v, &used);
-    if (used != v->size()) throw std::invalid_argument("trailing");
-  } catch (const std::exception&) {
-    throw_unprocessable(name, std::string(name) + " must be an integer");
-  }
-  if (n < 1 || n > max) throw_unprocessable(name, std::string(name) + " must be 1.." + std::to_string(max));
-  return n;
-}
-
 const json& member_or_null(const json& obj, const char* key) {
   static const json kNull;
   return obj.is_object() && obj.contains(key) ? obj.at(key) : kNull;
@@ -141,7 +126,7 @@ json decimated(const json& points, std::int64_t max) {
 }
 
 HttpResponse theta_history(ServiceContext& ctx, RequestContext& rc) {
-  const std::int64_t max_points = limit_of(rc, "max_points", 5000, 100000);
+  const std::int64_t max_points = integer_query(rc, "max_points", 5000, 100000);
   std::optional<std::int64_t> from_q, to_q;
   if (auto v = rc.query_value("from")) from_q = storage::to_tai_ns(parse_epoch_field(*v, "from"));
   if (auto v = rc.query_value("to")) to_q = storage::to_tai_ns(parse_epoch_field(*v, "to"));
@@ -234,7 +219,7 @@ HttpResponse theta_history(ServiceContext& ctx, RequestContext& rc) {
 // ---- GET /api/v1/fleets/{fleet}/estimate-history ----
 
 HttpResponse estimate_history(ServiceContext& ctx, RequestContext& rc) {
-  const std::int64_t limit = limit_of(rc, "limit", 200, 1000);
+  const std::int64_t limit = integer_query(rc, "limit", 200, 1000);
   return read_snapshot(ctx, [&](storage::Database& db) {
     const auto f = fleet_or_404(db, rc.param("fleet"));
     auto plans = storage::PlanRepository(db).list_plans(f.id, limit);
@@ -273,7 +258,7 @@ HttpResponse estimate_history(ServiceContext& ctx, RequestContext& rc) {
 // ---- GET /api/v1/maneuvers ----
 
 HttpResponse list_maneuvers(ServiceContext& ctx, RequestContext& rc) {
-  const std::int64_t limit = limit_of(rc, "limit", 50, 1000);
+  const std::int64_t limit = integer_query(rc, "limit", 50, 1000);
   return read_snapshot(ctx, [&](storage::Database& db) {
     storage::FleetRepository fleets(db);
     std::vector<storage::FleetRecord> which;

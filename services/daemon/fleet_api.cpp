@@ -11,6 +11,21 @@ namespace dragfleet::service {
 
 using nlohmann::json;
 
+std::int64_t integer_query(const RequestContext& rc, const char* name, std::int64_t fallback, std::int64_t max) {
+  const auto v = rc.query_value(name);
+  if (!v) return fallback;
+  std::int64_t n = 0;
+  try {
+    std::size_t used = 0;
+    n = std::stoll(*v, &used);
+    if (used != v->size()) throw std::invalid_argument("trailing");
+  } catch (const std::exception&) {
+    throw_unprocessable(name, std::string(name) + " must be an integer");
+  }
+  if (n < 1 || n > max) throw_unprocessable(name, std::string(name) + " must be 1.." + std::to_string(max));
+  return n;
+}
+
 storage::FleetRecord fleet_or_404(storage::Database& db, const std::string& name) {
   auto f = storage::FleetRepository(db).find_fleet(name);
   if (!f) throw_not_found("fleet '" + name + "'");

@@ -21,21 +21,6 @@ using nlohmann::json;
 
 namespace {
 
-std::int64_t limit_param(const RequestContext& rc, std::int64_t fallback) {
-  const auto v = rc.query_value("limit");
-  if (!v) return fallback;
-  std::int64_t n = 0;
-  try {
-    std::size_t used = 0;
-    n = std::stoll(*v, &used);
-    if (used != v->size()) throw std::invalid_argument("trailing");
-  } catch (const std::exception&) {
-    throw_unprocessable("limit", "limit must be an integer");
-  }
-  if (n < 1 || n > 10000) throw_unprocessable("limit", "limit must be 1..10000");
-  return n;
-}
-
 HttpResponse post_cycle(ServiceContext& ctx, CycleExecutor& cycles, RequestContext& rc) {
   const json body = parse_json_object_body(rc.request, true);
   reject_unknown_keys(body, {"cycle_epoch"}, "");
@@ -309,7 +294,7 @@ void register_plan_routes(Router& router, ServiceContext& ctx) {
   router.add("POST", "/api/v1/fleets/{fleet}/cycles", Access::kOperate,
              [&ctx, cycles](RequestContext& rc) { return post_cycle(ctx, *cycles, rc); });
   router.add("GET", "/api/v1/fleets/{fleet}/cycles", Access::kRead, [&ctx](RequestContext& rc) {
-    const std::int64_t limit = limit_param(rc, 50);
+    const std::int64_t limit = integer_query(rc, "limit", 50, 10000);
     return read_snapshot(ctx, [&](storage::Database& db) {
       const auto f = fleet_or_404(db, rc.param("fleet"));
       json out = {{"fleet", f.name}, {"cycles", json::array()}};
@@ -318,7 +303,7 @@ void register_plan_routes(Router& router, ServiceContext& ctx) {
     });
   });
   router.add("GET", "/api/v1/fleets/{fleet}/plans", Access::kRead, [&ctx](RequestContext& rc) {
-    const std::int64_t limit = limit_param(rc, 50);
+    const std::int64_t limit = integer_query(rc, "limit", 50, 10000);
     return read_snapshot(ctx, [&](storage::Database& db) {
       const auto f = fleet_or_404(db, rc.param("fleet"));
       storage::PlanRepository plans(db);

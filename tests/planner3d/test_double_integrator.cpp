@@ -14,56 +14,12 @@
 #include "planner3d/collocation_error.hpp"
 #include "planner3d/collocation_solver.hpp"
 #include "planner3d/lgr_transcription.hpp"
+#include "tests/planner3d/double_integrator_problem.hpp"
 
 namespace dragfleet::planner3d {
 namespace {
 
-class MinTimeDoubleIntegrator final : public OptimalControlProblem {
- public:
-  int state_dim() const override { return 2; }
-  int control_dim() const override { return 1; }
-  void dynamics(const Eigen::VectorXd& x, const Eigen::VectorXd& u, Eigen::VectorXd& f) const override {
-    f.resize(2);
-    f << x(1), u(0);
-  }
-  void dynamics_jacobian(const Eigen::VectorXd& x, const Eigen::VectorXd& u, Eigen::VectorXd& f,
-                         Eigen::MatrixXd& jac) const override {
-    dynamics(x, u, f);
-    jac.setZero(2, 3);
-    jac(0, 1) = 1.0;
-    jac(1, 2) = 1.0;
-  }
-  MatrixXb dynamics_sparsity() const override {
-    MatrixXb s = MatrixXb::Constant(2, 3, false);
-    s(0, 1) = s(1, 2) = true;
-    return s;
-  }
-  bool has_dynamics_hessian() const override { return true; }
-  MatrixXb dynamics_hessian_sparsity() const override { return MatrixXb::Constant(3, 3, false); }
-  OcpBounds bounds() const override {
-    OcpBounds b;
-    b.x_lower = Eigen::Vector2d(-10.0, -10.0);
-    b.x_upper = Eigen::Vector2d(10.0, 10.0);
-    b.u_lower = Eigen::VectorXd::Constant(1, -1.0);
-    b.u_upper = Eigen::VectorXd::Constant(1, 1.0);
-    b.x0_lower = b.x0_upper = Eigen::Vector2d(0.0, 0.0);
-    b.xf_lower = b.xf_upper = Eigen::Vector2d(1.0, 0.0);
-    b.tf_lower = 0.1;
-    b.tf_upper = 10.0;
-    return b;
-  }
-  double objective(const Eigen::VectorXd&, const Eigen::VectorXd&, double tf) const override { return tf; }
-  void objective_gradient(const Eigen::VectorXd&, const Eigen::VectorXd&, double, Eigen::VectorXd& g) const override {
-    g.setZero(5);
-    g(4) = 1.0;
-  }
-  double guess_final_time() const override { return 3.0; }
-  void guess(double s, Eigen::VectorXd& x, Eigen::VectorXd& u) const override {
-    x = Eigen::Vector2d(s, 0.3);
-    u = Eigen::VectorXd::Zero(1);
-  }
-  Eigen::VectorXd error_scale() const override { return Eigen::Vector2d::Ones(); }
-};
+using MinTimeDoubleIntegrator = test::DoubleIntegratorProblem;
 
 CollocationSettings settings_with(Mesh mesh, bool refine) {
   CollocationSettings s;
