@@ -28,8 +28,8 @@ void validate(const AnnealingSettings& a, const char* prefix) {
 
 CommandAnnealer::CommandAnnealer(const CoupledDynamics& dyn, std::size_t n_steps, const std::vector<PairState>& x0,
                                  const std::vector<double>& targets, double tol_theta_rad, double tol_rate_rad_s,
-                                 const AnnealingSettings& settings)
-    : n_(dyn.satellite_count()), steps_(n_steps), settings_(settings) {
+                                 const AnnealingSettings& settings, std::vector<std::size_t> arrival_steps)
+    : n_(dyn.satellite_count()), steps_(n_steps), settings_(settings), arrival_(std::move(arrival_steps)) {
   if (n_steps == 0 || n_steps > dyn.steps()) {
     throw InvalidArgument("annealer: n_steps = " + std::to_string(n_steps) + " must be in [1, " +
                           std::to_string(dyn.steps()) + "]");
@@ -40,6 +40,17 @@ CommandAnnealer::CommandAnnealer(const CoupledDynamics& dyn, std::size_t n_steps
   }
   if (!(tol_theta_rad > 0.0) || !(tol_rate_rad_s > 0.0)) {
     throw InvalidArgument("annealer: tolerances must be > 0");
+  }
+  if (arrival_.empty()) arrival_.assign(n_, steps_);
+  if (arrival_.size() != n_) {
+    throw InvalidArgument("annealer: " + std::to_string(arrival_.size()) + " arrival steps for " +
+                          std::to_string(n_) + " pairs");
+  }
+  for (std::size_t i = 0; i < n_; ++i) {
+    if (arrival_[i] == 0 || arrival_[i] > steps_) {
+      throw InvalidArgument("annealer: arrival step " + std::to_string(arrival_[i]) + " of pair " +
+                            std::to_string(i) + " must be in [1, " + std::to_string(steps_) + "]");
+    }
   }
   const double s_theta = 1.0 / tol_theta_rad;
   const double s_rate = 1.0 / tol_rate_rad_s;
@@ -57,10 +68,20 @@ CommandAnnealer::CommandAnnealer(const CoupledDynamics& dyn, std::size_t n_steps
   }
   free_theta_.resize(n_);
   free_rate_.resize(n_);
+  free_at_.assign(n_, 0.0);
+  free_ar_.assign(n_, 0.0);
+  arr_gain_.assign(n_, {});
   for (std::size_t i = 0; i < n_; ++i) {
     const PairState f = dyn.free_state(x0[i], steps_);
     free_theta_[i] = (f.theta_rad - targets[i]) * s_theta;
     free_rate_[i] = f.theta_dot_rad_s * s_rate;
+    if (arrival_[i] < steps_) {
+      const PairState fa = dyn.free_state(x0[i], arrival_[i]);
+      free_at_[i] = (fa.theta_rad - targets[i]) * s_theta;
+      free_ar_[i] = fa.theta_dot_rad_s * s_rate;
+      arr_gain_[i].resize(arrival_[i]);
+      for (std::size_t k = 0; k < arrival_[i]; ++k) arr_gain_[i][k] = dyn.position_gain(k, arrival_[i]) * s_theta;
+    }
   }
 }
 
@@ -78,35 +99,52 @@ void CommandAnnealer::load(std::vector<CommandRow> u) {
   recompute();
 }
 
-// Eq. 6 superposition from scratch (also removes the rounding drift of the incremental updates).
+// The change of pair `i`'s errors when command (row, step) changes by du (row 0: the reference, 1 + i: the pair's
+// satellite): Eq. 6 superposition, to n_steps and to the pair's arrival step.
+CommandAnnealer::Delta CommandAnnealer::effect(std::size_t i, std::size_t row, std::size_t k, double du) const {
+  const double a = du * auth_[row][k];
+  Delta d{a * pos_gain_[k], a * rate_gain_, 0.0, 0.0};
+  if (k < arrival_[i] && arrival_[i] < steps_) {
+    d.at = a * arr_gain_[i][k];
+    d.ar = a * rate_gain_;
+  }
+  return d;
+}
+
+double CommandAnnealer::pair_cost(std::size_t i, const Delta& d) const {
+  const double t = zt_[i] + d.t, r = zr_[i] + d.r, at = zat_[i] + d.at, ar = zar_[i] + d.ar;
+  return t * t + r * r + at * at + ar * ar;
+}
+
+// From scratch (also removes the rounding drift of the incremental updates).
 void CommandAnnealer::recompute() {
   zt_ = free_theta_;
   zr_ = free_rate_;
+  zat_ = free_at_;
+  zar_ = free_ar_;
   ones_ = 0;
   for (std::size_t k = 0; k < steps_; ++k) {
     if (u_[0][k] != 0) {
       ++ones_;
       for (std::size_t i = 0; i < n_; ++i) {
-        zt_[i] += auth_[0][k] * pos_gain_[k];
-        zr_[i] += auth_[0][k] * rate_gain_;
+        const Delta d = effect(i, 0, k, 1.0);
+        zt_[i] += d.t, zr_[i] += d.r, zat_[i] += d.at, zar_[i] += d.ar;
       }
     }
     for (std::size_t i = 0; i < n_; ++i) {
       if (u_[1 + i][k] != 0) {
         ++ones_;
-        zt_[i] += auth_[1 + i][k] * pos_gain_[k];
-        zr_[i] += auth_[1 + i][k] * rate_gain_;
+        const Delta d = effect(i, 1 + i, k, 1.0);
+        zt_[i] += d.t, zr_[i] += d.r, zat_[i] += d.at, zar_[i] += d.ar;
       }
     }
   }
-  sum_t_ = 0.0;
-  sum_r_ = 0.0;
   pair_cost_ = 0.0;
   bad_ = 0;
+  cost_i_.assign(n_, 0.0);
   for (std::size_t i = 0; i < n_; ++i) {
-    sum_t_ += zt_[i];
-    sum_r_ += zr_[i];
-    pair_cost_ += zt_[i] * zt_[i] + zr_[i] * zr_[i];
+    cost_i_[i] = pair_cost(i, {});
+    pair_cost_ += cost_i_[i];
     bad_ += inside(i) ? 0 : 1;
   }
 }
@@ -124,54 +162,58 @@ std::uint64_t CommandAnnealer::run(std::mt19937_64& rng) {
   double best = cost();
   std::vector<CommandRow> best_u = u_;
   std::vector<std::uint8_t> mirror(n_, 0);
+  std::vector<Delta> change(n_);
   std::uint64_t it = 0;
   for (; it < settings_.k_max; ++it) {
     const bool shift = steps_ >= 2 && unit(rng) < settings_.shift_probability;
     const std::size_t row = unit(rng) < p_ref ? 0 : pick_sat(rng);
     CommandRow& u = u_[row];
-    double g_theta = 0.0;  // change of z_theta of the affected pair(s)
-    double g_rate = 0.0;
     int d_ones = 0;
     std::size_t k = 0;
+    double du = 0.0;  // change of u[k] (a shift moves -du to k + 1)
     if (shift) {
       k = pick_pair_step(rng);
       if (u[k] == u[k + 1]) {
         continue;
       }
-      const double du = static_cast<double>(u[k + 1]) - static_cast<double>(u[k]);  // step k gains du
-      g_theta = du * (auth_[row][k] * pos_gain_[k] - auth_[row][k + 1] * pos_gain_[k + 1]);
-      g_rate = du * (auth_[row][k] - auth_[row][k + 1]) * rate_gain_;
+      du = static_cast<double>(u[k + 1]) - static_cast<double>(u[k]);
     } else {
       k = pick_step(rng);
-      const double du = u[k] != 0 ? -1.0 : 1.0;
-      g_theta = du * auth_[row][k] * pos_gain_[k];
-      g_rate = du * auth_[row][k] * rate_gain_;
+      du = u[k] != 0 ? -1.0 : 1.0;
       d_ones = u[k] != 0 ? -1 : 1;
     }
+    auto move_effect = [&](std::size_t i) {
+      Delta d = effect(i, row, k, du);
+      if (shift) d += effect(i, row, k + 1, -du);
+      return d;
+    };
     const bool compound = row == 0 && !shift;
     double delta = settings_.decay_weight * d_ones;
-    if (compound) {
-      // Reference flip with compensation: every satellite may toggle its own command of the same step when that
-      // lowers its pair's cost (mirroring the reference cancels the common push for the pairs that do not need
-      // it). O(n).
+    if (row == 0) {
+      // The reference moves every pair. On a flip (compound move) every satellite may toggle its own command of
+      // the same step when that lowers its pair's cost: mirroring the reference cancels the common push for the
+      // pairs that do not need it. O(n).
       for (std::size_t i = 0; i < n_; ++i) {
-        const double a_t = zt_[i] + g_theta;
-        const double a_r = zr_[i] + g_rate;
-        const double plain = a_t * a_t + a_r * a_r;
-        const double ds = u_[1 + i][k] != 0 ? -1.0 : 1.0;
-        const double b_t = a_t + ds * auth_[1 + i][k] * pos_gain_[k];
-        const double b_r = a_r + ds * auth_[1 + i][k] * rate_gain_;
-        const double toggled = b_t * b_t + b_r * b_r + settings_.decay_weight * ds;
-        mirror[i] = toggled < plain ? 1 : 0;
-        delta += std::min(plain, toggled) - (zt_[i] * zt_[i] + zr_[i] * zr_[i]);
+        change[i] = move_effect(i);
+        mirror[i] = 0;
+        double c = pair_cost(i, change[i]);
+        if (compound) {
+          const double ds = u_[1 + i][k] != 0 ? -1.0 : 1.0;
+          Delta toggled = change[i];
+          toggled += effect(i, 1 + i, k, ds);
+          const double ct = pair_cost(i, toggled) + settings_.decay_weight * ds;
+          if (ct < c) {
+            mirror[i] = 1;
+            change[i] = toggled;
+            c = ct;
+          }
+        }
+        delta += c - cost_i_[i];
       }
-    } else if (row == 0) {
-      // Every pair moves by the same (g_theta, g_rate): sum_i (z + g)^2 - z^2 in O(1) from the sums.
-      delta += 2.0 * (g_theta * sum_t_ + g_rate * sum_r_) +
-               static_cast<double>(n_) * (g_theta * g_theta + g_rate * g_rate);
     } else {
       const std::size_t i = row - 1;
-      delta += 2.0 * (g_theta * zt_[i] + g_rate * zr_[i]) + g_theta * g_theta + g_rate * g_rate;
+      change[i] = move_effect(i);
+      delta += pair_cost(i, change[i]) - cost_i_[i];
     }
     // Eq. 7.
     if (delta >= 0.0) {
@@ -187,31 +229,17 @@ std::uint64_t CommandAnnealer::run(std::mt19937_64& rng) {
       u[k] = u[k] != 0 ? 0 : 1;
     }
     ones_ = static_cast<std::size_t>(static_cast<std::int64_t>(ones_) + d_ones);
-    if (compound) {
+    if (row == 0) {
       for (std::size_t i = 0; i < n_; ++i) {
-        double t_i = g_theta;
-        double r_i = g_rate;
         if (mirror[i] != 0) {
           CommandRow& us = u_[1 + i];
-          const double ds = us[k] != 0 ? -1.0 : 1.0;
-          t_i += ds * auth_[1 + i][k] * pos_gain_[k];
-          r_i += ds * auth_[1 + i][k] * rate_gain_;
           ones_ = us[k] != 0 ? ones_ - 1 : ones_ + 1;
           us[k] = us[k] != 0 ? 0 : 1;
         }
-        pair_cost_ -= zt_[i] * zt_[i] + zr_[i] * zr_[i];
-        apply(i, t_i, r_i);
-        pair_cost_ += zt_[i] * zt_[i] + zr_[i] * zr_[i];
+        apply(i, change[i]);
       }
     } else {
-      pair_cost_ += delta - settings_.decay_weight * d_ones;
-      if (row == 0) {
-        for (std::size_t i = 0; i < n_; ++i) {
-          apply(i, g_theta, g_rate);
-        }
-      } else {
-        apply(row - 1, g_theta, g_rate);
-      }
+      apply(row - 1, change[row - 1]);
     }
     if (bad_ == 0) {
       recompute();
@@ -232,14 +260,19 @@ std::uint64_t CommandAnnealer::run(std::mt19937_64& rng) {
   return it;
 }
 
-bool CommandAnnealer::inside(std::size_t i) const { return std::abs(zt_[i]) <= 1.0 && std::abs(zr_[i]) <= 1.0; }
+bool CommandAnnealer::inside(std::size_t i) const {
+  return std::abs(zt_[i]) <= 1.0 && std::abs(zr_[i]) <= 1.0 && std::abs(zat_[i]) <= 1.0 && std::abs(zar_[i]) <= 1.0;
+}
 
-void CommandAnnealer::apply(std::size_t i, double g_theta, double g_rate) {
+void CommandAnnealer::apply(std::size_t i, const Delta& d) {
   const bool was = inside(i);
-  zt_[i] += g_theta;
-  zr_[i] += g_rate;
-  sum_t_ += g_theta;
-  sum_r_ += g_rate;
+  pair_cost_ -= cost_i_[i];
+  zt_[i] += d.t;
+  zr_[i] += d.r;
+  zat_[i] += d.at;
+  zar_[i] += d.ar;
+  cost_i_[i] = pair_cost(i, {});
+  pair_cost_ += cost_i_[i];
   const bool now = inside(i);
   if (was != now) {
     bad_ = now ? bad_ - 1 : bad_ + 1;

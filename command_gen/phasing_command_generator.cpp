@@ -221,6 +221,19 @@ PhasingPlan generate_phasing_plan(const PhasingProblem& problem, const CommandGe
   const double tol_rate = options.arrival_margin * options.station_keeping.box_rate_rad_s;
   std::vector<Row> u;
   std::size_t n_star = std::clamp<std::size_t>(std::max(n_lb, n_c), 1, horizon);
+  // Per-pair arrival steps for a fleet arrival at n (empty: all at n).
+  auto arrivals = [&](std::size_t n_final) {
+    std::vector<std::size_t> out;
+    if (!options.per_pair_arrival || n == 0) return out;
+    // The pair's own optimum plus the fleet's coupling delay (N - N_lb) plus a slack of 10 % of N.
+    const double delay = static_cast<double>(n_final) - static_cast<double>(n_lb) + 0.1 * static_cast<double>(n_final);
+    for (std::size_t i = 0; i < n; ++i) {
+      const bool known = ff[i].status != allocator::FlipFlopStatus::kUnreachable && std::isfinite(ff[i].total_s);
+      const double steps = known ? std::ceil(ff[i].total_s / dt + delay - 1e-9) : static_cast<double>(n_final);
+      out.push_back(std::clamp<std::size_t>(static_cast<std::size_t>(std::max(1.0, steps)), 1, n_final));
+    }
+    return out;
+  };
   // Continuation of the previous plan at its own arrival step (repaired there if the state has moved off it).
   std::vector<Row> continuation;
   std::size_t n_continuation = 0;
@@ -229,7 +242,7 @@ PhasingPlan generate_phasing_plan(const PhasingProblem& problem, const CommandGe
     // A repair, not a new search: a cold start (low temperature) keeps the annealer near the previous schedule.
     AnnealingSettings repair = options.annealing;
     repair.t0 = options.annealing.t0 * 0.01;
-    CommandAnnealer keep(dyn, n_prev, x0, targets, tol_theta, tol_rate, repair);
+    CommandAnnealer keep(dyn, n_prev, x0, targets, tol_theta, tol_rate, repair, arrivals(n_prev));
     keep.load(from_previous(options.previous, n, n_prev));
     if (!keep.feasible()) plan.iterations += keep.run(local);
     if (keep.feasible()) {
@@ -265,12 +278,12 @@ PhasingPlan generate_phasing_plan(const PhasingProblem& problem, const CommandGe
     } else {
       u = resized(std::move(u), n_star);  // warm start from the previous attempt
     }
-    CommandAnnealer sa(dyn, n_star, x0, targets, tol_theta, tol_rate, options.annealing);
+    CommandAnnealer sa(dyn, n_star, x0, targets, tol_theta, tol_rate, options.annealing, arrivals(n_star));
     sa.load(std::move(u));
     if (options.initial == InitialSchedule::kPreviousPlan && !sa.feasible()) {
       // The previous plan is the natural continuation, but when the coupled-window schedule is better at this N*
       // (it is built for the present state), start from that instead.
-      CommandAnnealer alt(dyn, n_star, x0, targets, tol_theta, tol_rate, options.annealing);
+      CommandAnnealer alt(dyn, n_star, x0, targets, tol_theta, tol_rate, options.annealing, arrivals(n_star));
       alt.load(coupled_window_schedule(dyn, n_star, x0, targets, tol_theta, tol_rate));
       if (alt.cost() < sa.cost()) {
         sa.load(alt.commands());

@@ -89,10 +89,17 @@ struct CommandGenOptions {
   /// kPreviousPlan continuity (receding-horizon planning with a warm start): the previous plan's arrival step N*,
   /// counted from the new epoch (0 = unknown). The previous schedule is re-evaluated from the present state at that
   /// step and, if needed, repaired there by annealing; a new plan replaces this continuation only when it arrives
-  /// earlier by more than max(replan_min_gain_fraction * N*, replan_min_gain_steps). Without it, a daily re-plan
-  /// picks one of many near-equal schedules afresh each day and the commands flown mix them (the fleet never
-  /// arrives: every plan keeps its satellites 'on the way').
+  /// earlier by more than max(replan_min_gain_fraction * N*, replan_min_gain_steps): stable uploads from day to
+  /// day. Measured in closed loop it did not speed phasing up (smoke: day 35 with it, 27 without), so the
+  /// controller's plan_continuity option that sets it is off by default.
   std::size_t previous_phasing_steps = 0;
+  /// Each pair must be inside its box already at its own arrival step N_i = ceil(T_ff,i / dt) + (N* - N_lb) + 0.1 N*
+  /// <= N* (its flip-flop time, delayed as the fleet is by the coupling, with a slack), and still at N* (it holds by
+  /// mirroring the reference): a pair off the critical path cannot drift past its slot and plan to come back by N*.
+  /// Open loop the annealer often ends best effort with it (the per-pair boxes are harder to meet); in closed loop it
+  /// is what made flock2p phase without mismatch (day 333 vs never) and brought the 40 %-shortfall run from a 90-115
+  /// deg to a 16 deg final slot error in 420 days (docs/VALIDATION.md). Off by default.
+  bool per_pair_arrival = false;
   double replan_min_gain_fraction = 0.10;
   std::size_t replan_min_gain_steps = 2;
 };

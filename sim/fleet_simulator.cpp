@@ -202,6 +202,7 @@ SimulationResult run_phasing_simulation(const Scenario& scenario, std::shared_pt
   copt.commands.station_keeping.duty_cycle = scenario.station_keeping_duty;
   copt.authority_margin = scenario.authority_margin;
   copt.plan_continuity = scenario.plan_continuity;
+  copt.commands.per_pair_arrival = scenario.per_pair_arrival;
   copt.allocation.hysteresis.min_relative_improvement = scenario.reallocation_min_gain_fraction;
   copt.allocation.hysteresis.min_absolute_improvement_s = scenario.reallocation_min_gain_days * kSecondsPerDay;
   copt.commands.station_keeping.box_half_width_rad = 0.5 * scenario.slot_tolerance_deg * kDegToRad;

@@ -217,6 +217,7 @@ Scenario parse_scenario(std::string_view json_text, std::string_view source) {
     s.annealing_iterations = r.integer("annealing_iterations", s.annealing_iterations, 0, 100000000);
     s.authority_margin = r.number("authority_margin", s.authority_margin, 0.0, 0.8);
     s.plan_continuity = r.boolean("plan_continuity", s.plan_continuity);
+    s.per_pair_arrival = r.boolean("per_pair_arrival", s.per_pair_arrival);
     s.reallocation_min_gain_fraction =
         r.number("reallocation_min_gain_fraction", s.reallocation_min_gain_fraction, 0.0, 10.0);
     s.reallocation_min_gain_days = r.number("reallocation_min_gain_days", s.reallocation_min_gain_days, 0.0, 10000.0);

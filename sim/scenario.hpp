@@ -86,6 +86,7 @@ struct Scenario {
   int annealing_iterations = 200000;
   double authority_margin = 0.0;                //!< PhasingControllerOptions::authority_margin
   bool plan_continuity = false;                 //!< PhasingControllerOptions::plan_continuity
+  bool per_pair_arrival = false;                //!< command_gen::CommandGenOptions::per_pair_arrival
   double reallocation_min_gain_fraction = 0.10;  //!< hysteresis: re-assign slots only when the optimum is faster
   double reallocation_min_gain_days = 10.0;      //!< ... by both this fraction and these days
 

@@ -34,6 +34,7 @@ void DaemonPhasingController::configure(const std::vector<sim::PhasingSatelliteC
       {"fit_sample_step_s", o.fit.sample_step_s},
       {"authority_margin", o.authority_margin},
       {"plan_continuity", o.plan_continuity},
+      {"per_pair_arrival", o.commands.per_pair_arrival},
       {"reallocation_min_gain_fraction", o.allocation.hysteresis.min_relative_improvement},
       {"reallocation_min_gain_days", o.allocation.hysteresis.min_absolute_improvement_s / kDay},
       {"station_keeping_duty", o.commands.station_keeping.duty_cycle},

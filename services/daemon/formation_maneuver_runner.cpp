@@ -43,21 +43,21 @@ class JobBridge final : public planner3d::ManeuverObserver {
  public:
   JobBridge(JobControl& control, std::atomic<bool>& cancel) : control_(control), cancel_(cancel) {}
   void on_stage(std::string_view stage) override {
-    stage_ = std::string(stage);
     poll();
-    control_.report_progress({{"stage", stage_}});
+    progress_["stage"] = std::string(stage);
+    control_.report_progress(progress_);  // keeps the last iteration's figures with the new stage
   }
   void on_iteration(const planner3d::ManeuverProgress& p) override {
     poll();
+    progress_["mesh_iteration"] = p.mesh_iteration;
+    progress_["iteration"] = p.ipopt.iteration;
+    progress_["objective"] = p.ipopt.objective;
+    progress_["infeasibility"] = p.ipopt.primal_infeasibility;
+    progress_["restoration"] = p.ipopt.restoration;
     const auto now = std::chrono::steady_clock::now();
     if (now - last_ < std::chrono::milliseconds(250)) return;  // the job stores progress a few times a second
     last_ = now;
-    control_.report_progress({{"stage", stage_},
-                              {"mesh_iteration", p.mesh_iteration},
-                              {"iteration", p.ipopt.iteration},
-                              {"objective", p.ipopt.objective},
-                              {"infeasibility", p.ipopt.primal_infeasibility},
-                              {"restoration", p.ipopt.restoration}});
+    control_.report_progress(progress_);
   }
   void poll() {
     if (control_.cancel_requested()) cancel_.store(true);
@@ -66,7 +66,7 @@ class JobBridge final : public planner3d::ManeuverObserver {
  private:
   JobControl& control_;
   std::atomic<bool>& cancel_;
-  std::string stage_ = "starting";
+  nlohmann::json progress_ = {{"stage", "starting"}};
   std::chrono::steady_clock::time_point last_{};
 };
 

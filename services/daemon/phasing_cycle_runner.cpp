@@ -107,6 +107,12 @@ CycleOutcome PhasingCycleRunner::run(const FleetCycleRequest& request, JobContro
     }
     opt.plan_continuity = request.settings.at("plan_continuity").get<bool>();
   }
+  if (request.settings.is_object() && request.settings.contains("per_pair_arrival")) {
+    if (!request.settings.at("per_pair_arrival").is_boolean()) {
+      throw InvalidArgument("fleet setting 'per_pair_arrival' must be true or false");
+    }
+    opt.commands.per_pair_arrival = request.settings.at("per_pair_arrival").get<bool>();
+  }
   opt.allocation.hysteresis.min_relative_improvement =
       setting(request.settings, "reallocation_min_gain_fraction", opt.allocation.hysteresis.min_relative_improvement);
   opt.allocation.hysteresis.min_absolute_improvement_s =

@@ -117,6 +117,52 @@ TEST(CommandAnnealer, RepairsAPerturbedFeasibleSchedule) {
   EXPECT_TRUE(sa.feasible());
 }
 
+TEST(CommandAnnealer, ArrivalStepsAreCheckedAtTheirStepAndAtTheEnd) {
+  // Per-pair arrival steps: the annealer's cost is the sum of the normalised errors at each pair's arrival step and
+  // at n_steps, equal to the one recomputed from Eq. 6 propagated step by step; a run that ends feasible has every
+  // pair inside its box at both steps (independent check on the propagated trajectory).
+  const Fixture f = reachable_fixture(6, 5);
+  const CoupledDynamics dyn(kDay, f.n_steps, f.a, f.r);
+  const double tol_t = 0.07 * kDeg;
+  const double tol_r = 0.007 * kDegPerDay;
+  const std::vector<std::size_t> arrival = {150, 140, 150, 145, 150, 148};
+  AnnealingSettings s;
+  s.k_max = 2000000;
+  CommandAnnealer sa(dyn, f.n_steps, f.x0, f.targets, tol_t, tol_r, s, arrival);
+  sa.load(coupled_window_schedule(dyn, f.n_steps, f.x0, f.targets, tol_t, tol_r));
+  std::mt19937_64 rng(2);
+  sa.run(rng);
+  CommandSchedule cmd{std::vector<double>(f.n_steps), std::vector<std::vector<double>>(6, std::vector<double>(f.n_steps))};
+  double ones = 0.0;
+  for (std::size_t k = 0; k < f.n_steps; ++k) {
+    cmd.reference[k] = sa.commands()[0][k];
+    ones += cmd.reference[k];
+    for (std::size_t i = 0; i < 6; ++i) {
+      cmd.satellites[i][k] = sa.commands()[1 + i][k];
+      ones += cmd.satellites[i][k];
+    }
+  }
+  const auto traj = dyn.propagate(f.x0, cmd);
+  double j = s.decay_weight * ones;
+  bool all_inside = true;
+  for (std::size_t i = 0; i < 6; ++i) {
+    std::vector<std::size_t> checkpoints = {f.n_steps};
+    if (arrival[i] < f.n_steps) checkpoints.push_back(arrival[i]);
+    for (const std::size_t at : checkpoints) {
+      const double et = (traj.pairs[i][at].theta_rad - f.targets[i]) / tol_t;
+      const double er = traj.pairs[i][at].theta_dot_rad_s / tol_r;
+      j += et * et + er * er;
+      all_inside = all_inside && std::abs(et) <= 1.0 && std::abs(er) <= 1.0;
+    }
+  }
+  EXPECT_NEAR(sa.cost(), j, 1e-9 * std::max(1.0, j));
+  EXPECT_EQ(sa.feasible(), all_inside);
+  EXPECT_TRUE(sa.feasible());
+  std::vector<std::size_t> bad = arrival;
+  bad[1] = 0;
+  EXPECT_THROW(CommandAnnealer(dyn, f.n_steps, f.x0, f.targets, tol_t, tol_r, s, bad), InvalidArgument);
+}
+
 TEST(CommandAnnealer, RejectsBadSettings) {
   AnnealingSettings s;
   s.t0 = -1.0;

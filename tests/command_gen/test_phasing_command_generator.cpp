@@ -293,6 +293,36 @@ TEST(PhasingCommandGenerator, PreviousPlanIsContinuedOrRepairedAtItsArrivalStep)
   }
 }
 
+// Per-pair arrival on a 12-satellite deployment: whatever the annealer reaches (open loop it often ends best effort:
+// the per-pair boxes are harder to meet than one common N*), the predicted trajectories are those of the commands,
+// by an independent step-by-step integration of Eq. 6. Its benefit is a closed-loop one (flock2p phased only with
+// it, docs/VALIDATION.md); the mean predicted phasing time with and without is recorded, not asserted.
+TEST(PhasingCommandGenerator, PerPairArrivalPredictionsAreThoseOfItsCommands) {
+  const auto fleet = testing::deployed_fleet(12, 0.5, 5.0, 4);
+  const Scenario sc = make_scenario(fleet, allocator::fixed_spacing_slots(12, -5.0 * kDeg));
+  const std::size_t horizon = 450;
+  CommandGenOptions o = options(horizon);
+  o.annealing.k_max = 300000;
+  o.per_pair_arrival = true;
+  std::mt19937_64 rng(11);
+  const PhasingPlan own = generate_phasing_plan(sc.problem, o, rng);
+  const double r = sc.problem.reference.theta_ddot_rad_s2[0];
+  double mean_days = 0.0;
+  for (std::size_t i = 0; i < sc.problem.satellites.size(); ++i) {
+    double th = sc.problem.satellites[i].theta_rad, v = sc.problem.satellites[i].theta_dot_rad_s;
+    const double a = sc.problem.satellites[i].theta_ddot_rad_s2[0];
+    for (std::size_t k = 0; k < horizon; ++k) {
+      const double g = a * own.commands.satellites[i][k] - r * own.commands.reference[k];
+      th += v * kDay + 0.5 * g * kDay * kDay;
+      v += g * kDay;
+      ASSERT_NEAR(own.satellites[i].theta_rad[k + 1], th, 1e-9) << i << " " << k;
+    }
+    mean_days += std::min(own.satellites[i].phasing_time_s, 450.0 * kDay) / kDay / 12.0;
+  }
+  EXPECT_GE(own.phasing_steps, static_cast<std::size_t>(std::ceil(own.lower_bound_s / kDay - 1e-9)));
+  RecordProperty("mean_predicted_phasing_days", std::to_string(mean_days));
+}
+
 TEST(PhasingCommandGenerator, OutputsWindowsAndDecay) {
   const auto fleet = testing::deployed_fleet(6, 0.5, 5.0, 2);
   Scenario sc = make_scenario(fleet, allocator::fixed_spacing_slots(6, -5.0 * kDeg));
