@@ -85,7 +85,12 @@ sim::PhasingCyclePlan DaemonPhasingController::run_cycle(const astro::Epoch& epo
   const json job = wait_for_job(client_, submitted.at("job_id").get<std::int64_t>(), job_timeout_s_);
   const json result = job.value("result", json::object());
   if (job.value("status", "") != "succeeded" || !result.contains("plan_version")) {
-    const std::string why = job.value("error", result.value("message", std::string("no plan")));
+    std::string why = "no plan";
+    if (job.contains("error") && job.at("error").is_string()) {
+      why = job.at("error").get<std::string>();
+    } else if (result.contains("message") && result.at("message").is_string()) {
+      why = result.at("message").get<std::string>();
+    }
     plan.status = why.find("stale") != std::string::npos ? sim::CycleStatus::kRefusedStale : sim::CycleStatus::kFailed;
     plan.message = "dragfleetd: " + why;
     return plan;
