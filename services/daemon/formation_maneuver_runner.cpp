@@ -33,11 +33,6 @@ std::string shape_name(const SatelliteConfig& s) {
   return "traub-3u";
 }
 
-json formation_json(const FormationParameters& f) {
-  return {{"rho_m", f.rho_m}, {"alpha0_deg", f.alpha0_rad * kRadToDeg}, {"rho_z_m", f.rho_z_m},
-          {"beta0_deg", f.beta0_rad * kRadToDeg}, {"d_m", f.d_m}, {"v_d_m_s", f.v_d_m_s}};
-}
-
 /// Forwards planner progress to the job and job cancellation to the planner's flag.
 class JobBridge final : public planner3d::ManeuverObserver {
  public:

@@ -12,6 +12,7 @@
 #include "command_gen/lqr/lqr_units.hpp"
 #include "command_gen/lqr/mean_relative_state.hpp"
 #include "command_gen/lqr/pitch_schedule.hpp"
+#include "services/daemon/fleet_settings.hpp"
 #include "sim/setup/model_setup.hpp"
 
 namespace dragfleet::service {
@@ -24,11 +25,6 @@ namespace {
 constexpr double kDeg = astro::constants::kDegToRad;
 constexpr double kDay = 86400.0;
 
-double number(const json& obj, const char* key, double fallback, const char* where) {
-  if (!obj.is_object() || !obj.contains(key)) return fallback;
-  if (!obj.at(key).is_number()) throw InvalidArgument(std::string("fleet setting '") + where + key + "' must be a number");
-  return obj.at(key).get<double>();
-}
 
 /// Orbit-averaged density over the mean orbit (36 points in mean anomaly) [kg/m^3].
 double orbit_average_density(const astro::Atmosphere& atm, const astro::MeanKeplerian& mean) {
@@ -63,7 +59,7 @@ CycleOutcome LqrCycleRunner::run(const FleetCycleRequest& request, JobControl& c
   for (const auto& [key, value] : lqr_settings.items()) {
     if (known.count(key) == 0) throw InvalidArgument("unknown fleet setting 'lqr." + key + "'");
   }
-  const double max_age_s = number(request.settings, "max_od_age_days", 3.0, "") * kDay;
+  const double max_age_s = number_setting(request.settings, "max_od_age_days", 3.0) * kDay;
 
   // 1. Mean elements of both at the cycle epoch.
   const astro::ForceModel force(sim::make_gravity("j2"));
@@ -89,8 +85,8 @@ CycleOutcome LqrCycleRunner::run(const FleetCycleRequest& request, JobControl& c
   lqr::LqrConfig cfg;
   cfg.plant.a0_m = target.a_m;
   cfg.plant.inclination_rad = target.i_rad;
-  cfg.geometry.s1_m2 = number(lqr_settings, "s1_m2", 0.06, "lqr.");
-  cfg.geometry.s2_m2 = number(lqr_settings, "s2_m2", 0.01, "lqr.");
+  cfg.geometry.s1_m2 = number_setting(lqr_settings, "s1_m2", 0.06, "lqr.");
+  cfg.geometry.s2_m2 = number_setting(lqr_settings, "s2_m2", 0.01, "lqr.");
   const double m_t = request.satellites[target_index].mass_kg, m_c = request.satellites[chaser_index].mass_kg;
   if (!(m_t > 0.0) || std::abs(m_t - m_c) > 1e-9 * m_t) {
     out.message = "the LQR controller assumes one mass for both satellites (Mazal Sec. II): configured " +
@@ -98,13 +94,13 @@ CycleOutcome LqrCycleRunner::run(const FleetCycleRequest& request, JobControl& c
     return out;
   }
   cfg.geometry.mass_kg = m_t;
-  cfg.cd_nominal = number(lqr_settings, "cd", 2.2, "lqr.");
-  cfg.weights.q1_tilde = number(lqr_settings, "q1", 5e-17, "lqr.");
-  cfg.weights.q2_tilde = number(lqr_settings, "q2", 5e-17, "lqr.");
+  cfg.cd_nominal = number_setting(lqr_settings, "cd", 2.2, "lqr.");
+  cfg.weights.q1_tilde = number_setting(lqr_settings, "q1", 5e-17, "lqr.");
+  cfg.weights.q2_tilde = number_setting(lqr_settings, "q2", 5e-17, "lqr.");
   std::string density_source = "fleet settings";
   if (lqr_settings.contains("rho_chaser_kg_m3") || lqr_settings.contains("rho_target_kg_m3")) {
-    cfg.densities.rho_chaser_kg_m3 = number(lqr_settings, "rho_chaser_kg_m3", 0.0, "lqr.");
-    cfg.densities.rho_target_kg_m3 = number(lqr_settings, "rho_target_kg_m3", 0.0, "lqr.");
+    cfg.densities.rho_chaser_kg_m3 = number_setting(lqr_settings, "rho_chaser_kg_m3", 0.0, "lqr.");
+    cfg.densities.rho_target_kg_m3 = number_setting(lqr_settings, "rho_target_kg_m3", 0.0, "lqr.");
   } else {
     control.report_progress({{"stage", "nominal densities (NRLMSISE-00)"}});
     const astro::Nrlmsise00Atmosphere atm(space_weather_.get());
@@ -114,8 +110,8 @@ CycleOutcome LqrCycleRunner::run(const FleetCycleRequest& request, JobControl& c
   }
   const lqr::LqrController controller(cfg);  // validates the configuration
   lqr::PitchScheduleOptions so;
-  so.step_s = number(lqr_settings, "step_s", 600.0, "lqr.");
-  so.horizon_s = number(lqr_settings, "horizon_days", 1.0, "lqr.") * kDay;
+  so.step_s = number_setting(lqr_settings, "step_s", 600.0, "lqr.");
+  so.horizon_s = number_setting(lqr_settings, "horizon_days", 1.0, "lqr.") * kDay;
   control.report_progress({{"stage", "pitch schedule"}});
   const lqr::PitchSchedule schedule = lqr::plan_pitch_schedule(controller, w, so);
 
@@ -147,7 +143,7 @@ CycleOutcome LqrCycleRunner::run(const FleetCycleRequest& request, JobControl& c
   out.predictions.push_back(std::move(pred));
   // Time from which the nominal prediction stays inside the settling radius (Mazal's Eq. 39 bound is 0.0195 in
   // the normalised [rad, km] norm for the paper's set-up; the default 0.02 is that), if inside the horizon.
-  const double radius = number(lqr_settings, "settle_radius", 0.02, "lqr.");
+  const double radius = number_setting(lqr_settings, "settle_radius", 0.02, "lqr.");
   if (const auto settled = lqr::settling_time_s(schedule, radius)) out.phasing_time_s = *settled;
   const auto& last = schedule.samples.back();
   out.status = CycleStatus::kSucceeded;

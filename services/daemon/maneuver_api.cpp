@@ -40,11 +40,6 @@ FormationParameters formation(const json& body, const std::string& key) {
   return out;
 }
 
-json formation_json(const FormationParameters& f) {
-  return {{"rho_m", f.rho_m}, {"alpha0_deg", f.alpha0_rad / kDeg}, {"rho_z_m", f.rho_z_m},
-          {"beta0_deg", f.beta0_rad / kDeg}, {"d_m", f.d_m}, {"v_d_m_s", f.v_d_m_s}};
-}
-
 FormationParameters formation_of(const json& f) {
   FormationParameters out;
   out.rho_m = f.at("rho_m").get<double>();

@@ -67,5 +67,8 @@ class ManeuverRunner {
 };
 
 std::string to_string(ManeuverStatus status);
+/// The JSON form of formation parameters at the API edge (m, deg, m/s), the keys of POST /api/v1/maneuvers and of
+/// the planner's request file.
+nlohmann::json formation_json(const FormationParameters& f);
 
 }  // namespace dragfleet::service

@@ -7,6 +7,7 @@
 #include "astro/atmosphere/nrlmsise00_atmosphere.hpp"
 #include "astro/core/constants.hpp"
 #include "astro/core/errors.hpp"
+#include "services/daemon/fleet_settings.hpp"
 #include "sim/phasing_controller.hpp"
 
 namespace dragfleet::service {
@@ -15,11 +16,6 @@ namespace {
 constexpr double kDeg = astro::constants::kDegToRad;
 constexpr double kDay = astro::constants::kSecondsPerDay;
 
-double setting(const nlohmann::json& s, const char* key, double fallback) {
-  if (!s.is_object() || !s.contains(key)) return fallback;
-  if (!s.at(key).is_number()) throw InvalidArgument(std::string("fleet setting '") + key + "' must be a number");
-  return s.at(key).get<double>();
-}
 /// What the next cycle needs of this plan (sim::PhasingController::run_cycle's `previous`).
 nlohmann::json warm_start_json(const sim::PhasingCyclePlan& plan) {
   nlohmann::json sats = nlohmann::json::array();
@@ -96,41 +92,31 @@ CycleOutcome PhasingCycleRunner::run(const FleetCycleRequest& request, JobContro
     }
   }
   sim::PhasingControllerOptions opt;
-  opt.horizon_steps = static_cast<int>(setting(request.settings, "horizon_days", 200.0));
-  opt.commands.annealing.k_max = static_cast<std::uint64_t>(setting(request.settings, "annealing_iterations", 3e5));
-  opt.max_od_age_s = setting(request.settings, "max_od_age_days", 3.0) * kDay;
-  opt.fit.sample_step_s = setting(request.settings, "fit_sample_step_s", opt.fit.sample_step_s);
-  opt.authority_margin = setting(request.settings, "authority_margin", opt.authority_margin);
-  if (request.settings.is_object() && request.settings.contains("plan_continuity")) {
-    if (!request.settings.at("plan_continuity").is_boolean()) {
-      throw InvalidArgument("fleet setting 'plan_continuity' must be true or false");
-    }
-    opt.plan_continuity = request.settings.at("plan_continuity").get<bool>();
-  }
-  if (request.settings.is_object() && request.settings.contains("per_pair_arrival")) {
-    if (!request.settings.at("per_pair_arrival").is_boolean()) {
-      throw InvalidArgument("fleet setting 'per_pair_arrival' must be true or false");
-    }
-    opt.commands.per_pair_arrival = request.settings.at("per_pair_arrival").get<bool>();
-  }
+  opt.horizon_steps = static_cast<int>(number_setting(request.settings, "horizon_days", 200.0));
+  opt.commands.annealing.k_max = static_cast<std::uint64_t>(number_setting(request.settings, "annealing_iterations", 3e5));
+  opt.max_od_age_s = number_setting(request.settings, "max_od_age_days", 3.0) * kDay;
+  opt.fit.sample_step_s = number_setting(request.settings, "fit_sample_step_s", opt.fit.sample_step_s);
+  opt.authority_margin = number_setting(request.settings, "authority_margin", opt.authority_margin);
+  opt.plan_continuity = bool_setting(request.settings, "plan_continuity", opt.plan_continuity);
+  opt.commands.per_pair_arrival = bool_setting(request.settings, "per_pair_arrival", opt.commands.per_pair_arrival);
   opt.allocation.hysteresis.min_relative_improvement =
-      setting(request.settings, "reallocation_min_gain_fraction", opt.allocation.hysteresis.min_relative_improvement);
+      number_setting(request.settings, "reallocation_min_gain_fraction", opt.allocation.hysteresis.min_relative_improvement);
   opt.allocation.hysteresis.min_absolute_improvement_s =
-      setting(request.settings, "reallocation_min_gain_days", opt.allocation.hysteresis.min_absolute_improvement_s / kDay) *
+      number_setting(request.settings, "reallocation_min_gain_days", opt.allocation.hysteresis.min_absolute_improvement_s / kDay) *
       kDay;
   opt.commands.station_keeping.duty_cycle =
-      setting(request.settings, "station_keeping_duty", opt.commands.station_keeping.duty_cycle);
+      number_setting(request.settings, "station_keeping_duty", opt.commands.station_keeping.duty_cycle);
   // The station-keeping box: half the phasing tolerances (as the simulator's scenarios define them).
   if (request.settings.is_object() && request.settings.contains("slot_tolerance_deg")) {
-    opt.commands.station_keeping.box_half_width_rad = 0.5 * setting(request.settings, "slot_tolerance_deg", 0.0) * kDeg;
+    opt.commands.station_keeping.box_half_width_rad = 0.5 * number_setting(request.settings, "slot_tolerance_deg", 0.0) * kDeg;
   }
   if (request.settings.is_object() && request.settings.contains("rate_tolerance_deg_per_day")) {
     opt.commands.station_keeping.box_rate_rad_s =
-        0.5 * setting(request.settings, "rate_tolerance_deg_per_day", 0.0) * kDeg / kDay;
+        0.5 * number_setting(request.settings, "rate_tolerance_deg_per_day", 0.0) * kDeg / kDay;
   }
   opt.validate();
   if (request.reference_satellite) opt.fit.reference_id = *request.reference_satellite;
-  const auto seed = static_cast<std::uint64_t>(setting(request.settings, "seed", 1.0));
+  const auto seed = static_cast<std::uint64_t>(number_setting(request.settings, "seed", 1.0));
   auto atmosphere = std::make_shared<astro::Nrlmsise00Atmosphere>(space_weather_.get());
   const sim::PhasingController controller(sats, slots, atmosphere, opt);
   control.report_progress({{"stage", "planning"}, {"satellites", n}});

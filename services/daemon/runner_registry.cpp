@@ -1,5 +1,7 @@
 #include "services/daemon/runner_registry.hpp"
 
+#include "astro/core/constants.hpp"
+
 namespace dragfleet::service {
 
 void RunnerRegistry::set_cycle_runner(const std::string& method, std::shared_ptr<CycleRunner> runner) {
@@ -56,6 +58,12 @@ std::string to_string(SlotPlanKind kind) {
       return "custom";
   }
   return "equal";
+}
+
+nlohmann::json formation_json(const FormationParameters& f) {
+  constexpr double kDeg = astro::constants::kDegToRad;
+  return {{"rho_m", f.rho_m}, {"alpha0_deg", f.alpha0_rad / kDeg}, {"rho_z_m", f.rho_z_m},
+          {"beta0_deg", f.beta0_rad / kDeg}, {"d_m", f.d_m}, {"v_d_m_s", f.v_d_m_s}};
 }
 
 std::string to_string(ManeuverStatus status) {
