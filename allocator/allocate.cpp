@@ -50,6 +50,10 @@ void validate(const AllocationProblem& problem, const AllocationOptions& options
     throw InvalidArgument("reference.id is empty");
   }
   check_authority(problem.reference.theta_ddot_rad_s2, problem.reference.theta_ddot_profile_rad_s2, "reference");
+  if (!(options.reference_time_weight >= 0.0) || !std::isfinite(options.reference_time_weight)) {
+    throw InvalidArgument("reference_time_weight = " + std::to_string(options.reference_time_weight) +
+                          " must be finite and >= 0");
+  }
   std::set<std::string> ids;
   bool any_profile = !problem.reference.theta_ddot_profile_rad_s2.empty();
   for (std::size_t i = 0; i < sats.size(); ++i) {
@@ -139,6 +143,12 @@ void validate(const AllocationProblem& problem, const AllocationOptions& options
   }
 }
 
+namespace {
+PairCosting costing_of(const AllocationOptions& options) {
+  return {options.flip_flop, options.offset_neighbours, options.reference_time_weight};
+}
+}  // namespace
+
 PhasingTimeMatrix phasing_time_matrix(const AllocationProblem& problem, const AllocationOptions& options) {
   validate(problem, options);
   std::vector<PairStart> starts;
@@ -153,8 +163,7 @@ PhasingTimeMatrix phasing_time_matrix(const AllocationProblem& problem, const Al
   const AuthorityProfile ref = make_profile(problem.reference.theta_ddot_rad_s2,
                                             problem.reference.theta_ddot_profile_rad_s2, problem.profile_step_s,
                                             "reference.theta_ddot_profile_rad_s2");
-  return build_phasing_time_matrix(starts, profiles, ref, problem.slots_rad, options.flip_flop,
-                                   options.offset_neighbours);
+  return build_phasing_time_matrix(starts, profiles, ref, problem.slots_rad, costing_of(options));
 }
 
 AllocationResult allocate(const AllocationProblem& problem, const AllocationOptions& options, std::mt19937_64& rng) {
@@ -222,8 +231,9 @@ AllocationResult allocate(const AllocationProblem& problem, const AllocationOpti
     const std::size_t j = solution.col_of_row[i];
     const AuthorityProfile prof = make_profile(s.theta_ddot_rad_s2, s.theta_ddot_profile_rad_s2,
                                                problem.profile_step_s, "satellites[].theta_ddot_profile_rad_s2");
-    const FlipFlopSolution ff = solve_flip_flop_to_slot(s.theta_rad, s.theta_dot_rad_s, problem.slots_rad[j], prof,
-                                                        ref, options.flip_flop, options.offset_neighbours);
+    const FlipFlopSolution ff =
+        solve_pair_to_slot({s.theta_rad, s.theta_dot_rad_s}, problem.slots_rad[j], prof, ref, costing_of(options))
+            .solution;
     SlotAssignment a;
     a.satellite_id = s.id;
     a.slot_index = j;

@@ -68,6 +68,11 @@ struct AllocationOptions {
   AnnealingOptions annealing;                        //!< k_max, t0 (Planet: 1e6, 100 days)
   FlipFlopMethod flip_flop = FlipFlopMethod::kAuto;  //!< closed form for constant authorities
   int offset_neighbours = 1;                         //!< 2 pi offsets tried on each side of the rest angle
+  /// 0 (Planet): the cost of a pair is its flip-flop time. > 0: a flip-flop is charged w x its reference phase on
+  /// top, and drifting then braking with the satellite's own authority is allowed (allocator/phasing_time_matrix.hpp,
+  /// PairCosting). The assignment's reported times are then the manoeuvres' own times; the costs are in
+  /// sorted_phasing_times_s / new_max_phasing_time_s.
+  double reference_time_weight = 0.0;
   HysteresisOptions hysteresis;
 };
 

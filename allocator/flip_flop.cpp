@@ -340,14 +340,91 @@ FlipFlopSolution solve_flip_flop_to_slot(double theta0_rad, double theta_dot0_ra
   return best;
 }
 
+FlipFlopSolution solve_coast_then_brake_to_slot(double theta0_rad, double theta_dot0_rad_s, double slot_rad,
+                                                const AuthorityProfile& sat_authority) {
+  if (!std::isfinite(theta0_rad) || !std::isfinite(theta_dot0_rad_s) || !std::isfinite(slot_rad)) {
+    throw InvalidArgument("coast then brake: theta0_rad = " + std::to_string(theta0_rad) + ", theta_dot0_rad_s = " +
+                          std::to_string(theta_dot0_rad_s) + ", slot_rad = " + std::to_string(slot_rad) +
+                          " must be finite");
+  }
+  FlipFlopSolution out = unreachable_solution({theta0_rad, theta_dot0_rad_s, slot_rad, 0.0});
+  out.order = FlipFlopOrder::kCoastFirst;
+  if (!(theta_dot0_rad_s < 0.0)) {
+    return out;
+  }
+  const Phase sat_phase{&sat_authority, +1.0};
+  // End angle after drifting for tc and braking to theta_dot = 0; false when the authority never brakes it.
+  auto end_angle = [&](double tc, double& t_brake, double& theta) {
+    const double t_end = sat_authority.time_to_accumulate(tc, -theta_dot0_rad_s);
+    if (!std::isfinite(t_end)) {
+      return false;
+    }
+    theta = theta0_rad + theta_dot0_rad_s * tc;
+    double rate = theta_dot0_rad_s;
+    advance(sat_phase, tc, t_end, theta, rate);
+    t_brake = t_end - tc;
+    return true;
+  };
+  double tb0 = 0.0;
+  double rest = 0.0;
+  if (!end_angle(0.0, tb0, rest)) {
+    return out;
+  }
+  const double turns = std::floor((rest - slot_rad) / kTwoPi);
+  if (!(std::abs(turns) < 1e6)) {
+    throw InvalidArgument("coast then brake: the rest angle " + std::to_string(rest) +
+                          " rad is more than a million turns away; theta_dot0_rad_s or the authority is wrong");
+  }
+  const double target = slot_rad + kTwoPi * turns;  // <= rest
+  out.offset_turns = static_cast<int>(turns);
+  out.theta_target_rad = target;
+  // Bracket: the end angle falls by at least |theta_dot0| per second of drift when the authority is constant; with
+  // a profile the brake time changes too, so double until the end angle is behind the target.
+  double lo = 0.0, hi = std::max(1.0, (rest - target) / -theta_dot0_rad_s);
+  double tb_lo = tb0, tb_hi = 0.0, f_hi = 0.0;
+  for (int k = 0;; ++k) {
+    if (!end_angle(hi, tb_hi, f_hi)) {
+      return out;
+    }
+    if (f_hi <= target) break;
+    lo = hi;
+    tb_lo = tb_hi;
+    hi *= 2.0;
+    if (k > 200) return out;
+  }
+  for (int it = 0; it < 2000 && hi - lo > std::max(1e-14 * hi, 1e-9); ++it) {
+    const double mid = 0.5 * (lo + hi);
+    double tb = 0.0, f = 0.0;
+    if (!end_angle(mid, tb, f)) {
+      return out;
+    }
+    if (f > target) {
+      lo = mid;
+      tb_lo = tb;
+    } else {
+      hi = mid;
+      tb_hi = tb;
+    }
+  }
+  (void)tb_lo;
+  out.status = FlipFlopStatus::kSolved;
+  out.t_first_s = hi;
+  out.t_second_s = tb_hi;
+  out.total_s = hi + tb_hi;
+  out.extrapolated = !sat_authority.is_constant() && out.total_s > sat_authority.tabulated_span_s();
+  return out;
+}
+
 PairKinematics flip_flop_state_at(const FlipFlopProblem& problem, const FlipFlopSolution& solution,
                                   const AuthorityProfile& sat_authority, const AuthorityProfile& ref_authority,
                                   double t_s) {
   const Phase sat_phase{&sat_authority, +1.0};
   const Phase ref_phase{&ref_authority, -1.0};
+  const Phase coast{&sat_authority, 0.0};
   const bool sat_first = solution.order == FlipFlopOrder::kSatelliteFirst;
-  const Phase& a = sat_first ? sat_phase : ref_phase;
-  const Phase& b = sat_first ? ref_phase : sat_phase;
+  const bool coast_first = solution.order == FlipFlopOrder::kCoastFirst;
+  const Phase& a = coast_first ? coast : (sat_first ? sat_phase : ref_phase);
+  const Phase& b = coast_first || !sat_first ? sat_phase : ref_phase;
   double theta = problem.theta0_rad;
   double rate = problem.theta_dot0_rad_s;
   if (solution.status != FlipFlopStatus::kSolved) {

@@ -29,6 +29,8 @@ namespace dragfleet::allocator {
 enum class FlipFlopOrder {
   kSatelliteFirst,  //!< the satellite high-drags first (moves ahead first)
   kReferenceFirst,  //!< the reference high-drags first (the satellite falls back first)
+  kCoastFirst,      //!< no command for t_first (the pair drifts), then the satellite high-drags for t_second; the
+                    //!< reference never fires (solve_coast_then_brake_to_slot)
 };
 
 enum class FlipFlopStatus {
@@ -82,6 +84,17 @@ FlipFlopSolution solve_flip_flop(const FlipFlopProblem& problem, const Authority
 FlipFlopSolution solve_flip_flop_to_slot(double theta0_rad, double theta_dot0_rad_s, double slot_rad,
                                          const AuthorityProfile& sat_authority, const AuthorityProfile& ref_authority,
                                          FlipFlopMethod method = FlipFlopMethod::kAuto, int neighbours = 1);
+
+/// A pair that falls behind the reference (theta_dot0 < 0) reaches a slot with the satellite's own authority alone:
+/// it drifts for t_first, then high-drags until theta_dot = 0 (order kCoastFirst). Braking at once leaves it at its
+/// rest angle; every day of drift first moves that end angle back by |theta_dot0| x 1 day, so the target is the
+/// largest 2 pi multiple of the slot at or behind the rest angle (any further turn only adds 2 pi / |theta_dot0| of
+/// drift) and the drift time is the root of the end angle, monotone in it (bisection on the exact motion under the
+/// profile). Not the time optimum - the flip-flop is - but the reference stays in low drag, and in a fleet every
+/// day the reference fires is a day lost to every pair that has to mirror it (command_gen/coupled_reachability.hpp).
+/// theta_dot0 >= 0 (the satellite cannot brake itself) or a vanishing authority -> kUnreachable.
+FlipFlopSolution solve_coast_then_brake_to_slot(double theta0_rad, double theta_dot0_rad_s, double slot_rad,
+                                                const AuthorityProfile& sat_authority);
 
 /// The pair's state at time t_s [s] after the start of a flip-flop (phase A then phase B, then no command):
 /// an independent evaluation used by the command generator's initial guess and by tests.

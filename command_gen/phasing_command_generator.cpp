@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <optional>
 #include <set>
 #include <string>
 #include <utility>
@@ -146,6 +147,10 @@ void validate(const PhasingProblem& problem, const CommandGenOptions& o) {
     throw InvalidArgument("growth_per_attempt = " + std::to_string(o.growth_per_attempt) + " must be >= 0");
   }
   validate(o.station_keeping);
+  if (!(o.fractional_horizon_factor >= 1.0 && o.fractional_horizon_factor <= 100.0)) {
+    throw InvalidArgument("fractional_horizon_factor = " + std::to_string(o.fractional_horizon_factor) +
+                          " must be in [1, 100]");
+  }
   if (problem.reference.id.empty()) {
     throw InvalidArgument("reference.id is empty");
   }
@@ -283,15 +288,67 @@ PhasingPlan generate_phasing_plan(const PhasingProblem& problem, const CommandGe
     converged = true;
     plan.attempts = 1;
   } else if (fractional_mode) {
-    n_star = std::clamp<std::size_t>(std::max(n_c, options.fractional_min_arrival_steps), 1, horizon);
+    // A coupled bound beyond the horizon is searched further (authorities held at their last value, the convention
+    // of expand_authority), up to fractional_horizon_factor x horizon: the commands inside the horizon are then the
+    // first steps of the time-optimal plan. Clamping N* to the horizon instead plans a fleet arrival that cannot
+    // happen, and the least-gap W of that plan gave the critical pairs a fraction of their authority (flock3p, 2 m/s
+    // spread: the slowest pairs flew net ~20 % high drag when they needed 100 %, docs/VALIDATION.md).
+    // hold_reference: the longest own-authority manoeuvre (drift, then brake: allocator::
+    // solve_coast_then_brake_to_slot) to each exact target; at N* >= that, W = 0 is feasible and the lexicographic
+    // minimum below keeps the reference in low drag. 0 when some pair cannot do without the reference.
+    std::size_t own_steps = 0;
+    if (options.hold_reference) {
+      for (std::size_t i = 0; i < n; ++i) {
+        const allocator::FlipFlopSolution own = allocator::solve_coast_then_brake_to_slot(
+            x0[i].theta_rad, x0[i].theta_dot_rad_s, targets[i], profile_of(sat_auth[i], dt));
+        const bool exact = own.status == allocator::FlipFlopStatus::kSolved &&
+                           std::abs(own.theta_target_rad - targets[i]) <= 1e-9 * (1.0 + std::abs(targets[i]));
+        if (!exact) {
+          own_steps = 0;
+          break;
+        }
+        own_steps = std::max(own_steps, static_cast<std::size_t>(std::ceil(own.total_s / dt - 1e-9)));
+      }
+    }
+    if (static_cast<double>(own_steps) > options.fractional_horizon_factor * static_cast<double>(horizon)) {
+      own_steps = 0;  // a drift of years: hold nothing
+    }
+    std::optional<CoupledDynamics> longer;
+    std::vector<std::vector<double>> long_sat_auth;
+    std::vector<double> long_ref_auth;
+    std::size_t n_bound = std::max(n_c, own_steps);
+    if (n_bound > horizon && options.fractional_horizon_factor > 1.0) {
+      const auto long_steps = static_cast<std::size_t>(
+          std::ceil(options.fractional_horizon_factor * static_cast<double>(horizon)));
+      long_sat_auth.resize(n);
+      for (std::size_t i = 0; i < n; ++i) {
+        long_sat_auth[i] = expand_authority(problem.satellites[i].theta_ddot_rad_s2, long_steps,
+                                            "satellites[" + std::to_string(i) + "]");
+      }
+      long_ref_auth = expand_authority(problem.reference.theta_ddot_rad_s2, long_steps, "reference");
+      longer.emplace(dt, long_steps, long_sat_auth, long_ref_auth, options.discretisation);
+      const std::size_t n_c_long = coupled_lower_bound_steps(*longer, x0, targets, horizon, long_steps);
+      n_bound = std::max(own_steps, n_c_long);
+      if (n_bound <= long_steps) {
+        if (!std::isfinite(plan.coupled_lower_bound_s)) {
+          plan.coupled_lower_bound_s = static_cast<double>(n_c_long) * dt;
+        }
+      } else {
+        longer.reset();  // not reachable within the longer window either: best effort over the horizon
+      }
+    }
+    const CoupledDynamics& planning = longer ? *longer : dyn;
+    n_star = std::clamp<std::size_t>(std::max(n_bound, options.fractional_min_arrival_steps), 1, planning.steps());
     // Every pair on its target exactly, and W at the lexicographic minimum of the feasible set (least reference
     // impulse, then its latest block): that choice is time-consistent - executing the first day of the plan exactly
     // leaves the same W (less the day's contribution) as the lexicographic minimum of the next day's problem, since
     // every continuation composed with the executed day is a plan of today - so the daily replan continues the
     // plan in force instead of re-centring it (the most interior W moved every day and the satellites chattered).
-    fractional = coupled_duty_schedule(dyn, n_star, x0, targets, 0.0, 0.0, 0.0);
+    fractional = coupled_duty_schedule(planning, n_star, x0, targets, 0.0, 0.0, 0.0);
     CommandSchedule head{fractional[0], std::vector<std::vector<double>>(fractional.begin() + 1, fractional.end())};
-    const FleetTrajectory check = CoupledDynamics(dt, n_star, sat_auth, ref_auth, options.discretisation).propagate(x0, head);
+    const FleetTrajectory check = CoupledDynamics(dt, n_star, longer ? long_sat_auth : sat_auth,
+                                                  longer ? long_ref_auth : ref_auth, options.discretisation)
+                                      .propagate(x0, head);
     converged = true;
     for (std::size_t i = 0; i < n; ++i) {
       const PairState& e = check.pairs[i][n_star];
@@ -351,7 +408,7 @@ PhasingPlan generate_phasing_plan(const PhasingProblem& problem, const CommandGe
   // Full schedule: binary phasing commands up to N*, then station keeping.
   plan.commands.reference.assign(horizon, 0.0);
   plan.commands.satellites.assign(n, std::vector<double>(horizon, 0.0));
-  for (std::size_t k = 0; k < n_star; ++k) {
+  for (std::size_t k = 0; k < std::min(n_star, horizon); ++k) {
     plan.commands.reference[k] = fractional_mode ? fractional[0][k] : u[0][k];
     for (std::size_t i = 0; i < n; ++i) {
       plan.commands.satellites[i][k] = fractional_mode ? fractional[1 + i][k] : u[1 + i][k];

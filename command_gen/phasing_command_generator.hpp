@@ -116,6 +116,16 @@ struct CommandGenOptions {
   /// box, so the daily replan never settles; a floor on the arrival horizon makes the final approach a receding-horizon
   /// correction with small duties (measured: sin-105 stuck at "2 days to go" for 40 days without it).
   std::size_t fractional_min_arrival_steps = 10;
+  /// fractional_duty: when the coupled bound lies beyond the horizon, it is searched up to this factor x horizon
+  /// (authorities held at their last value) and the plan is the time-optimal one cut at the horizon (status
+  /// kHorizonTooShort, phasing_steps = the bound, beyond the horizon). 1 = clamp N* to the horizon (best effort).
+  double fractional_horizon_factor = 4.0;
+  /// fractional_duty: keep the reference in low drag when every pair can reach its target with its own authority
+  /// (drift, then brake; N* = max(coupled bound, the longest such manoeuvre)). The controller sets it while part of
+  /// the fleet is not under control yet: the reference's high drag slows every satellite relative to it, and one
+  /// that cannot answer yet pays it later (flock3p: 30 days of reference high drag during commissioning cost the
+  /// slowest satellites 0.5 deg/day, some 40 days of their own high drag).
+  bool hold_reference = false;
   double replan_min_gain_fraction = 0.10;
   std::size_t replan_min_gain_steps = 2;
 };

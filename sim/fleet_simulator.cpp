@@ -209,6 +209,7 @@ SimulationResult run_phasing_simulation(const Scenario& scenario, std::shared_pt
   copt.commands.station_keeping.fractional_duty = scenario.fractional_duty;
   copt.allocation.hysteresis.min_relative_improvement = scenario.reallocation_min_gain_fraction;
   copt.allocation.hysteresis.min_absolute_improvement_s = scenario.reallocation_min_gain_days * kSecondsPerDay;
+  copt.allocation.reference_time_weight = scenario.reference_time_weight;
   copt.commands.station_keeping.box_half_width_rad = 0.5 * scenario.slot_tolerance_deg * kDegToRad;
   copt.commands.station_keeping.box_rate_rad_s =
       0.5 * scenario.rate_tolerance_deg_per_day * kDegToRad / kSecondsPerDay;
@@ -317,21 +318,36 @@ SimulationResult run_phasing_simulation(const Scenario& scenario, std::shared_pt
       const double day_g = 2.0 * (plan && !plan->authority.q_ref_pa.empty() ? plan->authority.q_ref_pa.front() : 0.0) *
                            std::pow(next.estimate.reference_mean_radius_m, 1.5) / std::sqrt(astro::constants::kMuEarth) *
                            kSecondsPerDay;
-      double sum_xl = 0.0, sum_xh = 0.0;
+      // The fleet mean of x = 1/BC; with bc_weighted_pooling each fit weighs by its inverse variance
+      // (sigma_x = sigma_BC / BC^2): a satellite that flew two days of high drag in the window knows x_H several
+      // times worse than one that flew twenty (flock3p, plain mean: the fleet's BC_H estimate swung 19-32 kg/m^2
+      // within weeks against a true ~23). Off by default: on flock2p it phased later (day 539 against 490).
+      double sum_xl = 0.0, sum_xh = 0.0, w_l = 0.0, w_h = 0.0;
       int n_l = 0, n_h = 0;
+      auto weight = [&](double bc, double sigma_bc) {
+        if (!scenario.bc_weighted_pooling) return 1.0;
+        const double sigma_x = sigma_bc / (bc * bc);
+        return sigma_x > 0.0 && std::isfinite(sigma_x) ? 1.0 / (sigma_x * sigma_x) : 0.0;
+      };
       for (const auto& [id, history] : windows) {
         try {
           const auto bc = estimator::estimate_ballistic_coefficients(
               history, {scenario.bc_low_kg_m2, scenario.bc_high_kg_m2, 0.5, sigma_od_a});
-          if (history.back().cumulative.low_kg_m > 2.0 * day_g) sum_xl += 1.0 / bc.bc_low_kg_m2, ++n_l;
-          if (history.back().cumulative.high_kg_m > 2.0 * day_g) sum_xh += 1.0 / bc.bc_high_kg_m2, ++n_h;
+          if (history.back().cumulative.low_kg_m > 2.0 * day_g) {
+            const double w = weight(bc.bc_low_kg_m2, bc.bc_low_sigma_kg_m2);
+            sum_xl += w / bc.bc_low_kg_m2, w_l += w, ++n_l;
+          }
+          if (history.back().cumulative.high_kg_m > 2.0 * day_g) {
+            const double w = weight(bc.bc_high_kg_m2, bc.bc_high_sigma_kg_m2);
+            sum_xh += w / bc.bc_high_kg_m2, w_h += w, ++n_h;
+          }
         } catch (const dragfleet::Error&) {
         }
       }
       estimator::BallisticCoefficientPrior fleet_prior{scenario.bc_low_kg_m2, scenario.bc_high_kg_m2, 0.5, sigma_od_a};
-      if (n_l > 0 && n_h > 0) {
-        fleet_prior.bc_low_kg_m2 = n_l / sum_xl;
-        fleet_prior.bc_high_kg_m2 = n_h / sum_xh;
+      if (n_l > 0 && n_h > 0 && w_l > 0.0 && w_h > 0.0) {
+        fleet_prior.bc_low_kg_m2 = w_l / sum_xl;
+        fleet_prior.bc_high_kg_m2 = w_h / sum_xh;
         fleet_prior.relative_sigma = std::max(0.1, 2.0 * scenario.mismatch.bc_scatter);
       }
       for (const auto& [id, history] : windows) {

@@ -37,6 +37,10 @@ void PhasingControllerOptions::validate() const {
     throw InvalidArgument("controller: partial_duty_pulses_per_orbit = " + std::to_string(partial_duty_pulses_per_orbit) +
                           " must be in [1, 64]");
   }
+  if (!(allocation.reference_time_weight >= 0.0 && allocation.reference_time_weight <= 1e6)) {
+    throw InvalidArgument("controller: reference_time_weight = " + std::to_string(allocation.reference_time_weight) +
+                          " must be in [0, 1e6]");
+  }
   const auto& f = state_filter;
   if (!(f.od_position_sigma_m >= 0.0 && f.od_position_sigma_m < 1e5) ||
       !(f.od_velocity_sigma_m_s >= 0.0 && f.od_velocity_sigma_m_s < 1e2) ||
@@ -272,13 +276,15 @@ PhasingCyclePlan PhasingController::run_cycle(const astro::Epoch& epoch, const s
       throw Error("slot allocation infeasible: some satellite can reach no free slot");
     }
     plan.nominal_lower_bound_s = plan.allocation.new_max_phasing_time_s;
-    if (options_.authority_margin > 0.0) {
-      // The bound with the model as it is (no margin, no hysteresis): what an ideal controller could do.
+    if (options_.authority_margin > 0.0 || alloc_opt.reference_time_weight > 0.0) {
+      // The bound with the model as it is (no margin, no hysteresis, Planet's flip-flop costs): what an ideal
+      // controller could do.
       allocator::AllocationProblem nominal = problem;
       nominal.reference.theta_ddot_profile_rad_s2 = model_authority_of(plan.reference_id);
       for (auto& s : nominal.satellites) s.theta_ddot_profile_rad_s2 = model_authority_of(s.id);
       allocator::AllocationOptions nominal_opt = options_.allocation;
       nominal_opt.hysteresis.previous.clear();
+      nominal_opt.reference_time_weight = 0.0;
       plan.nominal_lower_bound_s = allocator::allocate(nominal, nominal_opt, rng).new_max_phasing_time_s;
     }
 
@@ -292,6 +298,9 @@ PhasingCyclePlan PhasingController::run_cycle(const astro::Epoch& epoch, const s
                                authority_of(problem.satellites[i].id), decay_of(problem.satellites[i].id)});
     }
     command_gen::CommandGenOptions cg = options_.commands;
+    // Part of the fleet not under control yet (commissioning): its satellites feel the reference's high drag and
+    // cannot answer it, so the reference holds low drag whenever the others can do without it.
+    cg.hold_reference = options_.commands.hold_reference || od.size() < satellites_.size();
     cg.step_s = options_.step_s;
     cg.horizon_steps = static_cast<std::size_t>(options_.horizon_steps);
     if (previous) {

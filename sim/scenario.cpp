@@ -212,6 +212,7 @@ Scenario parse_scenario(std::string_view json_text, std::string_view source) {
     s.horizon_days = r.integer("horizon_days", s.horizon_days, 10, 2000);
     s.bc_estimation = r.boolean("bc_estimation", s.bc_estimation);
     s.bc_window_days = r.integer("bc_window_days", s.bc_window_days, 2, 365);
+    s.bc_weighted_pooling = r.boolean("bc_weighted_pooling", s.bc_weighted_pooling);
     s.slot_tolerance_deg = r.number("slot_tolerance_deg", s.slot_tolerance_deg, 1e-4, 30.0);
     s.rate_tolerance_deg_per_day = r.number("rate_tolerance_deg_per_day", s.rate_tolerance_deg_per_day, 1e-5, 10.0);
     s.station_keeping_duty = r.number("station_keeping_duty", s.station_keeping_duty, 0.0, 1.0);
@@ -230,6 +231,7 @@ Scenario parse_scenario(std::string_view json_text, std::string_view source) {
     s.reallocation_min_gain_fraction =
         r.number("reallocation_min_gain_fraction", s.reallocation_min_gain_fraction, 0.0, 10.0);
     s.reallocation_min_gain_days = r.number("reallocation_min_gain_days", s.reallocation_min_gain_days, 0.0, 10000.0);
+    s.reference_time_weight = r.number("reference_time_weight", s.reference_time_weight, 0.0, 1e6);
     if (const json* so = r.object("slots")) {
       ObjectReader sr(*so, "controller.slots", source);
       const std::string kind = sr.string("kind", "equal", {"equal", "equal_with_pair", "fixed", "custom"});

@@ -84,6 +84,10 @@ struct Scenario {
   ScenarioSlots slots;
   bool bc_estimation = true;
   int bc_window_days = 30;
+  /// How the satellites' own BC fits are pooled into the fleet prior: false = plain mean of 1/BC over the satellites
+  /// that flew the mode for two days' worth of drag (the validated flock2p / smoke / bc-lesson runs), true = mean
+  /// weighted by each fit's inverse variance in 1/BC.
+  bool bc_weighted_pooling = false;
   double slot_tolerance_deg = 0.5;          //!< phased when |theta - slot| below this ...
   double rate_tolerance_deg_per_day = 0.05;  //!< ... and |theta_dot| below this, for every satellite
   double station_keeping_duty = 0.25;
@@ -99,6 +103,7 @@ struct Scenario {
   bool fractional_duty = false;                 //!< command_gen::CommandGenOptions::fractional_duty (+ station keeping)
   double reallocation_min_gain_fraction = 0.10;  //!< hysteresis: re-assign slots only when the optimum is faster
   double reallocation_min_gain_days = 10.0;      //!< ... by both this fraction and these days
+  double reference_time_weight = 0.0;           //!< allocator::AllocationOptions::reference_time_weight
 
   void validate() const;
 };

@@ -1,6 +1,7 @@
 #include "astro/spaceweather/cssi_space_weather.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <cstdio>
 #include <string>
@@ -72,10 +73,24 @@ SpaceWeatherSource source_of(CssiBlock b) {
 
 }  // namespace
 
+namespace {
+// The indices are constant over a 3-hour UTC interval, and a propagator asks for them thousands of times inside one
+// (flock3p: the calendar conversion and the record lookup were 9 % of a closed-loop run). One interval per thread,
+// keyed by the object and its data generation, bounded by the interval's start and end epochs.
+struct IntervalCache {
+  const void* owner = nullptr;
+  std::uint64_t generation = 0;
+  Epoch start, end;
+  SpaceWeatherIndices value;
+};
+std::atomic<std::uint64_t> next_generation{1};
+}  // namespace
+
 CssiSpaceWeather::CssiSpaceWeather(const CssiSpaceWeatherTable& table) {
   if (table.observed.empty()) {
     throw InvalidArgument("CssiSpaceWeather: table '" + table.source_name + "' has no OBSERVED record");
   }
+  generation_ = next_generation.fetch_add(1);
   first_day_ = day_number(table.observed.front());
 
   // Effective values of one record; `previous` supplies a daily Ap the record lacks (see the header).
@@ -150,7 +165,12 @@ const CssiSpaceWeather::Day& CssiSpaceWeather::day(std::int64_t index, SpaceWeat
   return d;
 }
 
+
 SpaceWeatherIndices CssiSpaceWeather::at(const Epoch& epoch) const {
+  thread_local IntervalCache cache;
+  if (cache.owner == this && cache.generation == generation_ && !(epoch < cache.start) && epoch < cache.end) {
+    return cache.value;
+  }
   const CalendarTime utc = epoch.to_calendar(TimeScale::kUtc);
   const std::int64_t index = days_from_civil(utc.year, utc.month, utc.day) - first_day_;
   const double seconds_of_day = utc.hour * 3600.0 + utc.minute * 60.0 + utc.second;
@@ -183,6 +203,18 @@ SpaceWeatherIndices CssiSpaceWeather::at(const Epoch& epoch) const {
   out.ap_history[5] = sum_12_33 / 8.0;
   out.ap_history[6] = sum_36_57 / 8.0;
   out.source = worst;
+  CalendarTime t0;
+  civil_from_days(first_day_ + index, t0.year, t0.month, t0.day);
+  t0.hour = 3 * interval;
+  const Epoch start = Epoch::from_calendar(t0, TimeScale::kUtc);
+  CalendarTime t1;
+  if (interval + 1 < kIntervalsPerDay) {
+    t1 = t0;
+    t1.hour = 3 * (interval + 1);
+  } else {
+    civil_from_days(first_day_ + index + 1, t1.year, t1.month, t1.day);  // 00:00 of the next day (leap second inside)
+  }
+  cache = {this, generation_, start, Epoch::from_calendar(t1, TimeScale::kUtc), out};
   return out;
 }
 

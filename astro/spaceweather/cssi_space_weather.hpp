@@ -61,6 +61,7 @@ class CssiSpaceWeather : public SpaceWeather {
 
   std::int64_t first_day_ = 0;  //!< days since 2000-01-01 (astro/time/leap_seconds.hpp days_from_civil)
   std::vector<Day> days_;
+  std::uint64_t generation_ = 0;  //!< distinct per constructed table: at()'s per-thread interval cache keys on it
 };
 
 }  // namespace dragfleet::astro

@@ -2,11 +2,15 @@
 // gtd7d call on the project's machine (docs/performance/atmosphere.md).
 #include <benchmark/benchmark.h>
 
+#include <fstream>
 #include <memory>
+#include <sstream>
+#include <string>
 
 #include "astro/atmosphere/nrlmsise00.hpp"
 #include "astro/atmosphere/nrlmsise00_atmosphere.hpp"
 #include "astro/frames/frames.hpp"
+#include "astro/spaceweather/cssi_space_weather.hpp"
 
 using namespace dragfleet::astro;
 
@@ -69,5 +73,33 @@ void BM_AdapterSample(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_AdapterSample);
+
+// The CSSI lookup as a propagator uses it: epochs 30 s apart (the per-thread 3-hour interval cache answers), and
+// as a baseline in the same run epochs one interval + 1 s apart (every call a miss: the calendar conversion and
+// the record walk, i.e. the lookup without the cache).
+const CssiSpaceWeather& shipped_cssi() {
+  static const CssiSpaceWeather sw = [] {
+    std::ifstream in(std::string(DRAGFLEET_DATA_DIR) + "/spaceweather/SpaceWeather-All-v1.2.txt", std::ios::binary);
+    std::stringstream ss;
+    ss << in.rdbuf();
+    return CssiSpaceWeather(parse_cssi_space_weather(ss.str(), "cssi"));
+  }();
+  return sw;
+}
+
+void cssi_lookups(benchmark::State& state, double step_s) {
+  const CssiSpaceWeather& sw = shipped_cssi();
+  const Epoch start = Epoch::from_utc(2017, 2, 15);
+  double t = 0.0;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(sw.at(start + t));
+    t += step_s;
+    if (t > 86400.0 * 700) t = 0.0;
+  }
+}
+void BM_CssiAtEvery30s(benchmark::State& state) { cssi_lookups(state, 30.0); }
+void BM_CssiAtEveryInterval(benchmark::State& state) { cssi_lookups(state, 10801.0); }
+BENCHMARK(BM_CssiAtEvery30s);
+BENCHMARK(BM_CssiAtEveryInterval);
 
 }  // namespace

@@ -124,6 +124,8 @@ CycleOutcome PhasingCycleRunner::run(const FleetCycleRequest& request, JobContro
       number_setting(request.settings, "od_position_sigma_m", opt.state_filter.od_position_sigma_m);
   opt.state_filter.od_velocity_sigma_m_s =
       number_setting(request.settings, "od_velocity_sigma_m_s", opt.state_filter.od_velocity_sigma_m_s);
+  opt.allocation.reference_time_weight =
+      number_setting(request.settings, "reference_time_weight", opt.allocation.reference_time_weight);
   opt.allocation.hysteresis.min_relative_improvement =
       number_setting(request.settings, "reallocation_min_gain_fraction", opt.allocation.hysteresis.min_relative_improvement);
   opt.allocation.hysteresis.min_absolute_improvement_s =

@@ -6,6 +6,7 @@
 // seed (1), max_od_age_days (3), fit_sample_step_s (60), authority_margin (0), plan_continuity (false), per_pair_arrival (false), fractional_duty (false), state_filter (false)
 // with od_position_sigma_m (10) and od_velocity_sigma_m_s (0.01),
 // reallocation_min_gain_fraction (0.1) and reallocation_min_gain_days (10) of the slot hysteresis,
+// reference_time_weight (0: Planet's flip-flop costs in the slot assignment; allocator/allocate.hpp),
 // station_keeping_duty (0.25), and slot_tolerance_deg / rate_tolerance_deg_per_day (the station-keeping box is half
 // of each, as in sim/ scenarios). Each cycle is warm-started from the plan in force (its "warm_start" details):
 // same reference, slot hysteresis against its assignment, its commands as the annealer's start.

@@ -236,5 +236,48 @@ TEST(Allocate, DegenerateAtTargetAndProfiles) {
   EXPECT_NEAR(rq.max_phasing_time_s, r.max_phasing_time_s, 1e-6 * r.max_phasing_time_s);
 }
 
+// A fleet that falls behind its reference (every rate < 0, as when the reference is the fastest satellite of a
+// deployment spread): with a large reference_time_weight no assigned manoeuvre fires the reference, every reported
+// time is the manoeuvre's own (recomputed here through the solvers), and the weight 0 default is Planet's matrix.
+TEST(Allocate, ReferenceTimeWeightKeepsTheReferenceInLowDrag) {
+  AllocationProblem p = planet_problem(12, 4);
+  for (std::size_t i = 0; i < p.satellites.size(); ++i) {
+    p.satellites[i].theta_dot_rad_s = -(0.05 + 0.3 * static_cast<double>(i)) * kDegPerDay;
+  }
+  std::mt19937_64 rng(1);
+  const AllocationResult planet = allocate(p, AllocationOptions{}, rng);
+  AllocationOptions o;
+  o.reference_time_weight = 100.0;
+  const AllocationResult fleet = allocate(p, o, rng);
+  ASSERT_EQ(fleet.status, AllocationStatus::kAssigned);
+  double planet_reference_s = 0.0;
+  for (const auto& a : planet.assignments) {
+    planet_reference_s += a.flip_flop.order == FlipFlopOrder::kReferenceFirst ? a.flip_flop.t_first_s
+                                                                                : a.flip_flop.t_second_s;
+  }
+  EXPECT_GT(planet_reference_s, 10.0 * kDay);  // Planet's pairwise optimum does use the reference
+  for (std::size_t i = 0; i < fleet.assignments.size(); ++i) {
+    const auto& a = fleet.assignments[i];
+    const auto& s = p.satellites[i];
+    const AuthorityProfile own = AuthorityProfile::constant(s.theta_ddot_rad_s2);
+    if (a.flip_flop.order == FlipFlopOrder::kCoastFirst) {
+      const FlipFlopSolution check = solve_coast_then_brake_to_slot(s.theta_rad, s.theta_dot_rad_s, a.slot_rad, own);
+      EXPECT_NEAR(a.phasing_time_s, check.total_s, 1e-9 * check.total_s) << a.satellite_id;
+    } else {
+      EXPECT_EQ(a.flip_flop.order == FlipFlopOrder::kReferenceFirst ? a.flip_flop.t_first_s : a.flip_flop.t_second_s,
+                0.0)
+          << a.satellite_id;
+    }
+    EXPECT_NEAR(a.target_theta_rad, a.slot_rad + 2.0 * M_PI * a.flip_flop.offset_turns, 1e-12);
+  }
+  expect_invalid(
+      [&] {
+        AllocationOptions bad;
+        bad.reference_time_weight = -1.0;
+        (void)allocate(p, bad, rng);
+      },
+      "reference_time_weight");
+}
+
 }  // namespace
 }  // namespace dragfleet::allocator

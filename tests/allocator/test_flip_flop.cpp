@@ -224,5 +224,55 @@ TEST(FlipFlopToSlot, PicksFastestTwoPiOffset) {
   }
 }
 
+// Drift, then brake with the satellite's own authority (the reference never fires). Reference: the constant-
+// acceleration kinematics, theta_end = theta0 + v0 t_c - v0^2 / (2 a), t_brake = |v0| / a, recomputed here; for a
+// profile, the independent step-by-step Eq. 6 simulation of this file (coast = no command, then satellite).
+TEST(CoastThenBrake, ClosedFormKinematicsAndTheNearestTurnBehind) {
+  std::mt19937_64 rng(8);
+  std::uniform_real_distribution<double> ang(0.0, 360.0), rate(-4.5, -0.05);
+  const double a = 1.2e-2 * kDegPerDay2;
+  const AuthorityProfile pa = AuthorityProfile::constant(a);
+  for (int trial = 0; trial < 300; ++trial) {
+    const double th0 = ang(rng) * kDeg, v0 = rate(rng) * kDegPerDay, slot = ang(rng) * kDeg;
+    const FlipFlopSolution s = solve_coast_then_brake_to_slot(th0, v0, slot, pa);
+    ASSERT_EQ(s.status, FlipFlopStatus::kSolved) << trial;
+    EXPECT_EQ(s.order, FlipFlopOrder::kCoastFirst);
+    const double rest = th0 - v0 * v0 / (2.0 * a);
+    EXPECT_LE(s.theta_target_rad, rest + 1e-12);
+    EXPECT_GT(s.theta_target_rad, rest - 2.0 * M_PI);  // the nearest 2 pi multiple behind the rest angle
+    EXPECT_NEAR(s.theta_target_rad, slot + 2.0 * M_PI * s.offset_turns, 1e-12);
+    EXPECT_NEAR(s.t_second_s, -v0 / a, 1e-9 * s.t_second_s) << trial;
+    EXPECT_NEAR(th0 + v0 * s.t_first_s - v0 * v0 / (2.0 * a), s.theta_target_rad, 1e-9) << trial;
+    const PairKinematics end = flip_flop_state_at({th0, v0, s.theta_target_rad, 0.0}, s, pa, pa, s.total_s + kDay);
+    EXPECT_NEAR(end.theta_rad, s.theta_target_rad, 1e-9);
+    EXPECT_NEAR(end.theta_dot_rad_s, 0.0, 1e-9 * kDegPerDay);
+  }
+  // A satellite at or ahead of the reference's rate cannot brake itself.
+  EXPECT_EQ(solve_coast_then_brake_to_slot(0.0, 0.1 * kDegPerDay, 1.0, pa).status, FlipFlopStatus::kUnreachable);
+  EXPECT_EQ(solve_coast_then_brake_to_slot(0.0, 0.0, 1.0, pa).status, FlipFlopStatus::kUnreachable);
+  EXPECT_THROW(solve_coast_then_brake_to_slot(NAN, -0.1 * kDegPerDay, 1.0, pa), InvalidArgument);
+}
+
+TEST(CoastThenBrake, StepwiseProfileAgreesWithAnIndependentSimulation) {
+  const double dt = kDay;
+  std::vector<double> prof(800);  // longer than the manoeuvre (~430 days): simulate_eq6 indexes it directly
+  for (std::size_t k = 0; k < prof.size(); ++k) {
+    prof[k] = (8e-3 + 4e-3 * std::sin(2.0 * M_PI * static_cast<double>(k) / 26.0)) * kDegPerDay2;
+  }
+  const AuthorityProfile pa(dt, prof, "prof");
+  const FlipFlopProblem p0{10.0 * kDeg, -2.2 * kDegPerDay, 0.0, 0.0};
+  const FlipFlopSolution s = solve_coast_then_brake_to_slot(p0.theta0_rad, p0.theta_dot0_rad_s, 100.0 * kDeg, pa);
+  ASSERT_EQ(s.status, FlipFlopStatus::kSolved);
+  EXPECT_GT(s.t_first_s, 0.0);
+  // simulate_eq6 flies phase A as the reference's high drag: a zero reference profile makes it a drift.
+  const std::vector<double> zero(prof.size(), 0.0);
+  FlipFlopSolution as_ref_first = s;
+  as_ref_first.order = FlipFlopOrder::kReferenceFirst;
+  double theta = 0.0, rate = 0.0;
+  simulate_eq6(p0, as_ref_first, prof, zero, dt, s.total_s + 3.0 * kDay, theta, rate);
+  EXPECT_NEAR(theta, s.theta_target_rad, 1e-7);
+  EXPECT_NEAR(rate, 0.0, 1e-9 * kDegPerDay);
+}
+
 }  // namespace
 }  // namespace dragfleet::allocator

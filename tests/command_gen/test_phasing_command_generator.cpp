@@ -14,6 +14,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <random>
 #include <string>
 
@@ -91,6 +92,14 @@ CommandGenOptions options(std::size_t horizon) {
   return o;
 }
 
+// Fractional duties in phasing and in station keeping.
+CommandGenOptions fractional_options(std::size_t horizon) {
+  CommandGenOptions o = options(horizon);
+  o.fractional_duty = true;
+  o.station_keeping.fractional_duty = true;
+  return o;
+}
+
 TEST(PhasingCommandGenerator, TwelveSatelliteLineScannerWithin15PercentOfFlipFlopBound) {
   // Flock 2p deployment (0.5 m/s spread), line-scanner slots 5 deg apart behind the reference.
   const auto fleet = testing::deployed_fleet(12, 0.5, 5.0, 1);
@@ -157,9 +166,7 @@ TEST(PhasingCommandGenerator, FractionalDutiesArriveAtTheCoupledBoundItself) {
     const Scenario sc = make_scenario(fleet, allocator::equally_spaced_slots(fleet.satellites.size() + 1));
     std::mt19937_64 rng(5);
     const std::size_t horizon = strong ? 160 : 450;
-    CommandGenOptions o = options(horizon);
-    o.fractional_duty = true;
-    o.station_keeping.fractional_duty = true;
+    CommandGenOptions o = fractional_options(horizon);
     const PhasingPlan plan = generate_phasing_plan(sc.problem, o, rng);
     ASSERT_EQ(plan.status, PlanStatus::kConverged) << strong;
     EXPECT_EQ(plan.iterations, 0u);
@@ -178,9 +185,7 @@ TEST(PhasingCommandGenerator, FractionalDutiesArriveAtTheCoupledBoundItself) {
     sc.problem.satellites[i].theta_rad = sc.problem.satellites[i].target_theta_rad + 0.3 * kDeg;
   }
   sc.allocator_max_s = 0.0;
-  CommandGenOptions o = options(60);
-  o.fractional_duty = true;
-  o.station_keeping.fractional_duty = true;
+  CommandGenOptions o = fractional_options(60);
   std::mt19937_64 rng(1);
   const PhasingPlan plan = generate_phasing_plan(sc.problem, o, rng);
   ASSERT_EQ(plan.status, PlanStatus::kConverged);
@@ -189,6 +194,93 @@ TEST(PhasingCommandGenerator, FractionalDutiesArriveAtTheCoupledBoundItself) {
   for (std::size_t i = 0; i < plan.satellites.size(); ++i) {
     EXPECT_LE(plan.satellites[i].phasing_time_s, 20.0 * kDay) << i;
   }
+}
+
+// A coupled bound beyond the horizon (a rate spread that takes longer to kill than the plan is long, flock3p): the
+// fractional plan is the time-optimal plan of a longer window cut at the horizon - the same commands, step for step,
+// as the plan whose horizon holds the bound. With the search clamped to the horizon (factor 1) the plan is a best
+// effort towards an arrival that cannot happen, and its first steps are not those of any time-optimal plan.
+TEST(PhasingCommandGenerator, FractionalPlanBeyondTheHorizonIsTheTimeOptimalPlanCut) {
+  const auto fleet = testing::deployed_fleet(88, 0.5, 5.0, 1);
+  const Scenario sc = make_scenario(fleet, allocator::equally_spaced_slots(88));
+  CommandGenOptions o = fractional_options(450);
+  std::mt19937_64 rng(5);
+  const PhasingPlan full = generate_phasing_plan(sc.problem, o, rng);
+  ASSERT_EQ(full.status, PlanStatus::kConverged);
+  const std::size_t short_horizon = full.phasing_steps / 3;
+  ASSERT_GT(short_horizon, 20u);
+  auto worst_gap = [&](const PhasingPlan& p) {  // largest duty difference to the full plan inside the short window
+    double gap = 0.0;
+    for (std::size_t k = 0; k < short_horizon; ++k) {
+      gap = std::max(gap, std::abs(p.commands.reference[k] - full.commands.reference[k]));
+      for (std::size_t i = 0; i < sc.problem.satellites.size(); ++i) {
+        gap = std::max(gap, std::abs(p.commands.satellites[i][k] - full.commands.satellites[i][k]));
+      }
+    }
+    return gap;
+  };
+  o.horizon_steps = short_horizon;
+  const PhasingPlan cut = generate_phasing_plan(sc.problem, o, rng);
+  EXPECT_EQ(cut.status, PlanStatus::kHorizonTooShort);
+  EXPECT_EQ(cut.phasing_steps, full.phasing_steps);
+  EXPECT_DOUBLE_EQ(cut.coupled_lower_bound_s, full.coupled_lower_bound_s);
+  ASSERT_EQ(cut.commands.reference.size(), short_horizon);
+  EXPECT_LT(worst_gap(cut), 1e-9);
+  o.fractional_horizon_factor = 1.0;
+  const PhasingPlan clamped = generate_phasing_plan(sc.problem, o, rng);
+  EXPECT_EQ(clamped.status, PlanStatus::kHorizonTooShort);
+  EXPECT_EQ(clamped.phasing_steps, short_horizon);
+  EXPECT_GT(worst_gap(clamped), 0.5);
+  // The cut search is bounded: a bound beyond factor x horizon falls back to the clamped best effort.
+  o.fractional_horizon_factor = 1.5;
+  const PhasingPlan too_far = generate_phasing_plan(sc.problem, o, rng);
+  EXPECT_EQ(too_far.phasing_steps, short_horizon);
+  EXPECT_EQ(too_far.coupled_lower_bound_s, std::numeric_limits<double>::infinity());
+}
+
+// hold_reference (the controller sets it while part of the fleet is not under control): a fleet that falls behind
+// its reference, assigned with the reference's time costed (allocator reference_time_weight), so every pair can
+// drift and brake by itself. The fractional plan then never fires the reference, and every pair is still inside its
+// box from its phasing time on by the independent Eq. 6 integration of check_plan; without it the time-optimal
+// plan does fire the reference (it is faster), which is what the satellites that are not under control pay for.
+TEST(PhasingCommandGenerator, HeldReferenceStaysInLowDragAndEveryPairStillArrives) {
+  const auto fleet = testing::deployed_fleet(12, 0.5, 5.0, 4);
+  allocator::AllocationProblem ap;
+  ap.reference = {"ref", fleet.reference_authority_rad_s2, {}};
+  for (std::size_t i = 0; i < fleet.satellites.size(); ++i) {
+    const auto& s = fleet.satellites[i];
+    ap.satellites.push_back({s.id, s.theta_rad, -(0.05 + 0.1 * static_cast<double>(i)) * kDegPerDay,
+                             s.authority_rad_s2, {}});
+  }
+  ap.slots_rad = allocator::equally_spaced_slots(13);
+  allocator::AllocationOptions ao;
+  ao.reference_time_weight = 100.0;
+  std::mt19937_64 rng(1);
+  const allocator::AllocationResult ar = allocator::allocate(ap, ao, rng);
+  ASSERT_EQ(ar.status, allocator::AllocationStatus::kAssigned);
+  Scenario sc;
+  sc.problem.reference = {"ref", {fleet.reference_authority_rad_s2}, {}};
+  for (std::size_t i = 0; i < ap.satellites.size(); ++i) {
+    const auto& s = ap.satellites[i];
+    sc.problem.satellites.push_back(
+        {s.id, s.theta_rad, s.theta_dot_rad_s, ar.assignments[i].target_theta_rad, {s.theta_ddot_rad_s2}, {}});
+  }
+  const std::size_t horizon = 700;
+  CommandGenOptions o = fractional_options(horizon);
+  const PhasingPlan free = generate_phasing_plan(sc.problem, o, rng);
+  o.hold_reference = true;
+  const PhasingPlan held = generate_phasing_plan(sc.problem, o, rng);
+  ASSERT_EQ(held.status, PlanStatus::kConverged);
+  double free_ref = 0.0, held_ref = 0.0;
+  for (std::size_t k = 0; k < held.phasing_steps; ++k) held_ref += held.commands.reference[k];
+  for (std::size_t k = 0; k < free.phasing_steps; ++k) free_ref += free.commands.reference[k];
+  EXPECT_LT(held_ref, 1e-9);
+  EXPECT_GT(free_ref, 1.0);  // duty-days: the time-optimal plan uses the reference
+  EXPECT_GE(held.phasing_steps, free.phasing_steps);
+  RecordProperty("free_days", std::to_string(free.phasing_steps));
+  RecordProperty("held_days", std::to_string(held.phasing_steps));
+  sc.allocator_max_s = held.lower_bound_s;  // check_plan compares the bound with itself here
+  check_plan(sc, held, horizon);
 }
 
 TEST(PhasingCommandGenerator, BenchmarkScenarioFitsA200DayHorizon) {

@@ -71,3 +71,26 @@ TEST(PhasingCycleRunner, BadConfigurationIsAFailedOutcome) {
   service::PhasingCycleRunner missing("/nonexistent/space-weather.txt");
   EXPECT_THROW(missing.run(deployed_fleet(), control), DataUnavailable);
 }
+
+// The settings of the fractional controller (fractional duties, the pair filter, the reference's time costed in
+// the slot assignment) reach the controller: a cycle plans with them, and a weight out of range is refused naming
+// the setting (an exception, which the cycle executor turns into a failed cycle with the plan in force kept).
+TEST(PhasingCycleRunner, FractionalControllerSettings) {
+  service::PhasingCycleRunner runner(std::string(DRAGFLEET_DATA_DIR) + "/spaceweather/SpaceWeather-All-v1.2.txt");
+  service::NullJobControl control;
+  service::FleetCycleRequest req = deployed_fleet();
+  req.settings["fractional_duty"] = true;
+  req.settings["state_filter"] = true;
+  req.settings["reference_time_weight"] = 100.0;
+  const service::CycleOutcome out = runner.run(req, control);
+  ASSERT_EQ(out.status, service::CycleStatus::kSucceeded) << out.message;
+  ASSERT_EQ(out.commands.size(), 3u);
+  ASSERT_TRUE(out.phasing_time_s.has_value());
+  req.settings["reference_time_weight"] = -1.0;
+  try {
+    (void)runner.run(req, control);
+    ADD_FAILURE() << "a negative reference_time_weight was accepted";
+  } catch (const InvalidArgument& e) {
+    EXPECT_NE(std::string(e.what()).find("reference_time_weight"), std::string::npos) << e.what();
+  }
+}

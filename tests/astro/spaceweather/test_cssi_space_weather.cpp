@@ -272,3 +272,30 @@ TEST(CssiSpaceWeather, BlankPredictedThreeHourlyApUseTheDailyAp) {
   EXPECT_EQ(sw.at(Epoch::from_utc(2016, 10, 28)).f107_prev_day_sfu, 76.9);
   EXPECT_EQ(sw.at(Epoch::from_utc(2016, 12, 2)).source, SpaceWeatherSource::kHeldLastValue);
 }
+
+// at() keeps the last 3-hour interval per thread. Reference: a table constructed afresh for every query (its first
+// lookup cannot hit the cache), for epochs hopping back and forth across interval boundaries (1 ms either side),
+// across the positive leap second at the end of 2016 and between two tables.
+TEST(CssiSpaceWeather, IntervalCacheChangesNoValue) {
+  const CssiSpaceWeather other(cssi_file_table());
+  const Epoch base = Epoch::from_utc(2016, 12, 31, 18);
+  const double offsets_s[] = {0.0,     -0.001, 10799.999, 10800.0, 10800.001, 21599.5, 21600.0, 21601.0,
+                              -3600.0, 5.0,    21600.5,   -0.001,  86400.0 * 40 + 7.0, 3.0};
+  for (int pass = 0; pass < 2; ++pass) {
+    for (const double dt : offsets_s) {
+      const Epoch e = base + dt;
+      const CssiSpaceWeather fresh(cssi_file_table());
+      const SpaceWeatherIndices want = fresh.at(e);
+      for (const CssiSpaceWeather* sw : {&shipped(), &other, &shipped()}) {
+        const SpaceWeatherIndices got = sw->at(e);
+        EXPECT_EQ(got.f107_prev_day_sfu, want.f107_prev_day_sfu) << e.to_iso8601_utc(3);
+        EXPECT_EQ(got.f107a_81d_sfu, want.f107a_81d_sfu) << e.to_iso8601_utc(3);
+        EXPECT_EQ(got.ap_daily, want.ap_daily) << e.to_iso8601_utc(3);
+        for (std::size_t k = 0; k < want.ap_history.size(); ++k) {
+          EXPECT_EQ(got.ap_history[k], want.ap_history[k]) << e.to_iso8601_utc(3) << " ap_history[" << k << "]";
+        }
+        EXPECT_EQ(got.source, want.source);
+      }
+    }
+  }
+}
