@@ -133,7 +133,8 @@ struct CommandGenOptions {
 enum class PlanStatus {
   kConverged,        //!< every pair inside arrival_margin * box at N*, then station keeping
   kNotConverged,     //!< no attempt reached every slot; the best schedule of the last attempt is returned
-  kHorizonTooShort,  //!< the lower bound exceeds the horizon; best effort over the whole horizon
+  kHorizonTooShort,  //!< the lower bound exceeds the horizon; best effort over the whole horizon (fractional duties:
+                     //!< the time-optimal plan of a longer window, cut at the horizon)
   kUnreachable,      //!< some pair cannot reach its target at all (vanishing authority)
 };
 
