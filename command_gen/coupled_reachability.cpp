@@ -13,6 +13,20 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
+// The final-state contribution of one row of duties at step n: sum_k u_k a_k (position_gain(k, n), rate_gain),
+// for whole-step (0/1) and fractional rows alike.
+template <class Duty>
+PairState row_contribution(const CoupledDynamics& dyn, const std::vector<Duty>& duties,
+                           const std::vector<double>& authority, std::size_t n) {
+  PairState c;
+  for (std::size_t k = 0; k < n; ++k) {
+    const double a = static_cast<double>(duties[k]) * authority[k];
+    c.theta_rad += a * dyn.position_gain(k, n);
+    c.theta_dot_rad_s += a * dyn.rate_gain();
+  }
+  return c;
+}
+
 // Relaxed reachable set of one row (satellite or reference) at step N: prefix sums of rate capacity c_k = a_k dt
 // and position p_k = a_k position_gain(k, N).
 class RowReach {
@@ -407,28 +421,18 @@ std::vector<std::vector<std::uint8_t>> coupled_window_schedule(const CoupledDyna
     std::vector<std::vector<std::uint8_t>> u(n + 1);
     u[0] = fit_row(dyn, ref_auth, n_star, aim_theta, std::max(0.0, aim_rate), tol_theta, tol_rate);
     // The contribution the whole-step reference row actually makes.
-    double w_theta = 0.0;
-    double w_rate = 0.0;
-    for (std::size_t k = 0; k < n_star; ++k) {
-      if (u[0][k] != 0) {
-        w_theta += ref_auth[k] * dyn.position_gain(k, n_star);
-        w_rate += ref_auth[k] * dyn.rate_gain();
-      }
-    }
+    const PairState w_row = row_contribution(dyn, u[0], ref_auth, n_star);
+    const double w_theta = w_row.theta_rad;
+    const double w_rate = w_row.theta_dot_rad_s;
     double score = 0.0;
     for (std::size_t i = 0; i < n; ++i) {
       const PairState f = dyn.free_state(x0[i], n_star);
       const double need_x = targets[i] - f.theta_rad + w_theta;
       const double need_v = -x0[i].theta_dot_rad_s + w_rate;
       u[1 + i] = fit_row(dyn, sat_auth[i], n_star, need_x, need_v, tol_theta, tol_rate);
-      double got_x = 0.0;
-      double got_v = 0.0;
-      for (std::size_t k = 0; k < n_star; ++k) {
-        if (u[1 + i][k] != 0) {
-          got_x += sat_auth[i][k] * dyn.position_gain(k, n_star);
-          got_v += sat_auth[i][k] * dyn.rate_gain();
-        }
-      }
+      const PairState got = row_contribution(dyn, u[1 + i], sat_auth[i], n_star);
+      const double got_x = got.theta_rad;
+      const double got_v = got.theta_dot_rad_s;
       const double ox = std::max(0.0, std::abs(got_x - need_x) / tol_theta - 1.0);
       const double ov = std::max(0.0, std::abs(got_v - need_v) / tol_rate - 1.0);
       score += (ox > 0.0 || ov > 0.0 ? 1.0 : 0.0) + ox * ox + ov * ov;
@@ -551,12 +555,9 @@ std::vector<std::vector<double>> coupled_duty_schedule(const CoupledDynamics& dy
   std::vector<std::vector<double>> u(n + 1);
   u[0] = duty_window(dyn, ref_auth, n_star, w.w_theta_rad, w.w_rate_rad_s);
   // The contribution the reference row actually makes (equal to W when W is in its reachable set).
-  double w_theta = 0.0;
-  double w_rate = 0.0;
-  for (std::size_t k = 0; k < n_star; ++k) {
-    w_theta += u[0][k] * ref_auth[k] * dyn.position_gain(k, n_star);
-    w_rate += u[0][k] * ref_auth[k] * dyn.rate_gain();
-  }
+  const PairState w_row = row_contribution(dyn, u[0], ref_auth, n_star);
+  const double w_theta = w_row.theta_rad;
+  const double w_rate = w_row.theta_dot_rad_s;
   std::vector<double> sat_auth(n_star);
   std::vector<double> spare_auth(n_star);
   for (std::size_t i = 0; i < n; ++i) {
@@ -569,22 +570,16 @@ std::vector<std::vector<double>> coupled_duty_schedule(const CoupledDynamics& dy
     // Any realisation meets the final state; this one keeps the pair's rate from swinging inside the horizon,
     // which a block placed away from the reference's block would do (sin-105 station keeping: +-0.05 deg/day
     // swings of half the fleet around a reference firing).
-    double mirror_x = 0.0, mirror_v = 0.0;
-    for (std::size_t k = 0; k < n_star; ++k) {
-      mirror_x += u[0][k] * sat_auth[k] * dyn.position_gain(k, n_star);
-      mirror_v += u[0][k] * sat_auth[k] * dyn.rate_gain();
-      spare_auth[k] = sat_auth[k] * (1.0 - u[0][k]);
-    }
+    const PairState mirror = row_contribution(dyn, u[0], sat_auth, n_star);
+    const double mirror_x = mirror.theta_rad, mirror_v = mirror.theta_dot_rad_s;
+    for (std::size_t k = 0; k < n_star; ++k) spare_auth[k] = sat_auth[k] * (1.0 - u[0][k]);
     bool mirrored = false;
     if (w_rate > 0.0 && need_v >= mirror_v) {
       const std::vector<double> extra = duty_window(dyn, spare_auth, n_star, need_x - mirror_x, need_v - mirror_v);
       std::vector<double> row(n_star);
-      double got_x = 0.0, got_v = 0.0;
-      for (std::size_t k = 0; k < n_star; ++k) {
-        row[k] = std::clamp(u[0][k] + extra[k] * (1.0 - u[0][k]), 0.0, 1.0);
-        got_x += row[k] * sat_auth[k] * dyn.position_gain(k, n_star);
-        got_v += row[k] * sat_auth[k] * dyn.rate_gain();
-      }
+      for (std::size_t k = 0; k < n_star; ++k) row[k] = std::clamp(u[0][k] + extra[k] * (1.0 - u[0][k]), 0.0, 1.0);
+      const PairState got = row_contribution(dyn, row, sat_auth, n_star);
+      const double got_x = got.theta_rad, got_v = got.theta_dot_rad_s;
       // Accept when it realises the need (to rounding); otherwise the single block below does.
       const double scale_x = std::abs(need_x) + std::abs(mirror_x) + 1e-12;
       const double scale_v = std::abs(need_v) + std::abs(mirror_v) + 1e-18;
