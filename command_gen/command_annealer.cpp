@@ -72,11 +72,11 @@ CommandAnnealer::CommandAnnealer(const CoupledDynamics& dyn, std::size_t n_steps
   free_ar_.assign(n_, 0.0);
   arr_gain_.assign(n_, {});
   for (std::size_t i = 0; i < n_; ++i) {
-    const PairState f = dyn.free_state(x0[i], steps_);
+    const PairState f = dyn.free_state(i, x0[i], steps_);
     free_theta_[i] = (f.theta_rad - targets[i]) * s_theta;
     free_rate_[i] = f.theta_dot_rad_s * s_rate;
     if (arrival_[i] < steps_) {
-      const PairState fa = dyn.free_state(x0[i], arrival_[i]);
+      const PairState fa = dyn.free_state(i, x0[i], arrival_[i]);
       free_at_[i] = (fa.theta_rad - targets[i]) * s_theta;
       free_ar_[i] = fa.theta_dot_rad_s * s_rate;
       arr_gain_[i].resize(arrival_[i]);

@@ -17,6 +17,14 @@
 //   theta_{k+1} = theta_k + dt theta_dot_k + dt/2 * B_k,   theta_dot_{k+1} = theta_dot_k + B_k,
 // which is what the line-search flip-flop (allocator/flip_flop.hpp) integrates; the printed Euler form is
 // selectable. The two differ by dt/2 * B_k per step in theta (about 0.003 deg per 1-day step at 6e-3 deg/day^2).
+//
+// Free drift (optional, our extension of Eq. 6): Planet's model has every pair drift at a constant rate while both
+// satellites fly low drag, i.e. identical low-drag ballistic coefficients. Two Doves differ by a few percent in BC_L,
+// so a pair also feels a constant-sign relative acceleration in low drag,
+//   d_i,k = 3 q_ref,k / a_ref (1/BC_L,i - 1/BC_L,ref)        (Eq. 5 with the two low-drag BCs),
+// which over a 500-day plan moves a pair by 1/2 d T^2: flock3p's truth (5 % BC scatter) gives |d| up to 12 % of the
+// high-drag authority, tens of degrees over the plan. With drift rows the step is B_k = (d_i,k - r_k u_ref,k +
+// a_i,k u_i,k) dt; everything downstream sees the drift through free_state and propagate only.
 #include <cstddef>
 #include <vector>
 
@@ -51,7 +59,11 @@ class CoupledDynamics {
   /// the offending field.
   CoupledDynamics(double step_s, std::size_t steps, std::vector<std::vector<double>> satellite_authority_rad_s2,
                   std::vector<double> reference_authority_rad_s2,
-                  Discretisation discretisation = Discretisation::kZeroOrderHold);
+                  Discretisation discretisation = Discretisation::kZeroOrderHold,
+                  std::vector<std::vector<double>> satellite_drift_rad_s2 = {});
+
+  /// satellite_drift_rad_s2: empty (no drift, Planet's Eq. 6) or one row per satellite with >= steps finite entries of
+  /// either sign [rad/s^2]: the pair's relative acceleration with both satellites in low drag.
 
   [[nodiscard]] double step_s() const { return step_s_; }
   [[nodiscard]] std::size_t steps() const { return steps_; }
@@ -61,6 +73,13 @@ class CoupledDynamics {
     return sat_authority_[sat][step];
   }
   [[nodiscard]] double reference_authority(std::size_t step) const { return ref_authority_[step]; }
+  [[nodiscard]] bool has_drift() const { return !drift_.empty(); }
+  /// d_i,k [rad/s^2]; 0 without drift rows.
+  [[nodiscard]] double satellite_drift(std::size_t sat, std::size_t step) const {
+    return drift_.empty() ? 0.0 : drift_[sat][step];
+  }
+  /// The drift rows over [from, from + count) (empty without drift): for the dynamics of a window of the horizon.
+  [[nodiscard]] std::vector<std::vector<double>> drift_window(std::size_t from, std::size_t count) const;
 
   /// Linearity of Eq. 6: a relative acceleration g held over step k (< end_step) changes the state at step
   /// end_step by (dtheta, dtheta_dot) = g * (position_gain(k, end_step), rate_gain()).
@@ -68,8 +87,9 @@ class CoupledDynamics {
   [[nodiscard]] double position_gain(std::size_t step, std::size_t end_step) const;
   [[nodiscard]] double rate_gain() const { return step_s_; }
 
-  /// State at end_step of a pair with no command at all (free drift): theta_0 + end_step dt theta_dot_0.
-  [[nodiscard]] PairState free_state(const PairState& initial, std::size_t end_step) const;
+  /// State at end_step of pair `sat` with no command at all (free drift): theta_0 + end_step dt theta_dot_0, plus the
+  /// drift's sum_k d_i,k (position_gain(k, end_step), rate_gain()) with drift rows (O(1): prefix sums).
+  [[nodiscard]] PairState free_state(std::size_t sat, const PairState& initial, std::size_t end_step) const;
 
   /// Steps every pair through Eq. 6 with the given duty fractions (sizes checked: steps entries per row,
   /// satellite_count() rows) and returns all step-boundary states.
@@ -81,6 +101,9 @@ class CoupledDynamics {
   std::vector<std::vector<double>> sat_authority_;
   std::vector<double> ref_authority_;
   Discretisation discretisation_;
+  std::vector<std::vector<double>> drift_;
+  // Prefix sums of the drift: sum_{k<N} d_k and sum_{k<N} d_k (k + lever offset), per satellite.
+  std::vector<std::vector<double>> drift_sum_, drift_moment_;
 };
 
 }  // namespace dragfleet::command_gen

@@ -46,6 +46,34 @@ std::vector<double> expand_authority(const std::vector<double>& values, std::siz
   return out;
 }
 
+// A per-step drift row over `steps` (the last value held; any sign); empty stays empty.
+std::vector<double> expand_drift(const std::vector<double>& values, std::size_t steps, const std::string& field) {
+  for (std::size_t k = 0; k < values.size(); ++k) {
+    if (!std::isfinite(values[k])) {
+      throw InvalidArgument(field + "[" + std::to_string(k) + "] = " + std::to_string(values[k]) +
+                            " rad/s^2 must be finite");
+    }
+  }
+  if (values.empty()) return {};
+  std::vector<double> out(steps);
+  for (std::size_t k = 0; k < steps; ++k) out[k] = values[std::min(k, values.size() - 1)];
+  return out;
+}
+
+// Drift rows of every satellite over `steps`, or none when no satellite has one.
+std::vector<std::vector<double>> drift_rows(const PhasingProblem& problem, std::size_t steps) {
+  bool any = false;
+  for (const auto& s : problem.satellites) any = any || !s.drift_theta_ddot_rad_s2.empty();
+  std::vector<std::vector<double>> out;
+  if (!any) return out;
+  for (std::size_t i = 0; i < problem.satellites.size(); ++i) {
+    const auto& d = problem.satellites[i].drift_theta_ddot_rad_s2;
+    out.push_back(d.empty() ? std::vector<double>(steps, 0.0)
+                            : expand_drift(d, steps, "satellites[" + std::to_string(i) + "].drift_theta_ddot_rad_s2"));
+  }
+  return out;
+}
+
 allocator::AuthorityProfile profile_of(const std::vector<double>& per_step, double step_s) {
   return allocator::AuthorityProfile(step_s, per_step, "theta_ddot_rad_s2");
 }
@@ -169,6 +197,7 @@ void validate(const PhasingProblem& problem, const CommandGenOptions& o) {
                             std::to_string(s.target_theta_rad) + " must be finite");
     }
     expand_authority(s.theta_ddot_rad_s2, 1, f + ".theta_ddot_rad_s2");
+    expand_drift(s.drift_theta_ddot_rad_s2, 1, f + ".drift_theta_ddot_rad_s2");
     try {
       (void)decay_cost({}, o.step_s, s.decay);
     } catch (const InvalidArgument& e) {
@@ -194,7 +223,8 @@ PhasingPlan generate_phasing_plan(const PhasingProblem& problem, const CommandGe
     targets[i] = s.target_theta_rad;
   }
   const std::vector<double> ref_auth = expand_authority(problem.reference.theta_ddot_rad_s2, horizon, "reference");
-  const CoupledDynamics dyn(dt, horizon, sat_auth, ref_auth, options.discretisation);
+  const std::vector<std::vector<double>> drift = drift_rows(problem, horizon);
+  const CoupledDynamics dyn(dt, horizon, sat_auth, ref_auth, options.discretisation, drift);
 
   PhasingPlan plan;
   plan.seed = rng();
@@ -280,7 +310,7 @@ PhasingPlan generate_phasing_plan(const PhasingProblem& problem, const CommandGe
       ref_sk[k] = options.station_keeping.duty_cycle * ref_auth[k];
       for (std::size_t i = 0; i < n; ++i) sat_sk[i][k] = options.station_keeping.duty_cycle * sat_auth[i][k];
     }
-    const CoupledDynamics partial(dt, seg, sat_sk, ref_sk, options.discretisation);
+    const CoupledDynamics partial(dt, seg, sat_sk, ref_sk, options.discretisation, dyn.drift_window(0, seg));
     inside_box = coupled_lower_bound_steps(partial, x0, targets, 1, seg) <= seg;
   }
   if (fractional_mode && inside_box) {
@@ -316,6 +346,7 @@ PhasingPlan generate_phasing_plan(const PhasingProblem& problem, const CommandGe
     std::optional<CoupledDynamics> longer;
     std::vector<std::vector<double>> long_sat_auth;
     std::vector<double> long_ref_auth;
+    std::vector<std::vector<double>> long_drift;
     std::size_t n_bound = std::max(n_c, own_steps);
     if (n_bound > horizon && options.fractional_horizon_factor > 1.0) {
       const auto long_steps = static_cast<std::size_t>(
@@ -326,7 +357,8 @@ PhasingPlan generate_phasing_plan(const PhasingProblem& problem, const CommandGe
                                             "satellites[" + std::to_string(i) + "]");
       }
       long_ref_auth = expand_authority(problem.reference.theta_ddot_rad_s2, long_steps, "reference");
-      longer.emplace(dt, long_steps, long_sat_auth, long_ref_auth, options.discretisation);
+      long_drift = drift_rows(problem, long_steps);
+      longer.emplace(dt, long_steps, long_sat_auth, long_ref_auth, options.discretisation, long_drift);
       const std::size_t n_c_long = coupled_lower_bound_steps(*longer, x0, targets, horizon, long_steps);
       n_bound = std::max(own_steps, n_c_long);
       if (n_bound <= long_steps) {
@@ -344,10 +376,11 @@ PhasingPlan generate_phasing_plan(const PhasingProblem& problem, const CommandGe
     // leaves the same W (less the day's contribution) as the lexicographic minimum of the next day's problem, since
     // every continuation composed with the executed day is a plan of today - so the daily replan continues the
     // plan in force instead of re-centring it (the most interior W moved every day and the satellites chattered).
-    fractional = coupled_duty_schedule(planning, n_star, x0, targets, 0.0, 0.0, 0.0);
+    fractional = coupled_duty_schedule(planning, n_star, x0, targets, 0.0, 0.0, 0.0, options.front_loaded_duties);
     CommandSchedule head{fractional[0], std::vector<std::vector<double>>(fractional.begin() + 1, fractional.end())};
     const FleetTrajectory check = CoupledDynamics(dt, n_star, longer ? long_sat_auth : sat_auth,
-                                                  longer ? long_ref_auth : ref_auth, options.discretisation)
+                                                  longer ? long_ref_auth : ref_auth, options.discretisation,
+                                                  planning.drift_window(0, n_star))
                                       .propagate(x0, head);
     converged = true;
     for (std::size_t i = 0; i < n; ++i) {

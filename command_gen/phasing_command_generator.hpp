@@ -56,6 +56,9 @@ struct PhasingSatellite {
   double target_theta_rad = 0.0;
   std::vector<double> theta_ddot_rad_s2;
   DecayRates decay;
+  /// Relative acceleration of the pair with both satellites in low drag [rad/s^2] per step (the last value held;
+  /// empty = none, Planet's Eq. 6): the low-drag BC difference (command_gen/coupled_dynamics.hpp, "Free drift").
+  std::vector<double> drift_theta_ddot_rad_s2;
 };
 
 struct PhasingReference {
@@ -126,6 +129,13 @@ struct CommandGenOptions {
   /// that cannot answer yet pays it later (flock3p: 30 days of reference high drag during commissioning cost the
   /// slowest satellites 0.5 deg/day, some 40 days of their own high drag).
   bool hold_reference = false;
+  /// fractional_duty: each satellite's own duty as early as its final state allows (two blocks, one from now, one
+  /// ending at N*; coupled_reachability.hpp front_loaded_duties) instead of one block placed where the final state
+  /// puts it. A pair with slack then brakes first and drifts slower, instead of drifting first: under a receding
+  /// horizon whose authority estimate and common contribution W change daily, a drift spent on slack that the next
+  /// estimate does not confirm cannot be recovered, a braking already done can only arrive early. Phasing only
+  /// (station keeping keeps its own realisation).
+  bool front_loaded_duties = false;
   double replan_min_gain_fraction = 0.10;
   std::size_t replan_min_gain_steps = 2;
 };

@@ -59,7 +59,8 @@ StationKeepingResult station_keeping_commands(const CoupledDynamics& dyn, std::s
         sat[i][k] = d * dyn.satellite_authority(i, start + k);
       }
     }
-    const CoupledDynamics partial(dyn.step_s(), seg, sat, ref, dyn.discretisation());
+    // The drift is not a command: it is not scaled by the duty.
+    const CoupledDynamics partial(dyn.step_s(), seg, sat, ref, dyn.discretisation(), dyn.drift_window(start, seg));
     CommandSchedule duty{std::vector<double>(seg), std::vector<std::vector<double>>(n, std::vector<double>(seg))};
     if (o.fractional_duty) {
       const auto u = coupled_duty_schedule(partial, seg, out.final_states, targets, tol_theta, tol_rate, 0.0);

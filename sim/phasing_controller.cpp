@@ -207,6 +207,18 @@ PhasingCyclePlan PhasingController::run_cycle(const astro::Epoch& epoch, const s
       for (double& x : a) x *= 1.0 - options_.authority_margin;
       return a;
     };
+    // Free relative acceleration in low drag (model_low_drag_differential): Eq. 5 with the pair's two low-drag BCs,
+    // d_k = theta_ddot_k (1/BC_L,i - 1/BC_L,ref) / (1/BC_H,i - 1/BC_L,i); no margin (it is not a command).
+    auto drift_of = [&](const std::string& id) {
+      std::vector<double> d;
+      if (!options_.model_low_drag_differential || id == plan.reference_id) return d;
+      const auto& c = config(id);
+      const double ratio = (1.0 / c.bc_low_kg_m2 - 1.0 / config(plan.reference_id).bc_low_kg_m2) /
+                           (1.0 / c.bc_high_kg_m2 - 1.0 / c.bc_low_kg_m2);
+      d = model_authority_of(id);
+      for (double& x : d) x *= ratio;
+      return d;
+    };
     // 2b. Filter the pairs' states with the model of the commands flown since the previous plan.
     std::map<std::string, estimator::PairEstimate> filtered;
     if (options_.state_filter.enabled) {
@@ -224,11 +236,21 @@ PhasingCyclePlan PhasingController::run_cycle(const astro::Epoch& epoch, const s
         if (p && p->filtered && k < p->predicted_theta_rad.size() && k < p->predicted_theta_dot_rad_s.size() &&
             std::abs(elapsed_s - static_cast<double>(k) * previous->step_s) < 1.0) {
           // The plan predicted with (1 - margin) x the model's authority; Eq. 6 is linear in it.
+          // The modelled drift (not scaled) is taken out of the prediction first.
           const double scale = 1.0 / (1.0 - options_.authority_margin);
+          double drift_theta = 0.0, drift_rate = 0.0;
+          const double ds = previous->step_s;
+          for (std::size_t j = 0; j < k && j < p->drift_theta_ddot_rad_s2.size(); ++j) {
+            drift_theta += p->drift_theta_ddot_rad_s2[j] * ds * ds * (static_cast<double>(k - j) - 0.5);
+            drift_rate += p->drift_theta_ddot_rad_s2[j] * ds;
+          }
           estimator::PairProcessModel m;
           m.interval_s = elapsed_s;
-          m.commanded_theta_rad = (p->predicted_theta_rad[k] - p->theta_rad - elapsed_s * p->theta_dot_rad_s) * scale;
-          m.commanded_theta_dot_rad_s = (p->predicted_theta_dot_rad_s[k] - p->theta_dot_rad_s) * scale;
+          m.commanded_theta_rad =
+              (p->predicted_theta_rad[k] - p->theta_rad - elapsed_s * p->theta_dot_rad_s - drift_theta) * scale +
+              drift_theta;
+          m.commanded_theta_dot_rad_s = (p->predicted_theta_dot_rad_s[k] - p->theta_dot_rad_s - drift_rate) * scale +
+                                        drift_rate;
           m.authority_uncertainty = sf.authority_uncertainty;
           m.accel_sigma_rad_s2 = sf.accel_sigma_fraction * model_authority_of(s.id).front();
           e = estimator::filter_pair(*p->filtered, m, z);
@@ -295,7 +317,8 @@ PhasingCyclePlan PhasingController::run_cycle(const astro::Epoch& epoch, const s
       const auto& a = plan.allocation.assignments[i];
       pp.satellites.push_back({problem.satellites[i].id, problem.satellites[i].theta_rad,
                                problem.satellites[i].theta_dot_rad_s, a.target_theta_rad,
-                               authority_of(problem.satellites[i].id), decay_of(problem.satellites[i].id)});
+                               authority_of(problem.satellites[i].id), decay_of(problem.satellites[i].id),
+                               drift_of(problem.satellites[i].id)});
     }
     command_gen::CommandGenOptions cg = options_.commands;
     // Part of the fleet not under control yet (commissioning): its satellites feel the reference's high drag and
@@ -344,6 +367,7 @@ PhasingCyclePlan PhasingController::run_cycle(const astro::Epoch& epoch, const s
       s.slot_rad = plan.allocation.assignments[i].slot_rad;
       s.theta_rad = problem.satellites[i].theta_rad;
       s.theta_dot_rad_s = problem.satellites[i].theta_dot_rad_s;
+      s.drift_theta_ddot_rad_s2 = pp.satellites[i].drift_theta_ddot_rad_s2;
       if (const auto f = filtered.find(s.id); f != filtered.end()) s.filtered = f->second;
       plan.satellites.push_back(std::move(s));
     }

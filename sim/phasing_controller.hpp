@@ -69,6 +69,13 @@ struct PhasingControllerOptions {
   /// ~30 % at 475 km); four pulses sample the orbit every 90 deg and cancel that second harmonic (sin-105: inside
   /// 0.1 deg for 41 days instead of 26).
   int partial_duty_pulses_per_orbit = 1;
+  /// Model each pair's free relative acceleration in low drag from the satellites' low-drag BCs,
+  /// d_i,k = theta_ddot_i,k (1/BC_L,i - 1/BC_L,ref) / (1/BC_H,i - 1/BC_L,i) (Eq. 5 with the two low-drag BCs; the
+  /// authority row theta_ddot_i,k carries 3 q_ref,k / a_ref), in the command generator's Eq. 6
+  /// (command_gen/coupled_dynamics.hpp, "Free drift") and in the state filter's prediction. Planet's Eq. 6 assumes
+  /// equal BC_L; with the BC estimation on, the per-satellite estimates carry the difference. The slot allocation
+  /// (flip-flop costs) still assumes no drift.
+  bool model_low_drag_differential = false;
   command_gen::CommandGenOptions commands;  //!< step/horizon are overwritten from the two fields above
   void validate() const;
 };
@@ -94,6 +101,7 @@ struct SatelliteCommandPlan {
   HighDragSchedule schedule;      //!< windows at UTC epochs
   std::vector<double> predicted_theta_rad;  //!< at epoch + k step_s
   std::vector<double> predicted_theta_dot_rad_s;
+  std::vector<double> drift_theta_ddot_rad_s2;  //!< model_low_drag_differential: the pair's modelled drift per step
   std::optional<estimator::PairEstimate> filtered;  //!< state_filter: the filtered state and its covariance
 };
 

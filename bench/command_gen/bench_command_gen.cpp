@@ -31,7 +31,7 @@ command_gen::PhasingProblem problem88() {
   for (std::size_t i = 0; i < fleet.satellites.size(); ++i) {
     const auto& s = fleet.satellites[i];
     pp.satellites.push_back({s.id, s.theta_rad, s.theta_dot_rad_s, ar.assignments[i].target_theta_rad,
-                             {s.authority_rad_s2}, {}});
+                             {s.authority_rad_s2}, {}, {}});
   }
   return pp;
 }

@@ -63,7 +63,7 @@ void run(const PlanArgs& args) {
   for (std::size_t i = 0; i < problem.satellites.size(); ++i) {
     const auto& s = problem.satellites[i];
     pp.satellites.push_back({s.id, s.theta_rad, s.theta_dot_rad_s, alloc.assignments[i].target_theta_rad,
-                             {s.theta_ddot_rad_s2}, {}});
+                             {s.theta_ddot_rad_s2}, {}, {}});
   }
   command_gen::CommandGenOptions opt;
   opt.step_s = step_days * kDay;

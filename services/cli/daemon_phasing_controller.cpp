@@ -40,6 +40,7 @@ void DaemonPhasingController::configure(const std::vector<sim::PhasingSatelliteC
       {"od_position_sigma_m", o.state_filter.od_position_sigma_m},
       {"od_velocity_sigma_m_s", o.state_filter.od_velocity_sigma_m_s},
       {"reference_time_weight", o.allocation.reference_time_weight},
+      {"low_drag_differential", o.model_low_drag_differential},
       {"reallocation_min_gain_fraction", o.allocation.hysteresis.min_relative_improvement},
       {"reallocation_min_gain_days", o.allocation.hysteresis.min_absolute_improvement_s / kDay},
       {"station_keeping_duty", o.commands.station_keeping.duty_cycle},

@@ -116,6 +116,8 @@ CycleOutcome PhasingCycleRunner::run(const FleetCycleRequest& request, JobContro
   opt.fit.sample_step_s = number_setting(request.settings, "fit_sample_step_s", opt.fit.sample_step_s);
   opt.authority_margin = number_setting(request.settings, "authority_margin", opt.authority_margin);
   opt.plan_continuity = bool_setting(request.settings, "plan_continuity", opt.plan_continuity);
+  opt.model_low_drag_differential =
+      bool_setting(request.settings, "low_drag_differential", opt.model_low_drag_differential);
   opt.commands.per_pair_arrival = bool_setting(request.settings, "per_pair_arrival", opt.commands.per_pair_arrival);
   opt.commands.fractional_duty = bool_setting(request.settings, "fractional_duty", opt.commands.fractional_duty);
   opt.commands.station_keeping.fractional_duty = opt.commands.fractional_duty;

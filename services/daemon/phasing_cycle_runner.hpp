@@ -7,6 +7,7 @@
 // with od_position_sigma_m (10) and od_velocity_sigma_m_s (0.01),
 // reallocation_min_gain_fraction (0.1) and reallocation_min_gain_days (10) of the slot hysteresis,
 // reference_time_weight (0: Planet's flip-flop costs in the slot assignment; allocator/allocate.hpp),
+// low_drag_differential (false: the pairs' free drift from the BC_L differences, sim/phasing_controller.hpp),
 // station_keeping_duty (0.25), and slot_tolerance_deg / rate_tolerance_deg_per_day (the station-keeping box is half
 // of each, as in sim/ scenarios). Each cycle is warm-started from the plan in force (its "warm_start" details):
 // same reference, slot hysteresis against its assignment, its commands as the annealer's start.

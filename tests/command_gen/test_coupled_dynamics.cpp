@@ -28,6 +28,49 @@ TEST(CoupledDynamics, ZeroOrderHoldMatchesConstantAccelerationKinematics) {
   EXPECT_NEAR(traj.pairs[0][n].theta_dot_rad_s, 1e-8 + a * t, 1e-22);
 }
 
+TEST(CoupledDynamics, LowDragDriftIsConstantAccelerationKinematics) {
+  // A constant free drift d (the pair's low-drag BC difference): free_state and propagate with no command are the
+  // closed form theta0 + v0 t + d t^2 / 2 (ZOH, exact) and, for the printed Euler map, theta0 + v0 t +
+  // d dt^2 N (N - 1) / 2. The drift adds to the commands' effect (superposition).
+  const std::size_t n = 30;
+  const double d = -4e-15, a = 1e-14;
+  for (auto disc : {Discretisation::kZeroOrderHold, Discretisation::kPaperEuler}) {
+    CoupledDynamics dyn(kDay, n, {std::vector<double>(n, a), std::vector<double>(n, a)}, std::vector<double>(n, 2e-14),
+                        disc, {std::vector<double>(n, d), std::vector<double>(n, 0.0)});
+    ASSERT_TRUE(dyn.has_drift());
+    const PairState x0{0.2, 3e-9};
+    const double t = n * kDay;
+    const double lever = disc == Discretisation::kZeroOrderHold ? 0.5 * t * t : 0.5 * kDay * kDay * n * (n - 1);
+    for (std::size_t m : {std::size_t{1}, std::size_t{17}, n}) {
+      const double tm = m * kDay;
+      const double lm = disc == Discretisation::kZeroOrderHold ? 0.5 * tm * tm : 0.5 * kDay * kDay * m * (m - 1);
+      const PairState f = dyn.free_state(0, x0, m);
+      EXPECT_NEAR(f.theta_rad, 0.2 + 3e-9 * tm + d * lm, 1e-15) << m;
+      EXPECT_NEAR(f.theta_dot_rad_s, 3e-9 + d * tm, 1e-22) << m;
+      const PairState g = dyn.free_state(1, x0, m);  // no drift on the second pair
+      EXPECT_NEAR(g.theta_rad, 0.2 + 3e-9 * tm, 1e-15) << m;
+    }
+    CommandSchedule none{std::vector<double>(n, 0.0), {std::vector<double>(n, 0.0), std::vector<double>(n, 0.0)}};
+    EXPECT_NEAR(dyn.propagate({x0, x0}, none).pairs[0][n].theta_rad, 0.2 + 3e-9 * t + d * lever, 1e-15);
+    CommandSchedule high{std::vector<double>(n, 0.0), {std::vector<double>(n, 1.0), std::vector<double>(n, 0.0)}};
+    const auto traj = dyn.propagate({x0, x0}, high);
+    EXPECT_NEAR(traj.pairs[0][n].theta_rad, 0.2 + 3e-9 * t + (a + d) * lever, 1e-15);
+    EXPECT_NEAR(traj.pairs[0][n].theta_dot_rad_s, 3e-9 + (a + d) * t, 1e-22);
+    // A window of the horizon carries the same drift.
+    const auto w = dyn.drift_window(5, 10);
+    ASSERT_EQ(w.size(), 2u);
+    EXPECT_EQ(w[0].size(), 10u);
+    EXPECT_EQ(w[0][3], d);
+  }
+  EXPECT_THROW(CoupledDynamics(kDay, 3, {std::vector<double>(3, 1e-14)}, std::vector<double>(3, 1e-14),
+                               Discretisation::kZeroOrderHold, {std::vector<double>(2, 0.0)}),
+               InvalidArgument);
+  EXPECT_THROW(CoupledDynamics(kDay, 3, {std::vector<double>(3, 1e-14)}, std::vector<double>(3, 1e-14),
+                               Discretisation::kZeroOrderHold,
+                               {std::vector<double>(3, 0.0), std::vector<double>(3, 0.0)}),
+               InvalidArgument);
+}
+
 TEST(CoupledDynamics, ReferenceHighDragPullsEveryPairBack) {
   // Planet Eq. 6b: B_k = -r_k u_ref,k dt for every pair when only the reference is in high drag.
   const std::size_t n = 4;
@@ -51,7 +94,7 @@ TEST(CoupledDynamics, FinalStateIsSuperpositionOfPerStepGains) {
     CommandSchedule cmd{{1, 0, 0.25, 1, 0, 0, 1}, {{0, 1, 1, 0.25, 0, 1, 1}}};
     const PairState x0{0.3, -2e-8};
     const auto traj = dyn.propagate({x0}, cmd);
-    PairState expect = dyn.free_state(x0, n);
+    PairState expect = dyn.free_state(0, x0, n);
     for (std::size_t k = 0; k < n; ++k) {
       const double g = a[k] * cmd.satellites[0][k] - r[k] * cmd.reference[k];
       expect.theta_rad += g * dyn.position_gain(k, n);

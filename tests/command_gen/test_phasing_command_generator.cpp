@@ -52,14 +52,16 @@ Scenario make_scenario(const testing::PlanetLikeFleet& fleet, const std::vector<
   for (std::size_t i = 0; i < fleet.satellites.size(); ++i) {
     const auto& s = fleet.satellites[i];
     sc.problem.satellites.push_back({s.id, s.theta_rad, s.theta_dot_rad_s, ar.assignments[i].target_theta_rad,
-                                     {s.authority_rad_s2}, {}});
+                                     {s.authority_rad_s2}, {}, {}});
   }
   return sc;
 }
 
 // Independent integration of Eq. 6 (exact zero-order hold) of the plan's commands; checks every satellite is
 // inside its box from its phasing time to the horizon, and that the predicted trajectories agree.
-void check_plan(const Scenario& sc, const PhasingPlan& plan, std::size_t horizon) {
+// With a (constant) drift per satellite, the integration adds it: the plan must account for it.
+void check_plan(const Scenario& sc, const PhasingPlan& plan, std::size_t horizon,
+                const std::vector<double>& drift = {}) {
   const auto& sats = sc.problem.satellites;
   const double r = sc.problem.reference.theta_ddot_rad_s2[0];
   for (std::size_t i = 0; i < sats.size(); ++i) {
@@ -68,6 +70,7 @@ void check_plan(const Scenario& sc, const PhasingPlan& plan, std::size_t horizon
     double th = sats[i].theta_rad;
     double v = sats[i].theta_dot_rad_s;
     const double a = sats[i].theta_ddot_rad_s2[0];
+    const double d = drift.empty() ? 0.0 : drift[i];
     for (std::size_t k = 0; k <= horizon; ++k) {
       EXPECT_NEAR(sp.theta_rad[k], th, 1e-9) << sp.id << " step " << k;
       if (static_cast<double>(k) * kDay >= sp.phasing_time_s) {
@@ -75,7 +78,7 @@ void check_plan(const Scenario& sc, const PhasingPlan& plan, std::size_t horizon
         ASSERT_LT(std::abs(v), 0.01 * kDegPerDay) << sp.id << " step " << k;
       }
       if (k < horizon) {
-        const double g = a * plan.commands.satellites[i][k] - r * plan.commands.reference[k];
+        const double g = d + a * plan.commands.satellites[i][k] - r * plan.commands.reference[k];
         th += v * kDay + 0.5 * g * kDay * kDay;
         v += g * kDay;
       }
@@ -196,6 +199,52 @@ TEST(PhasingCommandGenerator, FractionalDutiesArriveAtTheCoupledBoundItself) {
   }
 }
 
+// Free drift (each pair's low-drag BC difference, command_gen/coupled_dynamics.hpp): flock3p's truth gives a
+// 1-sigma drift of 5 % of the high-drag authority (measured from the closed-loop runs, docs/VALIDATION.md). A
+// fractional plan given the drift rows arrives exactly (checked by the independent integration WITH the drift);
+// the same fleet planned without them and flown with the drift misses its slots by degrees.
+TEST(PhasingCommandGenerator, FractionalPlanWithLowDragDriftArrivesUnderThatDrift) {
+  const auto fleet = testing::deployed_fleet(24, 0.5, 5.0, 1);
+  Scenario sc = make_scenario(fleet, allocator::equally_spaced_slots(fleet.satellites.size() + 1));
+  std::mt19937_64 gen(11);
+  std::normal_distribution<double> unit(0.0, 1.0);
+  std::vector<double> drift;
+  for (const auto& s : sc.problem.satellites) drift.push_back(0.05 * s.theta_ddot_rad_s2[0] * unit(gen));
+  const std::size_t horizon = 450;
+  Scenario blind = sc;
+  for (std::size_t i = 0; i < drift.size(); ++i) sc.problem.satellites[i].drift_theta_ddot_rad_s2 = {drift[i]};
+  std::mt19937_64 rng(3);
+  const PhasingPlan plan = generate_phasing_plan(sc.problem, fractional_options(horizon), rng);
+  ASSERT_EQ(plan.status, PlanStatus::kConverged);
+  check_plan(sc, plan, horizon, drift);
+  // The blind plan, flown with the drift: the largest final slot error.
+  std::mt19937_64 rng2(3);
+  const PhasingPlan p0 = generate_phasing_plan(blind.problem, fractional_options(horizon), rng2);
+  ASSERT_EQ(p0.status, PlanStatus::kConverged);
+  const double r = sc.problem.reference.theta_ddot_rad_s2[0];
+  double worst = 0.0;
+  for (std::size_t i = 0; i < drift.size(); ++i) {
+    double th = sc.problem.satellites[i].theta_rad, v = sc.problem.satellites[i].theta_dot_rad_s;
+    const double a = sc.problem.satellites[i].theta_ddot_rad_s2[0];
+    for (std::size_t k = 0; k < horizon; ++k) {
+      const double g = drift[i] + a * p0.commands.satellites[i][k] - r * p0.commands.reference[k];
+      th += v * kDay + 0.5 * g * kDay * kDay;
+      v += g * kDay;
+    }
+    worst = std::max(worst, std::abs(th - p0.satellites[i].target_theta_rad));
+  }
+  EXPECT_GT(worst, 1.0 * kDeg);
+  RecordProperty("blind_plan_worst_slot_error_deg", std::to_string(worst / kDeg));
+  // A non-finite drift is refused naming the field.
+  sc.problem.satellites[2].drift_theta_ddot_rad_s2 = {std::nan("")};
+  try {
+    (void)generate_phasing_plan(sc.problem, fractional_options(horizon), rng);
+    FAIL() << "non-finite drift accepted";
+  } catch (const InvalidArgument& e) {
+    EXPECT_NE(std::string(e.what()).find("satellites[2].drift_theta_ddot_rad_s2"), std::string::npos) << e.what();
+  }
+}
+
 // A coupled bound beyond the horizon (a rate spread that takes longer to kill than the plan is long, flock3p): the
 // fractional plan is the time-optimal plan of a longer window cut at the horizon - the same commands, step for step,
 // as the plan whose horizon holds the bound. With the search clamped to the horizon (factor 1) the plan is a best
@@ -263,7 +312,7 @@ TEST(PhasingCommandGenerator, HeldReferenceStaysInLowDragAndEveryPairStillArrive
   for (std::size_t i = 0; i < ap.satellites.size(); ++i) {
     const auto& s = ap.satellites[i];
     sc.problem.satellites.push_back(
-        {s.id, s.theta_rad, s.theta_dot_rad_s, ar.assignments[i].target_theta_rad, {s.theta_ddot_rad_s2}, {}});
+        {s.id, s.theta_rad, s.theta_dot_rad_s, ar.assignments[i].target_theta_rad, {s.theta_ddot_rad_s2}, {}, {}});
   }
   const std::size_t horizon = 700;
   CommandGenOptions o = fractional_options(horizon);

@@ -1,0 +1,113 @@
+// The phasing controller's model of the pairs' free drift in low drag (PhasingControllerOptions::
+// model_low_drag_differential). References:
+//  - the drift of Eq. 5 with the two low-drag BCs, d_k = 3 q_ref,k / a_ref (1/BC_L,i - 1/BC_L,ref), recomputed here
+//    from the plan's own dynamic pressures (Foster et al., Planet, Eq. 2 and 5);
+//  - the plan's predicted trajectories against an independent step-by-step integration of Eq. 6 with that drift
+//    (zero-order hold: theta += dt theta_dot + dt^2 / 2 g, theta_dot += dt g).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <memory>
+#include <random>
+#include <sstream>
+
+#include "allocator/slot_vector.hpp"
+#include "astro/atmosphere/nrlmsise00_atmosphere.hpp"
+#include "scenario_loader.hpp"
+#include "sim/fleet_simulator.hpp"
+#include "sim/phasing_controller.hpp"
+
+using namespace dragfleet;
+using namespace dragfleet::sim;
+
+namespace {
+
+constexpr double kDeg = 3.14159265358979323846 / 180.0;
+
+struct Cycle {
+  PhasingCyclePlan plan;
+  std::vector<PhasingSatelliteConfig> configs;
+};
+
+// Four satellites just deployed at 450 km; the second and fourth have a 10 % lower / higher BC_L.
+Cycle run(bool model_drift) {
+  std::ostringstream doc;
+  doc << R"({"epoch": "2016-06-22T00:00:00Z", "orbit": {"altitude_km": 450},
+             "fleet": {"satellites": 4, "bc_low_kg_m2": 60, "bc_high_kg_m2": 20},
+             "deployment": {"pattern": "uniform", "total_spread_m_s": 0.1}})";
+  const Scenario s = parse_scenario(doc.str(), "test");
+  std::mt19937_64 rng(1);
+  const auto od = deployment_states(s, rng);
+  Cycle c;
+  const double bc_low[] = {60.0, 54.0, 60.0, 66.0};
+  for (std::size_t i = 0; i < od.size(); ++i) c.configs.push_back({od[i].id, bc_low[i], 20.0});
+  PhasingControllerOptions opt;
+  opt.horizon_steps = 120;
+  opt.model_low_drag_differential = model_drift;
+  opt.commands.fractional_duty = true;
+  opt.commands.station_keeping.fractional_duty = true;
+  auto atmosphere = std::make_shared<astro::Nrlmsise00Atmosphere>(test_support::cssi());
+  const PhasingController controller(c.configs, allocator::fixed_spacing_slots(4, 10.0 * kDeg), atmosphere, opt);
+  c.plan = controller.run_cycle(s.epoch + 3600.0, od, nullptr, rng);
+  return c;
+}
+
+const PhasingSatelliteConfig& config_of(const Cycle& c, const std::string& id) {
+  for (const auto& s : c.configs) {
+    if (s.id == id) return s;
+  }
+  throw std::runtime_error("no config " + id);
+}
+
+}  // namespace
+
+TEST(PhasingController, LowDragDifferentialIsEq5WithTheTwoLowDragBCs) {
+  const Cycle c = run(true);
+  ASSERT_EQ(c.plan.status, CycleStatus::kPlanned) << c.plan.message;
+  const auto& auth = c.plan.authority;
+  const double bc_ref = config_of(c, c.plan.reference_id).bc_low_kg_m2;
+  std::size_t checked = 0;
+  double largest = 0.0;
+  for (std::size_t i = 1; i < c.plan.satellites.size(); ++i) {
+    const SatelliteCommandPlan& sp = c.plan.satellites[i];
+    ASSERT_FALSE(sp.is_reference);
+    const double bc = config_of(c, sp.id).bc_low_kg_m2;
+    ASSERT_FALSE(sp.drift_theta_ddot_rad_s2.empty()) << sp.id;
+    for (std::size_t k = 0; k < auth.q_ref_pa.size() && k < sp.drift_theta_ddot_rad_s2.size(); ++k) {
+      const double expect = 3.0 * auth.q_ref_pa[k] / auth.reference_mean_a_m * (1.0 / bc - 1.0 / bc_ref);
+      EXPECT_NEAR(sp.drift_theta_ddot_rad_s2[k], expect, 1e-9 * std::abs(expect) + 1e-30) << sp.id << " step " << k;
+      largest = std::max(largest, std::abs(expect));
+      ++checked;
+    }
+    // The predictions are Eq. 6 with that drift: integrate the plan's duties independently.
+    std::size_t row = 0;
+    for (std::size_t j = 0; j < c.plan.allocation.assignments.size(); ++j) {
+      if (c.plan.allocation.assignments[j].satellite_id == sp.id) row = j;
+    }
+    std::size_t a_row = 0;
+    for (std::size_t j = 0; j < auth.ids.size(); ++j) {
+      if (auth.ids[j] == sp.id) a_row = j;
+    }
+    std::size_t r_row = 0;
+    for (std::size_t j = 0; j < auth.ids.size(); ++j) {
+      if (auth.ids[j] == c.plan.reference_id) r_row = j;
+    }
+    double th = sp.predicted_theta_rad.front(), v = sp.predicted_theta_dot_rad_s.front();
+    const double dt = c.plan.step_s;
+    for (std::size_t k = 0; k + 1 < sp.predicted_theta_rad.size(); ++k) {
+      const double g = sp.drift_theta_ddot_rad_s2[k] + auth.theta_ddot_rad_s2[a_row][k] * c.plan.commands.satellites[row][k] -
+                       auth.theta_ddot_rad_s2[r_row][k] * c.plan.commands.reference[k];
+      th += dt * v + 0.5 * dt * dt * g;
+      v += dt * g;
+      ASSERT_NEAR(sp.predicted_theta_rad[k + 1], th, 1e-9) << sp.id << " step " << k + 1;
+      ASSERT_NEAR(sp.predicted_theta_dot_rad_s[k + 1], v, 1e-15) << sp.id << " step " << k + 1;
+    }
+  }
+  EXPECT_GT(checked, 0u);
+  EXPECT_GT(largest, 0.0);
+  RecordProperty("largest_drift_deg_per_day2", std::to_string(largest / kDeg * 86400.0 * 86400.0));
+  // Off (Planet's Eq. 6 as published): no drift rows.
+  const Cycle off = run(false);
+  ASSERT_EQ(off.plan.status, CycleStatus::kPlanned) << off.plan.message;
+  for (const auto& sp : off.plan.satellites) EXPECT_TRUE(sp.drift_theta_ddot_rad_s2.empty()) << sp.id;
+}
