@@ -538,52 +538,11 @@ std::vector<double> duty_window(const CoupledDynamics& dynamics, const std::vect
   return block_duties(n_steps, sigma, tau);
 }
 
-std::vector<double> front_loaded_duties(const CoupledDynamics& dynamics, const std::vector<double>& authority,
-                                        std::size_t n_steps, double x_rad, double v_rad_s) {
-  if (authority.size() < n_steps) {
-    throw InvalidArgument("front_loaded_duties: " + std::to_string(authority.size()) + " authority values for " +
-                          std::to_string(n_steps) + " steps");
-  }
-  const ContinuousRow row(dynamics, authority, n_steps);
-  const double v = std::clamp(v_rad_s, 0.0, row.max_rate());
-  if (v <= 0.0 || n_steps == 0) return std::vector<double>(n_steps, 0.0);
-  const double total = row.max_rate();
-  const double end = static_cast<double>(n_steps);
-  // Early block [0, s1] with rate r1, late block [s2, N] with rate v - r1; position rises with r1.
-  auto blocks = [&](double r1) {
-    return std::pair<double, double>{row.rate_inverse(r1), row.rate_inverse(total - (v - r1))};
-  };
-  auto position_of = [&](double r1) {
-    const auto [s1, s2] = blocks(r1);
-    return row.position(s1) + row.position(end) - row.position(s2);
-  };
-  double lo = 0.0;  // all late: smallest position
-  double hi = v;    // all early: largest position
-  if (position_of(hi) <= x_rad) {
-    lo = hi;
-  } else if (position_of(lo) >= x_rad) {
-    hi = lo;
-  } else {
-    for (int it = 0; it < 200 && hi - lo > 1e-15 * total; ++it) {
-      const double mid = 0.5 * (lo + hi);
-      (position_of(mid) < x_rad ? lo : hi) = mid;
-    }
-  }
-  const auto [s1, s2] = blocks(0.5 * (lo + hi));
-  std::vector<double> d = block_duties(n_steps, 0.0, s1);
-  const std::vector<double> late = block_duties(n_steps, std::max(s1, s2), end);
-  for (std::size_t k = 0; k < n_steps; ++k) d[k] = std::min(1.0, d[k] + late[k]);
-  return d;
-}
-
 std::vector<std::vector<double>> coupled_duty_schedule(const CoupledDynamics& dyn, std::size_t n_star,
                                                        const std::vector<PairState>& x0,
                                                        const std::vector<double>& targets, double tol_theta,
-                                                       double tol_rate, double bias, bool front_loaded) {
+                                                       double tol_rate, double bias) {
   const std::size_t n = x0.size();
-  auto own_block = [&](const std::vector<double>& authority, double x, double v) {
-    return front_loaded ? front_loaded_duties(dyn, authority, n_star, x, v) : duty_window(dyn, authority, n_star, x, v);
-  };
   // The rows are realised with their rate sums exact, so W is searched with a zero rate tolerance: a rate
   // tolerance would let W rely on position freedom (tol_rate * N dt) that an exact-rate row does not have.
   (void)tol_rate;
@@ -616,7 +575,7 @@ std::vector<std::vector<double>> coupled_duty_schedule(const CoupledDynamics& dy
     for (std::size_t k = 0; k < n_star; ++k) spare_auth[k] = sat_auth[k] * (1.0 - u[0][k]);
     bool mirrored = false;
     if (w_rate > 0.0 && need_v >= mirror_v) {
-      const std::vector<double> extra = own_block(spare_auth, need_x - mirror_x, need_v - mirror_v);
+      const std::vector<double> extra = duty_window(dyn, spare_auth, n_star, need_x - mirror_x, need_v - mirror_v);
       std::vector<double> row(n_star);
       for (std::size_t k = 0; k < n_star; ++k) row[k] = std::clamp(u[0][k] + extra[k] * (1.0 - u[0][k]), 0.0, 1.0);
       const PairState got = row_contribution(dyn, row, sat_auth, n_star);
@@ -629,7 +588,7 @@ std::vector<std::vector<double>> coupled_duty_schedule(const CoupledDynamics& dy
         mirrored = true;
       }
     }
-    if (!mirrored) u[1 + i] = own_block(sat_auth, need_x, need_v);
+    if (!mirrored) u[1 + i] = duty_window(dyn, sat_auth, n_star, need_x, need_v);
   }
   return u;
 }

@@ -83,26 +83,15 @@ std::vector<std::vector<std::uint8_t>> coupled_window_schedule(const CoupledDyna
 std::vector<double> duty_window(const CoupledDynamics& dynamics, const std::vector<double>& authority,
                                 std::size_t n_steps, double x_rad, double v_rad_s);
 
-/// As duty_window, with the row's duty as EARLY as the final state allows: two blocks, [0, s1] and [s2, n_steps]
-/// (fractional ends), the rate sum v split between them; moving rate from the late block to the early one raises the
-/// position sum continuously from L(v) to U(v), so a bisection on the early block's share meets x exactly whenever
-/// duty_window can. A single block placed late spends a pair's slack by drifting first, which cannot be undone when
-/// the next day's estimate (authority, W) says the slack was not there; braking first can only arrive early.
-std::vector<double> front_loaded_duties(const CoupledDynamics& dynamics, const std::vector<double>& authority,
-                                        std::size_t n_steps, double x_rad, double v_rad_s);
-
 /// Duty schedule for the final state at n_steps with fractional commands: the common contribution W of
 /// find_common_contribution (tol_theta_rad as given, a zero rate tolerance since the rows' rate sums are exact;
 /// bias as there; the least-gap W when nothing is feasible) realised
 /// EXACTLY - no rounding to whole steps, hence no annealing: the reference by one duty_window; a satellite that needs at
 /// least the reference's row flies that row (mirror) plus one block in the spare duty, the others one duty_window. Rows: 0 = reference,
 /// 1 + i = satellite i. With W feasible every pair is at its target within the tolerances at n_steps (to rounding).
-/// front_loaded: the satellites' own blocks are front_loaded_duties instead of duty_window (the reference's row is
-/// unchanged).
 std::vector<std::vector<double>> coupled_duty_schedule(const CoupledDynamics& dynamics, std::size_t n_steps,
                                                        const std::vector<PairState>& initial,
                                                        const std::vector<double>& targets_rad, double tol_theta_rad,
-                                                       double tol_rate_rad_s, double bias = -1.0,
-                                                       bool front_loaded = false);
+                                                       double tol_rate_rad_s, double bias = -1.0);
 
 }  // namespace dragfleet::command_gen

@@ -376,7 +376,7 @@ PhasingPlan generate_phasing_plan(const PhasingProblem& problem, const CommandGe
     // leaves the same W (less the day's contribution) as the lexicographic minimum of the next day's problem, since
     // every continuation composed with the executed day is a plan of today - so the daily replan continues the
     // plan in force instead of re-centring it (the most interior W moved every day and the satellites chattered).
-    fractional = coupled_duty_schedule(planning, n_star, x0, targets, 0.0, 0.0, 0.0, options.front_loaded_duties);
+    fractional = coupled_duty_schedule(planning, n_star, x0, targets, 0.0, 0.0, 0.0);
     CommandSchedule head{fractional[0], std::vector<std::vector<double>>(fractional.begin() + 1, fractional.end())};
     const FleetTrajectory check = CoupledDynamics(dt, n_star, longer ? long_sat_auth : sat_auth,
                                                   longer ? long_ref_auth : ref_auth, options.discretisation,

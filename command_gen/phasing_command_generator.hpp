@@ -129,13 +129,6 @@ struct CommandGenOptions {
   /// that cannot answer yet pays it later (flock3p: 30 days of reference high drag during commissioning cost the
   /// slowest satellites 0.5 deg/day, some 40 days of their own high drag).
   bool hold_reference = false;
-  /// fractional_duty: each satellite's own duty as early as its final state allows (two blocks, one from now, one
-  /// ending at N*; coupled_reachability.hpp front_loaded_duties) instead of one block placed where the final state
-  /// puts it. A pair with slack then brakes first and drifts slower, instead of drifting first: under a receding
-  /// horizon whose authority estimate and common contribution W change daily, a drift spent on slack that the next
-  /// estimate does not confirm cannot be recovered, a braking already done can only arrive early. Phasing only
-  /// (station keeping keeps its own realisation).
-  bool front_loaded_duties = false;
   double replan_min_gain_fraction = 0.10;
   std::size_t replan_min_gain_steps = 2;
 };

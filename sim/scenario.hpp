@@ -105,7 +105,6 @@ struct Scenario {
   double reallocation_min_gain_days = 10.0;      //!< ... by both this fraction and these days
   double reference_time_weight = 0.0;           //!< allocator::AllocationOptions::reference_time_weight
   bool low_drag_differential = false;           //!< PhasingControllerOptions::model_low_drag_differential
-  bool front_loaded_duties = false;             //!< command_gen::CommandGenOptions::front_loaded_duties
 
   void validate() const;
 };

@@ -234,68 +234,6 @@ TEST(CoupledReachability, DutyWindowRealisesEveryPointOfTheRelaxedSetExactly) {
   }
 }
 
-TEST(CoupledReachability, FrontLoadedDutiesRealiseThePointWithTheEarliestDuty) {
-  // Same reference as above (points of the relaxed set as convex mixes of the extreme rows built here). The
-  // front-loaded row meets (x, v) to rounding with at most two blocks - one from step 0, one ending at step n - and
-  // flies step 0 whenever the point is not the latest row (w > 0), where the single block of duty_window usually
-  // starts later. The point of the earliest row is the block at the start for both.
-  std::mt19937_64 rng(7);
-  std::uniform_real_distribution<double> unit(0.0, 1.0);
-  const std::size_t n = 120;
-  std::vector<double> auth(n);
-  for (std::size_t k = 0; k < n; ++k) auth[k] = (0.2 + 0.05 * std::cos(0.07 * static_cast<double>(k))) * kDegPerDay2;
-  const CoupledDynamics dyn(kDay, n, {auth}, auth);
-  double v_max = 0.0;
-  for (double a : auth) v_max += a * kDay;
-  auto contribution = [&](const std::vector<double>& d) {
-    double x = 0.0, v = 0.0;
-    for (std::size_t k = 0; k < n; ++k) {
-      x += d[k] * auth[k] * dyn.position_gain(k, n);
-      v += d[k] * auth[k] * dyn.rate_gain();
-    }
-    return std::pair<double, double>{x, v};
-  };
-  for (int trial = 0; trial < 50; ++trial) {
-    const double v = unit(rng) * v_max;
-    std::vector<double> early(n, 0.0), late(n, 0.0);
-    double left = v;
-    for (std::size_t k = 0; k < n && left > 0.0; ++k) {
-      early[k] = std::min(1.0, left / (auth[k] * kDay));
-      left -= early[k] * auth[k] * kDay;
-    }
-    left = v;
-    for (std::size_t k = n; k-- > 0 && left > 0.0;) {
-      late[k] = std::min(1.0, left / (auth[k] * kDay));
-      left -= late[k] * auth[k] * kDay;
-    }
-    const double w = trial == 0 ? 1.0 : unit(rng);
-    const double x = w * contribution(early).first + (1.0 - w) * contribution(late).first;
-    const auto d = front_loaded_duties(dyn, auth, n, x, v);
-    const auto [gx, gv] = contribution(d);
-    EXPECT_NEAR(gx, x, 1e-9 * kDeg) << trial;
-    EXPECT_NEAR(gv, v, 1e-9 * kDegPerDay) << trial;
-    const auto single = duty_window(dyn, auth, n, x, v);
-    int changes = 0;
-    for (std::size_t k = 0; k < n; ++k) {
-      ASSERT_GE(d[k], 0.0);
-      ASSERT_LE(d[k], 1.0);
-      if (k > 0 && (d[k] > 0.0) != (d[k - 1] > 0.0)) ++changes;
-    }
-    // Two blocks touching the ends: on at 0, at most one gap, on to the end.
-    EXPECT_LE(changes, 2) << trial;
-    EXPECT_GE(d.front(), single.front()) << trial;
-    if (w > 1e-6 && v > 1e-3 * v_max) {
-      EXPECT_GT(d.front(), 0.0) << trial;
-    }
-    if (w < 1.0 - 1e-6 && v > 1e-3 * v_max) {
-      EXPECT_GT(d.back(), 0.0) << trial;
-    }
-    if (trial == 0) {
-      for (std::size_t k = 0; k < n; ++k) EXPECT_NEAR(d[k], single[k], 1e-9) << k;
-    }
-  }
-}
-
 TEST(CoupledReachability, DutyScheduleReachesEverySlotAtTheCoupledBound) {
   // A Flock 2p-like fleet at the coupled bound N_c: the fractional schedule puts every pair on its target with zero
   // rate at N_c, checked by an independent step-by-step pass through Eq. 6 (zero-order hold) written here.
@@ -310,23 +248,20 @@ TEST(CoupledReachability, DutyScheduleReachesEverySlotAtTheCoupledBound) {
   ASSERT_LE(n_c, n_max);
   const double tol_theta = 0.05 * kDeg;
   const double tol_rate = 0.005 * kDegPerDay;
-  // Single blocks and front-loaded blocks (coupled_duty_schedule's front_loaded) alike.
-  for (const bool front : {false, true}) {
-    const auto u = coupled_duty_schedule(dyn, n_c, x0, targets, tol_theta, tol_rate, -1.0, front);
-    ASSERT_EQ(u.size(), x0.size() + 1);
-    for (std::size_t i = 0; i < x0.size(); ++i) {
-      double th = x0[i].theta_rad;
-      double v = x0[i].theta_dot_rad_s;
-      for (std::size_t k = 0; k < n_c; ++k) {
-        ASSERT_GE(u[1 + i][k], 0.0);
-        ASSERT_LE(u[1 + i][k], 1.0);
-        const double g = u[1 + i][k] * a[i][k] - u[0][k] * r;
-        th += v * kDay + 0.5 * g * kDay * kDay;
-        v += g * kDay;
-      }
-      EXPECT_LE(std::abs(th - targets[i]), tol_theta) << i << " front " << front;
-      EXPECT_LE(std::abs(v), tol_rate) << i << " front " << front;
+  const auto u = coupled_duty_schedule(dyn, n_c, x0, targets, tol_theta, tol_rate);
+  ASSERT_EQ(u.size(), x0.size() + 1);
+  for (std::size_t i = 0; i < x0.size(); ++i) {
+    double th = x0[i].theta_rad;
+    double v = x0[i].theta_dot_rad_s;
+    for (std::size_t k = 0; k < n_c; ++k) {
+      ASSERT_GE(u[1 + i][k], 0.0);
+      ASSERT_LE(u[1 + i][k], 1.0);
+      const double g = u[1 + i][k] * a[i][k] - u[0][k] * r;
+      th += v * kDay + 0.5 * g * kDay * kDay;
+      v += g * kDay;
     }
+    EXPECT_LE(std::abs(th - targets[i]), tol_theta) << i;
+    EXPECT_LE(std::abs(v), tol_rate) << i;
   }
 }
 
