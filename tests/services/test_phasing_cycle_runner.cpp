@@ -73,7 +73,7 @@ TEST(PhasingCycleRunner, BadConfigurationIsAFailedOutcome) {
 }
 
 // The settings of the fractional controller (fractional duties, the pair filter, the reference's time costed in
-// the slot assignment) reach the controller: a cycle plans with them, and a weight out of range is refused naming
+// the slot assignment, the pairs' low-drag drift) reach the controller: a cycle plans with them, and a weight out of range is refused naming
 // the setting (an exception, which the cycle executor turns into a failed cycle with the plan in force kept).
 TEST(PhasingCycleRunner, FractionalControllerSettings) {
   service::PhasingCycleRunner runner(std::string(DRAGFLEET_DATA_DIR) + "/spaceweather/SpaceWeather-All-v1.2.txt");
@@ -82,6 +82,7 @@ TEST(PhasingCycleRunner, FractionalControllerSettings) {
   req.settings["fractional_duty"] = true;
   req.settings["state_filter"] = true;
   req.settings["reference_time_weight"] = 100.0;
+  req.settings["low_drag_differential"] = true;
   const service::CycleOutcome out = runner.run(req, control);
   ASSERT_EQ(out.status, service::CycleStatus::kSucceeded) << out.message;
   ASSERT_EQ(out.commands.size(), 3u);
