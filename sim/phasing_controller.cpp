@@ -313,10 +313,23 @@ PhasingCyclePlan PhasingController::run_cycle(const astro::Epoch& epoch, const s
     // 4. Coupled command generation (Algorithm 3 + station keeping).
     command_gen::PhasingProblem pp;
     pp.reference = {plan.reference_id, authority_of(plan.reference_id), decay_of(plan.reference_id)};
+    const bool same_plan = previous && previous->status == CycleStatus::kPlanned &&
+                           previous->reference_id == plan.reference_id;
     for (std::size_t i = 0; i < problem.satellites.size(); ++i) {
       const auto& a = plan.allocation.assignments[i];
+      double target = a.target_theta_rad;
+      // keep_target_turn: the same slot keeps the same point of the unwrapped relative angle, T = slot + 2 pi k with
+      // the previous cycle's k; theta is reported wrapped, so the new target is theta + (T_prev - theta_prev) - delta
+      // with delta the wrapped motion since (|delta| < pi: a day's drift is a few degrees).
+      if (options_.keep_target_turn && same_plan) {
+        const SatelliteCommandPlan* p = previous->find(a.satellite_id);
+        if (p && !p->is_reference && p->slot_index == a.slot_index) {
+          const double delta = std::remainder(problem.satellites[i].theta_rad - p->theta_rad, astro::constants::kTwoPi);
+          target = problem.satellites[i].theta_rad + (p->target_theta_rad - p->theta_rad) - delta;
+        }
+      }
       pp.satellites.push_back({problem.satellites[i].id, problem.satellites[i].theta_rad,
-                               problem.satellites[i].theta_dot_rad_s, a.target_theta_rad,
+                               problem.satellites[i].theta_dot_rad_s, target,
                                authority_of(problem.satellites[i].id), decay_of(problem.satellites[i].id),
                                drift_of(problem.satellites[i].id)});
     }

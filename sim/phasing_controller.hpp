@@ -76,6 +76,10 @@ struct PhasingControllerOptions {
   /// equal BC_L; with the BC estimation on, the per-satellite estimates carry the difference. The slot allocation
   /// (flip-flop costs) still assumes no drift.
   bool model_low_drag_differential = false;
+  /// Keep a satellite's target on the same whole turn while it keeps its slot: the allocator re-chooses the target
+  /// slot + 2 pi k every cycle (the hysteresis pins the slot index only), and a satellite drifting a turn every ~80 days
+  /// (flock3p) flips between two arrivals a turn apart. Off by default.
+  bool keep_target_turn = false;
   command_gen::CommandGenOptions commands;  //!< step/horizon are overwritten from the two fields above
   void validate() const;
 };

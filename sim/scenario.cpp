@@ -233,6 +233,7 @@ Scenario parse_scenario(std::string_view json_text, std::string_view source) {
     s.reallocation_min_gain_days = r.number("reallocation_min_gain_days", s.reallocation_min_gain_days, 0.0, 10000.0);
     s.reference_time_weight = r.number("reference_time_weight", s.reference_time_weight, 0.0, 1e6);
     s.low_drag_differential = r.boolean("low_drag_differential", s.low_drag_differential);
+    s.keep_target_turn = r.boolean("keep_target_turn", s.keep_target_turn);
     if (const json* so = r.object("slots")) {
       ObjectReader sr(*so, "controller.slots", source);
       const std::string kind = sr.string("kind", "equal", {"equal", "equal_with_pair", "fixed", "custom"});

@@ -105,6 +105,7 @@ struct Scenario {
   double reallocation_min_gain_days = 10.0;      //!< ... by both this fraction and these days
   double reference_time_weight = 0.0;           //!< allocator::AllocationOptions::reference_time_weight
   bool low_drag_differential = false;           //!< PhasingControllerOptions::model_low_drag_differential
+  bool keep_target_turn = false;                //!< PhasingControllerOptions::keep_target_turn
 
   void validate() const;
 };

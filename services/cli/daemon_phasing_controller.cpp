@@ -41,6 +41,7 @@ void DaemonPhasingController::configure(const std::vector<sim::PhasingSatelliteC
       {"od_velocity_sigma_m_s", o.state_filter.od_velocity_sigma_m_s},
       {"reference_time_weight", o.allocation.reference_time_weight},
       {"low_drag_differential", o.model_low_drag_differential},
+      {"keep_target_turn", o.keep_target_turn},
       {"reallocation_min_gain_fraction", o.allocation.hysteresis.min_relative_improvement},
       {"reallocation_min_gain_days", o.allocation.hysteresis.min_absolute_improvement_s / kDay},
       {"station_keeping_duty", o.commands.station_keeping.duty_cycle},

@@ -118,6 +118,7 @@ CycleOutcome PhasingCycleRunner::run(const FleetCycleRequest& request, JobContro
   opt.plan_continuity = bool_setting(request.settings, "plan_continuity", opt.plan_continuity);
   opt.model_low_drag_differential =
       bool_setting(request.settings, "low_drag_differential", opt.model_low_drag_differential);
+  opt.keep_target_turn = bool_setting(request.settings, "keep_target_turn", opt.keep_target_turn);
   opt.commands.per_pair_arrival = bool_setting(request.settings, "per_pair_arrival", opt.commands.per_pair_arrival);
   opt.commands.fractional_duty = bool_setting(request.settings, "fractional_duty", opt.commands.fractional_duty);
   opt.commands.station_keeping.fractional_duty = opt.commands.fractional_duty;

@@ -83,6 +83,7 @@ TEST(PhasingCycleRunner, FractionalControllerSettings) {
   req.settings["state_filter"] = true;
   req.settings["reference_time_weight"] = 100.0;
   req.settings["low_drag_differential"] = true;
+  req.settings["keep_target_turn"] = true;
   const service::CycleOutcome out = runner.run(req, control);
   ASSERT_EQ(out.status, service::CycleStatus::kSucceeded) << out.message;
   ASSERT_EQ(out.commands.size(), 3u);

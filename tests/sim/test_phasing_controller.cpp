@@ -30,7 +30,7 @@ struct Cycle {
 };
 
 // Four satellites just deployed at 450 km; the second and fourth have a 10 % lower / higher BC_L.
-Cycle run(bool model_drift) {
+Cycle run(bool model_drift, bool keep_turn = false, const PhasingCyclePlan* previous = nullptr) {
   std::ostringstream doc;
   doc << R"({"epoch": "2016-06-22T00:00:00Z", "orbit": {"altitude_km": 450},
              "fleet": {"satellites": 4, "bc_low_kg_m2": 60, "bc_high_kg_m2": 20},
@@ -44,11 +44,12 @@ Cycle run(bool model_drift) {
   PhasingControllerOptions opt;
   opt.horizon_steps = 120;
   opt.model_low_drag_differential = model_drift;
+  opt.keep_target_turn = keep_turn;
   opt.commands.fractional_duty = true;
   opt.commands.station_keeping.fractional_duty = true;
   auto atmosphere = std::make_shared<astro::Nrlmsise00Atmosphere>(test_support::cssi());
   const PhasingController controller(c.configs, allocator::fixed_spacing_slots(4, 10.0 * kDeg), atmosphere, opt);
-  c.plan = controller.run_cycle(s.epoch + 3600.0, od, nullptr, rng);
+  c.plan = controller.run_cycle(s.epoch + 3600.0, od, previous, rng);
   return c;
 }
 
@@ -110,4 +111,34 @@ TEST(PhasingController, LowDragDifferentialIsEq5WithTheTwoLowDragBCs) {
   const Cycle off = run(false);
   ASSERT_EQ(off.plan.status, CycleStatus::kPlanned) << off.plan.message;
   for (const auto& sp : off.plan.satellites) EXPECT_TRUE(sp.drift_theta_ddot_rad_s2.empty()) << sp.id;
+}
+
+TEST(PhasingController, KeepTargetTurnHoldsTheWholeTurnOfTheSlot) {
+  // A previous plan whose targets lie one turn ahead of the allocator's choice (a turn chosen cycles ago): with
+  // keep_target_turn the next cycle (same state, no motion since) keeps those targets, slot for slot; without it the
+  // allocator's own turn comes back. The slot itself (target mod 2 pi) is the same either way.
+  const Cycle first = run(false);
+  ASSERT_EQ(first.plan.status, CycleStatus::kPlanned) << first.plan.message;
+  PhasingCyclePlan shifted = first.plan;
+  for (auto& sp : shifted.satellites) {
+    if (!sp.is_reference) sp.target_theta_rad += 2.0 * 3.14159265358979323846;
+  }
+  const Cycle kept = run(false, true, &shifted);
+  const Cycle free = run(false, false, &shifted);
+  ASSERT_EQ(kept.plan.status, CycleStatus::kPlanned) << kept.plan.message;
+  ASSERT_EQ(free.plan.status, CycleStatus::kPlanned) << free.plan.message;
+  std::size_t checked = 0;
+  for (const auto& sp : kept.plan.satellites) {
+    if (sp.is_reference) continue;
+    const SatelliteCommandPlan* before = shifted.find(sp.id);
+    const SatelliteCommandPlan* allocator_choice = free.plan.find(sp.id);
+    ASSERT_NE(before, nullptr);
+    ASSERT_NE(allocator_choice, nullptr);
+    ASSERT_EQ(sp.slot_index, before->slot_index) << sp.id;
+    EXPECT_NEAR(sp.target_theta_rad, before->target_theta_rad, 1e-9) << sp.id;
+    EXPECT_NEAR(allocator_choice->target_theta_rad, before->target_theta_rad - 2.0 * 3.14159265358979323846, 1e-9)
+        << sp.id;
+    ++checked;
+  }
+  EXPECT_EQ(checked, 3u);
 }
