@@ -22,8 +22,15 @@ namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
 using Row = CommandRow;
 
+// `values` over `steps`, the last value held (the convention of allocator::AuthorityProfile); values non-empty.
+std::vector<double> hold_last(const std::vector<double>& values, std::size_t steps) {
+  std::vector<double> out(steps);
+  for (std::size_t k = 0; k < steps; ++k) out[k] = values[std::min(k, values.size() - 1)];
+  return out;
+}
+
 // A per-step authority row over `steps`: one value = constant, otherwise the tabulated values with the last one
-// held (the convention of allocator::AuthorityProfile).
+// held.
 std::vector<double> expand_authority(const std::vector<double>& values, std::size_t steps, const std::string& field) {
   if (values.empty()) {
     throw InvalidArgument(field + " is empty");
@@ -39,11 +46,7 @@ std::vector<double> expand_authority(const std::vector<double>& values, std::siz
   if (!any_positive) {
     throw InvalidArgument(field + " is zero everywhere (no control authority)");
   }
-  std::vector<double> out(steps);
-  for (std::size_t k = 0; k < steps; ++k) {
-    out[k] = values[std::min(k, values.size() - 1)];
-  }
-  return out;
+  return hold_last(values, steps);
 }
 
 // A per-step drift row over `steps` (the last value held; any sign); empty stays empty.
@@ -55,9 +58,7 @@ std::vector<double> expand_drift(const std::vector<double>& values, std::size_t 
     }
   }
   if (values.empty()) return {};
-  std::vector<double> out(steps);
-  for (std::size_t k = 0; k < steps; ++k) out[k] = values[std::min(k, values.size() - 1)];
-  return out;
+  return hold_last(values, steps);
 }
 
 // Drift rows of every satellite over `steps`, or none when no satellite has one.

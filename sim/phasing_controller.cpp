@@ -219,12 +219,14 @@ PhasingCyclePlan PhasingController::run_cycle(const astro::Epoch& epoch, const s
       for (double& x : d) x *= ratio;
       return d;
     };
+    // The previous plan continues this one (filter prediction, slot hysteresis, target turn) only with the same
+    // reference.
+    const bool same_reference = previous && previous->status == CycleStatus::kPlanned &&
+                                previous->reference_id == plan.reference_id;
     // 2b. Filter the pairs' states with the model of the commands flown since the previous plan.
     std::map<std::string, estimator::PairEstimate> filtered;
     if (options_.state_filter.enabled) {
       const auto& sf = options_.state_filter;
-      const bool same_reference = previous && previous->status == CycleStatus::kPlanned &&
-                                  previous->reference_id == plan.reference_id;
       const double elapsed_s = same_reference ? epoch - previous->epoch : 0.0;
       const auto k = static_cast<std::size_t>(std::max(0.0, std::round(elapsed_s / (same_reference ? previous->step_s : 1.0))));
       for (auto& s : plan.estimate.satellites) {
@@ -286,7 +288,7 @@ PhasingCyclePlan PhasingController::run_cycle(const astro::Epoch& epoch, const s
       problem.satellites.push_back({s.id, s.theta_rad, s.theta_dot_rad_s, 0.0, authority_of(s.id)});
     }
     allocator::AllocationOptions alloc_opt = options_.allocation;
-    if (previous && previous->status == CycleStatus::kPlanned && previous->reference_id == plan.reference_id) {
+    if (same_reference) {
       for (const auto& s : previous->satellites) {
         if (!s.is_reference && std::find(non_ref.begin(), non_ref.end(), s.id) != non_ref.end()) {
           alloc_opt.hysteresis.previous.push_back({s.id, s.slot_index});
@@ -313,15 +315,13 @@ PhasingCyclePlan PhasingController::run_cycle(const astro::Epoch& epoch, const s
     // 4. Coupled command generation (Algorithm 3 + station keeping).
     command_gen::PhasingProblem pp;
     pp.reference = {plan.reference_id, authority_of(plan.reference_id), decay_of(plan.reference_id)};
-    const bool same_plan = previous && previous->status == CycleStatus::kPlanned &&
-                           previous->reference_id == plan.reference_id;
     for (std::size_t i = 0; i < problem.satellites.size(); ++i) {
       const auto& a = plan.allocation.assignments[i];
       double target = a.target_theta_rad;
       // keep_target_turn: the same slot keeps the same point of the unwrapped relative angle, T = slot + 2 pi k with
       // the previous cycle's k; theta is reported wrapped, so the new target is theta + (T_prev - theta_prev) - delta
       // with delta the wrapped motion since (|delta| < pi: a day's drift is a few degrees).
-      if (options_.keep_target_turn && same_plan) {
+      if (options_.keep_target_turn && same_reference) {
         const SatelliteCommandPlan* p = previous->find(a.satellite_id);
         if (p && !p->is_reference && p->slot_index == a.slot_index) {
           const double delta = std::remainder(problem.satellites[i].theta_rad - p->theta_rad, astro::constants::kTwoPi);
