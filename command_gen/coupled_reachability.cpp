@@ -538,6 +538,65 @@ std::vector<double> duty_window(const CoupledDynamics& dynamics, const std::vect
   return block_duties(n_steps, sigma, tau);
 }
 
+namespace {
+
+// Satellite i's row over [0, n) for the reference row u_ref (>= n entries): its pair at target_i with the rate of
+// the reference at step n (see coupled_duty_schedule).
+std::vector<double> satellite_duty_row(const CoupledDynamics& dyn, std::size_t i, const PairState& x0, double target,
+                                       const std::vector<double>& u_ref, std::size_t n) {
+  std::vector<double> ref_auth(n);
+  std::vector<double> sat_auth(n);
+  std::vector<double> spare_auth(n);
+  for (std::size_t k = 0; k < n; ++k) {
+    ref_auth[k] = dyn.reference_authority(k);
+    sat_auth[k] = dyn.satellite_authority(i, k);
+    spare_auth[k] = sat_auth[k] * (1.0 - u_ref[k]);
+  }
+  // The contribution the reference row actually makes over [0, n).
+  const PairState w = row_contribution(dyn, u_ref, ref_auth, n);
+  const PairState f = dyn.free_state(i, x0, n);
+  const double need_x = target - f.theta_rad + w.theta_rad;
+  const double need_v = -f.theta_dot_rad_s + w.theta_dot_rad_s;
+  // Mirror first: a satellite that needs at least what the reference's row would give it flies that row (its
+  // pair then feels nothing while the reference fires) plus one block of its own in the spare duty 1 - u_ref,k.
+  // Any realisation meets the final state; this one keeps the pair's rate from swinging inside the horizon,
+  // which a block placed away from the reference's block would do (sin-105 station keeping: +-0.05 deg/day
+  // swings of half the fleet around a reference firing).
+  const PairState mirror = row_contribution(dyn, u_ref, sat_auth, n);
+  if (w.theta_dot_rad_s > 0.0 && need_v >= mirror.theta_dot_rad_s) {
+    const std::vector<double> extra =
+        duty_window(dyn, spare_auth, n, need_x - mirror.theta_rad, need_v - mirror.theta_dot_rad_s);
+    std::vector<double> row(n);
+    for (std::size_t k = 0; k < n; ++k) row[k] = std::clamp(u_ref[k] + extra[k] * (1.0 - u_ref[k]), 0.0, 1.0);
+    const PairState got = row_contribution(dyn, row, sat_auth, n);
+    // Accept when it realises the need (to rounding); otherwise the single block below does.
+    const double scale_x = std::abs(need_x) + std::abs(mirror.theta_rad) + 1e-12;
+    const double scale_v = std::abs(need_v) + std::abs(mirror.theta_dot_rad_s) + 1e-18;
+    if (std::abs(got.theta_rad - need_x) <= 1e-9 * scale_x &&
+        std::abs(got.theta_dot_rad_s - need_v) <= 1e-9 * scale_v) {
+      return row;
+    }
+  }
+  return duty_window(dyn, sat_auth, n, need_x, need_v);
+}
+
+// Pair i's state at step n under its row and the reference's row (Eq. 6, superposition of the rows).
+PairState pair_state_at(const CoupledDynamics& dyn, std::size_t i, const PairState& x0, const std::vector<double>& row,
+                        const std::vector<double>& u_ref, std::size_t n) {
+  std::vector<double> ref_auth(n);
+  std::vector<double> sat_auth(n);
+  for (std::size_t k = 0; k < n; ++k) {
+    ref_auth[k] = dyn.reference_authority(k);
+    sat_auth[k] = dyn.satellite_authority(i, k);
+  }
+  const PairState f = dyn.free_state(i, x0, n);
+  const PairState s = row_contribution(dyn, row, sat_auth, n);
+  const PairState w = row_contribution(dyn, u_ref, ref_auth, n);
+  return {f.theta_rad + s.theta_rad - w.theta_rad, f.theta_dot_rad_s + s.theta_dot_rad_s - w.theta_dot_rad_s};
+}
+
+}  // namespace
+
 std::vector<std::vector<double>> coupled_duty_schedule(const CoupledDynamics& dyn, std::size_t n_star,
                                                        const std::vector<PairState>& x0,
                                                        const std::vector<double>& targets, double tol_theta,
@@ -554,43 +613,59 @@ std::vector<std::vector<double>> coupled_duty_schedule(const CoupledDynamics& dy
   for (std::size_t k = 0; k < n_star; ++k) ref_auth[k] = dyn.reference_authority(k);
   std::vector<std::vector<double>> u(n + 1);
   u[0] = duty_window(dyn, ref_auth, n_star, w.w_theta_rad, w.w_rate_rad_s);
-  // The contribution the reference row actually makes (equal to W when W is in its reachable set).
-  const PairState w_row = row_contribution(dyn, u[0], ref_auth, n_star);
-  const double w_theta = w_row.theta_rad;
-  const double w_rate = w_row.theta_dot_rad_s;
-  std::vector<double> sat_auth(n_star);
-  std::vector<double> spare_auth(n_star);
+  for (std::size_t i = 0; i < n; ++i) u[1 + i] = satellite_duty_row(dyn, i, x0[i], targets[i], u[0], n_star);
+  return u;
+}
+
+std::vector<std::size_t> advance_arrivals(const CoupledDynamics& dyn, std::size_t n_star,
+                                          const std::vector<PairState>& x0, const std::vector<double>& targets,
+                                          double tol_theta_rad, double tol_rate_rad_s,
+                                          std::vector<std::vector<double>>& u) {
+  const std::size_t n = x0.size();
+  if (u.size() != n + 1 || targets.size() != n) {
+    throw InvalidArgument("advance_arrivals: " + std::to_string(u.size()) + " rows, " + std::to_string(x0.size()) +
+                          " states and " + std::to_string(targets.size()) + " targets");
+  }
+  std::vector<std::size_t> arrival(n, n_star);
+  const std::vector<double>& u_ref = u[0];
   for (std::size_t i = 0; i < n; ++i) {
-    for (std::size_t k = 0; k < n_star; ++k) sat_auth[k] = dyn.satellite_authority(i, k);
-    const PairState f = dyn.free_state(i, x0[i], n_star);
-    const double need_x = targets[i] - f.theta_rad + w_theta;
-    const double need_v = -f.theta_dot_rad_s + w_rate;
-    // Mirror first: a satellite that needs at least what the reference's row would give it flies that row (its
-    // pair then feels nothing while the reference fires) plus one block of its own in the spare duty 1 - u_ref,k.
-    // Any realisation meets the final state; this one keeps the pair's rate from swinging inside the horizon,
-    // which a block placed away from the reference's block would do (sin-105 station keeping: +-0.05 deg/day
-    // swings of half the fleet around a reference firing).
-    const PairState mirror = row_contribution(dyn, u[0], sat_auth, n_star);
-    const double mirror_x = mirror.theta_rad, mirror_v = mirror.theta_dot_rad_s;
-    for (std::size_t k = 0; k < n_star; ++k) spare_auth[k] = sat_auth[k] * (1.0 - u[0][k]);
-    bool mirrored = false;
-    if (w_rate > 0.0 && need_v >= mirror_v) {
-      const std::vector<double> extra = duty_window(dyn, spare_auth, n_star, need_x - mirror_x, need_v - mirror_v);
-      std::vector<double> row(n_star);
-      for (std::size_t k = 0; k < n_star; ++k) row[k] = std::clamp(u[0][k] + extra[k] * (1.0 - u[0][k]), 0.0, 1.0);
-      const PairState got = row_contribution(dyn, row, sat_auth, n_star);
-      const double got_x = got.theta_rad, got_v = got.theta_dot_rad_s;
-      // Accept when it realises the need (to rounding); otherwise the single block below does.
-      const double scale_x = std::abs(need_x) + std::abs(mirror_x) + 1e-12;
-      const double scale_v = std::abs(need_v) + std::abs(mirror_v) + 1e-18;
-      if (std::abs(got_x - need_x) <= 1e-9 * scale_x && std::abs(got_v - need_v) <= 1e-9 * scale_v) {
-        u[1 + i] = std::move(row);
-        mirrored = true;
+    // Pair i on its target at step m to 1e-6 of the tolerances (the rows are exact to rounding).
+    auto row_at = [&](std::size_t m, std::vector<double>& row) {
+      row = satellite_duty_row(dyn, i, x0[i], targets[i], u_ref, m);
+      const PairState e = pair_state_at(dyn, i, x0[i], row, u_ref, m);
+      return std::abs(e.theta_rad - targets[i]) <= 1e-6 * tol_theta_rad &&
+             std::abs(e.theta_dot_rad_s) <= 1e-6 * tol_rate_rad_s;
+    };
+    // Earliest exact arrival by bisection (feasibility grows with m as the pair can wait; where the reference's
+    // row breaks that, the step found is still feasible, only perhaps not the earliest).
+    std::vector<double> row;
+    std::vector<double> best;
+    std::size_t lo = 1;
+    std::size_t hi = n_star;
+    std::size_t found = n_star + 1;
+    while (lo <= hi && lo <= n_star) {
+      const std::size_t mid = lo + (hi - lo) / 2;
+      if (row_at(mid, row)) {
+        found = mid;
+        best = row;
+        if (mid == 1) break;
+        hi = mid - 1;
+      } else {
+        lo = mid + 1;
       }
     }
-    if (!mirrored) u[1 + i] = duty_window(dyn, sat_auth, n_star, need_x, need_v);
+    if (found >= n_star) continue;
+    // After its arrival the satellite mirrors the reference: the pair holds (exactly when both authorities are
+    // equal) and must still be inside the tolerances at n_star, or it keeps the fleet arrival.
+    std::vector<double> full(n_star);
+    for (std::size_t k = 0; k < n_star; ++k) full[k] = k < found ? best[k] : u_ref[k];
+    const PairState e = pair_state_at(dyn, i, x0[i], full, u_ref, n_star);
+    if (std::abs(e.theta_rad - targets[i]) <= tol_theta_rad && std::abs(e.theta_dot_rad_s) <= tol_rate_rad_s) {
+      u[1 + i] = std::move(full);
+      arrival[i] = found;
+    }
   }
-  return u;
+  return arrival;
 }
 
 }  // namespace dragfleet::command_gen

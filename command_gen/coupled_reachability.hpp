@@ -94,4 +94,17 @@ std::vector<std::vector<double>> coupled_duty_schedule(const CoupledDynamics& dy
                                                        const std::vector<double>& targets_rad, double tol_theta_rad,
                                                        double tol_rate_rad_s, double bias = -1.0);
 
+/// Per-pair arrival for a fractional schedule u (rows as coupled_duty_schedule returns them at n_star): each
+/// satellite's row is replaced by the one that puts its pair on its target at the EARLIEST step n_i <= n_star the
+/// reference's row u[0] allows (bisection on n_i; the same realisation as coupled_duty_schedule over [0, n_i)), after
+/// which the satellite mirrors the reference (its pair holds); kept only if the pair is still inside
+/// (tol_theta_rad, tol_rate_rad_s) of its target at n_star. Returns n_i per satellite (n_star where unchanged).
+/// Why: with one fleet arrival every pair off the critical path may spend its slack drifting first, and a daily
+/// replan whose critical pair moves (a noisy estimate, a far turn) postpones those drifts again and again -
+/// flock3p's slowest satellites then flew 0-15 % high drag when they needed 100 % (docs/VALIDATION.md).
+std::vector<std::size_t> advance_arrivals(const CoupledDynamics& dynamics, std::size_t n_star,
+                                          const std::vector<PairState>& initial,
+                                          const std::vector<double>& targets_rad, double tol_theta_rad,
+                                          double tol_rate_rad_s, std::vector<std::vector<double>>& rows);
+
 }  // namespace dragfleet::command_gen

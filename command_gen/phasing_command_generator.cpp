@@ -378,6 +378,8 @@ PhasingPlan generate_phasing_plan(const PhasingProblem& problem, const CommandGe
     // every continuation composed with the executed day is a plan of today - so the daily replan continues the
     // plan in force instead of re-centring it (the most interior W moved every day and the satellites chattered).
     fractional = coupled_duty_schedule(planning, n_star, x0, targets, 0.0, 0.0, 0.0);
+    // per_pair_arrival: each pair as early as the reference's row allows, then holding (mirroring the reference).
+    if (options.per_pair_arrival) advance_arrivals(planning, n_star, x0, targets, tol_theta, tol_rate, fractional);
     CommandSchedule head{fractional[0], std::vector<std::vector<double>>(fractional.begin() + 1, fractional.end())};
     const FleetTrajectory check = CoupledDynamics(dt, n_star, longer ? long_sat_auth : sat_auth,
                                                   longer ? long_ref_auth : ref_auth, options.discretisation,

@@ -102,13 +102,16 @@ struct CommandGenOptions {
   /// mirroring the reference): a pair off the critical path cannot drift past its slot and plan to come back by N*.
   /// Open loop the annealer often ends best effort with it (the per-pair boxes are harder to meet); in closed loop it
   /// is what made flock2p phase without mismatch (day 333 vs never) and brought the 40 %-shortfall run from a 90-115
-  /// deg to a 16 deg final slot error in 420 days (docs/VALIDATION.md). Off by default.
+  /// deg to a 16 deg final slot error in 420 days (docs/VALIDATION.md). With fractional_duty: every pair arrives
+  /// at the earliest step the reference's row of the exact plan allows and then mirrors the reference
+  /// (command_gen/coupled_reachability.hpp, advance_arrivals), instead of spending its slack drifting first.
+  /// Off by default.
   bool per_pair_arrival = false;
   /// Fractional commands: the duty of a step may be any value in [0, 1] (the satellite flies high drag for that
   /// fraction of every orbit of the step, as the partial mode of station keeping does), so the common contribution
   /// W of the coupled bound is realised EXACTLY by one block per satellite with fractional ends
   /// (coupled_duty_schedule): N* is the coupled lower bound itself, every pair is inside arrival_margin * box there
-  /// and no annealing is needed (per_pair_arrival and the annealing settings are then unused). Station keeping uses
+  /// and no annealing is needed (the annealing settings are then unused). Station keeping uses
   /// the same realisation when station_keeping.fractional_duty is set. Binary whole-step commands cannot meet a box
   /// narrower than one step of authority (sin-105: 0.2 deg/day per day of high drag against a 0.05 deg/day box).
   bool fractional_duty = false;

@@ -12,6 +12,7 @@
 #include <random>
 #include <vector>
 
+#include "allocator/authority_profile.hpp"
 #include "allocator/flip_flop.hpp"
 #include "tests/allocator/planet_like_fleet.hpp"
 
@@ -263,6 +264,67 @@ TEST(CoupledReachability, DutyScheduleReachesEverySlotAtTheCoupledBound) {
     EXPECT_LE(std::abs(th - targets[i]), tol_theta) << i;
     EXPECT_LE(std::abs(v), tol_rate) << i;
   }
+}
+
+TEST(CoupledReachability, AdvancedArrivalsAreEachPairsOwnCoastThenBrakeTime) {
+  // A fleet that falls behind its reference (Planet's convention: the reference in the lowest orbit), each pair
+  // aimed at the slot it reaches with its own authority (drift, then brake: allocator::
+  // solve_coast_then_brake_to_slot, continuous time, an independent code path). At N* = the longest such manoeuvre
+  // the least reference contribution is W = 0; advance_arrivals must then bring every pair to its target at its
+  // OWN manoeuvre time (to the step), and the independent Eq. 6 pass below must see it stay there to N*.
+  const auto fleet = testing::deployed_fleet(12, 0.5, 5.0, 7);
+  const double r = fleet.reference_authority_rad_s2;
+  const std::size_t n_max = 400;
+  std::vector<std::vector<double>> a;
+  std::vector<PairState> x0;
+  std::vector<double> targets;
+  std::vector<double> own_s;
+  for (std::size_t i = 0; i < fleet.satellites.size(); ++i) {
+    const auto& s = fleet.satellites[i];
+    // Rates -0.1 .. -1.2 deg/day; the slot 10 + 10 i days of drift behind the angle where braking at once ends.
+    const double rate = -(0.1 + 0.1 * static_cast<double>(i)) * kDegPerDay;
+    const double rest = s.theta_rad - rate * rate / (2.0 * s.authority_rad_s2);
+    const double slot = rest + rate * (10.0 + 10.0 * static_cast<double>(i)) * kDay;
+    const allocator::AuthorityProfile prof(kDay, {s.authority_rad_s2}, "a");
+    const allocator::FlipFlopSolution own = allocator::solve_coast_then_brake_to_slot(s.theta_rad, rate, slot, prof);
+    ASSERT_EQ(own.status, allocator::FlipFlopStatus::kSolved) << i;
+    a.emplace_back(n_max, s.authority_rad_s2);
+    x0.push_back({s.theta_rad, rate});
+    targets.push_back(own.theta_target_rad);
+    own_s.push_back(own.total_s);
+  }
+  const double longest = *std::max_element(own_s.begin(), own_s.end());
+  const auto n_star = static_cast<std::size_t>(std::ceil(longest / kDay)) + 2;
+  ASSERT_LE(n_star, n_max);
+  const CoupledDynamics dyn(kDay, n_max, a, std::vector<double>(n_max, r));
+  auto u = coupled_duty_schedule(dyn, n_star, x0, targets, 0.0, 0.0, 0.0);
+  double ref_duty = 0.0;
+  for (double d : u[0]) ref_duty += d;
+  EXPECT_LT(ref_duty, 1e-9);  // the least reference contribution is none
+  const double tol_theta = 0.05 * kDeg;
+  const double tol_rate = 0.005 * kDegPerDay;
+  const std::vector<std::size_t> arrival = advance_arrivals(dyn, n_star, x0, targets, tol_theta, tol_rate, u);
+  ASSERT_EQ(arrival.size(), x0.size());
+  std::size_t earlier = 0;
+  for (std::size_t i = 0; i < x0.size(); ++i) {
+    // The continuous optimum lies in (n_i - 1, n_i] steps; fractional duties realise it to within a step.
+    EXPECT_NEAR(static_cast<double>(arrival[i]), own_s[i] / kDay, 1.5) << i;
+    earlier += arrival[i] + 20 < n_star ? 1 : 0;
+    double th = x0[i].theta_rad;
+    double v = x0[i].theta_dot_rad_s;
+    for (std::size_t k = 0; k < n_star; ++k) {
+      ASSERT_GE(u[1 + i][k], 0.0);
+      ASSERT_LE(u[1 + i][k], 1.0);
+      const double g = u[1 + i][k] * a[i][k] - u[0][k] * r;
+      th += v * kDay + 0.5 * g * kDay * kDay;
+      v += g * kDay;
+      if (k + 1 >= arrival[i]) {
+        ASSERT_LE(std::abs(th - targets[i]), 1e-6 * tol_theta) << i << " step " << k + 1;
+        ASSERT_LE(std::abs(v), 1e-6 * tol_rate) << i << " step " << k + 1;
+      }
+    }
+  }
+  EXPECT_GE(earlier, x0.size() / 2);  // most pairs no longer wait for the slowest
 }
 
 }  // namespace

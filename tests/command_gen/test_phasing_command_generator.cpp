@@ -332,6 +332,52 @@ TEST(PhasingCommandGenerator, HeldReferenceStaysInLowDragAndEveryPairStillArrive
   check_plan(sc, held, horizon);
 }
 
+TEST(PhasingCommandGenerator, FractionalPerPairArrivalBringsPairsOffTheCriticalPathInEarly) {
+  // The fleet of the held-reference test, planned with fractional duties once with one fleet arrival and once with
+  // per-pair arrival: the fleet arrival step is the same, every pair is inside its box from its own phasing time to
+  // the horizon (independent Eq. 6 integration, check_plan), no pair arrives later, and pairs that drifted to the
+  // fleet's arrival step arrive early (the step-exact property is CoupledReachability.
+  // AdvancedArrivalsAreEachPairsOwnCoastThenBrakeTime).
+  const auto fleet = testing::deployed_fleet(12, 0.5, 5.0, 4);
+  allocator::AllocationProblem ap;
+  ap.reference = {"ref", fleet.reference_authority_rad_s2, {}};
+  for (std::size_t i = 0; i < fleet.satellites.size(); ++i) {
+    const auto& s = fleet.satellites[i];
+    ap.satellites.push_back({s.id, s.theta_rad, -(0.05 + 0.1 * static_cast<double>(i)) * kDegPerDay,
+                             s.authority_rad_s2, {}});
+  }
+  ap.slots_rad = allocator::equally_spaced_slots(13);
+  allocator::AllocationOptions ao;
+  ao.reference_time_weight = 100.0;
+  std::mt19937_64 rng(1);
+  const allocator::AllocationResult ar = allocator::allocate(ap, ao, rng);
+  ASSERT_EQ(ar.status, allocator::AllocationStatus::kAssigned);
+  Scenario sc;
+  sc.problem.reference = {"ref", {fleet.reference_authority_rad_s2}, {}};
+  for (std::size_t i = 0; i < ap.satellites.size(); ++i) {
+    const auto& s = ap.satellites[i];
+    sc.problem.satellites.push_back(
+        {s.id, s.theta_rad, s.theta_dot_rad_s, ar.assignments[i].target_theta_rad, {s.theta_ddot_rad_s2}, {}, {}});
+  }
+  const std::size_t horizon = 700;
+  CommandGenOptions o = fractional_options(horizon);
+  const PhasingPlan fleet_arrival = generate_phasing_plan(sc.problem, o, rng);
+  o.per_pair_arrival = true;
+  const PhasingPlan per_pair = generate_phasing_plan(sc.problem, o, rng);
+  ASSERT_EQ(fleet_arrival.status, PlanStatus::kConverged);
+  ASSERT_EQ(per_pair.status, PlanStatus::kConverged);
+  EXPECT_EQ(per_pair.phasing_steps, fleet_arrival.phasing_steps);
+  std::size_t earlier = 0;
+  for (std::size_t i = 0; i < per_pair.satellites.size(); ++i) {
+    EXPECT_LE(per_pair.satellites[i].phasing_time_s, fleet_arrival.satellites[i].phasing_time_s + kDay) << i;
+    earlier += per_pair.satellites[i].phasing_time_s + 20.0 * kDay < fleet_arrival.satellites[i].phasing_time_s;
+  }
+  EXPECT_GE(earlier, 2U);  // measured: 3 of 11 (by 42, 86, 47 days); the others arrive before N* either way
+  RecordProperty("pairs_20_days_earlier", std::to_string(earlier));
+  sc.allocator_max_s = per_pair.lower_bound_s;  // check_plan compares the bound with itself here
+  check_plan(sc, per_pair, horizon);
+}
+
 TEST(PhasingCommandGenerator, BenchmarkScenarioFitsA200DayHorizon) {
   // The benchmark case: 88 satellites, 200 days at 1-day steps, line scanner 1 deg behind, authority x 1.5
   // (rho ~ 9e-14 kg/m^3 at 505 km).
