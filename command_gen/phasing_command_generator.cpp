@@ -75,6 +75,54 @@ std::vector<std::vector<double>> drift_rows(const PhasingProblem& problem, std::
   return out;
 }
 
+// joint_turns: the allocator picks each pair's 2 pi multiple of its slot from two-satellite costs; a pair whose
+// target lies about a full turn behind the angle where braking at once would leave it (a drift-then-brake target
+// whose slot sits just ahead of that rest angle) is moved one turn ahead when that lowers the coupled bound of the
+// fleet (it then needs a little of the reference's high drag instead of a drift of 2 pi / |theta_dot|). The rest
+// angle uses the first step's authority, so the window is a quarter turn either side; the bound decides. Returns the
+// number of targets moved.
+std::size_t choose_turns(const CoupledDynamics& dyn, const std::vector<PairState>& x0, std::vector<double>& targets) {
+  constexpr double kTwoPi = 2.0 * 3.14159265358979323846;
+  const std::size_t n_max = dyn.steps();
+  std::size_t best = coupled_lower_bound_steps(dyn, x0, targets, 1, n_max);
+  std::vector<std::size_t> candidates;
+  for (std::size_t i = 0; i < x0.size(); ++i) {
+    const double a0 = dyn.satellite_authority(i, 0);
+    if (!(x0[i].theta_dot_rad_s < 0.0) || !(a0 > 0.0)) continue;
+    const double rest = x0[i].theta_rad - x0[i].theta_dot_rad_s * x0[i].theta_dot_rad_s / (2.0 * a0);
+    if (std::abs(rest - targets[i] - kTwoPi) <= 0.25 * kTwoPi) candidates.push_back(i);
+  }
+  // A strictly lower bound for the trial, or none.
+  auto improves = [&](const std::vector<double>& trial) {
+    const std::size_t limit = std::min(best, n_max + 1) - 1;
+    const std::size_t b = coupled_lower_bound_steps(dyn, x0, trial, 1, limit);
+    if (b > limit) return false;
+    best = b;
+    return true;
+  };
+  // All candidates at once first: the bound is a maximum over the pairs, so moving one of several pairs that set it
+  // changes nothing; then one by one for what is left.
+  std::vector<bool> moved(x0.size(), false);
+  if (candidates.size() > 1) {
+    std::vector<double> trial = targets;
+    for (std::size_t i : candidates) trial[i] += kTwoPi;
+    if (improves(trial)) {
+      targets = std::move(trial);
+      for (std::size_t i : candidates) moved[i] = true;
+    }
+  }
+  for (std::size_t i : candidates) {
+    if (moved[i]) continue;
+    std::vector<double> trial = targets;
+    trial[i] += kTwoPi;
+    if (improves(trial)) {
+      targets = std::move(trial);
+      moved[i] = true;
+    }
+  }
+  return static_cast<std::size_t>(std::count(moved.begin(), moved.end(), true));
+}
+
 allocator::AuthorityProfile profile_of(const std::vector<double>& per_step, double step_s) {
   return allocator::AuthorityProfile(step_s, per_step, "theta_ddot_rad_s2");
 }
@@ -226,6 +274,18 @@ PhasingPlan generate_phasing_plan(const PhasingProblem& problem, const CommandGe
   const std::vector<double> ref_auth = expand_authority(problem.reference.theta_ddot_rad_s2, horizon, "reference");
   const std::vector<std::vector<double>> drift = drift_rows(problem, horizon);
   const CoupledDynamics dyn(dt, horizon, sat_auth, ref_auth, options.discretisation, drift);
+  if (options.fractional_duty && options.joint_turns && n > 0) {
+    // Searched over the longer window of fractional_horizon_factor x the horizon (authorities and drift held), so
+    // that bounds beyond the horizon still compare.
+    const auto steps = static_cast<std::size_t>(
+        std::ceil(options.fractional_horizon_factor * static_cast<double>(horizon)));
+    std::vector<std::vector<double>> long_auth(n);
+    for (std::size_t i = 0; i < n; ++i) long_auth[i] = hold_last(sat_auth[i], steps);
+    std::vector<std::vector<double>> long_drift;
+    for (const auto& d : drift) long_drift.push_back(hold_last(d, steps));
+    const CoupledDynamics search(dt, steps, long_auth, hold_last(ref_auth, steps), options.discretisation, long_drift);
+    choose_turns(search, x0, targets);
+  }
 
   PhasingPlan plan;
   plan.seed = rng();

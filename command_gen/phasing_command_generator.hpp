@@ -122,6 +122,11 @@ struct CommandGenOptions {
   /// box, so the daily replan never settles; a floor on the arrival horizon makes the final approach a receding-horizon
   /// correction with small duties (measured: sin-105 stuck at "2 days to go" for 40 days without it).
   std::size_t fractional_min_arrival_steps = 10;
+  /// fractional_duty: move a pair's target one turn ahead (slot + 2 pi (k + 1)) when it lies about a full turn behind
+  /// the angle where braking at once would leave the pair and the move lowers the coupled bound (the allocator picks
+  /// each pair's turn from two-satellite costs; flock3p day 130: 15 such pairs set the fleet's arrival at 471 days,
+  /// 359 with them moved, against a flip-flop bound of 348; docs/VALIDATION.md). Off by default.
+  bool joint_turns = false;
   /// fractional_duty: when the coupled bound lies beyond the horizon, it is searched up to this factor x horizon
   /// (authorities held at their last value) and the plan is the time-optimal one cut at the horizon (status
   /// kHorizonTooShort, phasing_steps = the bound, beyond the horizon). 1 = clamp N* to the horizon (best effort).

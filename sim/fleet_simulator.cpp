@@ -212,6 +212,7 @@ SimulationResult run_phasing_simulation(const Scenario& scenario, std::shared_pt
   copt.allocation.reference_time_weight = scenario.reference_time_weight;
   copt.model_low_drag_differential = scenario.low_drag_differential;
   copt.keep_target_turn = scenario.keep_target_turn;
+  copt.commands.joint_turns = scenario.joint_turns;
   copt.commands.station_keeping.box_half_width_rad = 0.5 * scenario.slot_tolerance_deg * kDegToRad;
   copt.commands.station_keeping.box_rate_rad_s =
       0.5 * scenario.rate_tolerance_deg_per_day * kDegToRad / kSecondsPerDay;

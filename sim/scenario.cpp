@@ -234,6 +234,7 @@ Scenario parse_scenario(std::string_view json_text, std::string_view source) {
     s.reference_time_weight = r.number("reference_time_weight", s.reference_time_weight, 0.0, 1e6);
     s.low_drag_differential = r.boolean("low_drag_differential", s.low_drag_differential);
     s.keep_target_turn = r.boolean("keep_target_turn", s.keep_target_turn);
+    s.joint_turns = r.boolean("joint_turns", s.joint_turns);
     if (const json* so = r.object("slots")) {
       ObjectReader sr(*so, "controller.slots", source);
       const std::string kind = sr.string("kind", "equal", {"equal", "equal_with_pair", "fixed", "custom"});

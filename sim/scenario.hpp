@@ -106,6 +106,7 @@ struct Scenario {
   double reference_time_weight = 0.0;           //!< allocator::AllocationOptions::reference_time_weight
   bool low_drag_differential = false;           //!< PhasingControllerOptions::model_low_drag_differential
   bool keep_target_turn = false;                //!< PhasingControllerOptions::keep_target_turn
+  bool joint_turns = false;                     //!< command_gen::CommandGenOptions::joint_turns
 
   void validate() const;
 };

@@ -42,6 +42,7 @@ void DaemonPhasingController::configure(const std::vector<sim::PhasingSatelliteC
       {"reference_time_weight", o.allocation.reference_time_weight},
       {"low_drag_differential", o.model_low_drag_differential},
       {"keep_target_turn", o.keep_target_turn},
+      {"joint_turns", o.commands.joint_turns},
       {"reallocation_min_gain_fraction", o.allocation.hysteresis.min_relative_improvement},
       {"reallocation_min_gain_days", o.allocation.hysteresis.min_absolute_improvement_s / kDay},
       {"station_keeping_duty", o.commands.station_keeping.duty_cycle},

@@ -119,6 +119,7 @@ CycleOutcome PhasingCycleRunner::run(const FleetCycleRequest& request, JobContro
   opt.model_low_drag_differential =
       bool_setting(request.settings, "low_drag_differential", opt.model_low_drag_differential);
   opt.keep_target_turn = bool_setting(request.settings, "keep_target_turn", opt.keep_target_turn);
+  opt.commands.joint_turns = bool_setting(request.settings, "joint_turns", opt.commands.joint_turns);
   opt.commands.per_pair_arrival = bool_setting(request.settings, "per_pair_arrival", opt.commands.per_pair_arrival);
   opt.commands.fractional_duty = bool_setting(request.settings, "fractional_duty", opt.commands.fractional_duty);
   opt.commands.station_keeping.fractional_duty = opt.commands.fractional_duty;

@@ -378,6 +378,50 @@ TEST(PhasingCommandGenerator, FractionalPerPairArrivalBringsPairsOffTheCriticalP
   check_plan(sc, per_pair, horizon);
 }
 
+TEST(PhasingCommandGenerator, JointTurnsMoveATargetAFullTurnBehindOneTurnAhead) {
+  // Twelve pairs falling behind their reference (-0.1 .. -1.2 deg/day). Each is aimed 2 deg AHEAD of the angle where
+  // braking at once would leave it, but a full turn back - the drift-then-brake choice of the allocator when the
+  // slot sits just ahead of that rest angle (flock3p day 130, docs/VALIDATION.md). Reaching those targets takes
+  // drifts of 2 pi / |theta_dot| or the reference's help for every pair; one turn ahead each pair needs only a short
+  // flip-flop. joint_turns must move the targets by exactly one turn, lower the coupled bound, and the plan must
+  // reach the moved targets (independent Eq. 6 integration, check_plan).
+  const auto fleet = testing::deployed_fleet(13, 0.5, 5.0, 9);
+  Scenario sc;
+  sc.problem.reference = {"ref", {fleet.reference_authority_rad_s2}, {}};
+  for (std::size_t i = 0; i < fleet.satellites.size(); ++i) {
+    const auto& s = fleet.satellites[i];
+    const double rate = -(0.1 + 0.1 * static_cast<double>(i)) * kDegPerDay;
+    const double rest = s.theta_rad - rate * rate / (2.0 * s.authority_rad_s2);
+    sc.problem.satellites.push_back(
+        {s.id, s.theta_rad, rate, rest + 2.0 * kDeg - 2.0 * M_PI, {s.authority_rad_s2}, {}, {}});
+  }
+  const std::size_t horizon = 400;
+  CommandGenOptions o = fractional_options(horizon);
+  std::mt19937_64 rng(3);
+  const PhasingPlan as_given = generate_phasing_plan(sc.problem, o, rng);
+  o.joint_turns = true;
+  const PhasingPlan joint = generate_phasing_plan(sc.problem, o, rng);
+  ASSERT_EQ(joint.status, PlanStatus::kConverged);
+  std::size_t moved = 0;
+  for (std::size_t i = 0; i < joint.satellites.size(); ++i) {
+    const double turns = (joint.satellites[i].target_theta_rad - sc.problem.satellites[i].target_theta_rad) / (2.0 * M_PI);
+    EXPECT_NEAR(turns, std::round(turns), 1e-12) << i;
+    EXPECT_TRUE(std::round(turns) == 0.0 || std::round(turns) == 1.0) << i;
+    moved += std::round(turns) == 1.0 ? 1 : 0;
+  }
+  EXPECT_GE(moved, 1U);
+  EXPECT_LT(joint.coupled_lower_bound_s, 0.8 * as_given.coupled_lower_bound_s);
+  RecordProperty("moved", std::to_string(moved));
+  RecordProperty("bound_days_as_given", std::to_string(as_given.coupled_lower_bound_s / kDay));
+  RecordProperty("bound_days_joint", std::to_string(joint.coupled_lower_bound_s / kDay));
+  Scenario moved_sc = sc;
+  for (std::size_t i = 0; i < joint.satellites.size(); ++i) {
+    moved_sc.problem.satellites[i].target_theta_rad = joint.satellites[i].target_theta_rad;
+  }
+  moved_sc.allocator_max_s = joint.lower_bound_s;  // check_plan compares the bound with itself here
+  check_plan(moved_sc, joint, horizon);
+}
+
 TEST(PhasingCommandGenerator, BenchmarkScenarioFitsA200DayHorizon) {
   // The benchmark case: 88 satellites, 200 days at 1-day steps, line scanner 1 deg behind, authority x 1.5
   // (rho ~ 9e-14 kg/m^3 at 505 km).
