@@ -11,6 +11,7 @@
 
 #include "allocator/authority_profile.hpp"
 #include "allocator/flip_flop.hpp"
+#include "astro/core/constants.hpp"
 #include "astro/core/errors.hpp"
 #include "command_gen/command_annealer.hpp"
 #include "command_gen/coupled_reachability.hpp"
@@ -82,7 +83,7 @@ std::vector<std::vector<double>> drift_rows(const PhasingProblem& problem, std::
 // angle uses the first step's authority, so the window is a quarter turn either side; the bound decides. Returns the
 // number of targets moved.
 std::size_t choose_turns(const CoupledDynamics& dyn, const std::vector<PairState>& x0, std::vector<double>& targets) {
-  constexpr double kTwoPi = 2.0 * 3.14159265358979323846;
+  using astro::constants::kTwoPi;
   const std::size_t n_max = dyn.steps();
   std::size_t best = coupled_lower_bound_steps(dyn, x0, targets, 1, n_max);
   std::vector<std::size_t> candidates;
