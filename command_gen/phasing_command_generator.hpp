@@ -125,7 +125,9 @@ struct CommandGenOptions {
   /// fractional_duty: move a pair's target one turn ahead (slot + 2 pi (k + 1)) when it lies about a full turn behind
   /// the angle where braking at once would leave the pair and the move lowers the coupled bound (the allocator picks
   /// each pair's turn from two-satellite costs; flock3p day 130: 15 such pairs set the fleet's arrival at 471 days,
-  /// 359 with them moved, against a flip-flop bound of 348; docs/VALIDATION.md). Off by default.
+  /// 359 with them moved, against a flip-flop bound of 348; docs/VALIDATION.md). In flock3p's closed loop it made
+  /// most plans converge (218 of 299 days, 758 of 759 with the BC estimation off) but did not phase the fleet: the
+  /// slowest satellites' drift-then-brake plans are re-timed every day. Off by default.
   bool joint_turns = false;
   /// fractional_duty: when the coupled bound lies beyond the horizon, it is searched up to this factor x horizon
   /// (authorities held at their last value) and the plan is the time-optimal one cut at the horizon (status
