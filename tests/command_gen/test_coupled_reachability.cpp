@@ -235,6 +235,23 @@ TEST(CoupledReachability, DutyWindowRealisesEveryPointOfTheRelaxedSetExactly) {
   }
 }
 
+// Independent step-by-step pass through Eq. 6 (zero-order hold) of one pair under fractional rows, written here:
+// states at steps 0..n (traj), every duty checked to lie in [0, 1].
+void integrate_pair(const PairState& x0, const std::vector<double>& sat_row, const std::vector<double>& ref_row,
+                    const std::vector<double>& a, double r, std::size_t n, std::vector<PairState>& traj) {
+  traj.assign(1, x0);
+  double th = x0.theta_rad;
+  double v = x0.theta_dot_rad_s;
+  for (std::size_t k = 0; k < n; ++k) {
+    ASSERT_GE(sat_row[k], 0.0);
+    ASSERT_LE(sat_row[k], 1.0);
+    const double g = sat_row[k] * a[k] - ref_row[k] * r;
+    th += v * kDay + 0.5 * g * kDay * kDay;
+    v += g * kDay;
+    traj.push_back({th, v});
+  }
+}
+
 TEST(CoupledReachability, DutyScheduleReachesEverySlotAtTheCoupledBound) {
   // A Flock 2p-like fleet at the coupled bound N_c: the fractional schedule puts every pair on its target with zero
   // rate at N_c, checked by an independent step-by-step pass through Eq. 6 (zero-order hold) written here.
@@ -252,17 +269,10 @@ TEST(CoupledReachability, DutyScheduleReachesEverySlotAtTheCoupledBound) {
   const auto u = coupled_duty_schedule(dyn, n_c, x0, targets, tol_theta, tol_rate);
   ASSERT_EQ(u.size(), x0.size() + 1);
   for (std::size_t i = 0; i < x0.size(); ++i) {
-    double th = x0[i].theta_rad;
-    double v = x0[i].theta_dot_rad_s;
-    for (std::size_t k = 0; k < n_c; ++k) {
-      ASSERT_GE(u[1 + i][k], 0.0);
-      ASSERT_LE(u[1 + i][k], 1.0);
-      const double g = u[1 + i][k] * a[i][k] - u[0][k] * r;
-      th += v * kDay + 0.5 * g * kDay * kDay;
-      v += g * kDay;
-    }
-    EXPECT_LE(std::abs(th - targets[i]), tol_theta) << i;
-    EXPECT_LE(std::abs(v), tol_rate) << i;
+    std::vector<PairState> traj;
+    ASSERT_NO_FATAL_FAILURE(integrate_pair(x0[i], u[1 + i], u[0], a[i], r, n_c, traj));
+    EXPECT_LE(std::abs(traj[n_c].theta_rad - targets[i]), tol_theta) << i;
+    EXPECT_LE(std::abs(traj[n_c].theta_dot_rad_s), tol_rate) << i;
   }
 }
 
@@ -310,18 +320,11 @@ TEST(CoupledReachability, AdvancedArrivalsAreEachPairsOwnCoastThenBrakeTime) {
     // The continuous optimum lies in (n_i - 1, n_i] steps; fractional duties realise it to within a step.
     EXPECT_NEAR(static_cast<double>(arrival[i]), own_s[i] / kDay, 1.5) << i;
     earlier += arrival[i] + 20 < n_star ? 1 : 0;
-    double th = x0[i].theta_rad;
-    double v = x0[i].theta_dot_rad_s;
-    for (std::size_t k = 0; k < n_star; ++k) {
-      ASSERT_GE(u[1 + i][k], 0.0);
-      ASSERT_LE(u[1 + i][k], 1.0);
-      const double g = u[1 + i][k] * a[i][k] - u[0][k] * r;
-      th += v * kDay + 0.5 * g * kDay * kDay;
-      v += g * kDay;
-      if (k + 1 >= arrival[i]) {
-        ASSERT_LE(std::abs(th - targets[i]), 1e-6 * tol_theta) << i << " step " << k + 1;
-        ASSERT_LE(std::abs(v), 1e-6 * tol_rate) << i << " step " << k + 1;
-      }
+    std::vector<PairState> traj;
+    ASSERT_NO_FATAL_FAILURE(integrate_pair(x0[i], u[1 + i], u[0], a[i], r, n_star, traj));
+    for (std::size_t k = std::max<std::size_t>(arrival[i], 1); k <= n_star; ++k) {
+      ASSERT_LE(std::abs(traj[k].theta_rad - targets[i]), 1e-6 * tol_theta) << i << " step " << k;
+      ASSERT_LE(std::abs(traj[k].theta_dot_rad_s), 1e-6 * tol_rate) << i << " step " << k;
     }
   }
   EXPECT_GE(earlier, x0.size() / 2);  // most pairs no longer wait for the slowest

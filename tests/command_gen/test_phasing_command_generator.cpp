@@ -287,12 +287,10 @@ TEST(PhasingCommandGenerator, FractionalPlanBeyondTheHorizonIsTheTimeOptimalPlan
   EXPECT_EQ(too_far.coupled_lower_bound_s, std::numeric_limits<double>::infinity());
 }
 
-// hold_reference (the controller sets it while part of the fleet is not under control): a fleet that falls behind
-// its reference, assigned with the reference's time costed (allocator reference_time_weight), so every pair can
-// drift and brake by itself. The fractional plan then never fires the reference, and every pair is still inside its
-// box from its phasing time on by the independent Eq. 6 integration of check_plan; without it the time-optimal
-// plan does fire the reference (it is faster), which is what the satellites that are not under control pay for.
-TEST(PhasingCommandGenerator, HeldReferenceStaysInLowDragAndEveryPairStillArrives) {
+// A 12-satellite fleet that falls behind its reference (-0.05 .. -1.15 deg/day), assigned to 13 equal slots with
+// the reference's time costed (allocator reference_time_weight 100), so every pair can drift and brake by itself.
+// rng is the caller's: the allocation draws from it first.
+void held_reference_fleet(std::mt19937_64& rng, Scenario& sc) {
   const auto fleet = testing::deployed_fleet(12, 0.5, 5.0, 4);
   allocator::AllocationProblem ap;
   ap.reference = {"ref", fleet.reference_authority_rad_s2, {}};
@@ -304,16 +302,25 @@ TEST(PhasingCommandGenerator, HeldReferenceStaysInLowDragAndEveryPairStillArrive
   ap.slots_rad = allocator::equally_spaced_slots(13);
   allocator::AllocationOptions ao;
   ao.reference_time_weight = 100.0;
-  std::mt19937_64 rng(1);
   const allocator::AllocationResult ar = allocator::allocate(ap, ao, rng);
   ASSERT_EQ(ar.status, allocator::AllocationStatus::kAssigned);
-  Scenario sc;
   sc.problem.reference = {"ref", {fleet.reference_authority_rad_s2}, {}};
   for (std::size_t i = 0; i < ap.satellites.size(); ++i) {
     const auto& s = ap.satellites[i];
     sc.problem.satellites.push_back(
         {s.id, s.theta_rad, s.theta_dot_rad_s, ar.assignments[i].target_theta_rad, {s.theta_ddot_rad_s2}, {}, {}});
   }
+}
+
+// hold_reference (the controller sets it while part of the fleet is not under control): a fleet that falls behind
+// its reference, assigned with the reference's time costed (allocator reference_time_weight), so every pair can
+// drift and brake by itself. The fractional plan then never fires the reference, and every pair is still inside its
+// box from its phasing time on by the independent Eq. 6 integration of check_plan; without it the time-optimal
+// plan does fire the reference (it is faster), which is what the satellites that are not under control pay for.
+TEST(PhasingCommandGenerator, HeldReferenceStaysInLowDragAndEveryPairStillArrives) {
+  std::mt19937_64 rng(1);
+  Scenario sc;
+  ASSERT_NO_FATAL_FAILURE(held_reference_fleet(rng, sc));
   const std::size_t horizon = 700;
   CommandGenOptions o = fractional_options(horizon);
   const PhasingPlan free = generate_phasing_plan(sc.problem, o, rng);
@@ -338,27 +345,9 @@ TEST(PhasingCommandGenerator, FractionalPerPairArrivalBringsPairsOffTheCriticalP
   // the horizon (independent Eq. 6 integration, check_plan), no pair arrives later, and pairs that drifted to the
   // fleet's arrival step arrive early (the step-exact property is CoupledReachability.
   // AdvancedArrivalsAreEachPairsOwnCoastThenBrakeTime).
-  const auto fleet = testing::deployed_fleet(12, 0.5, 5.0, 4);
-  allocator::AllocationProblem ap;
-  ap.reference = {"ref", fleet.reference_authority_rad_s2, {}};
-  for (std::size_t i = 0; i < fleet.satellites.size(); ++i) {
-    const auto& s = fleet.satellites[i];
-    ap.satellites.push_back({s.id, s.theta_rad, -(0.05 + 0.1 * static_cast<double>(i)) * kDegPerDay,
-                             s.authority_rad_s2, {}});
-  }
-  ap.slots_rad = allocator::equally_spaced_slots(13);
-  allocator::AllocationOptions ao;
-  ao.reference_time_weight = 100.0;
   std::mt19937_64 rng(1);
-  const allocator::AllocationResult ar = allocator::allocate(ap, ao, rng);
-  ASSERT_EQ(ar.status, allocator::AllocationStatus::kAssigned);
   Scenario sc;
-  sc.problem.reference = {"ref", {fleet.reference_authority_rad_s2}, {}};
-  for (std::size_t i = 0; i < ap.satellites.size(); ++i) {
-    const auto& s = ap.satellites[i];
-    sc.problem.satellites.push_back(
-        {s.id, s.theta_rad, s.theta_dot_rad_s, ar.assignments[i].target_theta_rad, {s.theta_ddot_rad_s2}, {}, {}});
-  }
+  ASSERT_NO_FATAL_FAILURE(held_reference_fleet(rng, sc));
   const std::size_t horizon = 700;
   CommandGenOptions o = fractional_options(horizon);
   const PhasingPlan fleet_arrival = generate_phasing_plan(sc.problem, o, rng);
