@@ -7,7 +7,7 @@ set(DRAGFLEET_COMMAND_GEN_PHASING_SOURCES
   command_annealer.cpp
   high_drag_windows.cpp
   station_keeping.cpp
-  command_annealer.cpp
+  switching_feedback.cpp
   phasing_command_generator.cpp
 )
 set(DRAGFLEET_COMMAND_GEN_LQR_SOURCES

@@ -15,6 +15,7 @@
 #include "astro/core/errors.hpp"
 #include "command_gen/command_annealer.hpp"
 #include "command_gen/coupled_reachability.hpp"
+#include "command_gen/switching_feedback.hpp"
 
 namespace dragfleet::command_gen {
 
@@ -204,6 +205,85 @@ std::size_t arrival_step(const std::vector<PairState>& traj, double target, cons
   return arrival;
 }
 
+
+// The per-satellite part of a plan from its commands (plan.commands, horizon steps per row): windows, predicted
+// trajectories (an independent pass through Eq. 6), targets, arrival and decay; returns whether every pair is
+// inside its box from some step to the horizon.
+bool fill_satellite_plans(const PhasingProblem& problem, const CommandGenOptions& options, const CoupledDynamics& dyn,
+                          const std::vector<PairState>& x0, const std::vector<double>& targets,
+                          const std::vector<allocator::FlipFlopSolution>& ff, PhasingPlan& plan) {
+  const std::size_t horizon = dyn.steps();
+  const double dt = dyn.step_s();
+  const FleetTrajectory traj = dyn.propagate(x0, plan.commands);
+  plan.reference.id = problem.reference.id;
+  plan.reference.windows = high_drag_windows(plan.commands.reference, dt);
+  plan.reference.theta_rad.assign(horizon + 1, 0.0);
+  plan.reference.theta_dot_rad_s.assign(horizon + 1, 0.0);
+  plan.reference.reached = true;
+  plan.reference.decay = decay_cost(plan.commands.reference, dt, problem.reference.decay);
+  bool all_reached = true;
+  for (std::size_t i = 0; i < problem.satellites.size(); ++i) {
+    SatellitePlan sp;
+    sp.id = problem.satellites[i].id;
+    sp.windows = high_drag_windows(plan.commands.satellites[i], dt);
+    sp.theta_rad.reserve(horizon + 1);
+    sp.theta_dot_rad_s.reserve(horizon + 1);
+    for (const PairState& st : traj.pairs[i]) {
+      sp.theta_rad.push_back(st.theta_rad);
+      sp.theta_dot_rad_s.push_back(st.theta_dot_rad_s);
+    }
+    sp.target_theta_rad = targets[i];
+    sp.flip_flop_time_s = ff[i].total_s;
+    const std::size_t arrival = arrival_step(traj.pairs[i], targets[i], options.station_keeping);
+    sp.reached = arrival <= horizon;
+    sp.phasing_time_s = sp.reached ? static_cast<double>(arrival) * dt : kInf;
+    all_reached = all_reached && sp.reached;
+    sp.decay = decay_cost(plan.commands.satellites[i], dt, problem.satellites[i].decay);
+    plan.fleet_phasing_time_s = std::max(plan.fleet_phasing_time_s, sp.phasing_time_s);
+    plan.satellites.push_back(std::move(sp));
+  }
+  return all_reached;
+}
+
+// switching_feedback: every pair steered by the decoupled law against a reference at the base duty
+// (command_gen/switching_feedback.hpp). The flip-flop bound is each pair's two-satellite optimum with the law's two
+// accelerations (forward a_i - d0 r, backward d0 r): the same costs the controller gives the allocator.
+PhasingPlan switching_feedback_plan(const PhasingProblem& problem, const CommandGenOptions& options,
+                                    const CoupledDynamics& dyn, const std::vector<PairState>& x0,
+                                    const std::vector<double>& targets, std::mt19937_64& rng) {
+  const std::size_t n = problem.satellites.size();
+  const std::size_t horizon = dyn.steps();
+  const double dt = dyn.step_s();
+  const double d0 = options.feedback.reference_duty;
+  PhasingPlan plan;
+  plan.seed = rng();  // drawn as in the coupled plan, so that the caller's generator advances the same way
+  std::vector<double> backward(horizon);
+  for (std::size_t k = 0; k < horizon; ++k) backward[k] = d0 * dyn.reference_authority(k);
+  std::vector<allocator::FlipFlopSolution> ff(n);
+  bool unreachable = false;
+  for (std::size_t i = 0; i < n; ++i) {
+    std::vector<double> forward(horizon);
+    for (std::size_t k = 0; k < horizon; ++k) {
+      forward[k] = std::max(0.0, dyn.satellite_authority(i, k) - backward[k]);
+    }
+    ff[i] = allocator::solve_flip_flop_line_search({x0[i].theta_rad, x0[i].theta_dot_rad_s, targets[i], 0.0},
+                                                   profile_of(forward, dt), profile_of(backward, dt));
+    if (ff[i].status == allocator::FlipFlopStatus::kUnreachable) {
+      unreachable = true;
+    } else {
+      plan.lower_bound_s = std::max(plan.lower_bound_s, ff[i].total_s);
+    }
+  }
+  plan.coupled_lower_bound_s = plan.lower_bound_s;  // the pairs do not share commands
+  plan.commands = feedback_schedule(dyn, x0, targets, options.feedback);
+  const bool all_reached = fill_satellite_plans(problem, options, dyn, x0, targets, ff, plan);
+  plan.phasing_steps = static_cast<std::size_t>(std::lround(plan.fleet_phasing_time_s / dt));
+  if (!std::isfinite(plan.fleet_phasing_time_s)) plan.phasing_steps = horizon + 1;
+  plan.status = unreachable   ? PlanStatus::kUnreachable
+                : all_reached ? PlanStatus::kConverged
+                              : PlanStatus::kHorizonTooShort;
+  return plan;
+}
 }  // namespace
 
 void validate(const PhasingProblem& problem, const CommandGenOptions& o) {
@@ -229,6 +309,7 @@ void validate(const PhasingProblem& problem, const CommandGenOptions& o) {
     throw InvalidArgument("fractional_horizon_factor = " + std::to_string(o.fractional_horizon_factor) +
                           " must be in [1, 100]");
   }
+  if (o.switching_feedback) validate(o.feedback);
   if (problem.reference.id.empty()) {
     throw InvalidArgument("reference.id is empty");
   }
@@ -275,6 +356,7 @@ PhasingPlan generate_phasing_plan(const PhasingProblem& problem, const CommandGe
   const std::vector<double> ref_auth = expand_authority(problem.reference.theta_ddot_rad_s2, horizon, "reference");
   const std::vector<std::vector<double>> drift = drift_rows(problem, horizon);
   const CoupledDynamics dyn(dt, horizon, sat_auth, ref_auth, options.discretisation, drift);
+  if (options.switching_feedback) return switching_feedback_plan(problem, options, dyn, x0, targets, rng);
   if (options.fractional_duty && options.joint_turns && n > 0) {
     // Searched over the longer window of fractional_horizon_factor x the horizon (authorities and drift held), so
     // that bounds beyond the horizon still compare.
@@ -526,36 +608,7 @@ PhasingPlan generate_phasing_plan(const PhasingProblem& problem, const CommandGe
       }
     }
   }
-  // Predicted trajectories of the whole plan (an independent pass through Eq. 6).
-  const FleetTrajectory traj = dyn.propagate(x0, plan.commands);
-
-  plan.reference.id = problem.reference.id;
-  plan.reference.windows = high_drag_windows(plan.commands.reference, dt);
-  plan.reference.theta_rad.assign(horizon + 1, 0.0);
-  plan.reference.theta_dot_rad_s.assign(horizon + 1, 0.0);
-  plan.reference.reached = true;
-  plan.reference.decay = decay_cost(plan.commands.reference, dt, problem.reference.decay);
-  bool all_reached = true;
-  for (std::size_t i = 0; i < n; ++i) {
-    SatellitePlan sp;
-    sp.id = problem.satellites[i].id;
-    sp.windows = high_drag_windows(plan.commands.satellites[i], dt);
-    sp.theta_rad.reserve(horizon + 1);
-    sp.theta_dot_rad_s.reserve(horizon + 1);
-    for (const PairState& st : traj.pairs[i]) {
-      sp.theta_rad.push_back(st.theta_rad);
-      sp.theta_dot_rad_s.push_back(st.theta_dot_rad_s);
-    }
-    sp.target_theta_rad = targets[i];
-    sp.flip_flop_time_s = ff[i].total_s;
-    const std::size_t arrival = arrival_step(traj.pairs[i], targets[i], options.station_keeping);
-    sp.reached = arrival <= horizon;
-    sp.phasing_time_s = sp.reached ? static_cast<double>(arrival) * dt : kInf;
-    all_reached = all_reached && sp.reached;
-    sp.decay = decay_cost(plan.commands.satellites[i], dt, problem.satellites[i].decay);
-    plan.fleet_phasing_time_s = std::max(plan.fleet_phasing_time_s, sp.phasing_time_s);
-    plan.satellites.push_back(std::move(sp));
-  }
+  const bool all_reached = fill_satellite_plans(problem, options, dyn, x0, targets, ff, plan);
   if (unreachable) {
     plan.status = PlanStatus::kUnreachable;
   } else if (n_lb > horizon || n_c > horizon) {

@@ -44,6 +44,7 @@
 #include "command_gen/coupled_dynamics.hpp"
 #include "command_gen/high_drag_windows.hpp"
 #include "command_gen/station_keeping.hpp"
+#include "command_gen/switching_feedback.hpp"
 
 namespace dragfleet::command_gen {
 
@@ -139,6 +140,14 @@ struct CommandGenOptions {
   /// that cannot answer yet pays it later (flock3p: 30 days of reference high drag during commissioning cost the
   /// slowest satellites 0.5 deg/day, some 40 days of their own high drag).
   bool hold_reference = false;
+  /// Decoupled switching-curve feedback instead of the coupled plan (command_gen/switching_feedback.hpp): the
+  /// reference flies feedback.reference_duty throughout and every pair follows its own time-optimal feedback law
+  /// with a conservative braking curve, so that a brake weaker than modelled is taken back by the other sign
+  /// instead of a full turn. N* is the last pair's predicted arrival; no annealing, no coupled bound, and
+  /// per_pair_arrival, fractional_duty, joint_turns, hold_reference and the station-keeping options other than the
+  /// box are unused (the law keeps station too). Off by default.
+  bool switching_feedback = false;
+  SwitchingFeedbackOptions feedback;
   double replan_min_gain_fraction = 0.10;
   std::size_t replan_min_gain_steps = 2;
 };

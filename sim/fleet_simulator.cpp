@@ -213,6 +213,9 @@ SimulationResult run_phasing_simulation(const Scenario& scenario, std::shared_pt
   copt.model_low_drag_differential = scenario.low_drag_differential;
   copt.keep_target_turn = scenario.keep_target_turn;
   copt.commands.joint_turns = scenario.joint_turns;
+  copt.commands.switching_feedback = scenario.switching_feedback;
+  copt.commands.feedback.reference_duty = scenario.reference_duty;
+  copt.commands.feedback.curve_factor = scenario.feedback_curve_factor;
   copt.commands.station_keeping.box_half_width_rad = 0.5 * scenario.slot_tolerance_deg * kDegToRad;
   copt.commands.station_keeping.box_rate_rad_s =
       0.5 * scenario.rate_tolerance_deg_per_day * kDegToRad / kSecondsPerDay;

@@ -281,11 +281,30 @@ PhasingCyclePlan PhasingController::run_cycle(const astro::Epoch& epoch, const s
     problem.slots_rad = slots_rad_;
     problem.profile_step_s = options_.step_s;
     problem.reference = {plan.reference_id, 0.0, authority_of(plan.reference_id)};
+    // switching_feedback: the reference flies the base duty d0, so a pair's two accelerations are a_i - d0 r
+    // (forward, its own high drag) and d0 r (backward): the flip-flop costs of the law (command_gen/
+    // switching_feedback.hpp), with the reference's profile standing for the backward one, both scaled by the
+    // law's curve factor and its turn margin - the turn of each slot is then chosen with room for the law's early
+    // braking and for an authority estimate that falls.
+    const auto& fb = options_.commands.feedback;
+    const bool feedback = options_.commands.switching_feedback;
+    const double d0 = fb.reference_duty;
+    const double curve = fb.curve_factor * (1.0 - fb.turn_margin);
     std::vector<std::string> non_ref;
     for (const auto& s : plan.estimate.satellites) {
       if (s.id == plan.reference_id) continue;
       non_ref.push_back(s.id);
-      problem.satellites.push_back({s.id, s.theta_rad, s.theta_dot_rad_s, 0.0, authority_of(s.id)});
+      std::vector<double> a = authority_of(s.id);
+      if (feedback) {
+        const auto& r = problem.reference.theta_ddot_profile_rad_s2;
+        for (std::size_t k = 0; k < a.size(); ++k) {
+          a[k] = curve * std::max(0.05 * a[k], a[k] - d0 * r[std::min(k, r.size() - 1)]);
+        }
+      }
+      problem.satellites.push_back({s.id, s.theta_rad, s.theta_dot_rad_s, 0.0, std::move(a)});
+    }
+    if (feedback) {
+      for (double& x : problem.reference.theta_ddot_profile_rad_s2) x *= curve * d0;
     }
     allocator::AllocationOptions alloc_opt = options_.allocation;
     if (same_reference) {
@@ -325,7 +344,15 @@ PhasingCyclePlan PhasingController::run_cycle(const astro::Epoch& epoch, const s
         const SatelliteCommandPlan* p = previous->find(a.satellite_id);
         if (p && !p->is_reference && p->slot_index == a.slot_index) {
           const double delta = std::remainder(problem.satellites[i].theta_rad - p->theta_rad, astro::constants::kTwoPi);
-          target = problem.satellites[i].theta_rad + (p->target_theta_rad - p->theta_rad) - delta;
+          const double kept = problem.satellites[i].theta_rad + (p->target_theta_rad - p->theta_rad) - delta;
+          // switching_feedback: a kept turn the law can no longer stop on is given up for the allocator's.
+          const std::string& id = problem.satellites[i].id;
+          const bool reachable =
+              !feedback || command_gen::target_still_reachable(
+                               {problem.satellites[i].theta_rad, problem.satellites[i].theta_dot_rad_s}, kept,
+                               authority_of(id).front(), authority_of(plan.reference_id).front(),
+                               drift_of(id).empty() ? 0.0 : drift_of(id).front(), fb);
+          if (reachable) target = kept;
         }
       }
       pp.satellites.push_back({problem.satellites[i].id, problem.satellites[i].theta_rad,

@@ -235,6 +235,9 @@ Scenario parse_scenario(std::string_view json_text, std::string_view source) {
     s.low_drag_differential = r.boolean("low_drag_differential", s.low_drag_differential);
     s.keep_target_turn = r.boolean("keep_target_turn", s.keep_target_turn);
     s.joint_turns = r.boolean("joint_turns", s.joint_turns);
+    s.switching_feedback = r.boolean("switching_feedback", s.switching_feedback);
+    s.reference_duty = r.number("reference_duty", s.reference_duty, 0.01, 0.9);
+    s.feedback_curve_factor = r.number("feedback_curve_factor", s.feedback_curve_factor, 0.1, 1.0);
     if (const json* so = r.object("slots")) {
       ObjectReader sr(*so, "controller.slots", source);
       const std::string kind = sr.string("kind", "equal", {"equal", "equal_with_pair", "fixed", "custom"});

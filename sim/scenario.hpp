@@ -107,6 +107,9 @@ struct Scenario {
   bool low_drag_differential = false;           //!< PhasingControllerOptions::model_low_drag_differential
   bool keep_target_turn = false;                //!< PhasingControllerOptions::keep_target_turn
   bool joint_turns = false;                     //!< command_gen::CommandGenOptions::joint_turns
+  bool switching_feedback = false;              //!< command_gen::CommandGenOptions::switching_feedback
+  double reference_duty = 0.15;                 //!< ... its SwitchingFeedbackOptions::reference_duty
+  double feedback_curve_factor = 0.8;           //!< ... its SwitchingFeedbackOptions::curve_factor
 
   void validate() const;
 };

@@ -120,6 +120,12 @@ CycleOutcome PhasingCycleRunner::run(const FleetCycleRequest& request, JobContro
       bool_setting(request.settings, "low_drag_differential", opt.model_low_drag_differential);
   opt.keep_target_turn = bool_setting(request.settings, "keep_target_turn", opt.keep_target_turn);
   opt.commands.joint_turns = bool_setting(request.settings, "joint_turns", opt.commands.joint_turns);
+  opt.commands.switching_feedback =
+      bool_setting(request.settings, "switching_feedback", opt.commands.switching_feedback);
+  opt.commands.feedback.reference_duty =
+      number_setting(request.settings, "reference_duty", opt.commands.feedback.reference_duty);
+  opt.commands.feedback.curve_factor =
+      number_setting(request.settings, "feedback_curve_factor", opt.commands.feedback.curve_factor);
   opt.commands.per_pair_arrival = bool_setting(request.settings, "per_pair_arrival", opt.commands.per_pair_arrival);
   opt.commands.fractional_duty = bool_setting(request.settings, "fractional_duty", opt.commands.fractional_duty);
   opt.commands.station_keeping.fractional_duty = opt.commands.fractional_duty;

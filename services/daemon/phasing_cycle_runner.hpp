@@ -10,6 +10,8 @@
 // low_drag_differential (false: the pairs' free drift from the BC_L differences, sim/phasing_controller.hpp),
 // keep_target_turn (false: the target's whole turn kept while the slot is kept),
 // joint_turns (false: with fractional_duty, targets a full turn behind moved ahead when that lowers the coupled bound),
+// switching_feedback (false: decoupled switching-curve feedback against a reference at a base duty,
+// command_gen/switching_feedback.hpp) with reference_duty (0.15) and feedback_curve_factor (0.8),
 // station_keeping_duty (0.25), and slot_tolerance_deg / rate_tolerance_deg_per_day (the station-keeping box is half
 // of each, as in sim/ scenarios). Each cycle is warm-started from the plan in force (its "warm_start" details):
 // same reference, slot hysteresis against its assignment, its commands as the annealer's start.

@@ -30,7 +30,7 @@ struct Cycle {
 };
 
 // Four satellites just deployed at 450 km; the second and fourth have a 10 % lower / higher BC_L.
-Cycle run(bool model_drift, bool keep_turn = false, const PhasingCyclePlan* previous = nullptr) {
+Cycle run(bool model_drift, bool keep_turn = false, const PhasingCyclePlan* previous = nullptr, bool feedback = false) {
   std::ostringstream doc;
   doc << R"({"epoch": "2016-06-22T00:00:00Z", "orbit": {"altitude_km": 450},
              "fleet": {"satellites": 4, "bc_low_kg_m2": 60, "bc_high_kg_m2": 20},
@@ -47,6 +47,7 @@ Cycle run(bool model_drift, bool keep_turn = false, const PhasingCyclePlan* prev
   opt.keep_target_turn = keep_turn;
   opt.commands.fractional_duty = true;
   opt.commands.station_keeping.fractional_duty = true;
+  opt.commands.switching_feedback = feedback;
   auto atmosphere = std::make_shared<astro::Nrlmsise00Atmosphere>(test_support::cssi());
   const PhasingController controller(c.configs, allocator::fixed_spacing_slots(4, 10.0 * kDeg), atmosphere, opt);
   c.plan = controller.run_cycle(s.epoch + 3600.0, od, previous, rng);
@@ -137,6 +138,37 @@ TEST(PhasingController, KeepTargetTurnHoldsTheWholeTurnOfTheSlot) {
     ASSERT_EQ(sp.slot_index, before->slot_index) << sp.id;
     EXPECT_NEAR(sp.target_theta_rad, before->target_theta_rad, 1e-9) << sp.id;
     EXPECT_NEAR(allocator_choice->target_theta_rad, before->target_theta_rad - 2.0 * 3.14159265358979323846, 1e-9)
+        << sp.id;
+    ++checked;
+  }
+  EXPECT_EQ(checked, 3u);
+}
+
+TEST(PhasingController, SwitchingFeedbackGivesUpAKeptTurnItCannotStopOn) {
+  // switching_feedback with keep_target_turn: a previous target a turn further along each pair's motion is kept
+  // (the law coasts and brakes later); one a hundredth of a degree ahead of the pair along its motion cannot be
+  // braked for (v^2 / (2 c f) is ~0.1-1 deg here) and the allocator's target replaces it.
+  const Cycle first = run(false, false, nullptr, true);
+  ASSERT_EQ(first.plan.status, CycleStatus::kPlanned) << first.plan.message;
+  for (double u : first.plan.commands.reference) EXPECT_DOUBLE_EQ(u, command_gen::SwitchingFeedbackOptions{}.reference_duty);
+  PhasingCyclePlan far = first.plan, near = first.plan;
+  for (std::size_t i = 0; i < first.plan.satellites.size(); ++i) {
+    const auto& sp = first.plan.satellites[i];
+    if (sp.is_reference) continue;
+    const double along = sp.theta_dot_rad_s >= 0.0 ? 1.0 : -1.0;
+    far.satellites[i].target_theta_rad = sp.theta_rad + along * 2.0 * 3.14159265358979323846;
+    near.satellites[i].target_theta_rad = sp.theta_rad + along * 0.01 * kDeg;
+  }
+  const Cycle kept = run(false, true, &far, true);
+  const Cycle dropped = run(false, true, &near, true);
+  const Cycle free = run(false, false, &near, true);
+  std::size_t checked = 0;
+  for (const auto& sp : kept.plan.satellites) {
+    if (sp.is_reference) continue;
+    ASSERT_GT(std::abs(sp.theta_dot_rad_s), 1e-3 * kDeg / 86400.0) << sp.id;  // moving: the test needs it
+    EXPECT_NEAR(sp.target_theta_rad, far.find(sp.id)->target_theta_rad, 1e-9) << sp.id;
+    EXPECT_NEAR(dropped.plan.find(sp.id)->target_theta_rad, free.plan.find(sp.id)->target_theta_rad, 1e-9) << sp.id;
+    EXPECT_GT(std::abs(dropped.plan.find(sp.id)->target_theta_rad - near.find(sp.id)->target_theta_rad), 0.05 * kDeg)
         << sp.id;
     ++checked;
   }
