@@ -25,19 +25,6 @@ void validate(const SwitchingFeedbackOptions& o) {
     throw InvalidArgument("switching_feedback.approach_time_constant_s = " +
                           std::to_string(o.approach_time_constant_s) + " must be finite and > 0");
   }
-  if (!(o.turn_margin >= 0.0 && o.turn_margin < 1.0)) {
-    throw InvalidArgument("switching_feedback.turn_margin = " + std::to_string(o.turn_margin) + " must be in [0, 1)");
-  }
-}
-
-bool target_still_reachable(const PairState& x, double target_rad, double satellite_authority_rad_s2,
-                            double reference_authority_rad_s2, double drift_rad_s2, const SwitchingFeedbackOptions& o) {
-  const double e = x.theta_rad - target_rad;
-  const double v = x.theta_dot_rad_s;
-  if (e * v >= 0.0) return true;  // at rest, on it, or moving away: the other sign brings it back
-  const PairAuthority pa = pair_authority(satellite_authority_rad_s2, reference_authority_rad_s2, drift_rad_s2, o);
-  const double brake = o.curve_factor * (e > 0.0 ? pa.forward_rad_s2 : pa.backward_rad_s2);
-  return brake > 0.0 && v * v <= 2.0 * brake * std::abs(e);
 }
 
 PairAuthority pair_authority(double satellite_authority_rad_s2, double reference_authority_rad_s2, double drift_rad_s2,

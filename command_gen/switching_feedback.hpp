@@ -35,12 +35,6 @@ struct SwitchingFeedbackOptions {
   double curve_factor = 0.8;                     //!< fraction of the acceleration the switching curve assumes (0, 1]
   double rate_time_constant_s = 2.0 * 86400.0;   //!< rate error -> acceleration [s]
   double approach_time_constant_s = 10.0 * 86400.0;  //!< linear zone near the slot [s]
-  /// The turn of a slot (slot + 2 pi k) is chosen with (1 - turn_margin) x the curve's acceleration, and a kept
-  /// turn is given up only when even the curve's full acceleration cannot stop the pair on it
-  /// (target_still_reachable): a fresh target leaves the law room to brake early, and an authority estimate that
-  /// falls by up to this fraction does not flip the turn (flock3p: the slowest Dove's estimate fell from 0.0166 to
-  /// 0.0087 deg/day^2 in its first 40 days of high drag, as its own BC fit replaced the fleet's pooled one).
-  double turn_margin = 0.15;
 };
 
 /// Validates the options (InvalidArgument naming the field).
@@ -68,13 +62,6 @@ double feedback_duty(const PairState& x, double target_rad, double satellite_aut
 double feedback_duty(const PairState& x, double target_rad, double satellite_authority_rad_s2,
                      double reference_authority_rad_s2, double drift_rad_s2, double step_s,
                      const SwitchingFeedbackOptions& options);
-
-/// Whether the law can still stop the pair on target_rad: moving towards it, the braking distance at the curve's
-/// acceleration (curve_factor x the step's) is at most the distance left; a pair moving away or at rest can always
-/// come back (the other sign). The controller keeps a target's turn while this holds.
-bool target_still_reachable(const PairState& x, double target_rad, double satellite_authority_rad_s2,
-                            double reference_authority_rad_s2, double drift_rad_s2,
-                            const SwitchingFeedbackOptions& options);
 
 /// The law run over every step of the dynamics (the reference at reference_duty throughout, each pair stepped
 /// through the dynamics' own map of Eq. 6 with the duty of its state at the step's start). The curve at step k

@@ -284,12 +284,10 @@ PhasingCyclePlan PhasingController::run_cycle(const astro::Epoch& epoch, const s
     // switching_feedback: the reference flies the base duty d0, so a pair's two accelerations are a_i - d0 r
     // (forward, its own high drag) and d0 r (backward): the flip-flop costs of the law (command_gen/
     // switching_feedback.hpp), with the reference's profile standing for the backward one, both scaled by the
-    // law's curve factor and its turn margin - the turn of each slot is then chosen with room for the law's early
-    // braking and for an authority estimate that falls.
-    const auto& fb = options_.commands.feedback;
+    // law's curve factor - the turn of each slot is then chosen with the room the law's early braking needs.
     const bool feedback = options_.commands.switching_feedback;
-    const double d0 = fb.reference_duty;
-    const double curve = fb.curve_factor * (1.0 - fb.turn_margin);
+    const double d0 = options_.commands.feedback.reference_duty;
+    const double curve = options_.commands.feedback.curve_factor;
     std::vector<std::string> non_ref;
     for (const auto& s : plan.estimate.satellites) {
       if (s.id == plan.reference_id) continue;
@@ -344,15 +342,7 @@ PhasingCyclePlan PhasingController::run_cycle(const astro::Epoch& epoch, const s
         const SatelliteCommandPlan* p = previous->find(a.satellite_id);
         if (p && !p->is_reference && p->slot_index == a.slot_index) {
           const double delta = std::remainder(problem.satellites[i].theta_rad - p->theta_rad, astro::constants::kTwoPi);
-          const double kept = problem.satellites[i].theta_rad + (p->target_theta_rad - p->theta_rad) - delta;
-          // switching_feedback: a kept turn the law can no longer stop on is given up for the allocator's.
-          const std::string& id = problem.satellites[i].id;
-          const bool reachable =
-              !feedback || command_gen::target_still_reachable(
-                               {problem.satellites[i].theta_rad, problem.satellites[i].theta_dot_rad_s}, kept,
-                               authority_of(id).front(), authority_of(plan.reference_id).front(),
-                               drift_of(id).empty() ? 0.0 : drift_of(id).front(), fb);
-          if (reachable) target = kept;
+          target = problem.satellites[i].theta_rad + (p->target_theta_rad - p->theta_rad) - delta;
         }
       }
       pp.satellites.push_back({problem.satellites[i].id, problem.satellites[i].theta_rad,

@@ -76,20 +76,6 @@ TEST(SwitchingFeedback, PairAuthorityIsEq6WithTheReferenceAtItsBaseDuty) {
   EXPECT_DOUBLE_EQ(feedback_duty({-90.0 * kDeg, -1.0 * kDegPerDay}, 0.0, kA, kA, 0.0, kDay, o), 1.0);
   EXPECT_DOUBLE_EQ(feedback_duty({90.0 * kDeg, 1.0 * kDegPerDay}, 0.0, kA, kA, 0.0, kDay, o), 0.0);
   EXPECT_NEAR(feedback_duty({0.0, 0.0}, 0.0, kA, kA, 0.0, kDay, o), 0.2, 1e-12);
-  // A target is still reachable while the curve's braking distance fits in the distance left (closed form
-  // v^2 / (2 c f)), always when the pair moves away from it or rests.
-  {
-    const double c_f = o.curve_factor * (kA - o.reference_duty * kA);
-    const double v = -2.0 * kDegPerDay;
-    const double stop = v * v / (2.0 * c_f);
-    EXPECT_TRUE(target_still_reachable({0.0, v}, -1.01 * stop, kA, kA, 0.0, o));
-    EXPECT_FALSE(target_still_reachable({0.0, v}, -0.99 * stop, kA, kA, 0.0, o));
-    EXPECT_TRUE(target_still_reachable({0.0, v}, 10.0 * kDeg, kA, kA, 0.0, o));
-    EXPECT_TRUE(target_still_reachable({0.0, 0.0}, -10.0 * kDeg, kA, kA, 0.0, o));
-  }
-  o.turn_margin = 1.0;
-  EXPECT_THROW(validate(o), InvalidArgument);
-  o.turn_margin = 0.15;
   o.curve_factor = 0.0;
   EXPECT_THROW(validate(o), InvalidArgument);
   o.curve_factor = 0.8;

@@ -144,32 +144,26 @@ TEST(PhasingController, KeepTargetTurnHoldsTheWholeTurnOfTheSlot) {
   EXPECT_EQ(checked, 3u);
 }
 
-TEST(PhasingController, SwitchingFeedbackGivesUpAKeptTurnItCannotStopOn) {
-  // switching_feedback with keep_target_turn: a previous target a turn further along each pair's motion is kept
-  // (the law coasts and brakes later); one a hundredth of a degree ahead of the pair along its motion cannot be
-  // braked for (v^2 / (2 c f) is ~0.1-1 deg here) and the allocator's target replaces it.
+TEST(PhasingController, SwitchingFeedbackFliesTheReferenceAtItsBaseDutyAndKeepsAFarTurn) {
+  // switching_feedback: the reference's row is the base duty on every step; with keep_target_turn a previous target
+  // a turn further along each pair's motion is kept (the law coasts and brakes later).
   const Cycle first = run(false, false, nullptr, true);
   ASSERT_EQ(first.plan.status, CycleStatus::kPlanned) << first.plan.message;
-  for (double u : first.plan.commands.reference) EXPECT_DOUBLE_EQ(u, command_gen::SwitchingFeedbackOptions{}.reference_duty);
-  PhasingCyclePlan far = first.plan, near = first.plan;
+  for (double u : first.plan.commands.reference) {
+    EXPECT_DOUBLE_EQ(u, command_gen::SwitchingFeedbackOptions{}.reference_duty);
+  }
+  PhasingCyclePlan far = first.plan;
   for (std::size_t i = 0; i < first.plan.satellites.size(); ++i) {
     const auto& sp = first.plan.satellites[i];
     if (sp.is_reference) continue;
-    const double along = sp.theta_dot_rad_s >= 0.0 ? 1.0 : -1.0;
-    far.satellites[i].target_theta_rad = sp.theta_rad + along * 2.0 * 3.14159265358979323846;
-    near.satellites[i].target_theta_rad = sp.theta_rad + along * 0.01 * kDeg;
+    far.satellites[i].target_theta_rad = sp.theta_rad + (sp.theta_dot_rad_s >= 0.0 ? 1.0 : -1.0) * 2.0 * 3.14159265358979323846;
   }
   const Cycle kept = run(false, true, &far, true);
-  const Cycle dropped = run(false, true, &near, true);
-  const Cycle free = run(false, false, &near, true);
+  ASSERT_EQ(kept.plan.status, CycleStatus::kPlanned) << kept.plan.message;
   std::size_t checked = 0;
   for (const auto& sp : kept.plan.satellites) {
     if (sp.is_reference) continue;
-    ASSERT_GT(std::abs(sp.theta_dot_rad_s), 1e-3 * kDeg / 86400.0) << sp.id;  // moving: the test needs it
     EXPECT_NEAR(sp.target_theta_rad, far.find(sp.id)->target_theta_rad, 1e-9) << sp.id;
-    EXPECT_NEAR(dropped.plan.find(sp.id)->target_theta_rad, free.plan.find(sp.id)->target_theta_rad, 1e-9) << sp.id;
-    EXPECT_GT(std::abs(dropped.plan.find(sp.id)->target_theta_rad - near.find(sp.id)->target_theta_rad), 0.05 * kDeg)
-        << sp.id;
     ++checked;
   }
   EXPECT_EQ(checked, 3u);
