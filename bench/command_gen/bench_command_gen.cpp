@@ -36,11 +36,12 @@ command_gen::PhasingProblem problem88() {
   return pp;
 }
 
-void run(benchmark::State& state, command_gen::InitialSchedule initial) {
+void run(benchmark::State& state, command_gen::InitialSchedule initial, bool feedback = false) {
   const auto pp = problem88();
   command_gen::CommandGenOptions o;
   o.horizon_steps = 200;
   o.initial = initial;
+  o.switching_feedback = feedback;
   std::mt19937_64 rng(1);
   command_gen::PhasingPlan plan;
   for (auto _ : state) {
@@ -64,5 +65,12 @@ void BM_CommandGeneration88Sat200DaysPublishedPipeline(benchmark::State& state) 
   run(state, command_gen::InitialSchedule::kFlipFlop);
 }
 BENCHMARK(BM_CommandGeneration88Sat200DaysPublishedPipeline)->Unit(benchmark::kMillisecond)->Iterations(1);
+
+// The decoupled switching-curve feedback (command_gen/switching_feedback.hpp) on the same fleet: the law run over
+// the horizon for every pair plus the flip-flop bound; same-run baseline: the coupled pipeline above.
+void BM_SwitchingFeedback88Sat200Days(benchmark::State& state) {
+  run(state, command_gen::InitialSchedule::kCoupledWindows, true);
+}
+BENCHMARK(BM_SwitchingFeedback88Sat200Days)->Unit(benchmark::kMillisecond);
 
 }  // namespace
