@@ -62,7 +62,7 @@ double feedback_duty(const PairState& x, double target_rad, double satellite_aut
   const double line_speed = distance / tau;
   double speed = line_speed;
   double slope = -1.0 / tau;
-  if (curve_speed < line_speed) {
+  if (curve_speed > 0.0 && curve_speed < line_speed) {  // no brake at all (curve_speed 0): the line alone
     speed = curve_speed;
     slope = -brake / curve_speed;  // d/de of -sqrt(2 brake e) (e > 0) or +sqrt(2 brake |e|) (e < 0)
   }

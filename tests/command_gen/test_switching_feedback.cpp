@@ -76,6 +76,11 @@ TEST(SwitchingFeedback, PairAuthorityIsEq6WithTheReferenceAtItsBaseDuty) {
   EXPECT_DOUBLE_EQ(feedback_duty({-90.0 * kDeg, -1.0 * kDegPerDay}, 0.0, kA, kA, 0.0, kDay, o), 1.0);
   EXPECT_DOUBLE_EQ(feedback_duty({90.0 * kDeg, 1.0 * kDegPerDay}, 0.0, kA, kA, 0.0, kDay, o), 0.0);
   EXPECT_NEAR(feedback_duty({0.0, 0.0}, 0.0, kA, kA, 0.0, kDay, o), 0.2, 1e-12);
+  // No forward acceleration left (the reference's base duty eats all of it): still a finite duty, in [0, 1].
+  const double none = feedback_duty({10.0 * kDeg, -0.1 * kDegPerDay}, 0.0, 0.2 * kA, kA, 0.0, kDay, o);
+  EXPECT_TRUE(std::isfinite(none));
+  EXPECT_GE(none, 0.0);
+  EXPECT_LE(none, 1.0);
   o.curve_factor = 0.0;
   EXPECT_THROW(validate(o), InvalidArgument);
   o.curve_factor = 0.8;
