@@ -205,7 +205,6 @@ std::size_t arrival_step(const std::vector<PairState>& traj, double target, cons
   return arrival;
 }
 
-
 // The per-satellite part of a plan from its commands (plan.commands, horizon steps per row): windows, predicted
 // trajectories (an independent pass through Eq. 6), targets, arrival and decay; returns whether every pair is
 // inside its box from some step to the horizon.
@@ -247,7 +246,8 @@ bool fill_satellite_plans(const PhasingProblem& problem, const CommandGenOptions
 
 // switching_feedback: every pair steered by the decoupled law against a reference at the base duty
 // (command_gen/switching_feedback.hpp). The flip-flop bound is each pair's two-satellite optimum with the law's two
-// accelerations (forward a_i - d0 r, backward d0 r): the same costs the controller gives the allocator.
+// accelerations (forward a_i - d0 r, backward d0 r), a lower bound on the law's arrival; the controller gives the
+// allocator the same costs with the curve factor applied (sim/phasing_controller.cpp).
 PhasingPlan switching_feedback_plan(const PhasingProblem& problem, const CommandGenOptions& options,
                                     const CoupledDynamics& dyn, const std::vector<PairState>& x0,
                                     const std::vector<double>& targets, std::mt19937_64& rng) {
