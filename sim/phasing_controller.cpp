@@ -41,6 +41,7 @@ void PhasingControllerOptions::validate() const {
     throw InvalidArgument("controller: reference_time_weight = " + std::to_string(allocation.reference_time_weight) +
                           " must be in [0, 1e6]");
   }
+  if (commands.switching_feedback) command_gen::validate(commands.feedback);  // a bad base duty fails here, not mid-cycle
   const auto& f = state_filter;
   if (!(f.od_position_sigma_m >= 0.0 && f.od_position_sigma_m < 1e5) ||
       !(f.od_velocity_sigma_m_s >= 0.0 && f.od_velocity_sigma_m_s < 1e2) ||
