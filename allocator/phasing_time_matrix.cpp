@@ -4,6 +4,7 @@
 #include <string>
 
 #include "astro/core/errors.hpp"
+#include "astro/core/parallel_for.hpp"
 
 namespace dragfleet::allocator {
 
@@ -49,14 +50,16 @@ PhasingTimeMatrix build_phasing_time_matrix(const std::vector<PairStart>& satell
   out.times_s.cols = slots_rad.size();
   out.times_s.values.resize(satellites.size() * slots_rad.size());
   out.offset_turns.resize(out.times_s.values.size());
-  for (std::size_t i = 0; i < satellites.size(); ++i) {
+  // Every entry is its own pair problem: the rows on up to two threads, each writing only its own entries, so the
+  // matrix does not depend on the interleaving (88 x 88 line searches are the allocator's cost; flock3p).
+  astro::parallel_for(satellites.size(), [&](std::size_t i) {
     for (std::size_t j = 0; j < slots_rad.size(); ++j) {
       const PairToSlot s =
           solve_pair_to_slot(satellites[i], slots_rad[j], satellite_authority[i], reference_authority, costing);
       out.times_s.values[i * slots_rad.size() + j] = s.cost_s;
       out.offset_turns[i * slots_rad.size() + j] = s.solution.offset_turns;
     }
-  }
+  });
   return out;
 }
 

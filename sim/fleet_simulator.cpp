@@ -22,7 +22,7 @@
 #include "estimator/linear_fit.hpp"
 #include "estimator/relative_angle.hpp"
 #include "sim/numerical_trajectory_source.hpp"
-#include "sim/parallel_for.hpp"
+#include "astro/core/parallel_for.hpp"
 #include "sim/setup/model_setup.hpp"
 
 namespace dragfleet::sim {
@@ -212,6 +212,9 @@ SimulationResult run_phasing_simulation(const Scenario& scenario, std::shared_pt
   copt.allocation.reference_time_weight = scenario.reference_time_weight;
   copt.model_low_drag_differential = scenario.low_drag_differential;
   copt.keep_target_turn = scenario.keep_target_turn;
+  copt.release_unreachable_turn = scenario.release_unreachable_turn;
+  copt.turn_release_gain_s = scenario.turn_release_gain_days * kSecondsPerDay;
+  copt.max_turn_releases = scenario.max_turn_releases;
   copt.commands.joint_turns = scenario.joint_turns;
   copt.commands.switching_feedback = scenario.switching_feedback;
   copt.commands.feedback.reference_duty = scenario.reference_duty;
@@ -378,6 +381,7 @@ SimulationResult run_phasing_simulation(const Scenario& scenario, std::shared_pt
       if (!lower_bound_set && static_cast<int>(od.size()) == n) {
         summary.lower_bound_days = day_c + next.nominal_lower_bound_s / kSecondsPerDay;
         lower_bound_set = true;
+        controller.set_nominal_bound(false);  // the summary's bound is set; cycles.csv shows nan from here
       }
       // Commands take effect as uploaded, from the cycle epoch on.
       for (auto& t : truth) {
@@ -402,7 +406,7 @@ SimulationResult run_phasing_simulation(const Scenario& scenario, std::shared_pt
     for (double s = kSampleStepS; s < cycle_s - 1e-6; s += kSampleStepS) epochs.push_back(t_c + s);
     epochs.push_back(t_c + cycle_s);
     std::vector<std::vector<astro::CartesianState>> tracks(truth.size());
-    parallel_for(truth.size(), [&](std::size_t i) {
+    astro::parallel_for(truth.size(), [&](std::size_t i) {
       auto& t = truth[i];
       astro::ForceModel force(truth_gravity);
       force.add(std::make_shared<astro::BallisticDragForce>(truth_atmosphere, t.bc));

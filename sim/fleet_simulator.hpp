@@ -38,7 +38,7 @@ struct CycleRecord {
   std::string message;
   std::string reference_id;
   double predicted_phasing_days = 0.0;
-  double lower_bound_days = 0.0;
+  double lower_bound_days = 0.0;  //!< the cycle's nominal bound from its epoch; NaN once the summary's bound is set
   double cpu_s = 0.0;
   std::uint64_t seed = 0;
   std::vector<std::pair<std::string, DragWindow>> windows;  //!< windows issued for the coming cycle

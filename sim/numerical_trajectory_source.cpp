@@ -1,7 +1,7 @@
 #include "sim/numerical_trajectory_source.hpp"
 
 #include "astro/core/errors.hpp"
-#include "sim/parallel_for.hpp"
+#include "astro/core/parallel_for.hpp"
 
 namespace dragfleet::sim {
 
@@ -42,7 +42,7 @@ std::vector<astro::CartesianState> NumericalTrajectorySource::propagate(const st
 std::vector<std::vector<astro::CartesianState>> NumericalTrajectorySource::propagate_many(
     const std::vector<Request>& requests, const std::vector<astro::Epoch>& epochs) const {
   std::vector<std::vector<astro::CartesianState>> out(requests.size());
-  parallel_for(requests.size(), [&](std::size_t i) {
+  astro::parallel_for(requests.size(), [&](std::size_t i) {
     out[i] = propagate(requests[i].satellite_id, requests[i].initial, epochs);
   });
   return out;

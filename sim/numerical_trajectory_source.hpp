@@ -21,7 +21,7 @@ class NumericalTrajectorySource final : public estimator::TrajectorySource {
   /// satellite and the reason; InvalidArgument for an unknown satellite.
   std::vector<astro::CartesianState> propagate(const std::string& satellite_id, const astro::CartesianState& initial,
                                                const std::vector<astro::Epoch>& epochs) const override;
-  /// The satellites on up to two threads (sim/parallel_for.hpp); each result is that of propagate().
+  /// The satellites on up to two threads (astro/core/parallel_for.hpp); each result is that of propagate().
   std::vector<std::vector<astro::CartesianState>> propagate_many(const std::vector<Request>& requests,
                                                                  const std::vector<astro::Epoch>& epochs) const override;
 

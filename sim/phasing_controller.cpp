@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <map>
+#include <random>
 #include <set>
 
 #include "astro/core/constants.hpp"
@@ -42,6 +44,13 @@ void PhasingControllerOptions::validate() const {
                           " must be in [0, 1e6]");
   }
   if (commands.switching_feedback) command_gen::validate(commands.feedback);  // a bad base duty fails here, not mid-cycle
+  if (max_turn_releases < 0) {
+    throw InvalidArgument("controller: max_turn_releases = " + std::to_string(max_turn_releases) + " must be >= 0");
+  }
+  if (!(turn_release_gain_s >= 0.0 && turn_release_gain_s < 1e9)) {
+    throw InvalidArgument("controller: turn_release_gain_s = " + std::to_string(turn_release_gain_s) +
+                          " must be in [0, 1e9)");
+  }
   const auto& f = state_filter;
   if (!(f.od_position_sigma_m >= 0.0 && f.od_position_sigma_m < 1e5) ||
       !(f.od_velocity_sigma_m_s >= 0.0 && f.od_velocity_sigma_m_s < 1e2) ||
@@ -142,6 +151,51 @@ HighDragSchedule to_schedule(const std::vector<command_gen::HighDragWindow>& win
   std::vector<DragWindow> out;
   for (const auto& w : windows) out.push_back({epoch + w.start_s, epoch + w.end_s, w.duty});
   return HighDragSchedule(std::move(out), orbit_period_s);
+}
+
+/// release_unreachable_turn (PhasingControllerOptions): the switching-feedback plan is decoupled pair by pair (the
+/// reference flies the base duty whatever the targets), so one plan with every kept target and one with every kept
+/// target a turn further along its pair's motion give each pair's arrival at both turns. Both are run with the
+/// estimated authorities (no planning margin) on copies of the generator, so the caller's random sequence does not
+/// depend on the option. A kept target moves to the further turn where that arrives earlier by more than gain_s
+/// (an arrival beyond the horizon counts as infinitely late) and the pair has been released fewer than max_releases
+/// times before (`releases`, counted up here). Returns how many moved.
+std::size_t release_unreachable_turns(command_gen::PhasingProblem& pp, const std::vector<bool>& kept,
+                                      std::vector<int>& releases, int max_releases,
+                                      const std::vector<double>& reference_authority,
+                                      const std::vector<std::vector<double>>& satellite_authority,
+                                      const command_gen::CommandGenOptions& cg, double gain_s,
+                                      const std::mt19937_64& rng) {
+  command_gen::PhasingProblem probe = pp;
+  probe.reference.theta_ddot_rad_s2 = reference_authority;
+  bool any = false;
+  std::vector<double> further(pp.satellites.size());
+  for (std::size_t i = 0; i < pp.satellites.size(); ++i) {
+    auto& s = probe.satellites[i];
+    s.theta_ddot_rad_s2 = satellite_authority[i];
+    const double toward = s.target_theta_rad - s.theta_rad;
+    // Only a pair moving towards its kept target can pass it; the further turn lies on along that motion.
+    const bool candidate =
+        kept[i] && releases[i] < max_releases && toward != 0.0 && s.theta_dot_rad_s * toward > 0.0;
+    further[i] = candidate ? s.target_theta_rad + std::copysign(astro::constants::kTwoPi, toward) : s.target_theta_rad;
+    any = any || candidate;
+  }
+  if (!any) return 0;
+  std::mt19937_64 g1 = rng;
+  const command_gen::PhasingPlan at_kept = command_gen::generate_phasing_plan(probe, cg, g1);
+  for (std::size_t i = 0; i < probe.satellites.size(); ++i) probe.satellites[i].target_theta_rad = further[i];
+  std::mt19937_64 g2 = rng;
+  const command_gen::PhasingPlan at_further = command_gen::generate_phasing_plan(probe, cg, g2);
+  std::size_t moved = 0;
+  for (std::size_t i = 0; i < pp.satellites.size(); ++i) {
+    if (further[i] == pp.satellites[i].target_theta_rad) continue;
+    if (at_further.satellites[i].phasing_time_s + gain_s < at_kept.satellites[i].phasing_time_s) {
+      pp.satellites[i].target_theta_rad = further[i];
+      ++releases[i];
+      ++moved;
+    }
+  }
+  return moved;
 }
 
 }  // namespace
@@ -318,7 +372,9 @@ PhasingCyclePlan PhasingController::run_cycle(const astro::Epoch& epoch, const s
       throw Error("slot allocation infeasible: some satellite can reach no free slot");
     }
     plan.nominal_lower_bound_s = plan.allocation.new_max_phasing_time_s;
-    if (options_.authority_margin > 0.0 || alloc_opt.reference_time_weight > 0.0) {
+    if (!options_.nominal_bound) {
+      plan.nominal_lower_bound_s = std::numeric_limits<double>::quiet_NaN();
+    } else if (options_.authority_margin > 0.0 || alloc_opt.reference_time_weight > 0.0) {
       // The bound with the model as it is (no margin, no hysteresis, Planet's flip-flop costs): what an ideal
       // controller could do.
       allocator::AllocationProblem nominal = problem;
@@ -333,6 +389,8 @@ PhasingCyclePlan PhasingController::run_cycle(const astro::Epoch& epoch, const s
     // 4. Coupled command generation (Algorithm 3 + station keeping).
     command_gen::PhasingProblem pp;
     pp.reference = {plan.reference_id, authority_of(plan.reference_id), decay_of(plan.reference_id)};
+    std::vector<bool> kept(problem.satellites.size(), false);
+    std::vector<int> releases(problem.satellites.size(), 0);
     for (std::size_t i = 0; i < problem.satellites.size(); ++i) {
       const auto& a = plan.allocation.assignments[i];
       double target = a.target_theta_rad;
@@ -341,9 +399,11 @@ PhasingCyclePlan PhasingController::run_cycle(const astro::Epoch& epoch, const s
       // with delta the wrapped motion since (|delta| < pi: a day's drift is a few degrees).
       if (options_.keep_target_turn && same_reference) {
         const SatelliteCommandPlan* p = previous->find(a.satellite_id);
+        if (p && !p->is_reference) releases[i] = p->turn_releases;
         if (p && !p->is_reference && p->slot_index == a.slot_index) {
           const double delta = std::remainder(problem.satellites[i].theta_rad - p->theta_rad, astro::constants::kTwoPi);
           target = problem.satellites[i].theta_rad + (p->target_theta_rad - p->theta_rad) - delta;
+          kept[i] = true;
         }
       }
       pp.satellites.push_back({problem.satellites[i].id, problem.satellites[i].theta_rad,
@@ -352,11 +412,17 @@ PhasingCyclePlan PhasingController::run_cycle(const astro::Epoch& epoch, const s
                                drift_of(problem.satellites[i].id)});
     }
     command_gen::CommandGenOptions cg = options_.commands;
+    cg.step_s = options_.step_s;
+    cg.horizon_steps = static_cast<std::size_t>(options_.horizon_steps);
+    if (feedback && options_.release_unreachable_turn) {
+      std::vector<std::vector<double>> estimated(pp.satellites.size());
+      for (std::size_t i = 0; i < pp.satellites.size(); ++i) estimated[i] = model_authority_of(pp.satellites[i].id);
+      release_unreachable_turns(pp, kept, releases, options_.max_turn_releases, model_authority_of(plan.reference_id),
+                                estimated, cg, options_.turn_release_gain_s, rng);
+    }
     // Part of the fleet not under control yet (commissioning): its satellites feel the reference's high drag and
     // cannot answer it, so the reference holds low drag whenever the others can do without it.
     cg.hold_reference = options_.commands.hold_reference || od.size() < satellites_.size();
-    cg.step_s = options_.step_s;
-    cg.horizon_steps = static_cast<std::size_t>(options_.horizon_steps);
     if (previous) {
       if (auto prev = shifted_commands(*previous, epoch, plan.reference_id, non_ref, options_.step_s)) {
         cg.initial = command_gen::InitialSchedule::kPreviousPlan;
@@ -399,6 +465,7 @@ PhasingCyclePlan PhasingController::run_cycle(const astro::Epoch& epoch, const s
       s.theta_rad = problem.satellites[i].theta_rad;
       s.theta_dot_rad_s = problem.satellites[i].theta_dot_rad_s;
       s.drift_theta_ddot_rad_s2 = pp.satellites[i].drift_theta_ddot_rad_s2;
+      s.turn_releases = releases[i];
       if (const auto f = filtered.find(s.id); f != filtered.end()) s.filtered = f->second;
       plan.satellites.push_back(std::move(s));
     }

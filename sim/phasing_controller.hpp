@@ -80,6 +80,22 @@ struct PhasingControllerOptions {
   /// slot + 2 pi k every cycle (the hysteresis pins the slot index only), and a satellite drifting a turn every ~80 days
   /// (flock3p) flips between two arrivals a turn apart. Off by default.
   bool keep_target_turn = false;
+  /// With switching_feedback and keep_target_turn: a kept turn is given up for the next one along the pair's motion
+  /// when the law, run with the estimated authority (no planning margin), arrives at the next turn more than
+  /// turn_release_gain_s earlier than at the kept one - i.e. the kept turn is out of the law's reach and the pair
+  /// would overshoot its slot and come back. Why: a satellite's first turn is chosen on its commissioning day with
+  /// the fleet's pooled BC prior (flock3p: 1.3-1.9 x its own later estimate of the authority), and a kept turn that
+  /// needs more brake than the satellite has costs a 300-day return (docs/VALIDATION.md, session 8). Only the
+  /// further turn is offered, only for a worse arrival by the gain, and at most max_turn_releases times per
+  /// satellite: released every time the model said so (flock3p, 760 days), the Doves whose authority estimate kept
+  /// falling coasted from turn to turn (sat-64: -2.9 deg/day from day 240 to 600; 81 of 87 arrived, 83 without).
+  bool release_unreachable_turn = false;
+  double turn_release_gain_s = 30.0 * 86400.0;
+  int max_turn_releases = 1;
+  /// Run the second exact allocation with the unscaled model (no margin, no hysteresis, Planet's costs) for
+  /// PhasingCyclePlan::nominal_lower_bound_s; off: that field is NaN and the cycle does one allocation (the
+  /// simulator needs the bound only until the fleet is complete: flock3p's 88 x 88 matrices, twice a day).
+  bool nominal_bound = true;
   command_gen::CommandGenOptions commands;  //!< step/horizon are overwritten from the two fields above
   void validate() const;
 };
@@ -107,6 +123,7 @@ struct SatelliteCommandPlan {
   std::vector<double> predicted_theta_dot_rad_s;
   std::vector<double> drift_theta_ddot_rad_s2;  //!< model_low_drag_differential: the pair's modelled drift per step
   std::optional<estimator::PairEstimate> filtered;  //!< state_filter: the filtered state and its covariance
+  int turn_releases = 0;  //!< release_unreachable_turn: how often this satellite's turn has been given up so far
 };
 
 struct PhasingCyclePlan {
@@ -139,6 +156,8 @@ class PhasingController {
 
   /// Updates a satellite's ballistic coefficients (Planet's mitigation: estimates from observed decay).
   void set_ballistics(const std::string& id, double bc_low_kg_m2, double bc_high_kg_m2);
+  /// PhasingControllerOptions::nominal_bound from the next cycle on.
+  void set_nominal_bound(bool on) { options_.nominal_bound = on; }
   const std::vector<PhasingSatelliteConfig>& satellites() const { return satellites_; }
   const std::vector<double>& slots_rad() const { return slots_rad_; }
   const PhasingControllerOptions& options() const { return options_; }

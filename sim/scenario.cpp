@@ -238,6 +238,9 @@ Scenario parse_scenario(std::string_view json_text, std::string_view source) {
     s.switching_feedback = r.boolean("switching_feedback", s.switching_feedback);
     s.reference_duty = r.number("reference_duty", s.reference_duty, 0.01, 0.9);
     s.feedback_curve_factor = r.number("feedback_curve_factor", s.feedback_curve_factor, 0.1, 1.0);
+    s.release_unreachable_turn = r.boolean("release_unreachable_turn", s.release_unreachable_turn);
+    s.turn_release_gain_days = r.number("turn_release_gain_days", s.turn_release_gain_days, 0.0, 10000.0);
+    s.max_turn_releases = r.integer("max_turn_releases", s.max_turn_releases, 0, 100);
     if (const json* so = r.object("slots")) {
       ObjectReader sr(*so, "controller.slots", source);
       const std::string kind = sr.string("kind", "equal", {"equal", "equal_with_pair", "fixed", "custom"});

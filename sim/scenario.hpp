@@ -110,6 +110,9 @@ struct Scenario {
   bool switching_feedback = false;              //!< command_gen::CommandGenOptions::switching_feedback
   double reference_duty = 0.15;                 //!< ... its SwitchingFeedbackOptions::reference_duty
   double feedback_curve_factor = 0.8;           //!< ... its SwitchingFeedbackOptions::curve_factor
+  bool release_unreachable_turn = false;        //!< PhasingControllerOptions::release_unreachable_turn
+  double turn_release_gain_days = 30.0;         //!< ... its turn_release_gain_s
+  int max_turn_releases = 1;                    //!< ... its max_turn_releases
 
   void validate() const;
 };

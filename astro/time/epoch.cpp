@@ -217,6 +217,13 @@ Epoch Epoch::parse_iso8601(std::string_view text, TimeScale scale) {
 }
 
 CalendarTime Epoch::to_calendar(TimeScale scale) const {
+  std::int64_t day = 0;
+  CalendarTime t = to_calendar_fields(scale, day);
+  civil_from_days(day, t.year, t.month, t.day);
+  return t;
+}
+
+CalendarTime Epoch::to_calendar_fields(TimeScale scale, std::int64_t& day) const {
   std::int64_t naive = tai_whole_s_;
   double frac = tai_frac_s_;
   bool in_leap_second = false;
@@ -251,10 +258,9 @@ CalendarTime Epoch::to_calendar(TimeScale scale) const {
       break;
     }
   }
-  std::int64_t day = naive >= 0 ? naive / kSecondsPerDay : -((-naive + kSecondsPerDay - 1) / kSecondsPerDay);
+  day = naive >= 0 ? naive / kSecondsPerDay : -((-naive + kSecondsPerDay - 1) / kSecondsPerDay);
   std::int64_t sod = naive - day * kSecondsPerDay;
   CalendarTime t;
-  civil_from_days(day, t.year, t.month, t.day);
   t.hour = static_cast<int>(sod / 3600);
   t.minute = static_cast<int>((sod % 3600) / 60);
   t.second = static_cast<double>(sod % 60) + frac + (in_leap_second ? 1.0 : 0.0);
@@ -291,9 +297,12 @@ double Epoch::tai_minus_utc() const {
 }
 
 double Epoch::mjd_utc() const {
-  const CalendarTime t = to_calendar(TimeScale::kUtc);
-  const double sod = t.hour * 3600.0 + t.minute * 60.0 + t.second;
-  return kMjdOf2000 + static_cast<double>(days_from_civil(t.year, t.month, t.day)) + sod / 86400.0;
+  // The UTC day number straight from the seconds (to_calendar's own split), without the round trip through the
+  // civil date (days_from_civil(civil_from_days(d)) = d); the seconds of day summed as to_calendar's fields would
+  // be, so the value is the same to the bit. Called for every density and frame rotation of a propagation.
+  std::int64_t day = 0;
+  const double sod = utc_day_and_seconds(day);
+  return kMjdOf2000 + static_cast<double>(day) + sod / 86400.0;
 }
 
 double Epoch::jd_utc() const { return mjd_utc() + 2400000.5; }
@@ -308,7 +317,12 @@ int Epoch::day_of_year_utc() const {
 }
 
 double Epoch::seconds_of_day_utc() const {
-  const CalendarTime t = to_calendar(TimeScale::kUtc);
+  std::int64_t day = 0;
+  return utc_day_and_seconds(day);
+}
+
+double Epoch::utc_day_and_seconds(std::int64_t& day) const {
+  const CalendarTime t = to_calendar_fields(TimeScale::kUtc, day);
   return t.hour * 3600.0 + t.minute * 60.0 + t.second;
 }
 

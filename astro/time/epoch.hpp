@@ -77,6 +77,10 @@ class Epoch {
   bool operator==(const Epoch& other) const = default;
 
  private:
+  /// to_calendar without the civil date: hour, minute, second filled, `day` = days since 2000-01-01 of the scale.
+  CalendarTime to_calendar_fields(TimeScale scale, std::int64_t& day) const;
+  /// UTC seconds of day as to_calendar's fields sum them, and the UTC day number.
+  double utc_day_and_seconds(std::int64_t& day) const;
   Epoch(std::int64_t whole, double frac) : tai_whole_s_(whole), tai_frac_s_(frac) {}
   static Epoch normalised(std::int64_t whole, double frac);
 

@@ -1,5 +1,6 @@
 #include "services/daemon/phasing_cycle_runner.hpp"
 
+#include <algorithm>
 #include <optional>
 #include <random>
 
@@ -119,6 +120,13 @@ CycleOutcome PhasingCycleRunner::run(const FleetCycleRequest& request, JobContro
   opt.model_low_drag_differential =
       bool_setting(request.settings, "low_drag_differential", opt.model_low_drag_differential);
   opt.keep_target_turn = bool_setting(request.settings, "keep_target_turn", opt.keep_target_turn);
+  opt.release_unreachable_turn =
+      bool_setting(request.settings, "release_unreachable_turn", opt.release_unreachable_turn);
+  opt.turn_release_gain_s =
+      number_setting(request.settings, "turn_release_gain_days", opt.turn_release_gain_s / kDay) * kDay;
+  // Clamped before the cast (a negative value stays negative and is refused by validate()).
+  opt.max_turn_releases = static_cast<int>(std::clamp(
+      number_setting(request.settings, "max_turn_releases", static_cast<double>(opt.max_turn_releases)), -1.0, 1000.0));
   opt.commands.joint_turns = bool_setting(request.settings, "joint_turns", opt.commands.joint_turns);
   opt.commands.switching_feedback =
       bool_setting(request.settings, "switching_feedback", opt.commands.switching_feedback);

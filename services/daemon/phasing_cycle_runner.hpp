@@ -12,6 +12,9 @@
 // joint_turns (false: with fractional_duty, targets a full turn behind moved ahead when that lowers the coupled bound),
 // switching_feedback (false: decoupled switching-curve feedback against a reference at a base duty,
 // command_gen/switching_feedback.hpp) with reference_duty (0.15) and feedback_curve_factor (0.8),
+// release_unreachable_turn (false: with switching_feedback and keep_target_turn, a kept turn the law cannot stop on
+// is given up for the next one when that arrives turn_release_gain_days (30) earlier, at most max_turn_releases (1)
+// times per satellite; sim/phasing_controller.hpp),
 // station_keeping_duty (0.25), and slot_tolerance_deg / rate_tolerance_deg_per_day (the station-keeping box is half
 // of each, as in sim/ scenarios). Each cycle is warm-started from the plan in force (its "warm_start" details):
 // same reference, slot hysteresis against its assignment, its commands as the annealer's start.

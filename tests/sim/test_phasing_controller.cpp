@@ -168,3 +168,91 @@ TEST(PhasingController, SwitchingFeedbackFliesTheReferenceAtItsBaseDutyAndKeepsA
   }
   EXPECT_EQ(checked, 3u);
 }
+
+namespace {
+
+// Four satellites deployed at 450 km with a 2.5 m/s along-track spread, switching feedback with kept turns and no
+// planning margin over a 500-day horizon.
+Cycle run_release(const PhasingCyclePlan* previous, bool release) {
+  const Scenario s = parse_scenario(R"({"epoch": "2016-06-22T00:00:00Z", "orbit": {"altitude_km": 450},
+             "fleet": {"satellites": 4, "bc_low_kg_m2": 60, "bc_high_kg_m2": 20},
+             "deployment": {"pattern": "uniform", "total_spread_m_s": 2.5}})",
+                                    "test");
+  std::mt19937_64 rng(1);
+  const auto od = deployment_states(s, rng);
+  Cycle c;
+  for (const auto& o : od) c.configs.push_back({o.id, 60.0, 20.0});
+  PhasingControllerOptions opt;
+  opt.horizon_steps = 500;
+  opt.authority_margin = 0.0;
+  opt.keep_target_turn = true;
+  opt.commands.switching_feedback = true;
+  opt.release_unreachable_turn = release;
+  auto atmosphere = std::make_shared<astro::Nrlmsise00Atmosphere>(test_support::cssi());
+  const PhasingController controller(c.configs, allocator::fixed_spacing_slots(4, 10.0 * kDeg), atmosphere, opt);
+  c.plan = controller.run_cycle(s.epoch + 3600.0, od, previous, rng);
+  return c;
+}
+
+}  // namespace
+
+TEST(PhasingController, AKeptTurnOutOfTheLawsReachIsReleasedForTheNextOneOnlyWhenThatArrivesEarlier) {
+  // Reference: the option's definition, checked against the controller's own plans without the option. Each pair's
+  // kept target is put 5 deg ahead along its motion: the fast pairs cannot stop inside 5 deg, pass the slot and
+  // take long to come back (measured: 285 and 436 days against 155 and 144 at the next turn), the slowest comes back
+  // sooner than it would reach the next turn (143 against 208 days). With the option, a target moves a turn further
+  // exactly where the plan at that turn (no option) arrives more than 30 days earlier than the plan at the kept one;
+  // elsewhere it stays.
+  const double two_pi = 2.0 * 3.14159265358979323846;
+  const Cycle first = run_release(nullptr, false);
+  ASSERT_EQ(first.plan.status, CycleStatus::kPlanned) << first.plan.message;
+  PhasingCyclePlan near = first.plan, far = first.plan;
+  for (std::size_t i = 0; i < first.plan.satellites.size(); ++i) {
+    const auto& sp = first.plan.satellites[i];
+    if (sp.is_reference) continue;
+    const double along = sp.theta_dot_rad_s >= 0.0 ? 1.0 : -1.0;
+    near.satellites[i].target_theta_rad = sp.theta_rad + along * 5.0 * kDeg;
+    far.satellites[i].target_theta_rad = near.satellites[i].target_theta_rad + along * two_pi;
+  }
+  const Cycle at_near = run_release(&near, false);
+  const Cycle at_far = run_release(&far, false);
+  const Cycle released = run_release(&near, true);
+  ASSERT_EQ(at_near.plan.status, CycleStatus::kPlanned) << at_near.plan.message;
+  ASSERT_EQ(at_far.plan.status, CycleStatus::kPlanned) << at_far.plan.message;
+  ASSERT_EQ(released.plan.status, CycleStatus::kPlanned) << released.plan.message;
+  std::size_t moved = 0, stayed = 0;
+  for (const auto& sp : released.plan.satellites) {
+    if (sp.is_reference) continue;
+    const SatelliteCommandPlan* n = at_near.plan.find(sp.id);
+    const SatelliteCommandPlan* f = at_far.plan.find(sp.id);
+    ASSERT_NE(n, nullptr);
+    ASSERT_NE(f, nullptr);
+    EXPECT_NEAR(n->target_theta_rad, near.find(sp.id)->target_theta_rad, 1e-9) << sp.id;
+    const bool expect_move = f->phasing_time_s + 30.0 * 86400.0 < n->phasing_time_s;
+    EXPECT_NEAR(sp.target_theta_rad, expect_move ? f->target_theta_rad : n->target_theta_rad, 1e-9) << sp.id;
+    // The plan flown is the one at the chosen turn.
+    EXPECT_DOUBLE_EQ(sp.phasing_time_s, expect_move ? f->phasing_time_s : n->phasing_time_s) << sp.id;
+    (expect_move ? moved : stayed) += 1;
+    RecordProperty(sp.id + "_days_kept_further",
+                   std::to_string(n->phasing_time_s / 86400.0) + " " + std::to_string(f->phasing_time_s / 86400.0));
+  }
+  // The fixture has both kinds of pair (the fast ones released, the slow one kept).
+  EXPECT_GE(moved, 1u);
+  EXPECT_GE(stayed, 1u);
+  // Each release is counted in the plan, and a satellite released max_turn_releases (1) times before keeps its turn.
+  PhasingCyclePlan used = near;
+  for (auto& sp : used.satellites) {
+    if (sp.is_reference) continue;
+    const SatelliteCommandPlan* r = released.plan.find(sp.id);
+    const bool was_moved = std::abs(r->target_theta_rad - sp.target_theta_rad) > 1.0;
+    EXPECT_EQ(r->turn_releases, was_moved ? 1 : 0) << sp.id;
+    sp.turn_releases = 1;
+  }
+  const Cycle capped = run_release(&used, true);
+  ASSERT_EQ(capped.plan.status, CycleStatus::kPlanned) << capped.plan.message;
+  for (const auto& sp : capped.plan.satellites) {
+    if (sp.is_reference) continue;
+    EXPECT_NEAR(sp.target_theta_rad, near.find(sp.id)->target_theta_rad, 1e-9) << sp.id;
+    EXPECT_EQ(sp.turn_releases, 1) << sp.id;
+  }
+}

@@ -10,7 +10,7 @@
 #include <thread>
 #include <vector>
 
-namespace dragfleet::sim {
+namespace dragfleet::astro {
 
 template <class F>
 void parallel_for(std::size_t n, F&& f) {
@@ -35,4 +35,4 @@ void parallel_for(std::size_t n, F&& f) {
   if (error) std::rethrow_exception(error);
 }
 
-}  // namespace dragfleet::sim
+}  // namespace dragfleet::astro
