@@ -5,6 +5,7 @@
 
 #include "astro/core/errors.hpp"
 #include "astro/time/epoch.hpp"
+#include "astro/time/leap_seconds.hpp"
 
 using dragfleet::InvalidArgument;
 using dragfleet::ParseError;
@@ -102,4 +103,26 @@ TEST(Epoch, InvalidTextIsAnErrorQuotingIt) {
   }
   EXPECT_THROW(Epoch::from_utc(1971, 12, 31), InvalidArgument);
   EXPECT_THROW(Epoch::from_utc(2016, 2, 30), InvalidArgument);
+}
+
+TEST(Epoch, MjdAndSecondsOfDayAreTheCalendarFieldsToTheBit) {
+  // Reference: the definitions through the civil calendar (to_calendar's fields, then days_from_civil), which
+  // mjd_utc / seconds_of_day_utc skip for speed; compared bit for bit over 60 years in steps of 1 day + 1234.567 s,
+  // and through the leap second at the end of 2016.
+  const auto reference_mjd = [](const Epoch& e) {
+    const auto t = e.to_calendar(TimeScale::kUtc);
+    const double sod = t.hour * 3600.0 + t.minute * 60.0 + t.second;
+    return 51544.0 + static_cast<double>(dragfleet::astro::days_from_civil(t.year, t.month, t.day)) + sod / 86400.0;
+  };
+  std::size_t checked = 0;
+  for (Epoch e = Epoch::from_utc(1975, 3, 1, 0); e < Epoch::from_utc(2035, 1, 1, 0); e = e + 87634.567) {
+    const auto t = e.to_calendar(TimeScale::kUtc);
+    ASSERT_EQ(e.mjd_utc(), reference_mjd(e)) << e.to_iso8601_utc(6);
+    ASSERT_EQ(e.seconds_of_day_utc(), t.hour * 3600.0 + t.minute * 60.0 + t.second) << e.to_iso8601_utc(6);
+    ++checked;
+  }
+  EXPECT_GT(checked, 20000u);
+  const Epoch leap = Epoch::from_utc(2016, 12, 31, 23, 59, 60.25);
+  EXPECT_EQ(leap.mjd_utc(), reference_mjd(leap));
+  EXPECT_DOUBLE_EQ(leap.seconds_of_day_utc(), 86400.25);
 }
