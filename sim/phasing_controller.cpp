@@ -397,9 +397,12 @@ PhasingCyclePlan PhasingController::run_cycle(const astro::Epoch& epoch, const s
       // keep_target_turn: the same slot keeps the same point of the unwrapped relative angle, T = slot + 2 pi k with
       // the previous cycle's k; theta is reported wrapped, so the new target is theta + (T_prev - theta_prev) - delta
       // with delta the wrapped motion since (|delta| < pi: a day's drift is a few degrees).
+      if (previous) {
+        // A satellite's releases are counted over the campaign, whatever happened to its slot or the reference.
+        if (const SatelliteCommandPlan* p = previous->find(a.satellite_id)) releases[i] = p->turn_releases;
+      }
       if (options_.keep_target_turn && same_reference) {
         const SatelliteCommandPlan* p = previous->find(a.satellite_id);
-        if (p && !p->is_reference) releases[i] = p->turn_releases;
         if (p && !p->is_reference && p->slot_index == a.slot_index) {
           const double delta = std::remainder(problem.satellites[i].theta_rad - p->theta_rad, astro::constants::kTwoPi);
           target = problem.satellites[i].theta_rad + (p->target_theta_rad - p->theta_rad) - delta;
