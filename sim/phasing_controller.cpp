@@ -403,7 +403,8 @@ PhasingCyclePlan PhasingController::run_cycle(const astro::Epoch& epoch, const s
       }
       if (options_.keep_target_turn && same_reference) {
         const SatelliteCommandPlan* p = previous->find(a.satellite_id);
-        if (p && !p->is_reference && p->slot_index == a.slot_index) {
+        // (a previous plan restored without its target - an older daemon record - has NaN there: not kept)
+        if (p && !p->is_reference && p->slot_index == a.slot_index && std::isfinite(p->target_theta_rad)) {
           const double delta = std::remainder(problem.satellites[i].theta_rad - p->theta_rad, astro::constants::kTwoPi);
           target = problem.satellites[i].theta_rad + (p->target_theta_rad - p->theta_rad) - delta;
           kept[i] = true;

@@ -1,6 +1,7 @@
 #include "services/daemon/phasing_cycle_runner.hpp"
 
 #include <algorithm>
+#include <limits>
 #include <optional>
 #include <random>
 
@@ -24,10 +25,14 @@ nlohmann::json warm_start_json(const sim::PhasingCyclePlan& plan) {
   for (const auto& sp : plan.satellites) {
     nlohmann::json j = {{"id", sp.id}, {"is_reference", sp.is_reference}, {"slot_index", sp.slot_index}};
     j["commands"] = sp.is_reference ? plan.commands.reference : plan.commands.satellites.at(row++);
+    // The state the plan started from and its target (keep_target_turn carries the target's whole turn from it),
+    // and the turn releases so far (release_unreachable_turn).
+    j["theta_rad"] = sp.theta_rad;
+    j["theta_dot_rad_s"] = sp.theta_dot_rad_s;
+    j["target_theta_rad"] = sp.target_theta_rad;
+    j["turn_releases"] = sp.turn_releases;
     if (sp.filtered) {
-      // The state filter's memory: the state the plan started from, its prediction and the covariance.
-      j["theta_rad"] = sp.theta_rad;
-      j["theta_dot_rad_s"] = sp.theta_dot_rad_s;
+      // The state filter's memory: its prediction and the covariance.
       j["predicted_theta_rad"] = sp.predicted_theta_rad;
       j["predicted_theta_dot_rad_s"] = sp.predicted_theta_dot_rad_s;
       j["filtered"] = {sp.filtered->theta_rad, sp.filtered->theta_dot_rad_s, sp.filtered->p_tt, sp.filtered->p_tv,
@@ -61,6 +66,11 @@ std::optional<sim::PhasingCyclePlan> warm_start_of(const std::optional<nlohmann:
       sp.id = j.at("id").get<std::string>();
       sp.is_reference = j.at("is_reference").get<bool>();
       sp.slot_index = j.at("slot_index").get<std::size_t>();
+      sp.theta_rad = j.value("theta_rad", 0.0);
+      sp.theta_dot_rad_s = j.value("theta_dot_rad_s", 0.0);
+      // A record without its target (older versions) keeps no turn: NaN, which the controller does not keep.
+      sp.target_theta_rad = j.value("target_theta_rad", std::numeric_limits<double>::quiet_NaN());
+      sp.turn_releases = j.value("turn_releases", 0);
       if (j.contains("filtered")) {
         const auto f = j.at("filtered").get<std::vector<double>>();
         if (f.size() != 5) throw std::runtime_error("filtered needs 5 values");

@@ -96,3 +96,34 @@ TEST(PhasingCycleRunner, FractionalControllerSettings) {
     EXPECT_NE(std::string(e.what()).find("reference_time_weight"), std::string::npos) << e.what();
   }
 }
+
+// keep_target_turn through the daemon: the next cycle's previous plan is restored from the stored outputs (the
+// "warm_start" record), which must carry each satellite's state and target - without them the kept target was
+// computed from zeros (the reference's own angle). Reference: the controller's own targets of the first cycle; the
+// second cycle at the same epoch and OD keeps them to 1e-9 rad.
+TEST(PhasingCycleRunner, KeptTurnsSurviveTheStoredWarmStart) {
+  service::PhasingCycleRunner runner(std::string(DRAGFLEET_DATA_DIR) + "/spaceweather/SpaceWeather-All-v1.2.txt");
+  service::NullJobControl control;
+  service::FleetCycleRequest req = deployed_fleet();
+  req.settings["switching_feedback"] = true;
+  req.settings["keep_target_turn"] = true;
+  req.settings["release_unreachable_turn"] = true;
+  const service::CycleOutcome first = runner.run(req, control);
+  ASSERT_EQ(first.status, service::CycleStatus::kSucceeded) << first.message;
+  req.previous_plan = nlohmann::json{{"details", first.details}};
+  const service::CycleOutcome second = runner.run(req, control);
+  ASSERT_EQ(second.status, service::CycleStatus::kSucceeded) << second.message;
+  EXPECT_EQ(second.details["warm_start_from_previous_plan"], true);
+  const auto& a = first.details["warm_start"]["satellites"];
+  const auto& b = second.details["warm_start"]["satellites"];
+  ASSERT_EQ(a.size(), b.size());
+  std::size_t checked = 0;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    ASSERT_EQ(a[i]["id"], b[i]["id"]);
+    if (a[i]["is_reference"].get<bool>()) continue;
+    EXPECT_NEAR(b[i]["target_theta_rad"].get<double>(), a[i]["target_theta_rad"].get<double>(), 1e-9) << a[i]["id"];
+    EXPECT_EQ(b[i]["turn_releases"].get<int>(), 0) << a[i]["id"];
+    ++checked;
+  }
+  EXPECT_EQ(checked, 2u);
+}
