@@ -14,6 +14,7 @@
 #include "astro/atmosphere/exponential_atmosphere.hpp"
 #include "astro/atmosphere/nrlmsise00_atmosphere.hpp"
 #include "astro/core/constants.hpp"
+#include "astro/core/parallel_for.hpp"
 #include "astro/elements/brouwer_lyddane.hpp"
 #include "astro/forces/ballistic_drag_force.hpp"
 #include "astro/frames/frames.hpp"
@@ -22,7 +23,6 @@
 #include "estimator/linear_fit.hpp"
 #include "estimator/relative_angle.hpp"
 #include "sim/numerical_trajectory_source.hpp"
-#include "astro/core/parallel_for.hpp"
 #include "sim/setup/model_setup.hpp"
 
 namespace dragfleet::sim {

@@ -397,18 +397,15 @@ PhasingCyclePlan PhasingController::run_cycle(const astro::Epoch& epoch, const s
       // keep_target_turn: the same slot keeps the same point of the unwrapped relative angle, T = slot + 2 pi k with
       // the previous cycle's k; theta is reported wrapped, so the new target is theta + (T_prev - theta_prev) - delta
       // with delta the wrapped motion since (|delta| < pi: a day's drift is a few degrees).
-      if (previous) {
-        // A satellite's releases are counted over the campaign, whatever happened to its slot or the reference.
-        if (const SatelliteCommandPlan* p = previous->find(a.satellite_id)) releases[i] = p->turn_releases;
-      }
-      if (options_.keep_target_turn && same_reference) {
-        const SatelliteCommandPlan* p = previous->find(a.satellite_id);
-        // (a previous plan restored without its target - an older daemon record - has NaN there: not kept)
-        if (p && !p->is_reference && p->slot_index == a.slot_index && std::isfinite(p->target_theta_rad)) {
-          const double delta = std::remainder(problem.satellites[i].theta_rad - p->theta_rad, astro::constants::kTwoPi);
-          target = problem.satellites[i].theta_rad + (p->target_theta_rad - p->theta_rad) - delta;
-          kept[i] = true;
-        }
+      const SatelliteCommandPlan* p = previous ? previous->find(a.satellite_id) : nullptr;
+      // A satellite's releases are counted over the campaign, whatever happened to its slot or the reference.
+      if (p) releases[i] = p->turn_releases;
+      // (a previous plan restored without its target - an older daemon record - has NaN there: not kept)
+      if (options_.keep_target_turn && same_reference && p && !p->is_reference && p->slot_index == a.slot_index &&
+          std::isfinite(p->target_theta_rad)) {
+        const double delta = std::remainder(problem.satellites[i].theta_rad - p->theta_rad, astro::constants::kTwoPi);
+        target = problem.satellites[i].theta_rad + (p->target_theta_rad - p->theta_rad) - delta;
+        kept[i] = true;
       }
       pp.satellites.push_back({problem.satellites[i].id, problem.satellites[i].theta_rad,
                                problem.satellites[i].theta_dot_rad_s, target,
