@@ -33,7 +33,8 @@ using astro::constants::kSecondsPerDay;
 
 namespace {
 
-constexpr double kSampleStepS = 300.0;  // truth samples for the records and theta fits
+constexpr double kFitSampleStepS = 300.0;    // theta_osc samples of the controller's one-day fits
+constexpr double kTruthSampleStepS = 900.0;  // truth samples for the records (mean theta, altitude per cycle)
 
 double thread_cpu_seconds() {
   timespec ts{};
@@ -63,6 +64,10 @@ struct OdHistory {
   std::vector<double> mean_a_m;
   std::vector<double> high_fraction;  // commanded share of high drag over the arc ending at this OD
   std::vector<double> g_total_kg_m;   // modelled decay integral over that arc (both modes together)
+  // The satellite's last BC estimate of each mode from a window in which it flew that mode (0: none yet);
+  // the prior of a mode it has not flown in the window when Scenario::bc_mode_memory is on.
+  double own_bc_low_kg_m2 = 0.0;
+  double own_bc_high_kg_m2 = 0.0;
 };
 
 }  // namespace
@@ -190,7 +195,7 @@ SimulationResult run_phasing_simulation(const Scenario& scenario, std::shared_pt
   for (const auto& t : truth) configs.push_back({t.id, scenario.bc_low_kg_m2, scenario.bc_high_kg_m2});
   PhasingControllerOptions copt;
   copt.gravity = scenario.controller_gravity;
-  copt.fit.sample_step_s = kSampleStepS;
+  copt.fit.sample_step_s = kFitSampleStepS;
   copt.horizon_steps = scenario.horizon_days;
   copt.step_s = kSecondsPerDay;
   copt.commands.annealing.k_max = static_cast<std::uint64_t>(scenario.annealing_iterations);
@@ -240,7 +245,7 @@ SimulationResult run_phasing_simulation(const Scenario& scenario, std::shared_pt
   bool lower_bound_set = false;
   const double cycle_s = scenario.cycle_days * kSecondsPerDay;
   const int n_cycles = static_cast<int>(std::ceil(n_days / scenario.cycle_days - 1e-9));
-  const astro::PropagatorOptions popt = fleet_propagator_options();
+  const astro::PropagatorOptions popt = truth_propagator_options();
   // 1-sigma of one cycle's mean a: OD noise (radial position error x 2, along-track velocity error x 2 a^2 v / mu)
   // propagated through the fit, plus a floor for the model error of the fit.
   const double nominal_a_m = astro::constants::kEarthRadius + scenario.altitude_km * 1e3;  // the scenario's orbit
@@ -360,9 +365,21 @@ SimulationResult run_phasing_simulation(const Scenario& scenario, std::shared_pt
         fleet_prior.relative_sigma = std::max(0.1, 2.0 * scenario.mismatch.bc_scatter);
       }
       for (const auto& [id, history] : windows) {
+        OdHistory& h = od_history[id];
+        const bool low_flown = history.back().cumulative.low_kg_m > 2.0 * day_g;
+        const bool high_flown = history.back().cumulative.high_kg_m > 2.0 * day_g;
+        estimator::BallisticCoefficientPrior prior = fleet_prior;
+        if (scenario.bc_mode_memory) {
+          if (!low_flown && h.own_bc_low_kg_m2 > 0.0) prior.bc_low_kg_m2 = h.own_bc_low_kg_m2;
+          if (!high_flown && h.own_bc_high_kg_m2 > 0.0) prior.bc_high_kg_m2 = h.own_bc_high_kg_m2;
+        }
         try {
-          const auto bc = estimator::estimate_ballistic_coefficients(history, fleet_prior);
-          if (bc.bc_low_kg_m2 > bc.bc_high_kg_m2) controller.set_ballistics(id, bc.bc_low_kg_m2, bc.bc_high_kg_m2);
+          const auto bc = estimator::estimate_ballistic_coefficients(history, prior);
+          if (bc.bc_low_kg_m2 > bc.bc_high_kg_m2) {
+            controller.set_ballistics(id, bc.bc_low_kg_m2, bc.bc_high_kg_m2);
+            if (low_flown) h.own_bc_low_kg_m2 = bc.bc_low_kg_m2;
+            if (high_flown) h.own_bc_high_kg_m2 = bc.bc_high_kg_m2;
+          }
         } catch (const dragfleet::Error&) {
           // Data that imply a non-physical BC keep the previous estimate.
         }
@@ -403,19 +420,33 @@ SimulationResult run_phasing_simulation(const Scenario& scenario, std::shared_pt
 
     // 3. The truth flies the commands over the cycle.
     std::vector<astro::Epoch> epochs;
-    for (double s = kSampleStepS; s < cycle_s - 1e-6; s += kSampleStepS) epochs.push_back(t_c + s);
+    for (double s = kTruthSampleStepS; s < cycle_s - 1e-6; s += kTruthSampleStepS) epochs.push_back(t_c + s);
     epochs.push_back(t_c + cycle_s);
     std::vector<std::vector<astro::CartesianState>> tracks(truth.size());
     astro::parallel_for(truth.size(), [&](std::size_t i) {
       auto& t = truth[i];
       astro::ForceModel force(truth_gravity);
       force.add(std::make_shared<astro::BallisticDragForce>(truth_atmosphere, t.bc));
-      force.set_attitude_law(std::make_shared<ScheduleAttitudeLaw>(t.schedule, t.duty, scenario.epoch));
-      const astro::TrajectoryResult r = astro::Propagator(popt).propagate_to(force, t.state, epochs);
+      const auto law = std::make_shared<ScheduleAttitudeLaw>(t.schedule, t.duty, scenario.epoch);
+      force.set_attitude_law(law);
+      // The integrator steps onto every change of drag mode (commands and duty cycle) as well as onto the samples:
+      // a step across a switch integrates a jump in the force at first order (truth_propagator_options).
+      std::vector<astro::Epoch> stops = epochs;
+      for (const auto& e : law->switch_epochs(t_c, t_c + cycle_s)) stops.push_back(e);
+      std::sort(stops.begin(), stops.end());
+      stops.erase(std::unique(stops.begin(), stops.end()), stops.end());
+      const astro::TrajectoryResult r = astro::Propagator(popt).propagate_to(force, t.state, stops);
       if (!r.summary.ok()) throw NumericalError("truth propagation of '" + t.id + "' stopped: " + r.summary.message);
       tracks[i].reserve(epochs.size() + 1);
       tracks[i].push_back(t.state);
-      for (const auto& s : r.states) tracks[i].push_back(s);
+      std::size_t k = 0;
+      for (const auto& s : r.states) {
+        if (k < epochs.size() && s.epoch == epochs[k]) {
+          tracks[i].push_back(s);
+          ++k;
+        }
+      }
+      if (k != epochs.size()) throw NumericalError("truth propagation of '" + t.id + "' missed a sample epoch");
       t.state = r.states.back();
     });
 

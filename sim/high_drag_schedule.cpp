@@ -57,6 +57,31 @@ double HighDragSchedule::high_drag_seconds(const astro::Epoch& from, const astro
   return total;
 }
 
+std::vector<astro::Epoch> HighDragSchedule::switch_epochs(const astro::Epoch& from, const astro::Epoch& to) const {
+  std::vector<astro::Epoch> out;
+  const auto add = [&](const astro::Epoch& e) {
+    if (from < e && e < to) out.push_back(e);
+  };
+  for (const auto& w : windows_) {
+    if (!(w.start < to) || !(from < w.end)) continue;
+    add(w.start);
+    if (w.duty < 1.0) {
+      // Pulses: high for duty * P from start + k P; only the periods that overlap (from, to).
+      const double span = w.end - w.start;
+      const double first = std::max(0.0, std::floor((from - w.start) / duty_period_s_));
+      for (double k = first; k * duty_period_s_ < span && w.start + k * duty_period_s_ < to; k += 1.0) {
+        if (k > 0.0) add(w.start + k * duty_period_s_);
+        const double off = k * duty_period_s_ + w.duty * duty_period_s_;
+        if (off < span) add(w.start + off);
+      }
+    }
+    add(w.end);
+  }
+  std::sort(out.begin(), out.end());
+  out.erase(std::unique(out.begin(), out.end()), out.end());
+  return out;
+}
+
 HighDragSchedule HighDragSchedule::replaced_from(const astro::Epoch& t, const HighDragSchedule& later) const {
   std::vector<DragWindow> out;
   for (const auto& w : windows_) {
@@ -77,6 +102,22 @@ bool DutyCycle::busy_at(const astro::Epoch& t, const astro::Epoch& reference) co
   return x < fraction * period_s;
 }
 
+std::vector<astro::Epoch> DutyCycle::switch_epochs(const astro::Epoch& from, const astro::Epoch& to,
+                                                 const astro::Epoch& reference) const {
+  std::vector<astro::Epoch> out;
+  if (fraction <= 0.0) return out;
+  // Busy from reference + phase + k P to there + fraction P (busy_at).
+  const double k0 = std::floor(((from - reference) - phase_s) / period_s) - 1.0;
+  for (double k = k0;; k += 1.0) {
+    const astro::Epoch start = reference + (phase_s + k * period_s);
+    if (!(start < to)) break;
+    const astro::Epoch end = reference + (phase_s + k * period_s + fraction * period_s);
+    if (from < start) out.push_back(start);
+    if (from < end && end < to) out.push_back(end);
+  }
+  return out;
+}
+
 ScheduleAttitudeLaw::ScheduleAttitudeLaw(std::shared_ptr<const HighDragSchedule> schedule, DutyCycle duty,
                                          astro::Epoch duty_reference)
     : schedule_(std::move(schedule)), duty_(duty), duty_reference_(duty_reference) {
@@ -94,6 +135,14 @@ astro::Attitude ScheduleAttitudeLaw::attitude(const astro::Epoch& epoch, const a
     a.mode = schedule_->high_drag_at(epoch) ? astro::DragMode::kHigh : astro::DragMode::kLow;
   }
   return a;
+}
+
+std::vector<astro::Epoch> ScheduleAttitudeLaw::switch_epochs(const astro::Epoch& from, const astro::Epoch& to) const {
+  std::vector<astro::Epoch> out = schedule_->switch_epochs(from, to);
+  for (const auto& e : duty_.switch_epochs(from, to, duty_reference_)) out.push_back(e);
+  std::sort(out.begin(), out.end());
+  out.erase(std::unique(out.begin(), out.end()), out.end());
+  return out;
 }
 
 }  // namespace dragfleet::sim

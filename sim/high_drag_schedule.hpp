@@ -30,6 +30,10 @@ class HighDragSchedule {
   const std::vector<DragWindow>& windows() const { return windows_; }
   /// Duty-weighted seconds of high drag inside [from, to).
   double high_drag_seconds(const astro::Epoch& from, const astro::Epoch& to) const;
+  /// The epochs in (from, to) at which high_drag_at may change: window starts and ends, and inside a partial-duty
+  /// window the ends and starts of its pulses. Ascending. The truth propagation steps onto them, so that no
+  /// integration step straddles a change of drag mode.
+  std::vector<astro::Epoch> switch_epochs(const astro::Epoch& from, const astro::Epoch& to) const;
   /// Keeps the windows before `t` and appends `later` (windows of a new plan from t on).
   HighDragSchedule replaced_from(const astro::Epoch& t, const HighDragSchedule& later) const;
 
@@ -45,6 +49,9 @@ struct DutyCycle {
   double fraction = 0.0;     //!< [0, 1)
   double phase_s = 0.0;      //!< [s]
   bool busy_at(const astro::Epoch& t, const astro::Epoch& reference) const;
+  /// The epochs in (from, to) at which busy_at may change (starts and ends of the busy windows), ascending.
+  std::vector<astro::Epoch> switch_epochs(const astro::Epoch& from, const astro::Epoch& to,
+                                          const astro::Epoch& reference) const;
 };
 
 /// Attitude law of a Planet-style satellite: DragMode from the schedule, kNeither inside duty-cycle windows.
@@ -54,6 +61,8 @@ class ScheduleAttitudeLaw final : public astro::AttitudeLaw {
                       astro::Epoch duty_reference = {});
   astro::Attitude attitude(const astro::Epoch& epoch, const astro::Vec3& r_eci_m,
                            const astro::Vec3& v_eci_m_s) const override;
+  /// The epochs in (from, to) at which the mode may change (schedule and duty cycle), ascending, no repeats.
+  std::vector<astro::Epoch> switch_epochs(const astro::Epoch& from, const astro::Epoch& to) const;
 
  private:
   std::shared_ptr<const HighDragSchedule> schedule_;

@@ -5,13 +5,20 @@
 
 namespace dragfleet::sim {
 
-astro::PropagatorOptions fleet_propagator_options() {
+astro::PropagatorOptions truth_propagator_options() {
   astro::PropagatorOptions o;
   o.method = astro::IntegrationMethod::kRungeKuttaFehlberg78;
-  o.rel_tolerance = 1e-10;
-  o.abs_tolerance = 1e-4;
+  o.rel_tolerance = 1e-9;
+  o.abs_tolerance = 1e-3;
   o.max_step_s = 300.0;
   o.initial_step_s = 30.0;
+  return o;
+}
+
+astro::PropagatorOptions fit_propagator_options() {
+  astro::PropagatorOptions o = truth_propagator_options();
+  o.rel_tolerance = 1e-8;
+  o.abs_tolerance = 1e-2;
   return o;
 }
 

@@ -30,10 +30,22 @@ class NumericalTrajectorySource final : public estimator::TrajectorySource {
   std::map<std::string, std::shared_ptr<const astro::ForceModel>> forces_;
 };
 
-/// Propagator settings the fleet simulator and the controller use: RKF7(8), rel 1e-10, abs 1e-4 m, steps of at most
-/// 300 s; over one day at 510 km with 10x10 gravity and drag the final position is within 0.7 m of a DP5(4) run at
-/// rel 1e-13 (FleetPropagatorOptions test) with far fewer force evaluations (0.62x the wall time of DP5(4) at these
-/// tolerances on a 20-day flock2p run).
-astro::PropagatorOptions fleet_propagator_options();
+/// Propagator settings of the truth model: RKF7(8), rel 1e-9, abs 1e-3 m, steps of at most 300 s, stepping onto the
+/// 900 s record samples and onto every change of drag mode (ScheduleAttitudeLaw::switch_epochs), so that no step
+/// straddles a jump of the force. Over one day at 505 km (EGM96 10x10, NRLMSISE-00, four high-drag pulses per orbit
+/// and a 10 % duty cycle) against the same stops at rel 1e-13 and steps <= 30 s: 7 m of absolute position (the
+/// common along-track phase error of the integrator) and < 0.5 m of relative along-track position between two
+/// satellites (TruthPropagatorOptions test), at ~6 300 force evaluations per satellite-day. The settings before
+/// session 9 (rel 1e-10, 300 s samples, stepping across the switches) took 7 500 and were 10-30 m off in the
+/// relative position: the steps across switches dominated the error.
+astro::PropagatorOptions truth_propagator_options();
+
+/// Propagator settings of the controller's one-day fits of mean theta, theta_dot and a from an OD state: the fleet
+/// settings at rel 1e-8, abs 1e-2 m, i.e. one RKF7(8) step per 300 s sample (half the force evaluations). The
+/// absolute error is tens of metres per day, but it is common to satellites in the same orbit and cancels in the
+/// relative state: against a rel 1e-12 reference the fitted theta moves by < 1e-7 rad, theta_dot by < 1e-6
+/// rad/day (the 10 m / 1 cm/s OD noise alone gives 4e-4 rad/day, 1 sigma) and mean a by < 1 cm
+/// (FitPropagatorOptions test).
+astro::PropagatorOptions fit_propagator_options();
 
 }  // namespace dragfleet::sim

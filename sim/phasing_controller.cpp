@@ -218,7 +218,7 @@ PhasingCyclePlan PhasingController::run_cycle(const astro::Epoch& epoch, const s
     }
     // 1. Mean relative state from OD, with the controller's force model, every satellite in low drag over the fit
     //    span so that the fit sees the free relative motion (the commanded accelerations enter through Eq. 6).
-    NumericalTrajectorySource source(fleet_propagator_options());
+    NumericalTrajectorySource source(fit_propagator_options());
     for (const auto& s : od) {
       const auto& c = config(s.id);
       astro::ModeBallisticCoefficients bc{c.bc_low_kg_m2, c.bc_high_kg_m2,

@@ -67,18 +67,37 @@ CartesianState to_cartesian(const State& x, const Epoch& epoch, double mu) {
   return c;
 }
 
+// The step being taken, [lo, hi] in s. The right-hand side evaluates the force strictly inside it, so that a force
+// that switches at a step's end - a drag-mode change at an output epoch the integrator lands on - is seen from the
+// side of the step being integrated: its left limit at the step's end, its right limit at the step's start.
+// Without it the Fehlberg 7(8) stages at c = 1 (one of weight 41/840 in the solution) took the next mode's force
+// at a step ending on the switch: an error of (41/840) h da per switch that the error estimate does not see
+// (PropagatorSwitches test; with the flock3p schedule ~10 m/day of relative along-track error).
+struct StepWindow {
+  double lo = 0.0;
+  double hi = 0.0;  //!< hi <= lo: no window (no clamping)
+};
+
 // dx/ds in the integration variable s = sign (t - t0) >= 0: sign * (v, a(t0 + sign s, r, v)).
 class Rhs {
  public:
-  Rhs(const ForceModel& force, const Epoch& t0, double sign, std::int64_t* evaluations)
-      : force_(&force), t0_(t0), sign_(sign), evaluations_(evaluations) {}
+  Rhs(const ForceModel& force, const Epoch& t0, double sign, std::int64_t* evaluations, const StepWindow* window)
+      : force_(&force), t0_(t0), sign_(sign), evaluations_(evaluations), window_(window) {}
 
   void operator()(const State& x, State& dxds, double s) const {
     ++*evaluations_;
     if (!finite(x)) throw NonFiniteState{s, "state"};
     const Vec3 r(x[0], x[1], x[2]);
     const Vec3 v(x[3], x[4], x[5]);
-    const Vec3 a = force_->acceleration_eci(t0_ + sign_ * s, r, v);
+    double s_eval = s;
+    if (window_->hi > window_->lo) {
+      // 1 ns inside the step (more for steps of several days, where 16 ulp of s exceed it): the force's own time
+      // dependence moves by nothing measurable (Earth rotation: 7e-14 rad).
+      const double eps = std::min(0.25 * (window_->hi - window_->lo),
+                                  std::max(1e-9, 16.0 * std::numeric_limits<double>::epsilon() * window_->hi));
+      s_eval = std::clamp(s, window_->lo + eps, window_->hi - eps);
+    }
+    const Vec3 a = force_->acceleration_eci(t0_ + sign_ * s_eval, r, v);
     if (!a.allFinite()) throw NonFiniteState{s, "acceleration"};
     dxds = {sign_ * x[3], sign_ * x[4], sign_ * x[5], sign_ * a.x(), sign_ * a.y(), sign_ * a.z()};
   }
@@ -88,6 +107,7 @@ class Rhs {
   Epoch t0_;
   double sign_;
   std::int64_t* evaluations_;
+  const StepWindow* window_;
 };
 
 // Geodetic altitude [m] of an ECI position: the ellipsoid is symmetric about the pole, so the ECI position can be
@@ -107,10 +127,19 @@ enum class StepOutcome { kAccepted, kStopped };
 template <class Controlled, bool kFsal>
 class Driver {
  public:
-  Driver(Controlled controlled, const PropagatorOptions& options, Rhs rhs, const State& x0, PropagationResult* out)
-      : controlled_(std::move(controlled)), options_(options), rhs_(rhs), out_(out), x_(x0), x_prev_(x0) {
+  // The right-hand side evaluates inside the driver's current step window (StepWindow): not copyable or movable.
+  Driver(Controlled controlled, const PropagatorOptions& options, const ForceModel& force, const Epoch& t0,
+         double sign, const State& x0, PropagationResult* out)
+      : controlled_(std::move(controlled)),
+        options_(options),
+        rhs_(force, t0, sign, &out->rhs_evaluations, &window_),
+        out_(out),
+        x_(x0),
+        x_prev_(x0) {
     dt_ = std::min(options.initial_step_s, options.max_step_s);
   }
+  Driver(const Driver&) = delete;
+  Driver& operator=(const Driver&) = delete;
 
   double s() const { return s_; }
   double s_prev() const { return s_prev_; }
@@ -118,12 +147,13 @@ class Driver {
 
   // Takes one accepted step not beyond s_target (> s). kStopped sets the status and message of the result.
   StepOutcome advance(double s_target) {
+    const double remaining = s_target - s_;
+    double dt = std::min(dt_, remaining);
     if (!deriv_valid_) {
+      window_ = {s_, dt == remaining ? s_target : s_ + dt};  // the start derivative: the right limit at s_
       rhs_(x_, dxds_, s_);
       deriv_valid_ = true;
     }
-    const double remaining = s_target - s_;
-    double dt = std::min(dt_, remaining);
     double dt_attempt = dt;
     double s_new = s_;
     while (true) {
@@ -134,6 +164,7 @@ class Driver {
       }
       dt_attempt = dt;
       s_new = s_;
+      window_ = {s_, dt == remaining ? s_target : s_ + dt};
       odeint::controlled_step_result res;
       if constexpr (kFsal) {
         res = controlled_.try_step(rhs_, x_, dxds_, s_new, x_new_, dxds_new_, dt);
@@ -162,7 +193,10 @@ class Driver {
     std::swap(x_, x_new_);
     dxds_prev_ = dxds_;
     if constexpr (kFsal) {
+      // The last stage is the left limit at the step's end; a step that landed on an output (where a force may
+      // switch) starts the next one from the right limit instead.
       dxds_ = dxds_new_;
+      if (landed) deriv_valid_ = false;
     } else {
       deriv_valid_ = false;
     }
@@ -183,6 +217,7 @@ class Driver {
     if constexpr (kFsal) {
       controlled_.stepper().calc_state(s, out, x_prev_, dxds_prev_, s_prev_, x_, dxds_, s_);
     } else {
+      window_ = {s_prev_, s};
       controlled_.stepper().do_step(rhs_, x_prev_, dxds_prev_, s_prev_, out, s - s_prev_);
     }
   }
@@ -190,6 +225,7 @@ class Driver {
  private:
   Controlled controlled_;
   const PropagatorOptions& options_;
+  StepWindow window_;
   Rhs rhs_;
   PropagationResult* out_;
   double s_ = 0.0;
@@ -218,8 +254,7 @@ std::size_t run(Controlled controlled, const PropagatorOptions& options, const F
   const Epoch t0 = initial.epoch;
   const auto epoch_at = [&](double s) { return t0 + sign * s; };
   const State x0 = to_state(initial);
-  Driver<Controlled, kFsal> driver(std::move(controlled), options, Rhs(force, t0, sign, &result.rhs_evaluations),
-                                   x0, &result);
+  Driver<Controlled, kFsal> driver(std::move(controlled), options, force, t0, sign, x0, &result);
   std::size_t next = 0;
   const std::size_t n_out = plan.s.size();
   const auto emit = [&](std::size_t k, const State& x) {

@@ -1,10 +1,8 @@
-// The fleet propagator settings (sim/numerical_trajectory_source.hpp: RKF7(8), rel 1e-10, abs 1e-4 m, steps of at
-// most 300 s), used by the truth model and by the controller's fits, against an independent reference: the
-// Dormand-Prince 5(4) integrator (another Odeint stepper, dense output) at rel 1e-13 over one day at 510 km with
-// EGM96 10x10 and NRLMSISE-00 drag in low drag. Requirement (the controller fits mean theta over a one-day span and
-// the truth decides the phasing): along-track error well below the OD noise of 10 m.
+// The propagator settings of the truth model and of the controller's fits (sim/numerical_trajectory_source.hpp)
+// against tight runs of the same problems.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <memory>
 
 #include "astro/atmosphere/nrlmsise00_atmosphere.hpp"
@@ -12,38 +10,162 @@
 #include "astro/forces/ballistic_drag_force.hpp"
 #include "astro/propagation/propagator.hpp"
 #include "astro/spaceweather/constant_space_weather.hpp"
+#include "estimator/relative_state_estimator.hpp"
+#include "sim/high_drag_schedule.hpp"
 #include "sim/numerical_trajectory_source.hpp"
 #include "sim/setup/model_setup.hpp"
 
 namespace dragfleet::sim {
 namespace {
 
-TEST(FleetPropagatorOptions, OneDayWithDragAgreesWithATightDormandPrinceRun) {
-  astro::ForceModel force(make_gravity("egm96:10x10"));
+// Two Doves one day at 505 km with EGM96 10x10, NRLMSISE-00 and flock3p-like commands (four high-drag pulses per
+// orbit of 20 / 40 % duty, a 10 % duty cycle in neither mode): the truth settings, stepping onto the 900 s samples
+// and onto every mode change of ScheduleAttitudeLaw::switch_epochs as the simulator does, against the same stops
+// at rel 1e-13 and steps <= 30 s (the propagator then integrates each constant-mode piece exactly; an independent
+// check of that is Propagator.AForceThatJumpsOnAnOutputEpochIsIntegratedFromEachSide). Requirement: the relative
+// along-track position - what the phasing controller steers - well below the 10 m OD noise; the absolute error
+// (mostly the integrator's common along-track phase) within 15 m a day. Measured (session 9): 7 m absolute,
+// 0.1-0.5 m relative; the pre-session-9 settings (rel 1e-10, 300 s samples, across the switches): 10-30 m relative.
+TEST(TruthPropagatorOptions, OneDayOfSwitchedDragAgreesWithATightRunInTheRelativePosition) {
   auto atm = std::make_shared<astro::Nrlmsise00Atmosphere>(std::make_shared<astro::ConstantSpaceWeather>());
-  force.add(std::make_shared<astro::BallisticDragForce>(atm, astro::ModeBallisticCoefficients{60.0, 20.0, 30.0}));
-  astro::MeanKeplerian m;
-  m.epoch = astro::Epoch::from_utc(2016, 6, 22);
-  m.a_m = astro::constants::kEarthRadius + 510e3;
-  m.e = 0.001;
-  m.i_rad = 97.4 * astro::constants::kDegToRad;
-  const astro::CartesianState x0 = astro::mean_to_cartesian(m);
-  const astro::Epoch t1 = m.epoch + 86400.0;
-  const astro::PropagationResult fleet = astro::Propagator(fleet_propagator_options()).propagate(force, x0, t1);
-  astro::PropagatorOptions tight;
-  tight.method = astro::IntegrationMethod::kDormandPrince54;
+  auto gravity = make_gravity("egm96:10x10");
+  const astro::Epoch t0 = astro::Epoch::from_utc(2017, 2, 15);
+  const double period = 5677.0;
+  struct Sat {
+    astro::CartesianState x0;
+    std::shared_ptr<astro::ForceModel> force;
+    std::shared_ptr<ScheduleAttitudeLaw> law;
+  };
+  std::vector<Sat> sats;
+  for (int k = 0; k < 2; ++k) {
+    astro::MeanKeplerian m;
+    m.epoch = t0;
+    m.a_m = astro::constants::kEarthRadius + 505e3 + 3000.0 * k;
+    m.e = 0.001;
+    m.i_rad = 97.4 * astro::constants::kDegToRad;
+    m.M_rad = 1.5 * k;
+    std::vector<DragWindow> windows;
+    const double duty = 0.2 + 0.2 * k;
+    for (double t = 0.0; t < 86400.0; t += period / 4.0) {
+      windows.push_back({t0 + (t + 100.0 * k), t0 + (t + 100.0 * k + duty * period / 4.0), 1.0});
+    }
+    DutyCycle busy;
+    busy.period_s = period;
+    busy.fraction = 0.1;
+    busy.phase_s = 1000.0 + 700.0 * k;
+    auto law = std::make_shared<ScheduleAttitudeLaw>(std::make_shared<HighDragSchedule>(windows, period), busy, t0);
+    auto force = std::make_shared<astro::ForceModel>(gravity);
+    force->add(std::make_shared<astro::BallisticDragForce>(atm, astro::ModeBallisticCoefficients{60.0, 20.0, 30.0}));
+    force->set_attitude_law(law);
+    sats.push_back({astro::mean_to_cartesian(m), force, law});
+  }
+  std::vector<astro::Epoch> samples;
+  for (double t = 900.0; t <= 86400.0 + 1e-6; t += 900.0) samples.push_back(t0 + t);
+  auto run = [&](const Sat& s, const astro::PropagatorOptions& o, std::int64_t* rhs) {
+    std::vector<astro::Epoch> stops = samples;
+    for (const auto& e : s.law->switch_epochs(t0, t0 + 86400.0)) stops.push_back(e);
+    std::sort(stops.begin(), stops.end());
+    stops.erase(std::unique(stops.begin(), stops.end()), stops.end());
+    const astro::TrajectoryResult r = astro::Propagator(o).propagate_to(*s.force, s.x0, stops);
+    EXPECT_TRUE(r.summary.ok()) << r.summary.message;
+    if (rhs) *rhs += r.summary.rhs_evaluations;
+    std::vector<astro::CartesianState> out;
+    for (const auto& x : r.states) {
+      if (std::find(samples.begin(), samples.end(), x.epoch) != samples.end()) out.push_back(x);
+    }
+    EXPECT_EQ(out.size(), samples.size());
+    return out;
+  };
+  astro::PropagatorOptions tight = truth_propagator_options();
   tight.rel_tolerance = 1e-13;
   tight.abs_tolerance = 1e-7;
+  tight.max_step_s = 30.0;
+  std::int64_t rhs = 0;
+  const auto a = run(sats[0], truth_propagator_options(), &rhs);
+  const auto b = run(sats[1], truth_propagator_options(), &rhs);
+  const auto a_ref = run(sats[0], tight, nullptr);
+  const auto b_ref = run(sats[1], tight, nullptr);
+  ASSERT_EQ(a.size(), samples.size());
+  ASSERT_EQ(b.size(), samples.size());
+  double worst_abs = 0.0, worst_rel = 0.0;
+  for (std::size_t i = 0; i < samples.size(); ++i) {
+    worst_abs = std::max({worst_abs, (a[i].r_eci_m - a_ref[i].r_eci_m).norm(), (b[i].r_eci_m - b_ref[i].r_eci_m).norm()});
+    // Relative along-track: the difference of the two satellites' along-track errors (each along its own velocity).
+    const double ea = (a[i].r_eci_m - a_ref[i].r_eci_m).dot(a_ref[i].v_eci_m_s.normalized());
+    const double eb = (b[i].r_eci_m - b_ref[i].r_eci_m).dot(b_ref[i].v_eci_m_s.normalized());
+    worst_rel = std::max(worst_rel, std::abs(eb - ea));
+  }
+  RecordProperty("absolute_m", std::to_string(worst_abs));
+  RecordProperty("relative_along_track_m", std::to_string(worst_rel));
+  EXPECT_LT(worst_abs, 15.0);
+  EXPECT_LT(worst_rel, 1.0);
+  EXPECT_LT(rhs / 2, 7000);  // the point of the choice: fewer evaluations than the 7 500 of the settings before
+}
+
+// The controller's fit settings (fit_propagator_options: rel 1e-8, one RKF7(8) step per 300 s sample) against the
+// same estimator on a tight RKF7(8) reference (rel 1e-12, steps <= 60 s): eight Doves at 505-516 km, spread over
+// 160 deg, with EGM96 10x10 and NRLMSISE-00 drag. Requirement: the fitted relative theta, theta_dot and mean a move
+// far less than what the 10 m / 1 cm/s OD noise moves them (1 cm/s along-track -> 18 m in a -> 3.7e-4 rad/day in
+// theta_dot, 1 sigma) and than the fit's own slope sigma from the short-period residual (~4e-4 rad/day), so the
+// looser tolerance changes nothing the controller can see. Measured (session 9): 4.1e-8 rad, 2.7e-7 rad/day,
+// 3.8 mm; rel 1e-10 (the truth settings) takes 2x the force evaluations for 4e-11 rad.
+TEST(FitPropagatorOptions, RelativeStateMatchesATightReferenceFarBelowTheOdNoise) {
+  auto atm = std::make_shared<astro::Nrlmsise00Atmosphere>(std::make_shared<astro::ConstantSpaceWeather>());
+  auto gravity = make_gravity("egm96:10x10");
+  const astro::Epoch t0 = astro::Epoch::from_utc(2017, 2, 15);
+  std::vector<estimator::SatelliteOd> od;
+  for (int k = 0; k < 8; ++k) {
+    astro::MeanKeplerian m;
+    m.epoch = t0;
+    m.a_m = astro::constants::kEarthRadius + 505e3 + 1500.0 * k;
+    m.e = 0.001 + 0.0002 * k;
+    m.i_rad = 97.4 * astro::constants::kDegToRad;
+    m.M_rad = 0.4 * k;
+    m.argp_rad = 0.3 * k;
+    od.push_back({"s" + std::to_string(k), astro::mean_to_cartesian(m)});
+  }
+  auto estimate = [&](const astro::PropagatorOptions& o, std::int64_t* rhs) {
+    NumericalTrajectorySource source(o);
+    for (const auto& s : od) {
+      auto f = std::make_shared<astro::ForceModel>(gravity);
+      f->add(std::make_shared<astro::BallisticDragForce>(atm, astro::ModeBallisticCoefficients{60.0, 20.0, 30.0}));
+      source.set_force_model(s.id, f);
+    }
+    if (rhs) {
+      std::vector<astro::Epoch> epochs;
+      for (double t = 300.0; t <= 86400.0 + 1e-6; t += 300.0) epochs.push_back(t0 + t);
+      *rhs = astro::Propagator(o).propagate_to(source.force_model("s0"), od[0].state, epochs).summary.rhs_evaluations;
+    }
+    estimator::RelativeStateOptions ro;
+    ro.sample_step_s = 300.0;
+    ro.reference_id = "s0";
+    return estimator::estimate_relative_state(od, t0, source, ro);
+  };
+  astro::PropagatorOptions tight = truth_propagator_options();
+  tight.rel_tolerance = 1e-12;
+  tight.abs_tolerance = 1e-6;
   tight.max_step_s = 60.0;
-  const astro::PropagationResult ref = astro::Propagator(tight).propagate(force, x0, t1);
-  ASSERT_TRUE(fleet.ok()) << fleet.message;
-  ASSERT_TRUE(ref.ok()) << ref.message;
-  const double dr = (fleet.final_state.r_eci_m - ref.final_state.r_eci_m).norm();
-  const double dv = (fleet.final_state.v_eci_m_s - ref.final_state.v_eci_m_s).norm();
-  RecordProperty("position_difference_m", std::to_string(dr));
-  EXPECT_LT(dr, 1.0);
-  EXPECT_LT(dv, 1e-3);
-  EXPECT_LT(fleet.rhs_evaluations, ref.rhs_evaluations);  // the point of the choice
+  std::int64_t rhs_fit = 0, rhs_fleet = 0;
+  const auto ref = estimate(tight, nullptr);
+  const auto fit = estimate(fit_propagator_options(), &rhs_fit);
+  ASSERT_FALSE(fit.satellites.empty());
+  astro::PropagatorOptions before = truth_propagator_options();  // the fits' settings before session 9
+  before.rel_tolerance = 1e-10;
+  before.abs_tolerance = 1e-4;
+  estimate(before, &rhs_fleet);
+  ASSERT_EQ(ref.satellites.size(), fit.satellites.size());
+  double worst_sigma = 0.0;
+  for (std::size_t i = 0; i < ref.satellites.size(); ++i) {
+    const auto& a = fit.satellites[i];
+    const auto& b = ref.satellites[i];
+    ASSERT_EQ(a.id, b.id);
+    EXPECT_LT(std::abs(a.theta_rad - b.theta_rad), 1e-7) << a.id;
+    EXPECT_LT(std::abs(a.theta_dot_rad_s - b.theta_dot_rad_s) * 86400.0, 1e-6) << a.id;
+    EXPECT_LT(std::abs(a.mean_a_m - b.mean_a_m), 0.01) << a.id;
+    worst_sigma = std::max(worst_sigma, b.theta_dot_sigma_rad_s * 86400.0);
+  }
+  EXPECT_GT(worst_sigma, 1e-4);  // the fit's own slope sigma: the scale the bounds are compared with
+  EXPECT_LT(static_cast<double>(rhs_fit), 0.55 * static_cast<double>(rhs_fleet));  // one step per sample, not two
 }
 
 }  // namespace

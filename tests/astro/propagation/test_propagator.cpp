@@ -57,7 +57,53 @@ class NanAfter final : public SurfaceForce {
   Epoch after_;
 };
 
+// A push of a_mps2 along the velocity from `from` on (right-continuous: on at exactly `from`), like a drag-mode
+// change; from = -infinity-like (a far past epoch) for "always on".
+class PushFrom final : public SurfaceForce {
+ public:
+  PushFrom(Epoch from, double a_mps2) : from_(from), a_(a_mps2) {}
+  Vec3 acceleration_eci(const Epoch& epoch, const Vec3&, const Vec3& v, const Attitude&) const override {
+    return epoch >= from_ ? Vec3(a_ * v.normalized()) : Vec3::Zero();
+  }
+
+ private:
+  Epoch from_;
+  double a_;
+};
+
 }  // namespace
+
+// A force that jumps at an output epoch the Fehlberg integrator lands on is integrated from each side: the step
+// ending there sees the left limit (its c = 1 stages, one of weight 41/840 in the solution, used to take the
+// force after the jump: (41/840) h da of velocity error per switch, unseen by the error estimate). Independent
+// reference: the same problem split into two propagations at the switch, each with a smooth force. With
+// da = 1e-5 m/s^2 (about a Dove's full drag at 350 km) and rel 1e-10 (steps of ~150 s) the defect gave 16.5 m
+// after a day, the fix 0.6 mm; required < 1 cm.
+TEST(Propagator, AForceThatJumpsOnAnOutputEpochIsIntegratedFromEachSide) {
+  const auto gravity = std::make_shared<PointMassGravity>(kMu);
+  const CartesianState x0 = leo_state();
+  const Epoch t_switch = kEpoch + 1234.5;
+  const Epoch t_end = kEpoch + 86400.0;
+  constexpr double kPush = 1e-5;
+  PropagatorOptions o = options_for(IntegrationMethod::kRungeKuttaFehlberg78, 1e-10, 1e-4);  // steps of ~150 s
+  o.max_step_s = 300.0;
+
+  ForceModel switched(gravity);
+  switched.add(std::make_shared<PushFrom>(t_switch, kPush));
+  const TrajectoryResult one = Propagator(o).propagate_to(switched, x0, {t_switch, t_end});
+  ASSERT_TRUE(one.summary.ok()) << one.summary.message;
+
+  const ForceModel before(gravity);
+  ForceModel after(gravity);
+  after.add(std::make_shared<PushFrom>(kEpoch - 86400.0, kPush));
+  const PropagationResult first = Propagator(o).propagate(before, x0, t_switch);
+  const PropagationResult second = Propagator(o).propagate(after, first.final_state, t_end);
+  ASSERT_TRUE(first.ok() && second.ok());
+  EXPECT_LT((one.states[0].r_eci_m - first.final_state.r_eci_m).norm(), 1e-6);
+  const double dr = (one.states[1].r_eci_m - second.final_state.r_eci_m).norm();
+  RecordProperty("position_difference_m", std::to_string(dr));
+  EXPECT_LT(dr, 0.01);
+}
 
 class TwoBody : public ::testing::TestWithParam<IntegrationMethod> {};
 
