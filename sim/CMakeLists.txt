@@ -3,7 +3,7 @@ find_package(nlohmann_json REQUIRED)
 find_package(Threads REQUIRED)
 dragfleet_library(dragfleet_sim
   SOURCES setup/model_setup.cpp high_drag_schedule.cpp truth_model.cpp scenario.cpp numerical_trajectory_source.cpp
-          phasing_controller.cpp fleet_simulator.cpp simulation_output.cpp
+          phasing_controller.cpp fleet_ballistic_estimator.cpp fleet_simulator.cpp simulation_output.cpp
           lqr/pitch_attitude.cpp lqr/pitch_box_drag_force.cpp lqr/lqr_scenario.cpp lqr/lqr_simulator.cpp
           lqr/lqr_simulation_output.cpp lqr/flare_filtered_space_weather.cpp
   PUBLIC_LINKS dragfleet_astro_gravity dragfleet_astro_propagation dragfleet_astro_forces dragfleet_astro_atmosphere

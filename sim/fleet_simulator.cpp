@@ -19,9 +19,9 @@
 #include "astro/forces/ballistic_drag_force.hpp"
 #include "astro/frames/frames.hpp"
 #include "astro/spaceweather/constant_space_weather.hpp"
-#include "estimator/ballistic_coefficient_estimator.hpp"
 #include "estimator/linear_fit.hpp"
 #include "estimator/relative_angle.hpp"
+#include "sim/fleet_ballistic_estimator.hpp"
 #include "sim/numerical_trajectory_source.hpp"
 #include "sim/setup/model_setup.hpp"
 
@@ -57,17 +57,6 @@ struct TruthSatellite {
   std::shared_ptr<HighDragSchedule> schedule = std::make_shared<HighDragSchedule>();
   double commission_day = 0.0;
   double initial_altitude_km = 0.0;  // Brouwer mean a - R_E at deployment
-};
-
-struct OdHistory {
-  std::vector<astro::Epoch> epochs;
-  std::vector<double> mean_a_m;
-  std::vector<double> high_fraction;  // commanded share of high drag over the arc ending at this OD
-  std::vector<double> g_total_kg_m;   // modelled decay integral over that arc (both modes together)
-  // The satellite's last BC estimate of each mode from a window in which it flew that mode (0: none yet);
-  // the prior of a mode it has not flown in the window when Scenario::bc_mode_memory is on.
-  double own_bc_low_kg_m2 = 0.0;
-  double own_bc_high_kg_m2 = 0.0;
 };
 
 }  // namespace
@@ -237,7 +226,6 @@ SimulationResult run_phasing_simulation(const Scenario& scenario, std::shared_pt
   summary.days = n_days;
   summary.seed = run_seed;
 
-  std::map<std::string, OdHistory> od_history;
   std::optional<PhasingCyclePlan> plan;  // the plan in force
   double plan_day = 0.0;                 // day of the plan in force
   std::vector<std::vector<bool>> phased_flags;
@@ -255,6 +243,14 @@ SimulationResult run_phasing_simulation(const Scenario& scenario, std::shared_pt
                                       scenario.od_velocity_sigma_m_s /
                                       astro::constants::kMuEarth,
                                   10.0);
+  FleetBallisticOptions bopt;
+  bopt.nominal_bc_low_kg_m2 = scenario.bc_low_kg_m2;
+  bopt.nominal_bc_high_kg_m2 = scenario.bc_high_kg_m2;
+  bopt.window_arcs = static_cast<std::size_t>(scenario.bc_window_days);
+  bopt.arc_sigma_m = sigma_od_a;
+  bopt.pooled_relative_sigma = std::max(0.1, 2.0 * scenario.mismatch.bc_scatter);
+  bopt.weighted_pooling = scenario.bc_weighted_pooling;
+  FleetBallisticEstimator ballistics(bopt);
 
   for (int c = 0; c < n_cycles; ++c) {
     const astro::Epoch t_c = scenario.epoch + c * cycle_s;
@@ -286,103 +282,30 @@ SimulationResult run_phasing_simulation(const Scenario& scenario, std::shared_pt
     // commands it flew since the previous cycle; a batch fit over the window updates the controller's BCs for
     // the next cycle.
     if (!external && !next.estimate.satellites.empty()) {
-      std::map<std::string, std::vector<estimator::DecayObservation>> windows;
+      const bool modelled = plan && plan->status == CycleStatus::kPlanned && !plan->authority.q_ref_pa.empty();
       for (const auto& est : next.estimate.satellites) {
-        TruthSatellite* t = nullptr;
-        for (auto& x : truth) {
+        const TruthSatellite* t = nullptr;
+        for (const auto& x : truth) {
           if (x.id == est.id) t = &x;
         }
-        auto& h = od_history[est.id];
-        if (!h.epochs.empty()) {
-          const double arc = t_c - h.epochs.back();
-          const bool modelled = plan && plan->status == CycleStatus::kPlanned && !plan->authority.q_ref_pa.empty();
+        double g_total = -1.0, high_fraction = 0.0;
+        if (const auto previous = ballistics.last_record(est.id)) {
+          const double arc = t_c - *previous;
           // G = integral (a^2/mu) rho |v_rel| (v . v_rel) dt ~ 2 q a^1.5 / sqrt(mu) T (circular, v_rel ~ v).
-          h.g_total_kg_m.push_back(modelled ? 2.0 * plan->authority.q_ref_pa.front() * std::pow(est.mean_a_m, 1.5) /
-                                                  std::sqrt(astro::constants::kMuEarth) * arc
-                                            : -1.0);
-          h.high_fraction.push_back(t->schedule->high_drag_seconds(h.epochs.back(), t_c) / arc);
-        }
-        h.epochs.push_back(t_c);
-        h.mean_a_m.push_back(est.mean_a_m);
-        if (!scenario.bc_estimation || h.mean_a_m.size() < 6) continue;
-        // Arcs without a model (before the first plan) end the usable window.
-        std::size_t first = h.mean_a_m.size() > static_cast<std::size_t>(scenario.bc_window_days) + 1
-                                ? h.mean_a_m.size() - static_cast<std::size_t>(scenario.bc_window_days) - 1
-                                : 0;
-        for (std::size_t j = first + 1; j < h.mean_a_m.size(); ++j) {
-          if (h.g_total_kg_m[j - 1] <= 0.0) first = j;
-        }
-        std::vector<estimator::DecayObservation> history;
-        estimator::DecayIntegrals cumulative;
-        for (std::size_t j = first; j < h.mean_a_m.size(); ++j) {
-          if (j > first) {
-            const double g = h.g_total_kg_m[j - 1];
-            cumulative.low_kg_m += g * (1.0 - h.high_fraction[j - 1]);
-            cumulative.high_kg_m += g * h.high_fraction[j - 1];
+          if (modelled) {
+            g_total = 2.0 * plan->authority.q_ref_pa.front() * std::pow(est.mean_a_m, 1.5) /
+                      std::sqrt(astro::constants::kMuEarth) * arc;
           }
-          history.push_back({h.mean_a_m[j], cumulative});
+          high_fraction = t->schedule->high_drag_seconds(*previous, t_c) / arc;
         }
-        if (history.size() < 6) continue;
-        windows[est.id] = std::move(history);
+        ballistics.record(est.id, t_c, est.mean_a_m, g_total, high_fraction);
       }
-      // Pass 1: each satellite against the nominal prior. The fleet's Doves are of one design, so the mean of the
-      // satellites that have flown a mode long enough (two days' worth of drag integral) becomes the prior of
-      // that mode for all (pass 2): a satellite learns its high-drag BC before it first brakes with it, which
-      // its own history alone cannot give (the reference typically flies high drag only to brake the others).
-      const double day_g = 2.0 * (plan && !plan->authority.q_ref_pa.empty() ? plan->authority.q_ref_pa.front() : 0.0) *
-                           std::pow(next.estimate.reference_mean_radius_m, 1.5) / std::sqrt(astro::constants::kMuEarth) *
-                           kSecondsPerDay;
-      // The fleet mean of x = 1/BC; with bc_weighted_pooling each fit weighs by its inverse variance
-      // (sigma_x = sigma_BC / BC^2): a satellite that flew two days of high drag in the window knows x_H several
-      // times worse than one that flew twenty (flock3p, plain mean: the fleet's BC_H estimate swung 19-32 kg/m^2
-      // within weeks against a true ~23). Off by default: on flock2p it phased later (day 539 against 490).
-      double sum_xl = 0.0, sum_xh = 0.0, w_l = 0.0, w_h = 0.0;
-      int n_l = 0, n_h = 0;
-      auto weight = [&](double bc, double sigma_bc) {
-        if (!scenario.bc_weighted_pooling) return 1.0;
-        const double sigma_x = sigma_bc / (bc * bc);
-        return sigma_x > 0.0 && std::isfinite(sigma_x) ? 1.0 / (sigma_x * sigma_x) : 0.0;
-      };
-      for (const auto& [id, history] : windows) {
-        try {
-          const auto bc = estimator::estimate_ballistic_coefficients(
-              history, {scenario.bc_low_kg_m2, scenario.bc_high_kg_m2, 0.5, sigma_od_a});
-          if (history.back().cumulative.low_kg_m > 2.0 * day_g) {
-            const double w = weight(bc.bc_low_kg_m2, bc.bc_low_sigma_kg_m2);
-            sum_xl += w / bc.bc_low_kg_m2, w_l += w, ++n_l;
-          }
-          if (history.back().cumulative.high_kg_m > 2.0 * day_g) {
-            const double w = weight(bc.bc_high_kg_m2, bc.bc_high_sigma_kg_m2);
-            sum_xh += w / bc.bc_high_kg_m2, w_h += w, ++n_h;
-          }
-        } catch (const dragfleet::Error&) {
-        }
-      }
-      estimator::BallisticCoefficientPrior fleet_prior{scenario.bc_low_kg_m2, scenario.bc_high_kg_m2, 0.5, sigma_od_a};
-      if (n_l > 0 && n_h > 0 && w_l > 0.0 && w_h > 0.0) {
-        fleet_prior.bc_low_kg_m2 = w_l / sum_xl;
-        fleet_prior.bc_high_kg_m2 = w_h / sum_xh;
-        fleet_prior.relative_sigma = std::max(0.1, 2.0 * scenario.mismatch.bc_scatter);
-      }
-      for (const auto& [id, history] : windows) {
-        OdHistory& h = od_history[id];
-        const bool low_flown = history.back().cumulative.low_kg_m > 2.0 * day_g;
-        const bool high_flown = history.back().cumulative.high_kg_m > 2.0 * day_g;
-        estimator::BallisticCoefficientPrior prior = fleet_prior;
-        if (scenario.bc_mode_memory) {
-          if (!low_flown && h.own_bc_low_kg_m2 > 0.0) prior.bc_low_kg_m2 = h.own_bc_low_kg_m2;
-          if (!high_flown && h.own_bc_high_kg_m2 > 0.0) prior.bc_high_kg_m2 = h.own_bc_high_kg_m2;
-        }
-        try {
-          const auto bc = estimator::estimate_ballistic_coefficients(history, prior);
-          if (bc.bc_low_kg_m2 > bc.bc_high_kg_m2) {
-            controller.set_ballistics(id, bc.bc_low_kg_m2, bc.bc_high_kg_m2);
-            if (low_flown) h.own_bc_low_kg_m2 = bc.bc_low_kg_m2;
-            if (high_flown) h.own_bc_high_kg_m2 = bc.bc_high_kg_m2;
-          }
-        } catch (const dragfleet::Error&) {
-          // Data that imply a non-physical BC keep the previous estimate.
-        }
+      if (scenario.bc_estimation) {
+        // A day's worth of drag integral: a mode flown for more than two of them counts as flown in the window.
+        const double day_g = 2.0 * (plan && !plan->authority.q_ref_pa.empty() ? plan->authority.q_ref_pa.front() : 0.0) *
+                             std::pow(next.estimate.reference_mean_radius_m, 1.5) /
+                             std::sqrt(astro::constants::kMuEarth) * kSecondsPerDay;
+        for (const auto& u : ballistics.estimate(day_g)) controller.set_ballistics(u.id, u.bc_low_kg_m2, u.bc_high_kg_m2);
       }
     }
     rec.status = to_string(next.status);

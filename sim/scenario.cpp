@@ -213,7 +213,6 @@ Scenario parse_scenario(std::string_view json_text, std::string_view source) {
     s.bc_estimation = r.boolean("bc_estimation", s.bc_estimation);
     s.bc_window_days = r.integer("bc_window_days", s.bc_window_days, 2, 365);
     s.bc_weighted_pooling = r.boolean("bc_weighted_pooling", s.bc_weighted_pooling);
-    s.bc_mode_memory = r.boolean("bc_mode_memory", s.bc_mode_memory);
     s.slot_tolerance_deg = r.number("slot_tolerance_deg", s.slot_tolerance_deg, 1e-4, 30.0);
     s.rate_tolerance_deg_per_day = r.number("rate_tolerance_deg_per_day", s.rate_tolerance_deg_per_day, 1e-5, 10.0);
     s.station_keeping_duty = r.number("station_keeping_duty", s.station_keeping_duty, 0.0, 1.0);

@@ -88,13 +88,6 @@ struct Scenario {
   /// that flew the mode for two days' worth of drag (the validated flock2p / smoke / bc-lesson runs), true = mean
   /// weighted by each fit's inverse variance in 1/BC.
   bool bc_weighted_pooling = false;
-  /// A mode the satellite has not flown in the window (less than two days' worth of its drag integral) takes as
-  /// its prior the satellite's own last estimate of it from a window in which it did, instead of the fleet's
-  /// pooled value (false: the fleet prior, as the validated flock2p / smoke / bc-lesson runs had it). Why:
-  /// flock3p's slowest Doves coast in low drag for weeks between brakes; their own BC_H (~27 kg/m^2) left the
-  /// 30-day window and the fleet's (~24) came back, so every coast believed in 12 % more brake than the last brake
-  /// had shown and the braking curve chattered between coasting and full brake.
-  bool bc_mode_memory = false;
   double slot_tolerance_deg = 0.5;          //!< phased when |theta - slot| below this ...
   double rate_tolerance_deg_per_day = 0.05;  //!< ... and |theta_dot| below this, for every satellite
   double station_keeping_duty = 0.25;

@@ -1,0 +1,1 @@
+dragfleet_bench(bench_sim_propagation SOURCES bench_sim_propagation.cpp LINKS dragfleet_sim)

@@ -1,0 +1,64 @@
+#pragma once
+// Planet's mitigation of the authority shortfall (Foster et al. 2017, "Lessons learned", Fig. 12): the ballistic
+// coefficients of every satellite re-estimated each cycle from its own decay - the OD-derived mean a at each cycle
+// against the modelled drag integrals of the commands it flew in between - with a prior pooled over the fleet,
+// whose Doves are of one design.
+#include <cstddef>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "astro/time/epoch.hpp"
+
+namespace dragfleet::sim {
+
+struct FleetBallisticOptions {
+  double nominal_bc_low_kg_m2 = 0.0;   //!< the controller's prior before anything is learnt
+  double nominal_bc_high_kg_m2 = 0.0;
+  std::size_t window_arcs = 30;        //!< the batch window: the last N arcs (cycles) of each satellite
+  double arc_sigma_m = 10.0;           //!< [m] 1-sigma of one cycle's mean a
+  double pooled_relative_sigma = 0.1;  //!< 1-sigma (relative, on 1/BC) of the fleet-pooled prior
+  /// false: plain mean of 1/BC over the satellites that flew the mode for two days' worth of drag; true: mean
+  /// weighted by each fit's inverse variance in 1/BC.
+  bool weighted_pooling = false;
+};
+
+struct BallisticUpdate {
+  std::string id;
+  double bc_low_kg_m2 = 0.0;
+  double bc_high_kg_m2 = 0.0;
+};
+
+class FleetBallisticEstimator {
+ public:
+  explicit FleetBallisticEstimator(FleetBallisticOptions options);
+
+  /// The epoch of satellite `id`'s last record, if any.
+  std::optional<astro::Epoch> last_record(const std::string& id) const;
+  /// Satellite `id`'s mean a [m] at `epoch`, with the arc since its previous record (ignored for its first):
+  /// the modelled total drag integral G = integral (a^2 / mu) rho |v_rel| (v . v_rel) dt over it [kg/m] (<= 0: no
+  /// model, which ends the usable window) and the commanded high-drag share of the arc.
+  void record(const std::string& id, const astro::Epoch& epoch, double mean_a_m, double arc_g_total_kg_m,
+              double arc_high_fraction);
+  /// The estimates of every satellite with at least six usable records (in id order), each satisfying
+  /// BC_L > BC_H: pass 1 fits each against the nominal prior; the mean of the satellites that have flown a mode
+  /// for more than two days' worth of drag integral (`day_g_kg_m`) becomes that mode's prior (pass 2), so that a
+  /// satellite learns its high-drag BC before it first brakes with it, which its own history alone cannot give
+  /// (the reference typically flies high drag only to brake the others). A mode a satellite has not flown in the
+  /// window therefore takes the fleet's value. A fit the data make non-physical is left out (the controller keeps
+  /// its previous estimate).
+  std::vector<BallisticUpdate> estimate(double day_g_kg_m) const;
+
+ private:
+  struct History {
+    std::vector<astro::Epoch> epochs;
+    std::vector<double> mean_a_m;
+    std::vector<double> g_total_kg_m;   // modelled decay integral over the arc ending at record j + 1
+    std::vector<double> high_fraction;  // commanded share of high drag over that arc
+  };
+  FleetBallisticOptions options_;
+  std::map<std::string, History> histories_;
+};
+
+}  // namespace dragfleet::sim
