@@ -40,8 +40,9 @@ class NumericalTrajectorySource final : public estimator::TrajectorySource {
 /// relative position: the steps across switches dominated the error.
 astro::PropagatorOptions truth_propagator_options();
 
-/// Propagator settings of the controller's one-day fits of mean theta, theta_dot and a from an OD state: the fleet
-/// settings at rel 1e-8, abs 1e-2 m, i.e. one RKF7(8) step per 300 s sample (half the force evaluations). The
+/// Propagator settings of the controller's one-day fits of mean theta, theta_dot and a from an OD state: the truth's
+/// integrator at rel 1e-8, abs 1e-2 m, i.e. one RKF7(8) step per 300 s sample (half the force evaluations of rel
+/// 1e-10, the fits' settings before session 9). The
 /// absolute error is tens of metres per day, but it is common to satellites in the same orbit and cancels in the
 /// relative state: against a rel 1e-12 reference the fitted theta moves by < 1e-7 rad, theta_dot by < 1e-6
 /// rad/day (the 10 m / 1 cm/s OD noise alone gives 4e-4 rad/day, 1 sigma) and mean a by < 1 cm
