@@ -72,7 +72,8 @@ CartesianState to_cartesian(const State& x, const Epoch& epoch, double mu) {
 // side of the step being integrated: its left limit at the step's end, its right limit at the step's start.
 // Without it the Fehlberg 7(8) stages at c = 1 (one of weight 41/840 in the solution) took the next mode's force
 // at a step ending on the switch: an error of (41/840) h da per switch that the error estimate does not see
-// (PropagatorSwitches test; with the flock3p schedule ~10 m/day of relative along-track error).
+// (Propagator.AForceThatJumpsOnAnOutputEpochIsIntegratedFromEachSide: 16.5 m after a day before, 0.6 mm after;
+// with flock3p-like schedules 8-30 m/day of relative along-track error in the truth).
 struct StepWindow {
   double lo = 0.0;
   double hi = 0.0;  //!< hi <= lo: no window (no clamping)
