@@ -352,24 +352,15 @@ SimulationResult run_phasing_simulation(const Scenario& scenario, std::shared_pt
       force.add(std::make_shared<astro::BallisticDragForce>(truth_atmosphere, t.bc));
       const auto law = std::make_shared<ScheduleAttitudeLaw>(t.schedule, t.duty, scenario.epoch);
       force.set_attitude_law(law);
-      // The integrator steps onto every change of drag mode (commands and duty cycle) as well as onto the samples:
-      // a step across a switch integrates a jump in the force at first order (truth_propagator_options).
-      std::vector<astro::Epoch> stops = epochs;
-      for (const auto& e : law->switch_epochs(t_c, t_c + cycle_s)) stops.push_back(e);
-      std::sort(stops.begin(), stops.end());
-      stops.erase(std::unique(stops.begin(), stops.end()), stops.end());
-      const astro::TrajectoryResult r = astro::Propagator(popt).propagate_to(force, t.state, stops);
+      // Onto the samples and every change of drag mode (commands and duty cycle) between them.
+      const astro::TrajectoryResult r = propagate_truth(popt, force, *law, t.state, epochs);
       if (!r.summary.ok()) throw NumericalError("truth propagation of '" + t.id + "' stopped: " + r.summary.message);
+      if (r.states.size() != epochs.size()) {
+        throw NumericalError("truth propagation of '" + t.id + "' missed a sample epoch");
+      }
       tracks[i].reserve(epochs.size() + 1);
       tracks[i].push_back(t.state);
-      std::size_t k = 0;
-      for (const auto& s : r.states) {
-        if (k < epochs.size() && s.epoch == epochs[k]) {
-          tracks[i].push_back(s);
-          ++k;
-        }
-      }
-      if (k != epochs.size()) throw NumericalError("truth propagation of '" + t.id + "' missed a sample epoch");
+      for (const auto& s : r.states) tracks[i].push_back(s);
       t.state = r.states.back();
     });
 

@@ -8,6 +8,7 @@
 
 #include "astro/propagation/propagator.hpp"
 #include "estimator/trajectory_source.hpp"
+#include "sim/high_drag_schedule.hpp"
 
 namespace dragfleet::sim {
 
@@ -39,6 +40,14 @@ class NumericalTrajectorySource final : public estimator::TrajectorySource {
 /// session 9 (rel 1e-10, 300 s samples, stepping across the switches) took 7 500 and were 10-30 m off in the
 /// relative position: the steps across switches dominated the error.
 astro::PropagatorOptions truth_propagator_options();
+
+/// The truth's propagation from `initial` onto the ascending `samples` (all after initial.epoch), stepping also onto
+/// every mode change of `law` - the attitude law of `force` - in between (ScheduleAttitudeLaw::switch_epochs), so
+/// that no step straddles a jump of the force. The result holds the states at `samples` only (a prefix of them
+/// when the propagation stops early; the summary says why).
+astro::TrajectoryResult propagate_truth(const astro::PropagatorOptions& options, const astro::ForceModel& force,
+                                        const ScheduleAttitudeLaw& law, const astro::CartesianState& initial,
+                                        const std::vector<astro::Epoch>& samples);
 
 /// Propagator settings of the controller's one-day fits of mean theta, theta_dot and a from an OD state: the truth's
 /// integrator at rel 1e-8, abs 1e-2 m, i.e. one RKF7(8) step per 300 s sample (half the force evaluations of rel

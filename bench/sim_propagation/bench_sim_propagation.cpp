@@ -8,7 +8,6 @@
 // Counters: force-model evaluations per satellite-day.
 #include <benchmark/benchmark.h>
 
-#include <algorithm>
 #include <memory>
 #include <vector>
 
@@ -70,12 +69,13 @@ astro::PropagatorOptions before() {
   return o;
 }
 
-void day(benchmark::State& state, const astro::ForceModel& f, const astro::PropagatorOptions& o,
-         const std::vector<astro::Epoch>& stops) {
+// One satellite-day per iteration: `propagate` takes the initial state and returns the trajectory.
+template <class Propagate>
+void day(benchmark::State& state, Propagate propagate) {
   const astro::CartesianState x0 = dove();
   std::int64_t rhs = 0;
   for (auto _ : state) {
-    const astro::TrajectoryResult r = astro::Propagator(o).propagate_to(f, x0, stops);
+    const astro::TrajectoryResult r = propagate(x0);
     rhs = r.summary.rhs_evaluations;
     benchmark::DoNotOptimize(r.states.back());
   }
@@ -86,20 +86,22 @@ void BM_TruthDay(benchmark::State& state) {
   const auto law = pulsed_law();
   const auto f = force(law);
   if (state.range(0) == 0) {
-    day(state, *f, before(), grid(300.0));
+    const auto samples = grid(300.0);
+    day(state, [&](const astro::CartesianState& x0) { return astro::Propagator(before()).propagate_to(*f, x0, samples); });
     return;
   }
-  std::vector<astro::Epoch> stops = grid(900.0);
-  for (const auto& e : law->switch_epochs(kT0, kT0 + 86400.0)) stops.push_back(e);
-  std::sort(stops.begin(), stops.end());
-  stops.erase(std::unique(stops.begin(), stops.end()), stops.end());
-  day(state, *f, sim::truth_propagator_options(), stops);
+  const auto samples = grid(900.0);
+  day(state, [&](const astro::CartesianState& x0) {
+    return sim::propagate_truth(sim::truth_propagator_options(), *f, *law, x0, samples);
+  });
 }
 BENCHMARK(BM_TruthDay)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 
 void BM_FitDay(benchmark::State& state) {
   const auto f = force(nullptr);
-  day(state, *f, state.range(0) == 0 ? before() : sim::fit_propagator_options(), grid(300.0));
+  const astro::PropagatorOptions o = state.range(0) == 0 ? before() : sim::fit_propagator_options();
+  const auto samples = grid(300.0);
+  day(state, [&](const astro::CartesianState& x0) { return astro::Propagator(o).propagate_to(*f, x0, samples); });
 }
 BENCHMARK(BM_FitDay)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 

@@ -20,7 +20,7 @@ namespace {
 
 // Two Doves one day at 505 km with EGM96 10x10, NRLMSISE-00 and flock3p-like commands (four high-drag pulses per
 // orbit of 20 / 40 % duty, a 10 % duty cycle in neither mode): the truth settings, stepping onto the 900 s samples
-// and onto every mode change of ScheduleAttitudeLaw::switch_epochs as the simulator does, against the same stops
+// and onto every mode change of ScheduleAttitudeLaw::switch_epochs (propagate_truth, as the simulator), against the same stops
 // at rel 1e-13 and steps <= 30 s (the propagator then integrates each constant-mode piece exactly; an independent
 // check of that is Propagator.AForceThatJumpsOnAnOutputEpochIsIntegratedFromEachSide). Requirement: the relative
 // along-track position - what the phasing controller steers - well below the 10 m OD noise; the absolute error
@@ -62,19 +62,11 @@ TEST(TruthPropagatorOptions, OneDayOfSwitchedDragAgreesWithATightRunInTheRelativ
   std::vector<astro::Epoch> samples;
   for (double t = 900.0; t <= 86400.0 + 1e-6; t += 900.0) samples.push_back(t0 + t);
   auto run = [&](const Sat& s, const astro::PropagatorOptions& o, std::int64_t* rhs) {
-    std::vector<astro::Epoch> stops = samples;
-    for (const auto& e : s.law->switch_epochs(t0, t0 + 86400.0)) stops.push_back(e);
-    std::sort(stops.begin(), stops.end());
-    stops.erase(std::unique(stops.begin(), stops.end()), stops.end());
-    const astro::TrajectoryResult r = astro::Propagator(o).propagate_to(*s.force, s.x0, stops);
+    const astro::TrajectoryResult r = propagate_truth(o, *s.force, *s.law, s.x0, samples);
     EXPECT_TRUE(r.summary.ok()) << r.summary.message;
     if (rhs) *rhs += r.summary.rhs_evaluations;
-    std::vector<astro::CartesianState> out;
-    for (const auto& x : r.states) {
-      if (std::find(samples.begin(), samples.end(), x.epoch) != samples.end()) out.push_back(x);
-    }
-    EXPECT_EQ(out.size(), samples.size());
-    return out;
+    for (std::size_t i = 0; i < r.states.size(); ++i) EXPECT_EQ(r.states[i].epoch, samples[i]);
+    return r.states;
   };
   astro::PropagatorOptions tight = truth_propagator_options();
   tight.rel_tolerance = 1e-13;
