@@ -1,12 +1,12 @@
-# sim/: model setup (the wiring of named models), the truth-model fleet simulator and the controller cycles.
+# sim/: the truth model and the closed-loop driver - deployment, truth propagation, OD noise, the loop that hands
+# OD to a controller (in process or over HTTP) and flies what it returns, outputs.
 find_package(nlohmann_json REQUIRED)
 find_package(Threads REQUIRED)
 dragfleet_library(dragfleet_sim
-  SOURCES setup/model_setup.cpp high_drag_schedule.cpp truth_model.cpp scenario.cpp numerical_trajectory_source.cpp
-          phasing_controller.cpp fleet_ballistic_estimator.cpp fleet_simulator.cpp simulation_output.cpp
+  SOURCES truth_model.cpp truth_propagation.cpp phasing_campaign_link.cpp scenario.cpp fleet_simulator.cpp simulation_output.cpp
           lqr/pitch_attitude.cpp lqr/pitch_box_drag_force.cpp lqr/lqr_scenario.cpp lqr/lqr_simulator.cpp
           lqr/lqr_simulation_output.cpp lqr/flare_filtered_space_weather.cpp
-  PUBLIC_LINKS dragfleet_astro_gravity dragfleet_astro_propagation dragfleet_astro_forces dragfleet_astro_atmosphere
-               dragfleet_astro_spaceweather dragfleet_astro_elements dragfleet_estimator dragfleet_allocator
-               dragfleet_command_gen nlohmann_json::nlohmann_json
+  PUBLIC_LINKS dragfleet_controller dragfleet_astro_gravity dragfleet_astro_propagation dragfleet_astro_forces
+               dragfleet_astro_atmosphere dragfleet_astro_spaceweather dragfleet_astro_elements dragfleet_estimator
+               dragfleet_allocator dragfleet_command_gen nlohmann_json::nlohmann_json
   PRIVATE_LINKS dragfleet_astro_aero Threads::Threads)

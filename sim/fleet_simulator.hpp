@@ -2,7 +2,7 @@
 // The closed-loop phasing simulator (issue: truth-model simulator): every satellite is propagated in Cartesian
 // with the truth models of the scenario (gravity field, atmosphere with its unmodelled fluctuation, true ballistic
 // coefficients per mode, duty cycle); every cycle the controller receives noisy OD of the commissioned satellites
-// only, runs the same PhasingController the daemon runs, and its high-drag windows are flown from the cycle epoch
+// only, runs the same controller::PhasingController the daemon runs, and its high-drag windows are flown from the cycle epoch
 // on. The controller never reads the truth.
 #include <functional>
 #include <memory>
@@ -10,8 +10,8 @@
 #include <vector>
 
 #include "astro/spaceweather/space_weather.hpp"
-#include "sim/external_phasing_controller.hpp"
-#include "sim/phasing_controller.hpp"
+#include "sim/phasing_campaign_link.hpp"
+#include "controller/phasing_controller.hpp"
 #include "sim/scenario.hpp"
 
 namespace dragfleet::sim {
@@ -41,25 +41,34 @@ struct CycleRecord {
   double lower_bound_days = 0.0;  //!< the cycle's nominal bound from its epoch; NaN once the summary's bound is set
   double cpu_s = 0.0;
   std::uint64_t seed = 0;
-  std::vector<std::pair<std::string, DragWindow>> windows;  //!< windows issued for the coming cycle
+  std::vector<controller::PhasingSatelliteConfig> ballistics;  //!< the BCs in force after the cycle
+  std::vector<std::pair<std::string, controller::DragWindow>> windows;  //!< windows issued for the coming cycle
 };
 
 struct SimulationSummary {
   std::string scenario;
   bool phased = false;
   double phasing_time_days = -1.0;  //!< first day from which every satellite stays within tolerance (-1: never)
-  double lower_bound_days = 0.0;    //!< largest flip-flop time of the exact assignment at day 0, nominal authority
+  /// The controller's nominal bound: the largest flip-flop time of the exact assignment at the first cycle with the
+  /// whole fleet under control, from the scenario epoch (days).
+  double lower_bound_days = 0.0;
   double ratio_to_lower_bound = 0.0;
   double days_phased_at_end = 0.0;  //!< how long the fleet has stayed phased at the end of the run
-  double max_slot_error_deg = 0.0;  //!< at the end
-  double max_rate_error_deg_per_day = 0.0;
+  double final_max_slot_error_deg = 0.0;          //!< on the last day, over the satellites
+  double final_max_rate_error_deg_per_day = 0.0;  //!< on the last day
+  /// Over the run: the farthest any satellite went past its assigned slot (on the side opposite to where it came
+  /// from while it kept that slot) - Planet's Flock 2p lesson is this number.
+  double max_overshoot_deg = 0.0;
+  /// Over the days from the phasing day on: the largest slot and rate errors (the station keeping's box).
+  double max_slot_error_after_phasing_deg = 0.0;
+  double max_rate_error_after_phasing_deg_per_day = 0.0;
   double altitude_loss_km_max = 0.0;
   double altitude_loss_km_mean = 0.0;
   double controller_cpu_s_max = 0.0;
   double controller_cpu_s_mean = 0.0;
   int cycles = 0, cycles_refused = 0, cycles_failed = 0;
   int satellites = 0;
-  int days = 0;
+  int days = 0;  //!< days simulated: the distinct days of daily.csv
   unsigned long long seed = 0;
 };
 
@@ -73,15 +82,16 @@ struct SimulationResult {
 using ProgressFn = std::function<void(int day_done, int days_total)>;
 
 /// Runs the scenario (validated) for `days` (<= 0: the scenario's) with seed `seed` (the scenario's if empty
-/// optional). `space_weather` drives the truth (and the controller's forecast) when the scenario asks for "cssi";
-/// pass nullptr for a scenario that uses "constant".
-/// With `external`, the cycles are that controller's (e.g. dragfleetd over HTTP) instead of the in-process one;
-/// the simulator's own ballistic-coefficient estimation is then off (it is the controller's business), and
-/// controller_cpu_s is the wall time of the external cycle.
+/// optional; it seeds the truth and the controller's campaign). `space_weather` drives the truth (and the
+/// controller's forecast) when the scenario asks for "cssi"; pass nullptr for a scenario that uses "constant".
+/// The cycles are those of `link` (e.g. dragfleetd over HTTP), or of the campaign in process when null; the loop is
+/// the same either way, and controller_cpu_s is the link's wall time (in process: the thread's CPU time).
 SimulationResult run_phasing_simulation(const Scenario& scenario, std::shared_ptr<const astro::SpaceWeather> space_weather,
                                         int days = 0, std::optional<unsigned long long> seed = std::nullopt,
-                                        const ProgressFn& progress = {},
-                                        ExternalPhasingController* external = nullptr);
+                                        const ProgressFn& progress = {}, PhasingCampaignLink* link = nullptr);
+
+/// The campaign options and the fleet the controller is told of for `scenario` with `seed`.
+controller::PhasingCampaignOptions scenario_campaign_options(const Scenario& scenario, unsigned long long seed);
 
 /// Initial ECI states of the deployment (satellite k gets an along-track delta-v from the pattern), ids "sat-01"...
 std::vector<estimator::SatelliteOd> deployment_states(const Scenario& scenario, std::mt19937_64& rng);

@@ -4,99 +4,52 @@
 #include <nlohmann/json.hpp>
 #include <set>
 
+#include "astro/atmosphere/exponential_atmosphere.hpp"
+#include "astro/core/constants.hpp"
+#include "astro/frames/frames.hpp"
+#include "controller/model_factory.hpp"
+#include "controller/phasing_options_codec.hpp"
+
 namespace dragfleet::sim {
 
 namespace {
 
 using nlohmann::json;
+using ObjectReader = controller::JsonObjectReader;
 
-/// Reads the members of one JSON object, remembering which were used so that finish() can refuse the rest.
-class ObjectReader {
- public:
-  ObjectReader(const json& obj, std::string path, std::string_view source)
-      : obj_(obj), path_(std::move(path)), source_(source) {
-    if (!obj_.is_object()) fail(path_.empty() ? "<document>" : path_, "must be an object");
+// Scale factor of the exponential table that makes its mean density over a circular orbit (radius r_m, inclination
+// i_rad; 720 points in argument of latitude) equal density_kg_m3. The geodetic altitude of a point depends only on
+// its distance and latitude, so the orbit's node and the Earth's rotation do not matter.
+double orbit_averaged_exponential_scale(double density_kg_m3, double r_m, double i_rad) {
+  constexpr int kSamples = 720;
+  double mean = 0.0;
+  for (int k = 0; k < kSamples; ++k) {
+    const double u = astro::constants::kTwoPi * (static_cast<double>(k) + 0.5) / kSamples;
+    const astro::Vec3 r{r_m * std::cos(u), r_m * std::sin(u) * std::cos(i_rad), r_m * std::sin(u) * std::sin(i_rad)};
+    mean += astro::ExponentialAtmosphere::table_density(astro::ecef_to_geodetic(r).altitude_m) / kSamples;
   }
+  return density_kg_m3 / mean;
+}
 
-  [[noreturn]] void fail(const std::string& key, const std::string& what) const {
-    throw ScenarioError(std::string(source_) + ": '" + key + "' " + what);
+std::string exponential_truth_spec(const Scenario& s) {
+  if (s.exponential_match_density_kg_m3 && s.exponential_match_orbit_average) {
+    return controller::exponential_atmosphere_spec(orbit_averaged_exponential_scale(
+        *s.exponential_match_density_kg_m3, astro::constants::kEarthRadius + s.altitude_km * 1e3,
+        s.inclination_deg * astro::constants::kDegToRad));
   }
-  std::string key(const char* k) const { return path_.empty() ? k : path_ + "." + k; }
-  bool has(const char* k) const { return obj_.contains(k); }
-
-  double number(const char* k, double fallback, double lo, double hi) {
-    used_.insert(k);
-    if (!obj_.contains(k)) return fallback;
-    const json& v = obj_.at(k);
-    if (!v.is_number()) fail(key(k), "must be a number");
-    const double x = v.get<double>();
-    if (!std::isfinite(x) || x < lo || x > hi) {
-      fail(key(k), "must be in [" + std::to_string(lo) + ", " + std::to_string(hi) + "], got " + v.dump());
-    }
-    return x;
+  if (s.exponential_match_density_kg_m3 && s.exponential_match_altitude_km) {
+    return controller::exponential_atmosphere_spec(
+        astro::ExponentialAtmosphere::matched_to(*s.exponential_match_density_kg_m3, *s.exponential_match_altitude_km * 1e3)
+            .scale_factor());
   }
-  int integer(const char* k, int fallback, int lo, int hi) {
-    used_.insert(k);
-    if (!obj_.contains(k)) return fallback;
-    const json& v = obj_.at(k);
-    if (!v.is_number_integer()) fail(key(k), "must be an integer");
-    const auto x = v.get<long long>();
-    if (x < lo || x > hi) fail(key(k), "must be in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
-    return static_cast<int>(x);
-  }
-  bool boolean(const char* k, bool fallback) {
-    used_.insert(k);
-    if (!obj_.contains(k)) return fallback;
-    if (!obj_.at(k).is_boolean()) fail(key(k), "must be true or false");
-    return obj_.at(k).get<bool>();
-  }
-  std::string string(const char* k, const std::string& fallback, const std::set<std::string>& allowed = {}) {
-    used_.insert(k);
-    if (!obj_.contains(k)) return fallback;
-    if (!obj_.at(k).is_string()) fail(key(k), "must be a string");
-    std::string s = obj_.at(k).get<std::string>();
-    if (!allowed.empty() && !allowed.count(s)) {
-      std::string list;
-      for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
-      fail(key(k), "must be one of " + list + ", got '" + s + "'");
-    }
-    return s;
-  }
-  std::string required_string(const char* k) {
-    if (!obj_.contains(k)) fail(key(k), "is required");
-    return string(k, "");
-  }
-  const json* object(const char* k) {
-    used_.insert(k);
-    if (!obj_.contains(k)) return nullptr;
-    return &obj_.at(k);
-  }
-  std::vector<double> numbers(const char* k) {
-    used_.insert(k);
-    std::vector<double> out;
-    if (!obj_.contains(k)) return out;
-    if (!obj_.at(k).is_array()) fail(key(k), "must be an array of numbers");
-    for (const auto& v : obj_.at(k)) {
-      if (!v.is_number() || !std::isfinite(v.get<double>())) fail(key(k), "must be an array of finite numbers");
-      out.push_back(v.get<double>());
-    }
-    return out;
-  }
-  void finish() const {
-    for (auto it = obj_.begin(); it != obj_.end(); ++it) {
-      if (!used_.count(it.key())) fail(key(it.key().c_str()), "is not a known key");
-    }
-  }
-  std::string_view source() const { return source_; }
-
- private:
-  const json& obj_;
-  std::string path_;
-  std::string_view source_;
-  std::set<std::string> used_;
-};
+  return "exponential";
+}
 
 }  // namespace
+
+std::string truth_atmosphere_spec(const Scenario& s) {
+  return s.truth_atmosphere == "exponential" ? exponential_truth_spec(s) : s.truth_atmosphere;
+}
 
 void Scenario::validate() const {
   if (bc_high_kg_m2 >= bc_low_kg_m2) {
@@ -135,8 +88,9 @@ Scenario parse_scenario(std::string_view json_text, std::string_view source) {
       top.fail("epoch", std::string("is not a valid UTC epoch: ") + e.what());
     }
   }
-  s.days = top.integer("days", s.days, 1, 2000);
+  s.days = static_cast<int>(top.integer("days", s.days, 1, 2000));
   s.seed = static_cast<unsigned long long>(top.integer("seed", 1, 0, 2147483647));
+  if (!top.has("fleet")) top.fail("fleet", "is required");
 
   if (const json* o = top.object("orbit")) {
     ObjectReader r(*o, "orbit", source);
@@ -151,7 +105,7 @@ Scenario parse_scenario(std::string_view json_text, std::string_view source) {
     const json* o = top.object("fleet");
     if (!o) top.fail("fleet", "is required");
     ObjectReader r(*o, "fleet", source);
-    s.satellites = r.integer("satellites", s.satellites, 2, 2000);
+    s.satellites = static_cast<int>(r.integer("satellites", s.satellites, 2, 2000));
     s.mass_kg = r.number("mass_kg", s.mass_kg, 1e-3, 1e5);
     if (r.has("bc_low_kg_m2") || r.has("bc_high_kg_m2")) {
       s.bc_low_kg_m2 = r.number("bc_low_kg_m2", 0.0, 1e-3, 1e5);
@@ -205,42 +159,11 @@ Scenario parse_scenario(std::string_view json_text, std::string_view source) {
     s.od_velocity_sigma_m_s = r.number("velocity_sigma_m_s", s.od_velocity_sigma_m_s, 0.0, 10.0);
     r.finish();
   }
-  if (const json* o = top.object("controller")) {
-    ObjectReader r(*o, "controller", source);
-    s.controller_gravity = r.string("gravity", s.controller_gravity);
+  {
+    const json empty = json::object();
+    const json* o = top.object("controller");
+    ObjectReader r(o ? *o : empty, "controller", source);
     s.cycle_days = r.number("cycle_days", s.cycle_days, 0.25, 30.0);
-    s.horizon_days = r.integer("horizon_days", s.horizon_days, 10, 2000);
-    s.bc_estimation = r.boolean("bc_estimation", s.bc_estimation);
-    s.bc_window_days = r.integer("bc_window_days", s.bc_window_days, 2, 365);
-    s.bc_weighted_pooling = r.boolean("bc_weighted_pooling", s.bc_weighted_pooling);
-    s.slot_tolerance_deg = r.number("slot_tolerance_deg", s.slot_tolerance_deg, 1e-4, 30.0);
-    s.rate_tolerance_deg_per_day = r.number("rate_tolerance_deg_per_day", s.rate_tolerance_deg_per_day, 1e-5, 10.0);
-    s.station_keeping_duty = r.number("station_keeping_duty", s.station_keeping_duty, 0.0, 1.0);
-    s.partial_duty_pulses_per_orbit = r.integer("partial_duty_pulses_per_orbit", s.partial_duty_pulses_per_orbit, 1, 64);
-    s.station_keeping_segment_days = r.integer("station_keeping_segment_days", s.station_keeping_segment_days, 1, 365);
-    s.annealing_iterations = r.integer("annealing_iterations", s.annealing_iterations, 0, 100000000);
-    s.authority_margin = r.number("authority_margin", s.authority_margin, 0.0, 0.8);
-    s.plan_continuity = r.boolean("plan_continuity", s.plan_continuity);
-    s.per_pair_arrival = r.boolean("per_pair_arrival", s.per_pair_arrival);
-    s.fractional_duty = r.boolean("fractional_duty", s.fractional_duty);
-    s.state_filter = r.boolean("state_filter", s.state_filter);
-    s.state_filter_authority_uncertainty =
-        r.number("state_filter_authority_uncertainty", s.state_filter_authority_uncertainty, 0.0, 5.0);
-    s.state_filter_accel_sigma_fraction =
-        r.number("state_filter_accel_sigma_fraction", s.state_filter_accel_sigma_fraction, 0.0, 5.0);
-    s.reallocation_min_gain_fraction =
-        r.number("reallocation_min_gain_fraction", s.reallocation_min_gain_fraction, 0.0, 10.0);
-    s.reallocation_min_gain_days = r.number("reallocation_min_gain_days", s.reallocation_min_gain_days, 0.0, 10000.0);
-    s.reference_time_weight = r.number("reference_time_weight", s.reference_time_weight, 0.0, 1e6);
-    s.low_drag_differential = r.boolean("low_drag_differential", s.low_drag_differential);
-    s.keep_target_turn = r.boolean("keep_target_turn", s.keep_target_turn);
-    s.joint_turns = r.boolean("joint_turns", s.joint_turns);
-    s.switching_feedback = r.boolean("switching_feedback", s.switching_feedback);
-    s.reference_duty = r.number("reference_duty", s.reference_duty, 0.01, 0.9);
-    s.feedback_curve_factor = r.number("feedback_curve_factor", s.feedback_curve_factor, 0.1, 1.0);
-    s.release_unreachable_turn = r.boolean("release_unreachable_turn", s.release_unreachable_turn);
-    s.turn_release_gain_days = r.number("turn_release_gain_days", s.turn_release_gain_days, 0.0, 10000.0);
-    s.max_turn_releases = r.integer("max_turn_releases", s.max_turn_releases, 0, 100);
     if (const json* so = r.object("slots")) {
       ObjectReader sr(*so, "controller.slots", source);
       const std::string kind = sr.string("kind", "equal", {"equal", "equal_with_pair", "fixed", "custom"});
@@ -253,6 +176,14 @@ Scenario parse_scenario(std::string_view json_text, std::string_view source) {
       s.slots.angles_deg = sr.numbers("angles_deg");
       sr.finish();
     }
+    // The OD products' noise is what the controller assumes unless the block says otherwise, and its density model
+    // is the truth's base model when that is the exponential one (a scaled table the controller is told of).
+    if (r.has("seed")) r.fail("seed", "is the scenario's top-level 'seed' (it seeds the truth and the controller)");
+    controller::PhasingCampaignOptions defaults;
+    defaults.od_position_sigma_m = s.od_position_sigma_m;
+    defaults.od_velocity_sigma_m_s = s.od_velocity_sigma_m_s;
+    if (s.truth_atmosphere == "exponential") defaults.atmosphere = exponential_truth_spec(s);
+    s.campaign = controller::read_phasing_options(r, defaults);
     r.finish();
   }
   top.finish();

@@ -9,15 +9,15 @@
 
 #include "astro/core/errors.hpp"
 #include "astro/time/epoch.hpp"
-#include "sim/high_drag_schedule.hpp"
+#include "controller/high_drag_schedule.hpp"
+#include "controller/json_reader.hpp"
+#include "controller/phasing_campaign.hpp"
 #include "sim/truth_model.hpp"
 
 namespace dragfleet::sim {
 
-class ScenarioError : public InvalidArgument {
- public:
-  using InvalidArgument::InvalidArgument;
-};
+/// A refused scenario document: the message names the file and the key's path.
+using ScenarioError = controller::OptionsError;
 
 enum class DeploymentPattern {
   kUniform,    //!< along-track delta-v evenly spread over [-total/2, total/2]
@@ -71,51 +71,24 @@ struct Scenario {
   bool exponential_match_orbit_average = false;
   std::string space_weather = "cssi";  //!< cssi | constant
   TruthMismatch mismatch;
-  DutyCycle duty;
+  controller::DutyCycle duty;
 
   // OD products.
   double od_position_sigma_m = 10.0;
   double od_velocity_sigma_m_s = 0.01;
 
-  // Controller.
-  std::string controller_gravity = "egm96:10x10";
+  // Controller: the cycle, the slot plan, and the campaign's options (controller/phasing_options_codec.hpp reads
+  // the rest of the "controller" block; its OD sigmas default to the "od" block's, its atmosphere to the truth's
+  // base model when that is the exponential one).
   double cycle_days = 1.0;
-  int horizon_days = 250;
   ScenarioSlots slots;
-  bool bc_estimation = true;
-  int bc_window_days = 30;
-  /// How the satellites' own BC fits are pooled into the fleet prior: false = plain mean of 1/BC over the satellites
-  /// that flew the mode for two days' worth of drag (the validated flock2p / smoke / bc-lesson runs), true = mean
-  /// weighted by each fit's inverse variance in 1/BC.
-  bool bc_weighted_pooling = false;
-  double slot_tolerance_deg = 0.5;          //!< phased when |theta - slot| below this ...
-  double rate_tolerance_deg_per_day = 0.05;  //!< ... and |theta_dot| below this, for every satellite
-  double station_keeping_duty = 0.25;
-  int partial_duty_pulses_per_orbit = 1;        //!< PhasingControllerOptions::partial_duty_pulses_per_orbit
-  int station_keeping_segment_days = 20;        //!< command_gen::StationKeepingOptions::segment_steps (daily cycle)
-  int annealing_iterations = 200000;
-  double authority_margin = 0.0;                //!< PhasingControllerOptions::authority_margin
-  bool plan_continuity = false;                 //!< PhasingControllerOptions::plan_continuity
-  bool per_pair_arrival = false;                //!< command_gen::CommandGenOptions::per_pair_arrival
-  bool state_filter = false;                    //!< PhasingControllerOptions::state_filter (sigmas from "od")
-  double state_filter_authority_uncertainty = 0.3;  //!< ... its authority_uncertainty
-  double state_filter_accel_sigma_fraction = 0.05;  //!< ... its accel_sigma_fraction
-  bool fractional_duty = false;                 //!< command_gen::CommandGenOptions::fractional_duty (+ station keeping)
-  double reallocation_min_gain_fraction = 0.10;  //!< hysteresis: re-assign slots only when the optimum is faster
-  double reallocation_min_gain_days = 10.0;      //!< ... by both this fraction and these days
-  double reference_time_weight = 0.0;           //!< allocator::AllocationOptions::reference_time_weight
-  bool low_drag_differential = false;           //!< PhasingControllerOptions::model_low_drag_differential
-  bool keep_target_turn = false;                //!< PhasingControllerOptions::keep_target_turn
-  bool joint_turns = false;                     //!< command_gen::CommandGenOptions::joint_turns
-  bool switching_feedback = false;              //!< command_gen::CommandGenOptions::switching_feedback
-  double reference_duty = 0.15;                 //!< ... its SwitchingFeedbackOptions::reference_duty
-  double feedback_curve_factor = 0.8;           //!< ... its SwitchingFeedbackOptions::curve_factor
-  bool release_unreachable_turn = false;        //!< PhasingControllerOptions::release_unreachable_turn
-  double turn_release_gain_days = 30.0;         //!< ... its turn_release_gain_s
-  int max_turn_releases = 1;                    //!< ... its max_turn_releases
+  controller::PhasingCampaignOptions campaign;
 
   void validate() const;
 };
+
+/// The truth's base density model as a controller/model_factory.hpp spec ("nrlmsise00", "exponential:S").
+std::string truth_atmosphere_spec(const Scenario& scenario);
 
 /// Parses a scenario document. `source` names it in error messages (file name or scenario name).
 Scenario parse_scenario(std::string_view json_text, std::string_view source);

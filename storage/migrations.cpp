@@ -186,6 +186,12 @@ CREATE TABLE api_tokens (
 );
 )SQL";
 
+// Version 2: the phasing campaign's state (controller/phasing_campaign_state.hpp) stored with the plan it produced,
+// in the same row, hence the same transaction: the next cycle (also after a restart) continues from it.
+constexpr std::string_view kSchemaV2 = R"SQL(
+ALTER TABLE plans ADD COLUMN campaign_state TEXT;
+)SQL";
+
 bool has_version_table(Database& db) {
   Statement s = db.prepare("SELECT 1 FROM sqlite_master WHERE type = 'table' AND name = 'schema_version'");
   return s.step();
@@ -197,6 +203,7 @@ const std::vector<Migration>& migrations() {
   static const std::vector<Migration> kAll = {
       {1, "initial schema: fleets, satellites, slot plans, OD state vectors, plans, commands, jobs, tokens",
        kSchemaV1},
+      {2, "plans.campaign_state: the controller's campaign state stored with each cycle plan", kSchemaV2},
   };
   return kAll;
 }

@@ -6,7 +6,7 @@ namespace {
 
 constexpr std::string_view kPlanColumns =
     "id, fleet_id, version, kind, method, runner, cycle_epoch_tai_ns, effective_from_tai_ns, effective_to_tai_ns, "
-    "inputs, outputs, job_id, created_at";
+    "inputs, outputs, job_id, created_at, campaign_state";
 constexpr std::string_view kCommandColumns =
     "id, plan_id, satellite_id, kind, start_tai_ns, end_tai_ns, start_utc, end_utc, profile, ack_id";
 constexpr std::string_view kRunColumns =
@@ -28,6 +28,7 @@ PlanRecord read_plan(const Statement& s) {
   p.outputs_json = s.column_text(10);
   p.job_id = s.column_optional_int64(11);
   p.created_at = s.column_text(12);
+  p.campaign_state_json = s.column_optional_text(13);
   return p;
 }
 
@@ -73,11 +74,12 @@ PlanRecord PlanRepository::insert_plan(PlanRecord p, std::vector<CommandRecord>&
   p.version = v.column_int64(0);
   Statement s = db_.prepare(
       "INSERT INTO plans (fleet_id, version, kind, method, runner, cycle_epoch_tai_ns, effective_from_tai_ns, "
-      "effective_to_tai_ns, inputs, outputs, job_id, created_at) "
-      "VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10, ?11, ?12)");
+      "effective_to_tai_ns, inputs, outputs, job_id, created_at, campaign_state) "
+      "VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10, ?11, ?12, ?13)");
   s.bind(1, p.fleet_id).bind(2, p.version).bind(3, p.kind).bind(4, p.method).bind(5, p.runner);
   s.bind(6, p.cycle_epoch_tai_ns).bind(7, p.effective_from_tai_ns).bind(8, p.effective_to_tai_ns);
   s.bind(9, p.inputs_json).bind(10, p.outputs_json).bind(11, p.job_id).bind(12, p.created_at);
+  s.bind(13, p.campaign_state_json);
   s.run();
   p.id = db_.last_insert_rowid();
   Statement c = db_.prepare(

@@ -28,6 +28,9 @@ struct PlanRecord {
   std::string outputs_json;  //!< predictions, phasing time, decay cost, flags
   std::optional<std::int64_t> job_id;
   std::string created_at;
+  /// The controller's state after this plan (a JSON document the runner defines; phasing: the campaign state),
+  /// which the next cycle continues from. Written in the same row as the plan.
+  std::optional<std::string> campaign_state_json;
 };
 
 struct CommandRecord {

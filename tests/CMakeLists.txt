@@ -1,5 +1,5 @@
 # Tests mirror the source tree: tests/<module>/<area>/test_<concept>.cpp, one executable per area.
-foreach(dir astro estimator allocator command_gen planner3d sim storage services architecture web)
+foreach(dir astro estimator allocator command_gen planner3d controller sim storage services architecture web)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
     add_subdirectory(${dir})
   endif()

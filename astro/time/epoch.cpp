@@ -120,6 +120,13 @@ Epoch Epoch::from_tai_seconds_since_j2000(double seconds) {
   return normalised(static_cast<std::int64_t>(whole), seconds - whole);
 }
 
+Epoch Epoch::from_tai_parts(std::int64_t whole_seconds, double fraction_seconds) {
+  if (!(fraction_seconds >= 0.0 && fraction_seconds < 1.0)) {
+    throw InvalidArgument("TAI fraction of a second " + std::to_string(fraction_seconds) + " outside [0, 1)");
+  }
+  return Epoch(whole_seconds, fraction_seconds);
+}
+
 Epoch Epoch::from_mjd_utc(double mjd_utc) {
   if (!std::isfinite(mjd_utc)) throw InvalidArgument("non-finite MJD");
   const double day_f = std::floor(mjd_utc);

@@ -42,6 +42,11 @@ class Epoch {
   /// long by this convenience constructor).
   static Epoch from_mjd_utc(double mjd_utc);
   static Epoch from_tai_seconds_since_j2000(double seconds);
+  /// From the stored representation (tai_whole_seconds(), tai_fraction_seconds()): exact, for serialising an epoch
+  /// without loss. Throws InvalidArgument for a fraction outside [0, 1) or not finite.
+  static Epoch from_tai_parts(std::int64_t whole_seconds, double fraction_seconds);
+  std::int64_t tai_whole_seconds() const { return tai_whole_s_; }  //!< [s] whole TAI seconds since J2000 TAI
+  double tai_fraction_seconds() const { return tai_frac_s_; }      //!< [s] in [0, 1)
 
   /// "YYYY-MM-DDTHH:MM:SS.sssZ" in UTC with `decimals` digits of the second (0..9).
   std::string to_iso8601_utc(int decimals = 3) const;

@@ -4,7 +4,7 @@
 //   BM_TruthDay/0  before: RKF7(8) rel 1e-10, 300 s samples, stepping across the mode changes
 //   BM_TruthDay/1  now:    rel 1e-9, 900 s samples + every mode change (sim::truth_propagator_options)
 //   BM_FitDay/0    before: rel 1e-10, 300 s samples
-//   BM_FitDay/1    now:    rel 1e-8 (sim::fit_propagator_options)
+//   BM_FitDay/1    now:    rel 1e-8 (controller::fit_propagator_options)
 // Counters: force-model evaluations per satellite-day.
 #include <benchmark/benchmark.h>
 
@@ -16,9 +16,10 @@
 #include "astro/forces/ballistic_drag_force.hpp"
 #include "astro/propagation/propagator.hpp"
 #include "astro/spaceweather/constant_space_weather.hpp"
-#include "sim/high_drag_schedule.hpp"
-#include "sim/numerical_trajectory_source.hpp"
-#include "sim/setup/model_setup.hpp"
+#include "controller/high_drag_schedule.hpp"
+#include "controller/numerical_trajectory_source.hpp"
+#include "sim/truth_propagation.hpp"
+#include "controller/model_factory.hpp"
 
 namespace {
 
@@ -36,21 +37,21 @@ astro::CartesianState dove() {
   return astro::mean_to_cartesian(m);
 }
 
-std::shared_ptr<sim::ScheduleAttitudeLaw> pulsed_law() {
-  std::vector<sim::DragWindow> windows;
+std::shared_ptr<controller::ScheduleAttitudeLaw> pulsed_law() {
+  std::vector<controller::DragWindow> windows;
   for (double t = 0.0; t < 86400.0; t += kPeriod / 4.0) windows.push_back({kT0 + t, kT0 + (t + 0.3 * kPeriod / 4.0), 1.0});
-  sim::DutyCycle busy;
+  controller::DutyCycle busy;
   busy.period_s = kPeriod;
   busy.fraction = 0.1;
   busy.phase_s = 1000.0;
-  return std::make_shared<sim::ScheduleAttitudeLaw>(std::make_shared<sim::HighDragSchedule>(windows, kPeriod), busy,
+  return std::make_shared<controller::ScheduleAttitudeLaw>(std::make_shared<controller::HighDragSchedule>(windows, kPeriod), busy,
                                                     kT0);
 }
 
-std::shared_ptr<astro::ForceModel> force(const std::shared_ptr<sim::ScheduleAttitudeLaw>& law) {
+std::shared_ptr<astro::ForceModel> force(const std::shared_ptr<controller::ScheduleAttitudeLaw>& law) {
   static const auto atmosphere =
       std::make_shared<astro::Nrlmsise00Atmosphere>(std::make_shared<astro::ConstantSpaceWeather>());
-  auto f = std::make_shared<astro::ForceModel>(sim::make_gravity("egm96:10x10"));
+  auto f = std::make_shared<astro::ForceModel>(controller::make_gravity("egm96:10x10"));
   f->add(std::make_shared<astro::BallisticDragForce>(atmosphere, astro::ModeBallisticCoefficients{60.0, 20.0, 30.0}));
   if (law) f->set_attitude_law(law);
   return f;
@@ -99,7 +100,7 @@ BENCHMARK(BM_TruthDay)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 
 void BM_FitDay(benchmark::State& state) {
   const auto f = force(nullptr);
-  const astro::PropagatorOptions o = state.range(0) == 0 ? before() : sim::fit_propagator_options();
+  const astro::PropagatorOptions o = state.range(0) == 0 ? before() : controller::fit_propagator_options();
   const auto samples = grid(300.0);
   day(state, [&](const astro::CartesianState& x0) { return astro::Propagator(o).propagate_to(*f, x0, samples); });
 }

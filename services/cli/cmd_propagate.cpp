@@ -14,7 +14,7 @@
 #include "astro/propagation/propagator.hpp"
 #include "services/cli/space_weather_option.hpp"
 #include "services/cli/cli_common.hpp"
-#include "sim/setup/model_setup.hpp"
+#include "controller/model_factory.hpp"
 
 namespace dragfleet::cli {
 
@@ -103,7 +103,7 @@ void run(const PropagateArgs& args) {
   }
   std::shared_ptr<const astro::GravityModel> gravity;
   try {
-    gravity = sim::make_gravity(args.gravity);
+    gravity = controller::make_gravity(args.gravity);
   } catch (const dragfleet::InvalidArgument& e) {
     throw UsageError(std::string("option --gravity: ") + e.what());
   }

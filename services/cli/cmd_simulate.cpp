@@ -1,6 +1,8 @@
 // dragfleet simulate: closed-loop runs of the truth-model simulator (sim/), writing summary.json, daily.csv,
-// cycles.csv, commands.csv and report.html (their charts, self-contained) into --out (all or nothing). Progress on
-// stderr.
+// cycles.csv, commands.csv and report.html (their charts, self-contained) into --out (all or nothing); the LQR
+// cases (sim/lqr/) write summary.json, steps.csv and report.html. Progress on stderr. With --against URL the cycles
+// are dragfleetd's for both kinds (phasing: DaemonPhasingController, lqr: DaemonLqrController); a scenario the
+// daemon cannot run is refused (exit 2) before anything is created there, never run in process instead.
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -10,6 +12,7 @@
 #include "astro/spaceweather/cssi_space_weather.hpp"
 #include "services/cli/cli_common.hpp"
 #include "services/cli/cmd_daemon_common.hpp"
+#include "services/cli/daemon_lqr_controller.hpp"
 #include "services/cli/daemon_phasing_controller.hpp"
 #include "services/cli/output_directory.hpp"
 #include "services/report/report_page.hpp"
@@ -73,7 +76,7 @@ auto progress_printer(const std::string& name) {
   };
 }
 
-/// The two-satellite LQR cases (Mazal et al.): sim/lqr/.
+/// The two-satellite LQR cases (Mazal et al.): sim/lqr/, the cycles in process or, with --against, dragfleetd's.
 void run_lqr(const SimulateArgs& args, const std::string& path, const std::string& text, int days,
              std::optional<unsigned long long> seed) {
   sim::LqrScenario sc;
@@ -84,10 +87,21 @@ void run_lqr(const SimulateArgs& args, const std::string& path, const std::strin
   }
   if (days > 0) sc.days = days;
   if (seed) sc.seed = *seed;
+  std::unique_ptr<DaemonLqrController> remote;
+  if (!args.against.empty()) {
+    DaemonLqrController::check_supported(sc.controller.cycle_interval_s);  // before anything is created there
+  }
   const std::shared_ptr<const astro::SpaceWeather> sw =
       sc.truth.space_weather == "cssi" ? load_space_weather(args.space_weather, sc.name, sc.epoch, sc.days)
                                        : sim::lqr_constant_space_weather(sc);
-  const sim::LqrSimulationResult result = sim::run_lqr_simulation(sc, *sw, progress_printer(sc.name));
+  if (!args.against.empty()) {
+    DaemonOptions d = args.daemon;
+    d.url = args.against;
+    remote = std::make_unique<DaemonLqrController>(connect_daemon(d), args.fleet.empty() ? "sim-" + sc.name : args.fleet);
+    std::fprintf(stderr, "simulate %s: cycles by %s at %s\n", sc.name.c_str(), remote->name().c_str(),
+                 args.against.c_str());
+  }
+  const sim::LqrSimulationResult result = sim::run_lqr_simulation(sc, *sw, progress_printer(sc.name), remote.get());
   const std::string summary = sim::lqr_summary_text(result);
   std::map<std::string, std::string> files = {
       {"summary.json", summary}, {"steps.csv", sim::lqr_steps_csv(result)}, {"scenario.json", text}};

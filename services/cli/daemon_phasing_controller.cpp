@@ -1,10 +1,12 @@
 #include "services/cli/daemon_phasing_controller.hpp"
 
 #include <cmath>
+#include <map>
 
 #include "astro/core/constants.hpp"
 #include "services/cli/cli_common.hpp"
 #include "services/cli/cmd_daemon_common.hpp"
+#include "controller/phasing_options_codec.hpp"
 
 namespace dragfleet::cli {
 
@@ -18,47 +20,19 @@ constexpr double kRadToDeg = astro::constants::kRadToDeg;
 DaemonPhasingController::DaemonPhasingController(client::HttpClient client, std::string fleet, double job_timeout_s)
     : client_(std::move(client)), fleet_(std::move(fleet)), job_timeout_s_(job_timeout_s) {}
 
-void DaemonPhasingController::configure(const std::vector<sim::PhasingSatelliteConfig>& satellites,
+void DaemonPhasingController::configure(const std::vector<controller::PhasingSatelliteConfig>& satellites,
                                         const std::vector<double>& slots_rad,
-                                        const sim::PhasingControllerOptions& o) {
-  step_s_ = o.step_s;
-  horizon_s_ = o.step_s * o.horizon_steps;
-  if (std::abs(o.step_s - kDay) > 1e-9) {
+                                        const controller::PhasingCampaignOptions& o) {
+  step_s_ = o.controller.step_s;
+  horizon_s_ = o.controller.step_s * o.controller.horizon_steps;
+  if (std::abs(step_s_ - kDay) > 1e-9) {
     throw UsageError("--against: the daemon plans in steps of one day; this scenario's controller step is " +
-                     std::to_string(o.step_s) + " s");
+                     std::to_string(step_s_) + " s");
   }
-  const json settings = {
-      {"horizon_days", o.horizon_steps},
-      {"annealing_iterations", static_cast<double>(o.commands.annealing.k_max)},
-      {"max_od_age_days", o.max_od_age_s / kDay},
-      {"fit_sample_step_s", o.fit.sample_step_s},
-      {"authority_margin", o.authority_margin},
-      {"plan_continuity", o.plan_continuity},
-      {"per_pair_arrival", o.commands.per_pair_arrival},
-      {"fractional_duty", o.commands.fractional_duty},
-      {"state_filter", o.state_filter.enabled},
-      {"od_position_sigma_m", o.state_filter.od_position_sigma_m},
-      {"od_velocity_sigma_m_s", o.state_filter.od_velocity_sigma_m_s},
-      {"reference_time_weight", o.allocation.reference_time_weight},
-      {"low_drag_differential", o.model_low_drag_differential},
-      {"keep_target_turn", o.keep_target_turn},
-      {"joint_turns", o.commands.joint_turns},
-      {"switching_feedback", o.commands.switching_feedback},
-      {"reference_duty", o.commands.feedback.reference_duty},
-      {"feedback_curve_factor", o.commands.feedback.curve_factor},
-      {"release_unreachable_turn", o.release_unreachable_turn},
-      {"turn_release_gain_days", o.turn_release_gain_s / kDay},
-      {"max_turn_releases", o.max_turn_releases},
-      {"reallocation_min_gain_fraction", o.allocation.hysteresis.min_relative_improvement},
-      {"reallocation_min_gain_days", o.allocation.hysteresis.min_absolute_improvement_s / kDay},
-      {"station_keeping_duty", o.commands.station_keeping.duty_cycle},
-      {"slot_tolerance_deg", 2.0 * o.commands.station_keeping.box_half_width_rad * kRadToDeg},
-      {"rate_tolerance_deg_per_day", 2.0 * o.commands.station_keeping.box_rate_rad_s * kRadToDeg * kDay},
-  };
   expect_success(client_.post_json("/api/v1/fleets", json{{"name", fleet_},
                                                           {"method", "phasing"},
-                                                          {"od_max_age_s", o.max_od_age_s},
-                                                          {"settings", settings}}
+                                                          {"od_max_age_s", o.controller.max_od_age_s},
+                                                          {"settings", controller::encode_phasing_options(o)}}
                                                          .dump()),
                  "--against: create fleet '" + fleet_ + "'");
   const std::string base = "/api/v1/fleets/" + url_encode(fleet_);
@@ -75,9 +49,56 @@ void DaemonPhasingController::configure(const std::vector<sim::PhasingSatelliteC
                  "--against: slot plan");
 }
 
-sim::PhasingCyclePlan DaemonPhasingController::run_cycle(const astro::Epoch& epoch,
-                                                        const std::vector<estimator::SatelliteOd>& od) {
-  sim::PhasingCyclePlan plan;
+namespace {
+
+/// An epoch given as TAI nanoseconds since J2000 (the daemon's stored resolution), as storage/epoch_codec decodes it.
+astro::Epoch storage_epoch(std::int64_t tai_ns) {
+  std::int64_t whole = tai_ns / 1'000'000'000;
+  std::int64_t rem = tai_ns % 1'000'000'000;
+  if (rem < 0) rem += 1'000'000'000, --whole;
+  return astro::Epoch::from_tai_parts(whole, 0.0) + static_cast<double>(rem) * 1e-9;
+}
+
+double number_or(const json& obj, const char* key, double fallback) {
+  return obj.contains(key) && obj.at(key).is_number() ? obj.at(key).get<double>() : fallback;
+}
+
+}  // namespace
+
+controller::HighDragSchedule DaemonPhasingController::download_commands(const std::string& satellite,
+                                                                        const astro::Epoch& epoch) {
+  const std::string base = "/api/v1/fleets/" + url_encode(fleet_);
+  const std::string range = "?satellite=" + url_encode(satellite) + "&from=" + url_encode(epoch.to_iso8601_utc(6)) +
+                            "&to=" + url_encode((epoch + horizon_s_).to_iso8601_utc(6));
+  const json cmds = expect_success(client_.get(base + "/commands" + range), "--against: commands");
+  std::vector<controller::DragWindow> windows;
+  std::map<std::int64_t, std::vector<std::int64_t>> pending;
+  for (const auto& c : cmds.at("commands")) {
+    const json& profile = c.at("profile");
+    const double duty = profile.is_object() && profile.contains("duty") ? profile.at("duty").get<double>() : 1.0;
+    if (profile.is_object() && profile.contains("period_s")) duty_period_s_ = profile.at("period_s").get<double>();
+    // The exact epochs (TAI ns) where the daemon serves them; the ISO strings are rounded to the millisecond.
+    const auto at = [&](const char* ns_key, const char* iso_key) {
+      return c.contains(ns_key) ? storage_epoch(c.at(ns_key).get<std::int64_t>())
+                                : astro::Epoch::parse_iso8601(c.at(iso_key).get<std::string>());
+    };
+    windows.push_back({at("start_tai_ns", "start"), at("end_tai_ns", "end"), duty});
+    if (c.at("acknowledged_at").is_null()) {
+      pending[c.at("plan_version").get<std::int64_t>()].push_back(c.at("id").get<std::int64_t>());
+    }
+  }
+  for (const auto& [v, ids] : pending) {
+    expect_success(client_.post_json(base + "/commands/" + std::to_string(v) + "/ack",
+                                     json{{"satellite", satellite}, {"command_ids", ids}, {"note", "simulate --against"}}
+                                         .dump()),
+                   "--against: ack");
+  }
+  return controller::HighDragSchedule(std::move(windows), duty_period_s_);
+}
+
+controller::PhasingCyclePlan DaemonPhasingController::run_cycle(const astro::Epoch& epoch,
+                                                                const std::vector<estimator::SatelliteOd>& od) {
+  controller::PhasingCyclePlan plan;
   plan.epoch = epoch;
   plan.step_s = step_s_;
   const std::string base = "/api/v1/fleets/" + url_encode(fleet_);
@@ -85,7 +106,7 @@ sim::PhasingCyclePlan DaemonPhasingController::run_cycle(const astro::Epoch& epo
   json states = json::array();
   for (const auto& s : od) {
     states.push_back({{"satellite", s.id},
-                      {"epoch", s.state.epoch.to_iso8601_utc(6)},
+                      {"epoch", s.state.epoch.to_iso8601_utc(9)},
                       {"r_m", {s.state.r_eci_m.x(), s.state.r_eci_m.y(), s.state.r_eci_m.z()}},
                       {"v_m_s", {s.state.v_eci_m_s.x(), s.state.v_eci_m_s.y(), s.state.v_eci_m_s.z()}}});
   }
@@ -95,7 +116,7 @@ sim::PhasingCyclePlan DaemonPhasingController::run_cycle(const astro::Epoch& epo
                  "--against: post OD");
   // 2. The cycle, as a job.
   const json submitted = expect_success(
-      client_.post_json(base + "/cycles", json{{"cycle_epoch", epoch.to_iso8601_utc(6)}}.dump()), "--against: cycle");
+      client_.post_json(base + "/cycles", json{{"cycle_epoch", epoch.to_iso8601_utc(9)}}.dump()), "--against: cycle");
   const json job = wait_for_job(client_, submitted.at("job_id").get<std::int64_t>(), job_timeout_s_);
   const json result = job.value("result", json::object());
   if (job.value("status", "") != "succeeded" || !result.contains("plan_version")) {
@@ -105,7 +126,8 @@ sim::PhasingCyclePlan DaemonPhasingController::run_cycle(const astro::Epoch& epo
     } else if (result.contains("message") && result.at("message").is_string()) {
       why = result.at("message").get<std::string>();
     }
-    plan.status = why.find("stale") != std::string::npos ? sim::CycleStatus::kRefusedStale : sim::CycleStatus::kFailed;
+    plan.status = why.find("stale") != std::string::npos ? controller::CycleStatus::kRefusedStale
+                                                          : controller::CycleStatus::kFailed;
     plan.message = "dragfleetd: " + why;
     return plan;
   }
@@ -113,44 +135,25 @@ sim::PhasingCyclePlan DaemonPhasingController::run_cycle(const astro::Epoch& epo
   const json stored = expect_success(client_.get(base + "/plans/" + std::to_string(version)), "--against: plan");
   const json& outputs = stored.at("outputs");
   const json& details = outputs.value("details", json::object());
-  plan.status = sim::CycleStatus::kPlanned;
+  plan.status = controller::CycleStatus::kPlanned;
   plan.message = outputs.value("message", std::string());
   plan.reference_id = details.value("reference", std::string());
   plan.seed = details.value("command_generator_seed", std::uint64_t{0});
-  plan.fleet_phasing_time_s = outputs.at("phasing_time_s").is_number() ? outputs.at("phasing_time_s").get<double>()
-                                                                        : INFINITY;
-  plan.lower_bound_s = details.value("lower_bound_days", 0.0) * kDay;
-  plan.nominal_lower_bound_s = plan.lower_bound_s;
+  plan.fleet_phasing_time_s = number_or(outputs, "phasing_time_s", INFINITY);
+  plan.nominal_lower_bound_s = number_or(details, "lower_bound_days", NAN) * kDay;
+  for (const auto& b : details.value("bc_estimates", json::array())) {
+    plan.ballistics.push_back({b.at("satellite").get<std::string>(), b.at("bc_low_kg_m2").get<double>(),
+                               b.at("bc_high_kg_m2").get<double>()});
+  }
   // 3. Per satellite: the plan's prediction and the commands in force for the horizon, acknowledged once
   //    "uploaded" (here: handed to the truth model).
   for (const auto& p : outputs.at("predictions")) {
-    sim::SatelliteCommandPlan sp;
+    controller::SatelliteCommandPlan sp;
     sp.id = p.at("satellite").get<std::string>();
     sp.is_reference = sp.id == plan.reference_id;
-    if (p.at("slot_deg").is_number()) sp.slot_rad = p.at("slot_deg").get<double>() / kRadToDeg;
-    sp.phasing_time_s = p.at("phasing_time_s").is_number() ? p.at("phasing_time_s").get<double>() : INFINITY;
-    const std::string range = "?satellite=" + url_encode(sp.id) + "&from=" + url_encode(epoch.to_iso8601_utc(6)) +
-                              "&to=" + url_encode((epoch + horizon_s_).to_iso8601_utc(6));
-    const json cmds = expect_success(client_.get(base + "/commands" + range), "--against: commands");
-    std::vector<sim::DragWindow> windows;
-    std::map<std::int64_t, std::vector<std::int64_t>> pending;
-    for (const auto& c : cmds.at("commands")) {
-      const json& profile = c.at("profile");
-      const double duty = profile.is_object() && profile.contains("duty") ? profile.at("duty").get<double>() : 1.0;
-      if (profile.is_object() && profile.contains("period_s")) duty_period_s_ = profile.at("period_s").get<double>();
-      windows.push_back({astro::Epoch::parse_iso8601(c.at("start").get<std::string>()),
-                         astro::Epoch::parse_iso8601(c.at("end").get<std::string>()), duty});
-      if (c.at("acknowledged_at").is_null()) {
-        pending[c.at("plan_version").get<std::int64_t>()].push_back(c.at("id").get<std::int64_t>());
-      }
-    }
-    for (const auto& [v, ids] : pending) {
-      expect_success(client_.post_json(base + "/commands/" + std::to_string(v) + "/ack",
-                                       json{{"satellite", sp.id}, {"command_ids", ids}, {"note", "simulate --against"}}
-                                           .dump()),
-                     "--against: ack");
-    }
-    sp.schedule = sim::HighDragSchedule(std::move(windows), duty_period_s_);
+    sp.slot_rad = number_or(p, "slot_deg", 0.0) / kRadToDeg;
+    sp.phasing_time_s = number_or(p, "phasing_time_s", INFINITY);
+    sp.schedule = download_commands(sp.id, epoch);
     plan.satellites.push_back(std::move(sp));
   }
   return plan;

@@ -26,7 +26,7 @@ dragfleet_library(dragfleet_service
           ${openapi_source}
   PUBLIC_LINKS dragfleet_storage dragfleet_ingest dragfleet_estimator nlohmann_json::nlohmann_json spdlog::spdlog
                Threads::Threads
-  PRIVATE_LINKS OpenSSL::Crypto PkgConfig::TOMLPLUSPLUS dragfleet_sim dragfleet_planner3d dragfleet_command_gen dragfleet_web_assets)
+  PRIVATE_LINKS OpenSSL::Crypto PkgConfig::TOMLPLUSPLUS dragfleet_controller dragfleet_planner3d dragfleet_command_gen dragfleet_web_assets)
 target_compile_definitions(dragfleet_service PRIVATE DRAGFLEET_DATA_DIR="${DRAGFLEET_DATA_DIR}")
 
 add_executable(dragfleetd main.cpp)

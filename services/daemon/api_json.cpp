@@ -121,6 +121,8 @@ json command_json(const storage::CommandInForce& c) {
           {"kind", c.command.kind},
           {"start", c.command.start_utc},
           {"end", c.clipped ? iso_of_tai_ns(c.end_in_force_tai_ns) : c.command.end_utc},
+          {"start_tai_ns", c.command.start_tai_ns},
+          {"end_tai_ns", c.clipped ? c.end_in_force_tai_ns : c.command.end_tai_ns},
           {"clipped", c.clipped},
           {"profile", c.command.profile_json ? stored_json(*c.command.profile_json) : json(nullptr)},
           {"acknowledged_at", optional_json(c.acked_at)}};

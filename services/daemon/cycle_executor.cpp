@@ -90,6 +90,7 @@ CycleInputs gather_cycle_inputs(storage::Database& db, const storage::FleetRecor
     prev["version"] = in.previous->version;
     prev["cycle_epoch"] = iso_of_tai_ns(in.previous->cycle_epoch_tai_ns);
     r.previous_plan = prev;
+    if (in.previous->campaign_state_json) r.campaign_state = stored_json(*in.previous->campaign_state_json);
   }
   const std::int64_t epoch_ns = storage::to_tai_ns(cycle_epoch);
   for (const auto& s : fleets.list_satellites(fleet.id)) {
@@ -98,6 +99,14 @@ CycleInputs gather_cycle_inputs(storage::Database& db, const storage::FleetRecor
       in.flags.push_back({{"satellite", s.name}, {"flag", "disabled"}, {"message", "disabled by configuration"}});
       continue;
     }
+    SatelliteConfig cfg;
+    cfg.id = s.name;
+    cfg.mass_kg = s.mass_kg;
+    cfg.bc_low_kg_m2 = s.bc_low_kg_m2.value_or(0.0);
+    cfg.bc_high_kg_m2 = s.bc_high_kg_m2.value_or(0.0);
+    cfg.shape = s.shape_json ? stored_json(*s.shape_json) : json(nullptr);
+    for (const auto& m : stored_json(s.attitude_modes_json)) cfg.attitude_modes.push_back(m.get<std::string>());
+    r.fleet_satellites.push_back(cfg);
     const auto od = vectors.latest_at_or_before(s.id, epoch_ns);
     if (!od) {
       in.flags.push_back({{"satellite", s.name},
@@ -111,13 +120,6 @@ CycleInputs gather_cycle_inputs(storage::Database& db, const storage::FleetRecor
       in.stale.push_back(s.name + " (OD of " + od_epoch.to_iso8601_utc(3) + " is " + days(age_s) +
                          " old, limit " + days(fleet.od_max_age_s) + ")");
     }
-    SatelliteConfig cfg;
-    cfg.id = s.name;
-    cfg.mass_kg = s.mass_kg;
-    cfg.bc_low_kg_m2 = s.bc_low_kg_m2.value_or(0.0);
-    cfg.bc_high_kg_m2 = s.bc_high_kg_m2.value_or(0.0);
-    cfg.shape = s.shape_json ? stored_json(*s.shape_json) : json(nullptr);
-    for (const auto& m : stored_json(s.attitude_modes_json)) cfg.attitude_modes.push_back(m.get<std::string>());
     r.satellites.push_back(cfg);
     estimator::SatelliteOd sod;
     sod.id = s.name;
@@ -332,6 +334,7 @@ JobOutcome CycleExecutor::run(const storage::JobRecord& job, JobControl& control
                               {"flags", in.flags}}
                              .dump();
       plan.outputs_json = outputs.dump();
+      if (outcome.campaign_state) plan.campaign_state_json = outcome.campaign_state->dump();
       plan.job_id = job_id;
       plan.created_at = ctx_.clock.now_iso();
       std::vector<storage::CommandRecord> commands;

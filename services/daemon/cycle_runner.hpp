@@ -5,7 +5,8 @@
 //
 // The service adds no physics: it only gathers inputs, enforces the safety rules (stale OD refuses the cycle;
 // a satellite without OD is left out, stays in its safe low-drag mode and is flagged), calls the runner on a
-// worker thread, and stores the outcome as a new plan version. The phasing controller (sim/phasing_controller.hpp,
+// worker thread, and stores the outcome (and the controller's state) as a new plan version. The phasing campaign
+// (controller/phasing_campaign.hpp,
 // Planet), the LQR pitch controller (Mazal) and others plug in as CycleRunner implementations registered per
 // fleet method in services/daemon/runner_wiring.cpp. A method with no runner wired is refused with 501.
 #include <optional>
@@ -43,9 +44,14 @@ struct FleetCycleRequest {
   std::optional<std::string> reference_satellite;
   astro::Epoch cycle_epoch;
   std::vector<SatelliteConfig> satellites;  //!< the satellites to command (each has OD in `od`)
+  /// Every enabled satellite of the fleet, with or without OD (a campaign is told its whole fleet; satellites
+  /// without OD yet are not under control).
+  std::vector<SatelliteConfig> fleet_satellites;
   std::vector<estimator::SatelliteOd> od;   //!< latest accepted OD (epoch <= cycle_epoch) per satellite, same order
   SlotPlanConfig slots;
   std::optional<nlohmann::json> previous_plan;  //!< outputs of the plan in force, if any
+  /// The controller state stored with the plan in force (CycleOutcome::campaign_state of its cycle), if any.
+  std::optional<nlohmann::json> campaign_state;
   nlohmann::json settings = nlohmann::json::object();  //!< fleet settings (horizon, tolerances, model names)
   bool dry_run = false;  //!< a what-if (proposed slot plan): nothing will be committed
 };
@@ -90,6 +96,9 @@ struct CycleOutcome {
   /// Anything else the runner wants served: "relative_state", "control_authority", "bc_estimates",
   /// "slot_assignment" are served by the endpoints of the same names.
   nlohmann::json details = nlohmann::json::object();
+  /// The controller's state after this cycle, stored with the plan in the same transaction and handed back as
+  /// FleetCycleRequest::campaign_state to the next cycle of the fleet.
+  std::optional<nlohmann::json> campaign_state;
 };
 
 class CycleRunner {

@@ -1,6 +1,7 @@
 // Fleets, satellites, slot plans.
 #include <cmath>
 
+#include "controller/phasing_options_codec.hpp"
 #include "services/daemon/api_error.hpp"
 #include "services/daemon/api_json.hpp"
 #include "services/daemon/api_routes.hpp"
@@ -59,6 +60,20 @@ std::string normalised_time_of_day(const std::string& text, const std::string& f
   return buf;
 }
 
+/// A fleet's settings are its controller's options: read by the method's one codec, which refuses an unknown or
+/// mistyped key with its path (422), so that nothing an operator sets is silently ignored.
+void validate_settings(const std::string& method, const json& settings) {
+  try {
+    if (method == "phasing") (void)controller::decode_phasing_options(settings);
+  } catch (const controller::OptionsError& e) {
+    std::string pointer = "/settings";
+    for (char ch : e.path()) pointer += ch == '.' ? '/' : ch;
+    throw_unprocessable(pointer, std::string("settings: ") + e.what());
+  } catch (const InvalidArgument& e) {
+    throw_unprocessable("/settings", std::string("settings: ") + e.what());
+  }
+}
+
 void apply_fleet_fields(const json& body, storage::FleetRecord& f) {
   if (auto v = optional_string(body, "reference_satellite", "")) {
     require_name(*v, "/reference_satellite");
@@ -69,6 +84,7 @@ void apply_fleet_fields(const json& body, storage::FleetRecord& f) {
   if (body.contains("settings")) {
     if (!body.at("settings").is_object()) throw_unprocessable("/settings", "settings must be an object");
     require_finite_json(body.at("settings"));
+    validate_settings(f.method, body.at("settings"));
     f.settings_json = body.at("settings").dump();
   }
 }

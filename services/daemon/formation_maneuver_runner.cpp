@@ -11,7 +11,7 @@
 #include "astro/propagation/propagator.hpp"
 #include "planner3d/maneuver_planner.hpp"
 #include "planner3d/maneuver_request.hpp"
-#include "sim/setup/model_setup.hpp"
+#include "controller/model_factory.hpp"
 
 namespace dragfleet::service {
 
@@ -77,7 +77,7 @@ json FormationManeuverRunner::planner_request(const ManeuverRequest& request) co
   }
   astro::CartesianState at_start = od;
   if (gap > 0.0) {
-    const astro::ForceModel force(sim::make_gravity("j2"));
+    const astro::ForceModel force(controller::make_gravity("j2"));
     const auto r = astro::Propagator().propagate(force, od, request.start);
     if (!r.ok()) throw InvalidArgument("propagating the chief's OD to the maneuver start failed: " + r.message);
     at_start = r.final_state;

@@ -1,20 +1,14 @@
 #pragma once
-// The real runner of "lqr" fleets: Mazal et al.'s LQR pitch controller with saturation (command_gen/lqr/) behind
-// the CycleRunner seam. A fleet of exactly two satellites: the target (the fleet's reference_satellite, else the
-// first satellite) and the chaser. Each cycle:
-//  1. both OD states are propagated (J2, no drag; the gap is at most max_od_age) to the cycle epoch and turned into
-//     Brouwer mean elements; w = [Delta theta_bar, Delta a_bar] (Mazal Eq. 11-12);
-//  2. the controller (closed-form gain, Eq. 22-25, at a0 = the target's mean a, i = its mean inclination) runs its
-//     own mean model forward over the horizon in hold steps (command_gen/lqr/pitch_schedule.hpp), giving the pitch
-//     pair (beta_C, beta_T) of Eq. 63 held over each step;
-//  3. the outcome is one pitch window per satellite over the horizon whose profile lists the held angles, the
-//     predicted relative state, and the time the prediction enters Mazal's Eq. 39 radius.
-// Nominal densities: "rho_chaser_kg_m3"/"rho_target_kg_m3" from the fleet settings, or else NRLMSISE-00 (CSSI
-// space weather at the cycle epoch) averaged over the target's mean orbit. Settings (fleet "settings", object "lqr"):
-// s1_m2 (0.06), s2_m2 (0.01), cd (2.2), q1 (5e-17), q2 (5e-17), step_s (600), horizon_days (1), settle_radius
-// (0.02 in the normalised [rad, km] norm: the predicted phasing time is when the prediction stays inside it), the
-// densities, and
-// max_od_age_days (3) at top level as for phasing. Mass: the satellites' configured mass_kg (must agree).
+// The real runner of "lqr" fleets: the LQR rendezvous cycle of Mazal et al. (controller/lqr_cycle.hpp, the one the
+// simulator runs) behind the CycleRunner seam. A fleet of exactly two satellites of one mass: the target (the
+// fleet's reference_satellite, else the first satellite) and the chaser. Each cycle decodes the fleet settings with
+// the options codec (controller/lqr_options_codec.hpp: max_od_age_days and an object "lqr"), continues from the
+// state the plan in force carried (details.lqr_state: the linearisation reference a0, i fixed at the first cycle,
+// controller/lqr_cycle_state.hpp), runs the cycle at the cycle epoch and answers one pitch window per satellite
+// over the horizon whose profile lists the held angles ({"hold_s", "samples": [{"t", "angle_deg"}]}), the
+// predicted relative state, the time the prediction settles inside the settling radius, and in the details the
+// schedule's inputs and saturation per step and the new state. Nominal densities: the settings' pair, or else
+// NRLMSISE-00 (CSSI space weather at the cycle epoch) averaged over each satellite's mean orbit.
 #include <string>
 
 #include "services/daemon/cycle_runner.hpp"

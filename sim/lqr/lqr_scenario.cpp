@@ -2,15 +2,15 @@
 
 #include <cmath>
 #include <nlohmann/json.hpp>
-#include <set>
 #include <utility>
-#include <sstream>
 
 #include "astro/core/constants.hpp"
 #include "astro/elements/brouwer_lyddane.hpp"
 #include "astro/spaceweather/constant_space_weather.hpp"
 #include "command_gen/lqr/pitch_schedule.hpp"
-#include "sim/setup/model_setup.hpp"
+#include "controller/json_reader.hpp"
+#include "controller/lqr_options_codec.hpp"
+#include "controller/model_factory.hpp"
 
 namespace dragfleet::sim {
 
@@ -19,112 +19,8 @@ namespace {
 using nlohmann::json;
 using astro::constants::kDegToRad;
 
-std::string format_number(double x) {
-  std::ostringstream os;
-  os.precision(10);
-  os << x;
-  return os.str();
-}
-
-/// Reads the members of one JSON object, remembering which were used so that finish() can refuse the rest.
-class Reader {
- public:
-  Reader(const json& obj, std::string path, std::string_view source) : obj_(obj), path_(std::move(path)), source_(source) {
-    if (!obj_.is_object()) fail_at(path_.empty() ? "<document>" : path_, "must be an object");
-  }
-
-  [[noreturn]] void fail_at(const std::string& key, const std::string& what) const {
-    throw ScenarioError(std::string(source_) + ": '" + key + "' " + what);
-  }
-  [[noreturn]] void fail(const char* k, const std::string& what) const { fail_at(key(k), what); }
-  std::string key(const std::string& k) const { return path_.empty() ? k : path_ + "." + k; }
-  bool has(const char* k) const { return obj_.contains(k); }
-
-  double number(const char* k, double fallback, double lo, double hi, bool open_lo = false) {
-    used_.insert(k);
-    if (!obj_.contains(k)) return fallback;
-    const json& v = obj_.at(k);
-    if (!v.is_number()) fail(k, "must be a number, got " + v.dump());
-    const double x = v.get<double>();
-    const bool below = open_lo ? !(x > lo) : !(x >= lo);
-    if (!std::isfinite(x) || below || x > hi) {
-      fail(k, std::string("must be in ") + (open_lo ? "(" : "[") + format_number(lo) + ", " + format_number(hi) +
-                  "], got " + v.dump());
-    }
-    return x;
-  }
-  std::optional<double> optional_number(const char* k, double lo, double hi, bool open_lo = false) {
-    if (!obj_.contains(k)) {
-      used_.insert(k);
-      return std::nullopt;
-    }
-    return number(k, 0.0, lo, hi, open_lo);
-  }
-  long long integer(const char* k, long long fallback, long long lo, long long hi) {
-    used_.insert(k);
-    if (!obj_.contains(k)) return fallback;
-    const json& v = obj_.at(k);
-    if (!v.is_number_integer()) fail(k, "must be an integer, got " + v.dump());
-    const auto x = v.get<long long>();
-    if (x < lo || x > hi) fail(k, "must be in [" + std::to_string(lo) + ", " + std::to_string(hi) + "], got " + v.dump());
-    return x;
-  }
-  bool boolean(const char* k, bool fallback) {
-    used_.insert(k);
-    if (!obj_.contains(k)) return fallback;
-    if (!obj_.at(k).is_boolean()) fail(k, "must be true or false, got " + obj_.at(k).dump());
-    return obj_.at(k).get<bool>();
-  }
-  std::string string(const char* k, const std::string& fallback, const std::set<std::string>& allowed = {}) {
-    used_.insert(k);
-    if (!obj_.contains(k)) return fallback;
-    if (!obj_.at(k).is_string()) fail(k, "must be a string, got " + obj_.at(k).dump());
-    std::string s = obj_.at(k).get<std::string>();
-    if (!allowed.empty() && !allowed.count(s)) {
-      std::string list;
-      for (const auto& a : allowed) list += (list.empty() ? "'" : ", '") + a + "'";
-      fail(k, "must be one of " + list + ", got '" + s + "'");
-    }
-    return s;
-  }
-  std::string required_string(const char* k, const std::set<std::string>& allowed = {}) {
-    if (!obj_.contains(k)) fail(k, "is required");
-    return string(k, "", allowed);
-  }
-  const json* object(const char* k) {
-    used_.insert(k);
-    if (!obj_.contains(k)) return nullptr;
-    return &obj_.at(k);
-  }
-  /// An array of numbers, each in (lo, hi].
-  std::vector<double> numbers(const char* k, double lo, double hi) {
-    used_.insert(k);
-    std::vector<double> out;
-    if (!obj_.contains(k)) return out;
-    const json& v = obj_.at(k);
-    if (!v.is_array()) fail(k, "must be an array of numbers, got " + v.dump());
-    for (const json& x : v) {
-      if (!x.is_number() || !std::isfinite(x.get<double>()) || !(x.get<double>() > lo) || x.get<double>() > hi) {
-        fail(k, "must hold numbers in (" + format_number(lo) + ", " + format_number(hi) + "], got " + x.dump());
-      }
-      out.push_back(x.get<double>());
-    }
-    return out;
-  }
-  /// Every member must have been read: an unknown key is an error naming it (with its path).
-  void finish() const {
-    for (auto it = obj_.begin(); it != obj_.end(); ++it) {
-      if (!used_.count(it.key())) fail_at(key(it.key()), "is not a known key");
-    }
-  }
-  const std::string& path() const { return path_; }
-
- private:
-  const json& obj_;
-  std::string path_;
-  std::string_view source_;
-  std::set<std::string> used_;
-};
+using controller::format_number;
+using Reader = controller::JsonObjectReader;
 
 LqrInitialMeanElements read_elements(const json& obj, const std::string& path, std::string_view source,
                                      const LqrInitialMeanElements& fallback) {
@@ -154,16 +50,10 @@ bool is_lqr_scenario(std::string_view json_text) {
 }
 
 command_gen::lqr::LqrConfig lqr_controller_config(const LqrScenario& s) {
-  command_gen::lqr::LqrConfig c;
-  c.plant.a0_m = 1e3 * s.controller.a0_km.value_or(s.target.a_km);
-  c.plant.inclination_rad = kDegToRad * s.controller.inclination_deg.value_or(s.target.inclination_deg);
-  c.geometry.s1_m2 = s.satellites.s1_m2;
-  c.geometry.s2_m2 = s.satellites.s2_m2;
-  c.geometry.mass_kg = s.satellites.mass_kg;
-  c.cd_nominal = s.controller.cd_nominal;
-  c.densities = s.controller.densities;
-  c.weights = s.controller.weights;
-  return c;
+  const controller::LqrCycleOptions& o = s.controller.options;
+  return controller::lqr_config(o, s.satellites.mass_kg, o.a0_m.value_or(1e3 * s.target.a_km),
+                                o.inclination_rad.value_or(kDegToRad * s.target.inclination_deg),
+                                o.densities.value_or(command_gen::lqr::NominalDensities{}));
 }
 
 command_gen::lqr::UncertaintyAnalysisInputs lqr_uncertainty_inputs(const LqrScenario& s) {
@@ -186,7 +76,7 @@ std::shared_ptr<const astro::SpaceWeather> lqr_constant_space_weather(const LqrS
 
 void LqrScenario::validate() const {
   auto fail = [this](const std::string& key, const std::string& what) -> void {
-    throw ScenarioError(name + ": '" + key + "' " + what);
+    throw ScenarioError(name + ": '" + key + "' " + what, key);
   };
   try {
     satellites.validate();
@@ -204,7 +94,11 @@ void LqrScenario::validate() const {
                                  " m^2: the allocation of Mazal Eq. 63 holds the minimum cross-section at beta = 90 "
                                  "deg, which needs S2 <= S1 (relabel the faces)");
   }
+  if (!controller.options.densities) {
+    fail("controller.rho_chaser_kg_m3", "is required: the simulated controller has no density model of its own");
+  }
   try {
+    controller.options.validate();
     command_gen::lqr::validate(lqr_controller_config(*this));
     (void)command_gen::lqr::analyse_uncertainty(lqr_controller_config(*this), lqr_uncertainty_inputs(*this));
   } catch (const InvalidArgument& e) {
@@ -220,18 +114,30 @@ void LqrScenario::validate() const {
                     "undefined");
     }
   }
+  const double step_s = controller.options.step_s;
   try {
-    // The zero-order hold of the update interval must keep the sampled closed loop stable (pitch_schedule.hpp).
+    // The zero-order hold of each command must keep the sampled closed loop stable (pitch_schedule.hpp).
     const command_gen::lqr::LqrController c(lqr_controller_config(*this));
     command_gen::lqr::PitchScheduleOptions o;
-    o.horizon_s = controller.update_interval_s;
-    o.step_s = controller.update_interval_s;
+    o.horizon_s = step_s;
+    o.step_s = step_s;
     (void)command_gen::lqr::plan_pitch_schedule(c, command_gen::lqr::MeanRelativeState{}, o);
   } catch (const InvalidArgument& e) {
-    fail("controller.update_interval_s", e.what());
+    fail("controller.step_s", e.what());
+  }
+  const double cycles_per_hold = controller.cycle_interval_s / step_s;
+  if (!(cycles_per_hold >= 1.0) || std::abs(cycles_per_hold - std::round(cycles_per_hold)) > 1e-9) {
+    fail("controller.cycle_interval_s", "= " + format_number(controller.cycle_interval_s) +
+                                            " s must be a positive multiple of controller.step_s = " +
+                                            format_number(step_s) + " s");
+  }
+  if (controller.cycle_interval_s > controller.options.horizon_s * (1.0 + 1e-12)) {
+    fail("controller.cycle_interval_s", "= " + format_number(controller.cycle_interval_s) +
+                                            " s exceeds the schedule of one cycle (controller.horizon_days = " +
+                                            format_number(controller.options.horizon_s / 86400.0) + ")");
   }
   try {
-    (void)make_gravity(truth.gravity);
+    (void)controller::make_gravity(truth.gravity);
   } catch (const InvalidArgument& e) {
     fail("truth.gravity", e.what());
   }
@@ -242,11 +148,11 @@ void LqrScenario::validate() const {
       fail("truth.constant_f107_sfu", e.what());
     }
   }
-  const double ratio = output.record_interval_s / controller.update_interval_s;
+  const double ratio = output.record_interval_s / step_s;
   if (!(ratio >= 1.0) || std::abs(ratio - std::round(ratio)) > 1e-9) {
     fail("output.record_interval_s", "= " + format_number(output.record_interval_s) +
-                                         " s must be a positive multiple of controller.update_interval_s = " +
-                                         format_number(controller.update_interval_s) + " s");
+                                         " s must be a positive multiple of controller.step_s = " +
+                                         format_number(step_s) + " s");
   }
   if (output.final_window_days > days) {
     fail("output.final_window_days", "= " + format_number(output.final_window_days) +
@@ -273,7 +179,7 @@ LqrScenario parse_lqr_scenario(std::string_view json_text, std::string_view sour
   try {
     doc = json::parse(json_text);
   } catch (const json::parse_error& e) {
-    throw ScenarioError(std::string(source) + ": not valid JSON: " + e.what());
+    throw ScenarioError(std::string(source) + ": not valid JSON: " + e.what(), "");
   }
   LqrScenario s;
   Reader top(doc, "", source);
@@ -298,6 +204,12 @@ LqrScenario parse_lqr_scenario(std::string_view json_text, std::string_view sour
     s.satellites.s2_m2 = r.number("s2_m2", s.satellites.s2_m2, 0.0, 100.0);
     s.satellites.s3_m2 = r.number("s3_m2", s.satellites.s3_m2, 0.0, 100.0);
     r.finish();
+  }
+  if (s.satellites.s2_m2 > s.satellites.s1_m2) {  // (before the controller block takes them as its defaults)
+    top.fail_at("satellites.s2_m2", "= " + format_number(s.satellites.s2_m2) + " m^2 exceeds s1_m2 = " +
+                                        format_number(s.satellites.s1_m2) +
+                                        " m^2: the allocation of Mazal Eq. 63 holds the minimum cross-section at "
+                                        "beta = 90 deg, which needs S2 <= S1 (relabel the faces)");
   }
   if (const json* o = top.object("chaser")) s.chaser = read_elements(*o, "chaser", source, s.chaser);
   if (const json* o = top.object("target")) s.target = read_elements(*o, "target", source, s.target);
@@ -333,25 +245,16 @@ LqrScenario parse_lqr_scenario(std::string_view json_text, std::string_view sour
     s.od.velocity_sigma_m_s = r.number("velocity_sigma_m_s", s.od.velocity_sigma_m_s, 0.0, 10.0);
     r.finish();
   }
+  // The controller knows the faces (unless its block says otherwise): the codec reads over these defaults.
+  s.controller.options.s1_m2 = s.satellites.s1_m2;
+  s.controller.options.s2_m2 = s.satellites.s2_m2;
   if (const json* o = top.object("controller")) {
     Reader r(*o, "controller", source);
-    s.controller.update_interval_s = r.number("update_interval_s", s.controller.update_interval_s, 1.0, 86400.0);
-    s.controller.cd_nominal = r.number("cd_nominal", s.controller.cd_nominal, 0.0, 10.0, true);
-    s.controller.densities.rho_chaser_kg_m3 =
-        r.number("rho_chaser_kg_m3", s.controller.densities.rho_chaser_kg_m3, 0.0, 1e-3, true);
-    s.controller.densities.rho_target_kg_m3 =
-        r.number("rho_target_kg_m3", s.controller.densities.rho_target_kg_m3, 0.0, 1e-3, true);
-    // Gains in the normalised units of Mazal Sec. III C; q~ <= 0 is refused here with the key named.
-    s.controller.weights.q1_tilde = r.number("q1_tilde", s.controller.weights.q1_tilde, 0.0, 1.0, true);
-    s.controller.weights.q2_tilde = r.number("q2_tilde", s.controller.weights.q2_tilde, 0.0, 1.0, true);
-    s.controller.a0_km = r.optional_number("a0_km", 6478.0, 8378.0);
-    s.controller.inclination_deg = r.optional_number("inclination_deg", 0.0, 180.0);
-    s.controller.relative_angle =
-        r.string("relative_angle", "argument_of_latitude", {"argument_of_latitude", "relative_mean_longitude"}) ==
-                "argument_of_latitude"
-            ? LqrRelativeAngle::kArgumentOfLatitude
-            : LqrRelativeAngle::kRelativeMeanLongitude;
+    controller::read_lqr_controller_members(r, s.controller.options);
+    s.controller.cycle_interval_s = r.number("cycle_interval_s", s.controller.options.step_s, 1.0, 30.0 * 86400.0);
     r.finish();
+  } else {
+    s.controller.cycle_interval_s = s.controller.options.step_s;
   }
   if (const json* o = top.object("uncertainty")) {
     Reader r(*o, "uncertainty", source);

@@ -8,14 +8,16 @@
 //   name, description, epoch (ISO-8601 UTC, required), days, seed
 //   satellites    {mass_kg, s1_m2, s2_m2, s3_m2}                              both alike (Mazal Sec. II, IV)
 //   chaser, target {a_km, e, inclination_deg, raan_deg, arg_perigee_deg, mean_anomaly_deg}   Brouwer MEAN elements
-//   truth         {gravity ("zonal:2", "zonal:8", ... sim/setup/model_setup.hpp), atmosphere ("nrlmsise00"),
+//   truth         {gravity ("zonal:2", "zonal:8", ... controller/model_factory.hpp), atmosphere ("nrlmsise00"),
 //                  space_weather ("cssi" | "constant"), constant_f107_sfu, constant_f107a_sfu, constant_ap,
 //                  max_f107_ratio, co_rotation (bool), drag_coefficient {model: "constant", cd} | {model: "cook",
 //                  wall_temperature_K, mass_ratio}}
 //   od            {position_sigma_m, velocity_sigma_m_s}        Gaussian OD errors (0: the controller sees truth)
-//   controller    {update_interval_s, cd_nominal, rho_chaser_kg_m3, rho_target_kg_m3, q1_tilde, q2_tilde,
-//                  a0_km (default: target a_km, as Mazal Sec. IV), inclination_deg (default: target's),
-//                  relative_angle ("argument_of_latitude" (Eq. 11) | "relative_mean_longitude")}
+//   controller    {cycle_interval_s, and the members of an lqr fleet's "lqr" settings (controller/
+//                  lqr_options_codec.hpp): s1_m2, s2_m2 (default: the satellites'), cd, q1, q2, rho_chaser_kg_m3,
+//                  rho_target_kg_m3 (default 1.1e-12 both), a0_km, inclination_deg (default: the target's mean elements
+//                  at the first cycle), relative_angle ("argument_of_latitude" (Eq. 11) | "relative_mean_longitude"),
+//                  step_s (hold of each command), horizon_days, settle_radius}
 //   uncertainty   {rho_error_max_kg_m3, cb_error_max_m2_kg, density_scale_height_km, delta_a_check_km}  (Eq. 36-62)
 //   propagation   {method ("rkf78" | "dp54"), rel_tolerance, abs_tolerance_m, initial_step_s, max_step_s, parallel}
 //   output        {record_interval_s (a multiple of the update interval), final_window_days, checkpoint_days}
@@ -32,6 +34,7 @@
 #include "astro/time/epoch.hpp"
 #include "command_gen/lqr/lqr_controller.hpp"
 #include "command_gen/lqr/uncertainty_analysis.hpp"
+#include "controller/lqr_cycle.hpp"
 #include "sim/lqr/pitch_box_drag_force.hpp"
 #include "sim/scenario.hpp"
 
@@ -65,26 +68,24 @@ struct LqrOdSettings {
   double velocity_sigma_m_s = 0.0;  //!< 1-sigma per ECI axis
 };
 
-/// Which relative angle the controller regulates to zero.
-enum class LqrRelativeAngle {
-  /// Mazal Eq. 11: Delta theta_bar = (omega_bar + M_bar)_C - (omega_bar + M_bar)_T, each from its own node.
-  kArgumentOfLatitude,
-  /// The relative mean longitude of the relative-orbital-element literature (D'Amico 2010, "Autonomous formation
-  /// flying in low Earth orbit", Eq. 2.2): Delta theta_bar + cos(i_bar) Delta Omega_bar, the along-track angle of
-  /// the chaser seen in the target's orbital plane. The differential J2 node drift built up during the manoeuvre
-  /// (Delta Omega ~ 1e-3 rad at i = 10 deg) otherwise leaves an along-track offset a cos(i) Delta Omega (~7 km)
-  /// that Eq. 11 does not see.
-  kRelativeMeanLongitude,
-};
-
+/// The controller of the case and how the closed loop runs it. The block is read through the LQR options codec
+/// (controller/lqr_options_codec.hpp: the same members as an lqr fleet's "lqr" settings in dragfleetd), plus
+/// cycle_interval_s, which belongs to the loop rather than to the controller.
 struct LqrControllerSettings {
-  double update_interval_s = 600.0;  //!< the controller samples, converts to mean elements and commands this often
-  double cd_nominal = 2.2;           //!< C_D* (Mazal Sec. IV)
-  command_gen::lqr::NominalDensities densities;  //!< rho_C* = rho_T* = 1.1e-12 kg/m^3 (Mazal Sec. IV)
-  command_gen::lqr::LqrWeights weights;          //!< q~1 = q~2 = 5e-17 (Table 1, I-IV)
-  std::optional<double> a0_km;                   //!< default: target's initial mean a (Mazal: a0 = a_T(t0))
-  std::optional<double> inclination_deg;         //!< default: target's initial mean inclination
-  LqrRelativeAngle relative_angle = LqrRelativeAngle::kArgumentOfLatitude;  //!< Mazal Eq. 11 by default
+  /// The cycle's options. Scenario defaults where they differ from the codec's: S1, S2 from "satellites" (the
+  /// controller knows the faces), rho_C* = rho_T* = 1.1e-12 kg/m^3 (Mazal Sec. IV: fixed nominal densities, no
+  /// density model in the controller). a0 and the inclination, when not given, are the target's Brouwer mean
+  /// elements at the first cycle, kept for the run (Mazal: a0 = a_bar_T(t0)).
+  controller::LqrCycleOptions options = [] {
+    controller::LqrCycleOptions o;
+    o.densities = command_gen::lqr::NominalDensities{};
+    return o;
+  }();
+  /// [s] How often the loop runs a cycle (OD -> mean elements -> w -> held schedule); in between, the satellites
+  /// fly the last schedule. A multiple of options.step_s, at most options.horizon_s. options.step_s: the
+  /// controller samples the OD at every hold (its own closed loop at the hold rate); 86400: dragfleetd's daily
+  /// ground cycle, each day flying the mean model's prediction of the cycle (what `simulate --against` can run).
+  double cycle_interval_s = 600.0;
 };
 
 struct LqrUncertaintySettings {
@@ -144,8 +145,9 @@ struct LqrScenario {
   LqrPaperReference reference;
 
   /// Cross-field checks (ScenarioError naming the scenario and the key): the controller configuration
-  /// (command_gen::lqr::validate: gains > 0, S2 <= S1, authority in both directions, ...), the record interval a
-  /// multiple of the update interval, the propagation options, the gravity spec.
+  /// (command_gen::lqr::validate: gains > 0, S2 <= S1, authority in both directions, ...), the hold keeping the
+  /// sampled loop stable, the cycle interval a multiple of the hold within the horizon, the record interval a
+  /// multiple of the hold, the propagation options, the gravity spec.
   void validate() const;
 };
 
@@ -156,7 +158,9 @@ bool is_lqr_scenario(std::string_view json_text);
 /// Parses and validates an LQR case. `source` names the document in error messages.
 LqrScenario parse_lqr_scenario(std::string_view json_text, std::string_view source);
 
-/// The controller configuration the scenario implies (a0 and inclination from the target unless given).
+/// The controller configuration the scenario implies before the first cycle (a0 and inclination from the target's
+/// initial mean elements unless given): the uncertainty analysis of Sec. III C-D and the Lyapunov values of the
+/// records use it.
 command_gen::lqr::LqrConfig lqr_controller_config(const LqrScenario& scenario);
 
 /// The inputs of the uncertainty analysis of Mazal Sec. III C-D (Eq. 36-62) the scenario implies.

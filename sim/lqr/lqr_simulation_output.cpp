@@ -61,6 +61,7 @@ json lqr_summary_json(const LqrSimulationResult& result) {
   j["epoch_utc"] = result.epoch.to_iso8601_utc(3);
   j["days_simulated"] = s.days_simulated;
   j["seed"] = s.seed;
+  j["controller"] = {{"cycles_by", s.controller}, {"cycle_interval_s", s.cycle_interval_s}};
   j["converged"] = s.converged;
   j["final"] = snapshot_json(s.final);
   j["checkpoints"] = json::array();
@@ -95,6 +96,7 @@ json lqr_summary_json(const LqrSimulationResult& result) {
                 {"chaser_km", s.final.decay_chaser_km},
                 {"target_km", s.final.decay_target_km}};
   j["effort"] = {{"controller_updates", s.controller_updates},
+                 {"cycles", s.cycles},
                  {"integration_steps", s.steps_accepted},
                  {"force_evaluations", s.force_evaluations},
                  {"wall_time_s", s.wall_time_s}};

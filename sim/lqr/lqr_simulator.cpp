@@ -15,11 +15,11 @@
 #include "astro/frames/frames.hpp"
 #include "astro/propagation/propagator.hpp"
 #include "command_gen/lqr/lqr_units.hpp"
-#include "command_gen/lqr/mean_relative_state.hpp"
 #include "sim/lqr/flare_filtered_space_weather.hpp"
 #include "sim/lqr/pitch_attitude.hpp"
 #include "sim/lqr/pitch_box_drag_force.hpp"
-#include "sim/setup/model_setup.hpp"
+#include "controller/lqr_options_codec.hpp"
+#include "controller/model_factory.hpp"
 #include "sim/truth_model.hpp"
 
 namespace dragfleet::sim {
@@ -111,23 +111,17 @@ astro::PropagationResult propagate_held(const astro::Propagator& propagator,
 
 }  // namespace
 
-command_gen::lqr::MeanRelativeState lqr_relative_state(const astro::MeanKeplerian& chaser,
-                                                       const astro::MeanKeplerian& target, LqrRelativeAngle angle) {
-  lqr::MeanRelativeState w = lqr::mean_relative_state(chaser, target);  // Eq. 11-12
-  if (angle == LqrRelativeAngle::kRelativeMeanLongitude) {
-    w.delta_theta_rad = astro::wrap_pi(w.delta_theta_rad +
-                                       std::cos(target.i_rad) * astro::wrap_pi(chaser.raan_rad - target.raan_rad));
-  }
-  return w;
+controller::LqrCycleOptions lqr_run_options(const LqrScenario& sc) {
+  return controller::decode_lqr_options(controller::encode_lqr_options(sc.controller.options), sc.name);
 }
 
 LqrSimulationResult run_lqr_simulation(const LqrScenario& sc, const astro::SpaceWeather& space_weather,
-                                       const LqrProgressFn& progress) {
+                                       const LqrProgressFn& progress, ExternalLqrController* external) {
   sc.validate();
   const auto wall_start = std::chrono::steady_clock::now();
 
   // --- The truth: gravity (Eq. 65), NRLMSISE-00 driven by the caller's space weather, the box drag (Eq. 64).
-  const std::shared_ptr<const astro::GravityModel> gravity = make_gravity(sc.truth.gravity);
+  const std::shared_ptr<const astro::GravityModel> gravity = controller::make_gravity(sc.truth.gravity);
   const std::shared_ptr<const astro::SpaceWeather> caller_weather(std::shared_ptr<const astro::SpaceWeather>{},
                                                                   &space_weather);  // non-owning: the caller keeps it
   const auto weather = std::make_shared<FlareFilteredSpaceWeather>(caller_weather, sc.truth.max_f107_ratio);
@@ -143,9 +137,18 @@ LqrSimulationResult run_lqr_simulation(const LqrScenario& sc, const astro::Space
   popt.max_step_s = sc.propagation.max_step_s;
   const astro::Propagator propagator(popt);
 
-  // --- The controller: its own nominal model (Mazal Sec. IV) and the analysis of Sec. III C-D.
+  // --- The controller: the LQR cycle with its own nominal model (Mazal Sec. IV), in process or external; and the
+  //     analysis of Sec. III C-D with the configuration before the first cycle (its gain also gives the records'
+  //     Lyapunov values).
+  const controller::LqrCycleOptions options = lqr_run_options(sc);
+  std::optional<controller::LqrRendezvous> rendezvous;
+  if (external) {
+    external->configure(options, sc.satellites.mass_kg, sc.controller.cycle_interval_s);
+  } else {
+    rendezvous.emplace(options, sc.satellites.mass_kg);
+  }
   const lqr::LqrConfig config = lqr_controller_config(sc);
-  const lqr::LqrController controller(config);
+  const lqr::LqrController analysis(config);
   LqrSimulationResult result;
   result.epoch = sc.epoch;
   result.uncertainty = lqr::analyse_uncertainty(config, lqr_uncertainty_inputs(sc));
@@ -157,7 +160,8 @@ LqrSimulationResult run_lqr_simulation(const LqrScenario& sc, const astro::Space
   astro::CartesianState target = astro::mean_to_cartesian(initial_mean(sc.target, sc.epoch, mu));
 
   const double span_s = sc.days * kSecondsPerDay;
-  const double dt_s = sc.controller.update_interval_s;
+  const double dt_s = options.step_s;
+  const auto steps_per_cycle = std::max<std::int64_t>(1, std::llround(sc.controller.cycle_interval_s / dt_s));
   const auto n_updates = static_cast<std::int64_t>(std::ceil(span_s / dt_s - 1e-9));
   const auto record_every = static_cast<std::int64_t>(std::llround(sc.output.record_interval_s / dt_s));
   const double window_s = sc.output.final_window_days * kSecondsPerDay;
@@ -178,6 +182,8 @@ LqrSimulationResult run_lqr_simulation(const LqrScenario& sc, const astro::Space
 
   LqrSimulationSummary& sum = result.summary;
   sum.scenario = sc.name;
+  sum.controller = external ? external->name() : "in process";
+  sum.cycle_interval_s = sc.controller.cycle_interval_s;
   sum.seed = sc.seed;
   sum.reference = sc.reference;
   sum.linearisation_bound_km = sc.acceptance.linearisation_bound_km;
@@ -194,42 +200,60 @@ LqrSimulationResult run_lqr_simulation(const LqrScenario& sc, const astro::Space
   std::optional<double> first_inside_s;
   int last_progress_day = 0;
   LqrStepRecord last;
+  controller::LqrCyclePlan plan;  // the schedule being flown
+  std::int64_t plan_step = 0;     // the hold step at which it was planned
 
   for (std::int64_t k = 0; k <= n_updates; ++k) {
     const double t_s = std::min(static_cast<double>(k) * dt_s, span_s);
     const astro::Epoch now = sc.epoch + t_s;
 
-    // The controller's view: OD (truth plus noise, if any) -> Brouwer mean elements -> w (Eq. 11-12).
-    astro::MeanKeplerian mean_c, mean_t, od_mean_c, od_mean_t;
+    // The truth's mean elements, for the record.
+    astro::MeanKeplerian mean_c, mean_t;
     try {
       mean_c = astro::cartesian_to_mean_keplerian(chaser);
       mean_t = astro::cartesian_to_mean_keplerian(target);
-      od_mean_c = mean_c;
-      od_mean_t = mean_t;
-      if (od_noise) {
-        od_mean_c = astro::cartesian_to_mean_keplerian(
-            noisy_od(chaser, sc.od.position_sigma_m, sc.od.velocity_sigma_m_s, rng));
-        od_mean_t = astro::cartesian_to_mean_keplerian(
-            noisy_od(target, sc.od.position_sigma_m, sc.od.velocity_sigma_m_s, rng));
-      }
     } catch (const dragfleet::NumericalError& e) {
       sum.status = "stopped";
       sum.message = std::string("mean elements failed at t = ") + std::to_string(t_s / kSecondsPerDay) +
                     " days: " + e.what();
       break;
     }
-    const lqr::MeanRelativeState w_od = lqr_relative_state(od_mean_c, od_mean_t, sc.controller.relative_angle);
-    const lqr::PitchCommand cmd = controller.command(w_od);  // Eq. 26, 40-42, 63
-    const lqr::MeanRelativeState w =
-        od_noise ? lqr_relative_state(mean_c, mean_t, sc.controller.relative_angle) : w_od;  // truth
+    // A cycle (not at the end: nothing is flown after it): OD (truth plus noise, if any) at the cycle epoch.
+    if (k % steps_per_cycle == 0 && k < n_updates) {
+      astro::CartesianState od_c = chaser, od_t = target;
+      if (od_noise) {
+        od_c = noisy_od(chaser, sc.od.position_sigma_m, sc.od.velocity_sigma_m_s, rng);
+        od_t = noisy_od(target, sc.od.position_sigma_m, sc.od.velocity_sigma_m_s, rng);
+      }
+      plan = external ? external->run_cycle(now, od_c, od_t) : rendezvous->run_cycle(now, od_c, od_t);
+      plan_step = k;
+      if (plan.status != controller::LqrCycleStatus::kPlanned) {
+        sum.status = "stopped";
+        sum.message = "cycle at day " + std::to_string(t_s / kSecondsPerDay) + " planned nothing (" +
+                      controller::to_string(plan.status) + "): " + plan.message;
+        break;
+      }
+      ++sum.cycles;
+    }
+    // The command held over this step: the schedule's sample j steps after its cycle.
+    const auto j = static_cast<std::size_t>(k - plan_step);
+    if (sum.cycles == 0 || j >= plan.schedule.samples.size() ||
+        std::abs(plan.schedule.samples[j].t_s - static_cast<double>(j) * dt_s) > 1e-6) {
+      sum.status = "stopped";
+      sum.message = "the schedule of the cycle at day " + std::to_string(plan_step * dt_s / kSecondsPerDay) +
+                    " has no command " + std::to_string(j) + " holds of " + std::to_string(dt_s) + " s after it";
+      break;
+    }
+    const lqr::PitchScheduleSample& cmd = plan.schedule.samples[j];
+    const lqr::MeanRelativeState w = controller::lqr_relative_state(mean_c, mean_t, options.relative_angle);  // truth
 
-    // What happened (truth), at this update.
+    // What happened (truth), at this step.
     LqrStepRecord rec;
     rec.t_s = t_s;
     rec.delta_theta_rad = w.delta_theta_rad;
     rec.delta_a_m = w.delta_a_m;
     rec.w_norm = lqr::normalised_norm(w);
-    rec.lyapunov = controller.gain().lyapunov_value(w);
+    rec.lyapunov = analysis.gain().lyapunov_value(w);
     rec.beta_chaser_rad = cmd.beta_chaser_rad;
     rec.beta_target_rad = cmd.beta_target_rad;
     rec.nu_desired_per_m = cmd.nu_desired_per_m;

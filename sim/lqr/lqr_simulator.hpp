@@ -1,17 +1,19 @@
 #pragma once
 // The closed loop of Mazal et al. (JGCD 2016), Sec. IV: two satellites propagated in Cartesian ECI under the truth
 // of the scenario (zonal gravity Eq. 65, NRLMSISE-00 with the given space weather, the pitching-box drag of Eq. 64
-// with C_D constant or Cook's Eq. 66-67, optionally a co-rotating atmosphere); every update interval the
-// controller samples both states (plus OD noise if configured), converts them to Brouwer mean elements (first
-// order, astro/elements/brouwer_lyddane.hpp, as Mazal do), forms w = [Delta theta_bar, Delta a_bar] (Eq. 11-12, or
-// with the relative mean longitude in place of Eq. 11 if the scenario asks, lqr_scenario.hpp),
-// commands nu_des = -K w with saturation (Eq. 26, 40-42) and allocates beta_C, beta_T (Eq. 63); the pitch angles
-// are held until the next update (each interval is one propagate() call per satellite, the two in parallel
-// threads if asked). The controller never reads the truth beyond the sampled states.
+// with C_D constant or Cook's Eq. 66-67, optionally a co-rotating atmosphere) and the LQR cycle of
+// controller/lqr_cycle.hpp - the one dragfleetd runs - in process or outside it (ExternalLqrController: dragfleetd
+// over HTTP). Every controller.cycle_interval_s the cycle gets both OD states (truth plus OD noise, if configured),
+// converts them to Brouwer mean elements (first order, as Mazal do), forms w = [Delta theta_bar, Delta a_bar]
+// (Eq. 11-12, or the relative mean longitude) and plans the pitch pair of Eq. 26, 40-42 and 63 held over each
+// step of controller.step_s on its own mean model; the satellites fly those held angles until the next cycle (each
+// hold is one propagate() call per satellite, the two in parallel threads if asked). A cycle every hold step is the
+// controller sampling the OD at the hold rate; a cycle a day is dragfleetd's ground cycle. The controller never
+// reads the truth beyond the sampled states; the records sample the truth at every hold.
 //
-// Outcomes are data: a propagation that stops (re-entry, step-size failure) ends the run with status "stopped"
-// and the records so far. Broken contracts (an invalid scenario) throw ScenarioError / InvalidArgument; the space
-// weather throws DataUnavailable outside its records.
+// Outcomes are data: a propagation that stops (re-entry, step-size failure) or a cycle that plans nothing ends the
+// run with status "stopped" and the records so far. Broken contracts (an invalid scenario) throw ScenarioError /
+// InvalidArgument; the space weather throws DataUnavailable outside its records.
 #include <cstdint>
 #include <functional>
 #include <optional>
@@ -22,11 +24,12 @@
 #include "command_gen/lqr/mean_relative_state.hpp"
 #include "command_gen/lqr/pitch_allocation.hpp"
 #include "command_gen/lqr/uncertainty_analysis.hpp"
+#include "sim/lqr/external_lqr_controller.hpp"
 #include "sim/lqr/lqr_scenario.hpp"
 
 namespace dragfleet::sim {
 
-/// One controller update: the state it saw and the command it issued (held until the next update).
+/// One hold step: the truth at its start and the command held over it (from the cycle's schedule).
 struct LqrStepRecord {
   double t_s = 0.0;               //!< [s] since the scenario epoch
   double delta_theta_rad = 0.0;   //!< Delta theta_bar (Eq. 11, or the relative mean longitude), in [-pi, pi]
@@ -35,7 +38,7 @@ struct LqrStepRecord {
   double lyapunov = 0.0;          //!< V = w^T P w / R (normalised, Sec. III C)
   double beta_chaser_rad = 0.0;   //!< beta_C commanded
   double beta_target_rad = 0.0;   //!< beta_T commanded
-  double nu_desired_per_m = 0.0;  //!< -K w (Eq. 26) [1/m]
+  double nu_desired_per_m = 0.0;  //!< -K w_predicted (Eq. 26) [1/m]: the cycle's schedule at this step
   double nu_applied_per_m = 0.0;  //!< what the nominal model sees (nu_des or the saturation limit) [1/m]
   double nu_true_per_m = 0.0;     //!< -rho_C u_C + rho_T u_T of the truth at this instant with the commanded beta
   command_gen::lqr::Saturation saturation = command_gen::lqr::Saturation::kNone;
@@ -73,6 +76,8 @@ struct LqrSimulationSummary {
   std::string scenario;
   std::string status = "completed";  //!< "completed" | "stopped" (message says why)
   std::string message;
+  std::string controller = "in process";  //!< who ran the cycles ("in process" or the external controller's name)
+  double cycle_interval_s = 0.0;          //!< controller.cycle_interval_s
   double days_simulated = 0.0;
   unsigned long long seed = 0;
   bool converged = false;  //!< settled inside the Eq. 39 radius and |Delta theta_bar| a0 <= acceptance bound
@@ -101,7 +106,8 @@ struct LqrSimulationSummary {
   // Decay (the final one is in `final`).
   double a_mean_initial_chaser_km = 0.0, a_mean_initial_target_km = 0.0;
   // Effort.
-  std::int64_t controller_updates = 0;
+  std::int64_t controller_updates = 0;  //!< hold steps flown (each a command)
+  std::int64_t cycles = 0;              //!< cycles planned
   std::int64_t steps_accepted = 0;
   std::int64_t force_evaluations = 0;
   double wall_time_s = 0.0;  //!< not deterministic; for the performance record only
@@ -117,17 +123,17 @@ struct LqrSimulationResult {
   astro::Epoch epoch;                               //!< the scenario epoch (t_s = 0)
 };
 
-/// The controller's w from two sets of mean elements: Mazal Eq. 11-12 (command_gen::lqr::mean_relative_state),
-/// or with Delta theta_bar + cos(i_T) Delta Omega_bar for LqrRelativeAngle::kRelativeMeanLongitude.
-command_gen::lqr::MeanRelativeState lqr_relative_state(const astro::MeanKeplerian& chaser,
-                                                       const astro::MeanKeplerian& target, LqrRelativeAngle angle);
-
 /// Progress: simulated days done of the total (called about once per simulated day and at the end).
 using LqrProgressFn = std::function<void(double days_done, double days_total)>;
 
+/// The cycle options the run uses: the scenario's, through the options codec and back (a fixed point of it), i.e.
+/// exactly what dragfleetd decodes from the fleet settings `simulate --against` creates.
+controller::LqrCycleOptions lqr_run_options(const LqrScenario& scenario);
+
 /// Runs the case. `space_weather` drives NRLMSISE-00 (the caller builds it: CssiSpaceWeather from the CSSI file
 /// for "cssi", lqr_constant_space_weather for "constant"); it must outlive the call. The scenario is validated.
+/// `external`: the cycles are its (configured here); null: controller::LqrRendezvous in process.
 LqrSimulationResult run_lqr_simulation(const LqrScenario& scenario, const astro::SpaceWeather& space_weather,
-                                       const LqrProgressFn& progress = {});
+                                       const LqrProgressFn& progress = {}, ExternalLqrController* external = nullptr);
 
 }  // namespace dragfleet::sim

@@ -42,3 +42,20 @@ dragfleet_test(test_services_real_runners
 add_dependencies(test_services_real_runners dragfleetd dragfleet)
 target_compile_definitions(test_services_real_runners PRIVATE DRAGFLEETD_PATH="$<TARGET_FILE:dragfleetd>"
                                                               DRAGFLEET_CLI_PATH="$<TARGET_FILE:dragfleet>")
+
+# One controller in production: the closed loop through a real dragfleetd equals the in-process run (smoke,
+# bc-lesson, bc-lesson with SIGKILL restarts; flock2p with the scenario label).
+dragfleet_test(test_services_parity
+  SOURCES test_daemon_parity.cpp
+  LINKS dragfleet_cli_daemon_link dragfleet_sim
+  LABELS integration)
+target_include_directories(test_services_parity PRIVATE ${PROJECT_SOURCE_DIR}/tests/sim)
+add_dependencies(test_services_parity dragfleetd)
+target_compile_definitions(test_services_parity PRIVATE DRAGFLEETD_PATH="$<TARGET_FILE:dragfleetd>")
+dragfleet_test(test_services_parity_flock2p
+  SOURCES test_daemon_parity_flock2p.cpp
+  LINKS dragfleet_cli_daemon_link dragfleet_sim
+  LABELS scenario)
+target_include_directories(test_services_parity_flock2p PRIVATE ${PROJECT_SOURCE_DIR}/tests/sim)
+add_dependencies(test_services_parity_flock2p dragfleetd)
+target_compile_definitions(test_services_parity_flock2p PRIVATE DRAGFLEETD_PATH="$<TARGET_FILE:dragfleetd>")

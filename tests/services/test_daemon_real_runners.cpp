@@ -202,7 +202,7 @@ TEST(DaemonRealRunners, SmokeScenarioPhasesThroughTheDaemon) {
   EXPECT_EQ(plans["plans"].size(), 40u);
   // Each cycle after the first continued the campaign from the plan in force.
   const json last = body_json(op.get("/api/v1/fleets/sim-smoke/plans/40"));
-  EXPECT_EQ(last["outputs"]["details"]["warm_start_from_previous_plan"], true) << last.dump().substr(0, 500);
+  EXPECT_EQ(last["outputs"]["details"]["continued_campaign"], true) << last.dump().substr(0, 500);
 }
 
 }  // namespace

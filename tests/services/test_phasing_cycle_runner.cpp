@@ -79,7 +79,7 @@ TEST(PhasingCycleRunner, FractionalControllerSettings) {
   service::PhasingCycleRunner runner(std::string(DRAGFLEET_DATA_DIR) + "/spaceweather/SpaceWeather-All-v1.2.txt");
   service::NullJobControl control;
   service::FleetCycleRequest req = deployed_fleet();
-  req.settings["fractional_duty"] = true;
+  req.settings["planner"] = "fractional_duty";
   req.settings["state_filter"] = true;
   req.settings["reference_time_weight"] = 100.0;
   req.settings["low_drag_differential"] = true;
@@ -97,25 +97,26 @@ TEST(PhasingCycleRunner, FractionalControllerSettings) {
   }
 }
 
-// keep_target_turn through the daemon: the next cycle's previous plan is restored from the stored outputs (the
-// "warm_start" record), which must carry each satellite's state and target - without them the kept target was
-// computed from zeros (the reference's own angle). Reference: the controller's own targets of the first cycle; the
-// second cycle at the same epoch and OD keeps them to 1e-9 rad.
+// keep_target_turn through the daemon: the next cycle continues from the campaign state stored with the plan in
+// force, which carries each satellite's state and target - without them a kept target would be computed from zeros
+// (the reference's own angle). Reference: the controller's own targets of the first cycle; the second cycle at the
+// same epoch and OD keeps them to 1e-9 rad.
 TEST(PhasingCycleRunner, KeptTurnsSurviveTheStoredWarmStart) {
   service::PhasingCycleRunner runner(std::string(DRAGFLEET_DATA_DIR) + "/spaceweather/SpaceWeather-All-v1.2.txt");
   service::NullJobControl control;
   service::FleetCycleRequest req = deployed_fleet();
-  req.settings["switching_feedback"] = true;
+  req.settings["planner"] = "switching_feedback";
   req.settings["keep_target_turn"] = true;
   req.settings["release_unreachable_turn"] = true;
   const service::CycleOutcome first = runner.run(req, control);
   ASSERT_EQ(first.status, service::CycleStatus::kSucceeded) << first.message;
-  req.previous_plan = nlohmann::json{{"details", first.details}};
+  ASSERT_TRUE(first.campaign_state.has_value());
+  req.campaign_state = first.campaign_state;
   const service::CycleOutcome second = runner.run(req, control);
   ASSERT_EQ(second.status, service::CycleStatus::kSucceeded) << second.message;
-  EXPECT_EQ(second.details["warm_start_from_previous_plan"], true);
-  const auto& a = first.details["warm_start"]["satellites"];
-  const auto& b = second.details["warm_start"]["satellites"];
+  EXPECT_EQ(second.details["continued_campaign"], true);
+  const auto& a = (*first.campaign_state)["plan_in_force"]["satellites"];
+  const auto& b = (*second.campaign_state)["plan_in_force"]["satellites"];
   ASSERT_EQ(a.size(), b.size());
   std::size_t checked = 0;
   for (std::size_t i = 0; i < a.size(); ++i) {

@@ -1,7 +1,7 @@
-# sim/ tests: unit tests of the pieces, the smoke closed loop (CI), and the full scenarios (label "scenario").
+# sim/ tests: unit tests of the truth model and the scenario reader, the smoke closed loop (CI), and the full
+# scenarios (label "scenario").
 dragfleet_test(test_sim
-  SOURCES test_high_drag_schedule.cpp test_fleet_ballistic_estimator.cpp test_scenario.cpp test_truth_model.cpp test_numerical_trajectory_source.cpp
-          test_phasing_controller.cpp
+  SOURCES test_scenario.cpp test_truth_model.cpp test_truth_propagation.cpp
   LINKS dragfleet_sim)
 dragfleet_test(test_sim_closed_loop
   SOURCES test_smoke_closed_loop.cpp

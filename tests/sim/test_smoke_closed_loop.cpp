@@ -14,13 +14,17 @@
 using namespace dragfleet;
 using namespace dragfleet::sim;
 
+namespace {
+constexpr double kRadToDeg = 180.0 / 3.14159265358979323846;
+}
+
 TEST(SmokeClosedLoop, PhasesAndStaysPhased) {
   const Scenario s = test_support::bundled_scenario("smoke");
   const SimulationResult r = run_phasing_simulation(s, test_support::cssi());
   const auto& sum = r.summary;
   EXPECT_TRUE(sum.phased) << summary_json(sum).dump(2);
-  EXPECT_LE(sum.max_slot_error_deg, s.slot_tolerance_deg);
-  EXPECT_LE(sum.max_rate_error_deg_per_day, s.rate_tolerance_deg_per_day);
+  EXPECT_LE(sum.final_max_slot_error_deg, s.campaign.slot_tolerance_rad * kRadToDeg);
+  EXPECT_LE(sum.final_max_rate_error_deg_per_day, s.campaign.rate_tolerance_rad_s * kRadToDeg * 86400.0);
   EXPECT_GE(sum.days_phased_at_end, 5.0);
   EXPECT_EQ(sum.cycles, s.days);
   EXPECT_EQ(sum.cycles_failed, 0);
@@ -45,38 +49,19 @@ TEST(SmokeClosedLoop, SameSeedSameResult) {
   EXPECT_NE(daily_csv(a), daily_csv(c));
 }
 
-namespace {
-/// Largest excursion past the slot after a satellite first reaches it [deg].
-double worst_overshoot_deg(const SimulationResult& r) {
-  std::map<std::string, std::vector<const DailyRecord*>> by_sat;
-  for (const auto& d : r.daily) {
-    if (d.slot_deg >= 0.0) by_sat[d.id].push_back(&d);
-  }
-  double worst = 0.0;
-  for (const auto& [id, days] : by_sat) {
-    const double initial = days.front()->slot_error_deg;
-    bool crossed = false;
-    for (const auto* d : days) {
-      if (!crossed && (d->slot_error_deg == 0.0 || (d->slot_error_deg > 0.0) != (initial > 0.0))) crossed = true;
-      if (crossed && (d->slot_error_deg > 0.0) != (initial > 0.0)) worst = std::max(worst, std::abs(d->slot_error_deg));
-    }
-  }
-  return worst;
-}
-}  // namespace
-
 TEST(BallisticCoefficientEstimation, PreventsTheOvershootOfFlock2p) {
   Scenario s = test_support::bundled_scenario("bc-lesson");
-  s.bc_estimation = false;
+  s.campaign.bc_estimation = false;
   const SimulationResult off = run_phasing_simulation(s, test_support::cssi());
-  s.bc_estimation = true;
+  s.campaign.bc_estimation = true;
   const SimulationResult on = run_phasing_simulation(s, test_support::cssi());
-  const double over_off = worst_overshoot_deg(off);
-  const double over_on = worst_overshoot_deg(on);
+  const double over_off = off.summary.max_overshoot_deg;
+  const double over_on = on.summary.max_overshoot_deg;
+  const double tolerance_deg = s.campaign.slot_tolerance_rad * kRadToDeg;
   RecordProperty("overshoot_off_deg", std::to_string(over_off));
   RecordProperty("overshoot_on_deg", std::to_string(over_on));
-  EXPECT_GT(over_off, s.slot_tolerance_deg) << "without estimation the 50 % shortfall should overshoot";
-  EXPECT_LT(over_on, s.slot_tolerance_deg) << "with estimation the overshoot should stay inside the box";
+  EXPECT_GT(over_off, tolerance_deg) << "without estimation the 50 % shortfall should overshoot";
+  EXPECT_LT(over_on, tolerance_deg) << "with estimation the overshoot should stay inside the box";
   EXPECT_TRUE(on.summary.phased);
 }
 
@@ -88,13 +73,13 @@ TEST(FractionalDutiesAndStateFilter, SpreadTwelveFromOnePointToATenthOfADegree) 
   Scenario s = test_support::bundled_scenario("sin-105");
   s.satellites = 12;
   s.days = 110;
-  ASSERT_TRUE(s.fractional_duty);
-  ASSERT_TRUE(s.state_filter);
+  ASSERT_EQ(s.campaign.controller.method, controller::PlanningMethod::kFractionalDuty);
+  ASSERT_TRUE(s.campaign.controller.state_filter.enabled);
   const SimulationResult on = run_phasing_simulation(s, test_support::cssi());
-  s.state_filter = false;
+  s.campaign.controller.state_filter.enabled = false;
   const SimulationResult off = run_phasing_simulation(s, test_support::cssi());
   EXPECT_TRUE(on.summary.phased) << summary_json(on.summary).dump(2);
-  EXPECT_LE(on.summary.max_slot_error_deg, s.slot_tolerance_deg);
+  EXPECT_LE(on.summary.final_max_slot_error_deg, s.campaign.slot_tolerance_rad * kRadToDeg);
   const double t_off = off.summary.phased ? off.summary.phasing_time_days : 1e9;
   EXPECT_LT(on.summary.phasing_time_days, t_off) << summary_json(off.summary).dump(2);
   RecordProperty("phasing_days_filter_on", std::to_string(on.summary.phasing_time_days));

@@ -115,7 +115,7 @@ TEST(MazalCaseOne, RelativeMeanLongitudeRemovesTheNodeOffset) {
   // a cos(i) Delta Omega ~ 7 km behind along-track (i = 10 deg); regulating the relative mean longitude instead
   // centres the along-track motion, leaving only the relative-eccentricity ellipse (2 a |Delta e| ~ 5.6 km).
   LqrScenario s = test::bundled_case("mazal-case-1");
-  s.controller.relative_angle = LqrRelativeAngle::kRelativeMeanLongitude;
+  s.controller.options.relative_angle = controller::LqrRelativeAngle::kRelativeMeanLongitude;
   const LqrSimulationSummary& rml = run_lqr_simulation(s, test::cssi()).summary;
   expect_converged(rml);
   const LqrSimulationSummary& paper = run_case("mazal-case-1").summary;

@@ -63,16 +63,52 @@ TEST(LqrScenario, BundledCasesFollowTable1) {
     EXPECT_EQ(s.truth.drag.co_rotating_atmosphere, corotation[k]);
     EXPECT_EQ(s.truth.gravity, gravity[k]);
     EXPECT_EQ(s.truth.space_weather, "cssi");
-    EXPECT_EQ(s.controller.cd_nominal, 2.2);
-    EXPECT_EQ(s.controller.densities.rho_chaser_kg_m3, 1.1e-12);
-    EXPECT_EQ(s.controller.densities.rho_target_kg_m3, 1.1e-12);
-    EXPECT_EQ(s.controller.weights.q1_tilde, q[k]);
-    EXPECT_EQ(s.controller.weights.q2_tilde, q[k]);
+    const controller::LqrCycleOptions& o = s.controller.options;
+    EXPECT_EQ(o.cd_nominal, 2.2);
+    ASSERT_TRUE(o.densities.has_value());
+    EXPECT_EQ(o.densities->rho_chaser_kg_m3, 1.1e-12);
+    EXPECT_EQ(o.densities->rho_target_kg_m3, 1.1e-12);
+    EXPECT_EQ(o.weights.q1_tilde, q[k]);
+    EXPECT_EQ(o.weights.q2_tilde, q[k]);
+    EXPECT_EQ(o.s1_m2, 0.06);  // the controller knows the faces
+    EXPECT_EQ(o.s2_m2, 0.01);
+    EXPECT_EQ(o.step_s, 600.0);
+    EXPECT_FALSE(o.a0_m.has_value());  // the target's mean a at the first cycle
+    EXPECT_EQ(o.relative_angle, controller::LqrRelativeAngle::kArgumentOfLatitude);
     // a0 = a_T(t0) (Mazal Sec. IV).
     EXPECT_NEAR(lqr_controller_config(s).plant.a0_m, 6800.01e3, 1e-6);
   }
   const LqrScenario h = test::bundled_case("mazal-holdout-60deg");
   EXPECT_EQ(h.target.mean_anomaly_deg, 60.0);
+}
+
+TEST(LqrScenario, TheControllerBlockGoesThroughTheOptionsCodec) {
+  // The members of an lqr fleet's "lqr" settings, the controller's faces from "satellites" unless given.
+  const LqrScenario s = parse_lqr_scenario(with(R"("satellites": {"s1_m2": 0.05, "s2_m2": 0.02},
+      "controller": {"cycle_interval_s": 86400, "step_s": 300, "horizon_days": 2, "cd": 2.3, "q1": 1e-17,
+                     "q2": 2e-17, "rho_chaser_kg_m3": 1e-12, "rho_target_kg_m3": 1.2e-12, "a0_km": 6790,
+                     "inclination_deg": 12, "relative_angle": "relative_mean_longitude", "settle_radius": 0.05})"),
+                                           "full");
+  const controller::LqrCycleOptions& o = s.controller.options;
+  EXPECT_EQ(s.controller.cycle_interval_s, 86400.0);
+  EXPECT_EQ(o.s1_m2, 0.05);
+  EXPECT_EQ(o.s2_m2, 0.02);
+  EXPECT_EQ(o.step_s, 300.0);
+  EXPECT_EQ(o.horizon_s, 2.0 * 86400.0);
+  EXPECT_EQ(o.cd_nominal, 2.3);
+  EXPECT_EQ(o.weights.q1_tilde, 1e-17);
+  EXPECT_EQ(o.weights.q2_tilde, 2e-17);
+  EXPECT_EQ(o.densities->rho_chaser_kg_m3, 1e-12);
+  EXPECT_EQ(o.densities->rho_target_kg_m3, 1.2e-12);
+  EXPECT_EQ(*o.a0_m, 6790e3);
+  EXPECT_EQ(*o.inclination_rad, 12.0 * astro::constants::kDegToRad);
+  EXPECT_EQ(o.relative_angle, controller::LqrRelativeAngle::kRelativeMeanLongitude);
+  EXPECT_EQ(o.settle_radius_normalised, 0.05);
+  EXPECT_EQ(lqr_controller_config(s).plant.a0_m, 6790e3);
+  // The controller's own faces may differ from the truth's.
+  const LqrScenario t = parse_lqr_scenario(with(R"("controller": {"s1_m2": 0.055})"), "faces");
+  EXPECT_EQ(t.controller.options.s1_m2, 0.055);
+  EXPECT_EQ(t.satellites.s1_m2, 0.06);
 }
 
 TEST(LqrScenario, TellsLqrFilesFromPhasingFiles) {
@@ -88,7 +124,11 @@ TEST(LqrScenario, DefaultsAreMazalCaseOne) {
   EXPECT_EQ(s.name, "minimal");
   EXPECT_EQ(s.target.mean_anomaly_deg, 20.0);
   EXPECT_EQ(s.truth.drag.cd, 2.39);
-  EXPECT_EQ(s.controller.update_interval_s, 600.0);
+  EXPECT_EQ(s.controller.options.step_s, 600.0);
+  EXPECT_EQ(s.controller.cycle_interval_s, 600.0);  // absent: a cycle every hold
+  EXPECT_EQ(s.controller.options.horizon_s, 86400.0);
+  ASSERT_TRUE(s.controller.options.densities.has_value());
+  EXPECT_EQ(s.controller.options.densities->rho_target_kg_m3, 1.1e-12);  // Mazal Sec. IV
   EXPECT_EQ(s.propagation.method, astro::IntegrationMethod::kRungeKuttaFehlberg78);
 }
 
@@ -96,7 +136,10 @@ TEST(LqrScenario, UnknownKeysAreNamed) {
   expect_error_naming(with(R"("colour": 1)"), "'colour' is not a known key");
   expect_error_naming(with(R"("truth": {"drag_coefficient": {"model": "cook", "cd": 2.2}})"),
                       "truth.drag_coefficient.cd");
-  expect_error_naming(with(R"("controller": {"q3_tilde": 1e-17})"), "controller.q3_tilde");
+  expect_error_naming(with(R"("controller": {"q3": 1e-17})"), "controller.q3");
+  // The keys of the phasing controller or of the old file format are not LQR keys.
+  expect_error_naming(with(R"("controller": {"q1_tilde": 5e-17})"), "'controller.q1_tilde' is not a known key");
+  expect_error_naming(with(R"("controller": {"update_interval_s": 600})"), "controller.update_interval_s");
   expect_error_naming(with(R"("chaser": {"a_km": 6800, "ecc": 0.001})"), "chaser.ecc");
 }
 
@@ -120,8 +163,9 @@ TEST(LqrScenario, WrongTypesAndRangesAreNamed) {
 
 TEST(LqrScenario, BadControllerInputIsAClearError) {
   // Gains <= 0 (Mazal Sec. III B needs q1, q2 > 0).
-  expect_error_naming(with(R"("controller": {"q1_tilde": 0})"), "controller.q1_tilde");
-  expect_error_naming(with(R"("controller": {"q2_tilde": -5e-17})"), "controller.q2_tilde");
+  expect_error_naming(with(R"("controller": {"q1": 0})"), "'controller.q1' must be in");
+  expect_error_naming(with(R"("controller": {"q2": -5e-17})"), "controller.q2");
+  expect_error_naming(with(R"("controller": {"q1": "5e-17"})"), "'controller.q1' must be a number");
   // S2 > S1: the allocation of Eq. 63 holds the minimum cross-section at beta = 90 deg.
   expect_error_naming(with(R"("satellites": {"s1_m2": 0.01, "s2_m2": 0.06})"), "satellites.s2_m2");
   // No differential authority in one direction (Sec. III D: -rho_C* + rho_T* zeta < 0 fails).
@@ -129,10 +173,18 @@ TEST(LqrScenario, BadControllerInputIsAClearError) {
                       "no differential drag authority");
   // Identical satellites whose cross-section cannot change (a cube face on: S2 = S1 gives zeta = 0.71, but S1 =
   // S2 with rho_C* = 0.7 rho_T* removes the authority the other way).
-  expect_error_naming(with(R"("satellites": {"s1_m2": 0.06, "s2_m2": 0.06}, "controller": {"rho_chaser_kg_m3": 7e-13})"),
+  expect_error_naming(with(R"("satellites": {"s1_m2": 0.06, "s2_m2": 0.06},
+                                "controller": {"rho_chaser_kg_m3": 7e-13, "rho_target_kg_m3": 1e-12})"),
                       "no differential drag authority");
+  // The densities come as a pair.
+  expect_error_naming(with(R"("controller": {"rho_chaser_kg_m3": 7e-13})"), "'controller.rho_target_kg_m3' is required");
   // A hold too long for the sampled closed loop (fast pole ~23 min at q~ = 5e-17).
-  expect_error_naming(with(R"("controller": {"update_interval_s": 86400})"), "controller.update_interval_s");
+  expect_error_naming(with(R"("controller": {"step_s": 86400, "cycle_interval_s": 86400})"), "controller.step_s");
+  // Cycles on the hold grid and within one cycle's schedule.
+  expect_error_naming(with(R"("controller": {"cycle_interval_s": 900})"), "controller.cycle_interval_s");
+  expect_error_naming(with(R"("controller": {"cycle_interval_s": 172800})"), "controller.cycle_interval_s");
+  // The controller's faces default to the satellites' and obey the same rule.
+  expect_error_naming(with(R"("controller": {"s2_m2": 0.07})"), "controller.s2_m2");
 }
 
 }  // namespace

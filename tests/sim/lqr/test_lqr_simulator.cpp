@@ -169,15 +169,17 @@ TEST(LqrSimulator, RelativeMeanLongitudeAddsTheNodeDifference) {
   c.M_rad = 0.1;
   t.argp_rad = 0.25;
   t.M_rad = 0.05;
-  const lqr::MeanRelativeState paper = lqr_relative_state(c, t, LqrRelativeAngle::kArgumentOfLatitude);
-  const lqr::MeanRelativeState rml = lqr_relative_state(c, t, LqrRelativeAngle::kRelativeMeanLongitude);
+  const lqr::MeanRelativeState paper =
+      controller::lqr_relative_state(c, t, controller::LqrRelativeAngle::kArgumentOfLatitude);
+  const lqr::MeanRelativeState rml =
+      controller::lqr_relative_state(c, t, controller::LqrRelativeAngle::kRelativeMeanLongitude);
   EXPECT_NEAR(paper.delta_theta_rad, 0.0, 1e-15);
   EXPECT_NEAR(rml.delta_theta_rad, std::cos(10.0 * kDegToRad) * 1e-3, 1e-15);
   EXPECT_EQ(rml.delta_a_m, paper.delta_a_m);
   EXPECT_EQ(parse_lqr_scenario(R"({"method": "lqr", "epoch": "2010-01-11T12:23:00Z",
                                    "controller": {"relative_angle": "relative_mean_longitude"}})", "rml")
-                .controller.relative_angle,
-            LqrRelativeAngle::kRelativeMeanLongitude);
+                .controller.options.relative_angle,
+            controller::LqrRelativeAngle::kRelativeMeanLongitude);
 }
 
 LqrScenario short_case(double days) {

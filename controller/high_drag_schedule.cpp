@@ -1,11 +1,11 @@
-#include "sim/high_drag_schedule.hpp"
+#include "controller/high_drag_schedule.hpp"
 
 #include <algorithm>
 #include <cmath>
 
 #include "astro/core/errors.hpp"
 
-namespace dragfleet::sim {
+namespace dragfleet::controller {
 
 HighDragSchedule::HighDragSchedule(std::vector<DragWindow> windows, double duty_period_s)
     : duty_period_s_(duty_period_s) {
@@ -145,4 +145,4 @@ std::vector<astro::Epoch> ScheduleAttitudeLaw::switch_epochs(const astro::Epoch&
   return out;
 }
 
-}  // namespace dragfleet::sim
+}  // namespace dragfleet::controller

@@ -1,5 +1,4 @@
-// The propagator settings of the truth model and of the controller's fits (sim/numerical_trajectory_source.hpp)
-// against tight runs of the same problems.
+// The truth model's propagator settings (sim/truth_propagation.hpp) against tight runs of the same problems.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -11,16 +10,20 @@
 #include "astro/propagation/propagator.hpp"
 #include "astro/spaceweather/constant_space_weather.hpp"
 #include "estimator/relative_state_estimator.hpp"
-#include "sim/high_drag_schedule.hpp"
-#include "sim/numerical_trajectory_source.hpp"
-#include "sim/setup/model_setup.hpp"
+#include "controller/high_drag_schedule.hpp"
+#include "sim/truth_propagation.hpp"
+#include "controller/model_factory.hpp"
 
 namespace dragfleet::sim {
+using controller::HighDragSchedule;
+using controller::ScheduleAttitudeLaw;
+using controller::DragWindow;
+using controller::DutyCycle;
+using controller::make_gravity;
 namespace {
-
 // Two Doves one day at 505 km with EGM96 10x10, NRLMSISE-00 and flock3p-like commands (four high-drag pulses per
 // orbit of 20 / 40 % duty, a 10 % duty cycle in neither mode): the truth settings, stepping onto the 900 s samples
-// and onto every mode change of ScheduleAttitudeLaw::switch_epochs (propagate_truth, as the simulator), against the same stops
+// and onto every mode change of controller::ScheduleAttitudeLaw::switch_epochs (propagate_truth, as the simulator), against the same stops
 // at rel 1e-13 and steps <= 30 s (the propagator then integrates each constant-mode piece exactly; an independent
 // check of that is Propagator.AForceThatJumpsOnAnOutputEpochIsIntegratedFromEachSide). Requirement: the relative
 // along-track position - what the phasing controller steers - well below the 10 m OD noise; the absolute error
@@ -28,13 +31,13 @@ namespace {
 // 0.1-0.5 m relative; the pre-session-9 settings (rel 1e-10, 300 s samples, across the switches): 10-30 m relative.
 TEST(TruthPropagatorOptions, OneDayOfSwitchedDragAgreesWithATightRunInTheRelativePosition) {
   auto atm = std::make_shared<astro::Nrlmsise00Atmosphere>(std::make_shared<astro::ConstantSpaceWeather>());
-  auto gravity = make_gravity("egm96:10x10");
+  auto gravity = controller::make_gravity("egm96:10x10");
   const astro::Epoch t0 = astro::Epoch::from_utc(2017, 2, 15);
   const double period = 5677.0;
   struct Sat {
     astro::CartesianState x0;
     std::shared_ptr<astro::ForceModel> force;
-    std::shared_ptr<ScheduleAttitudeLaw> law;
+    std::shared_ptr<controller::ScheduleAttitudeLaw> law;
   };
   std::vector<Sat> sats;
   for (int k = 0; k < 2; ++k) {
@@ -44,16 +47,16 @@ TEST(TruthPropagatorOptions, OneDayOfSwitchedDragAgreesWithATightRunInTheRelativ
     m.e = 0.001;
     m.i_rad = 97.4 * astro::constants::kDegToRad;
     m.M_rad = 1.5 * k;
-    std::vector<DragWindow> windows;
+    std::vector<controller::DragWindow> windows;
     const double duty = 0.2 + 0.2 * k;
     for (double t = 0.0; t < 86400.0; t += period / 4.0) {
       windows.push_back({t0 + (t + 100.0 * k), t0 + (t + 100.0 * k + duty * period / 4.0), 1.0});
     }
-    DutyCycle busy;
+    controller::DutyCycle busy;
     busy.period_s = period;
     busy.fraction = 0.1;
     busy.phase_s = 1000.0 + 700.0 * k;
-    auto law = std::make_shared<ScheduleAttitudeLaw>(std::make_shared<HighDragSchedule>(windows, period), busy, t0);
+    auto law = std::make_shared<controller::ScheduleAttitudeLaw>(std::make_shared<controller::HighDragSchedule>(windows, period), busy, t0);
     auto force = std::make_shared<astro::ForceModel>(gravity);
     force->add(std::make_shared<astro::BallisticDragForce>(atm, astro::ModeBallisticCoefficients{60.0, 20.0, 30.0}));
     force->set_attitude_law(law);
@@ -92,72 +95,6 @@ TEST(TruthPropagatorOptions, OneDayOfSwitchedDragAgreesWithATightRunInTheRelativ
   EXPECT_LT(worst_abs, 15.0);
   EXPECT_LT(worst_rel, 1.0);
   EXPECT_LT(rhs / 2, 7000);  // the point of the choice: fewer evaluations than the 7 500 of the settings before
-}
-
-// The controller's fit settings (fit_propagator_options: rel 1e-8, one RKF7(8) step per 300 s sample) against the
-// same estimator on a tight RKF7(8) reference (rel 1e-12, steps <= 60 s): eight Doves at 505-516 km, spread over
-// 160 deg, with EGM96 10x10 and NRLMSISE-00 drag. Requirement: the fitted relative theta, theta_dot and mean a move
-// far less than what the 10 m / 1 cm/s OD noise moves them (1 cm/s along-track -> 18 m in a -> 3.7e-4 rad/day in
-// theta_dot, 1 sigma) and than the fit's own slope sigma from the short-period residual (~4e-4 rad/day), so the
-// looser tolerance changes nothing the controller can see. Measured (session 9): 4.1e-8 rad, 2.7e-7 rad/day,
-// 3.8 mm; rel 1e-10 (the truth settings) takes 2x the force evaluations for 4e-11 rad.
-TEST(FitPropagatorOptions, RelativeStateMatchesATightReferenceFarBelowTheOdNoise) {
-  auto atm = std::make_shared<astro::Nrlmsise00Atmosphere>(std::make_shared<astro::ConstantSpaceWeather>());
-  auto gravity = make_gravity("egm96:10x10");
-  const astro::Epoch t0 = astro::Epoch::from_utc(2017, 2, 15);
-  std::vector<estimator::SatelliteOd> od;
-  for (int k = 0; k < 8; ++k) {
-    astro::MeanKeplerian m;
-    m.epoch = t0;
-    m.a_m = astro::constants::kEarthRadius + 505e3 + 1500.0 * k;
-    m.e = 0.001 + 0.0002 * k;
-    m.i_rad = 97.4 * astro::constants::kDegToRad;
-    m.M_rad = 0.4 * k;
-    m.argp_rad = 0.3 * k;
-    od.push_back({"s" + std::to_string(k), astro::mean_to_cartesian(m)});
-  }
-  auto estimate = [&](const astro::PropagatorOptions& o, std::int64_t* rhs) {
-    NumericalTrajectorySource source(o);
-    for (const auto& s : od) {
-      auto f = std::make_shared<astro::ForceModel>(gravity);
-      f->add(std::make_shared<astro::BallisticDragForce>(atm, astro::ModeBallisticCoefficients{60.0, 20.0, 30.0}));
-      source.set_force_model(s.id, f);
-    }
-    if (rhs) {
-      std::vector<astro::Epoch> epochs;
-      for (double t = 300.0; t <= 86400.0 + 1e-6; t += 300.0) epochs.push_back(t0 + t);
-      *rhs = astro::Propagator(o).propagate_to(source.force_model("s0"), od[0].state, epochs).summary.rhs_evaluations;
-    }
-    estimator::RelativeStateOptions ro;
-    ro.sample_step_s = 300.0;
-    ro.reference_id = "s0";
-    return estimator::estimate_relative_state(od, t0, source, ro);
-  };
-  astro::PropagatorOptions tight = truth_propagator_options();
-  tight.rel_tolerance = 1e-12;
-  tight.abs_tolerance = 1e-6;
-  tight.max_step_s = 60.0;
-  std::int64_t rhs_fit = 0, rhs_fleet = 0;
-  const auto ref = estimate(tight, nullptr);
-  const auto fit = estimate(fit_propagator_options(), &rhs_fit);
-  ASSERT_FALSE(fit.satellites.empty());
-  astro::PropagatorOptions before = truth_propagator_options();  // the fits' settings before session 9
-  before.rel_tolerance = 1e-10;
-  before.abs_tolerance = 1e-4;
-  estimate(before, &rhs_fleet);
-  ASSERT_EQ(ref.satellites.size(), fit.satellites.size());
-  double worst_sigma = 0.0;
-  for (std::size_t i = 0; i < ref.satellites.size(); ++i) {
-    const auto& a = fit.satellites[i];
-    const auto& b = ref.satellites[i];
-    ASSERT_EQ(a.id, b.id);
-    EXPECT_LT(std::abs(a.theta_rad - b.theta_rad), 1e-7) << a.id;
-    EXPECT_LT(std::abs(a.theta_dot_rad_s - b.theta_dot_rad_s) * 86400.0, 1e-6) << a.id;
-    EXPECT_LT(std::abs(a.mean_a_m - b.mean_a_m), 0.01) << a.id;
-    worst_sigma = std::max(worst_sigma, b.theta_dot_sigma_rad_s * 86400.0);
-  }
-  EXPECT_GT(worst_sigma, 1e-4);  // the fit's own slope sigma: the scale the bounds are compared with
-  EXPECT_LT(static_cast<double>(rhs_fit), 0.55 * static_cast<double>(rhs_fleet));  // one step per sample, not two
 }
 
 }  // namespace

@@ -8,7 +8,7 @@
 #include "astro/propagation/force_model.hpp"
 #include "astro/time/epoch.hpp"
 
-namespace dragfleet::sim {
+namespace dragfleet::controller {
 
 struct DragWindow {
   astro::Epoch start;  //!< high drag from here ...
@@ -70,4 +70,4 @@ class ScheduleAttitudeLaw final : public astro::AttitudeLaw {
   astro::Epoch duty_reference_;
 };
 
-}  // namespace dragfleet::sim
+}  // namespace dragfleet::controller

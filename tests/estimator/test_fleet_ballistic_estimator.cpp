@@ -1,4 +1,4 @@
-// The fleet's ballistic-coefficient estimation (sim/fleet_ballistic_estimator.hpp) on exact synthetic decay:
+// The fleet's ballistic-coefficient estimation (estimator/fleet_ballistic_estimator.hpp) on exact synthetic decay:
 // mean a falls by G [(1 - f) / BC_L + f / BC_H] over each daily arc of drag integral G with high-drag share f
 // (the model of estimator::estimate_ballistic_coefficients, an independent statement of it here).
 #include <gtest/gtest.h>
@@ -7,9 +7,9 @@
 #include <string>
 
 #include "astro/core/errors.hpp"
-#include "sim/fleet_ballistic_estimator.hpp"
+#include "estimator/fleet_ballistic_estimator.hpp"
 
-namespace dragfleet::sim {
+namespace dragfleet::estimator {
 namespace {
 
 constexpr double kDayG = 1000.0;  // [kg/m] a day's drag integral (~17 m of decay a day at BC 60)
@@ -85,4 +85,4 @@ TEST(FleetBallisticEstimator, NeedsSixUsableRecordsAndRejectsBadNominals) {
 }
 
 }  // namespace
-}  // namespace dragfleet::sim
+}  // namespace dragfleet::estimator

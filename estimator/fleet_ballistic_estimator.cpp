@@ -1,18 +1,31 @@
-#include "sim/fleet_ballistic_estimator.hpp"
+#include "estimator/fleet_ballistic_estimator.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <utility>
 
 #include "astro/core/errors.hpp"
 #include "estimator/ballistic_coefficient_estimator.hpp"
 
-namespace dragfleet::sim {
+namespace dragfleet::estimator {
 
 FleetBallisticEstimator::FleetBallisticEstimator(FleetBallisticOptions options) : options_(options) {
   if (!(options_.nominal_bc_low_kg_m2 > options_.nominal_bc_high_kg_m2 && options_.nominal_bc_high_kg_m2 > 0.0)) {
     throw InvalidArgument("FleetBallisticEstimator: nominal BCs must satisfy BC_L > BC_H > 0");
   }
   if (options_.window_arcs < 1) throw InvalidArgument("FleetBallisticEstimator: window_arcs must be >= 1");
+}
+
+FleetBallisticEstimator::FleetBallisticEstimator(FleetBallisticOptions options,
+                                                 std::map<std::string, BallisticArcHistory> histories)
+    : FleetBallisticEstimator(options) {
+  for (const auto& [id, h] : histories) {
+    if (h.mean_a_m.size() != h.epochs.size() || h.g_total_kg_m.size() != h.high_fraction.size() ||
+        (!h.epochs.empty() && h.g_total_kg_m.size() + 1 != h.epochs.size())) {
+      throw InvalidArgument("FleetBallisticEstimator: inconsistent history of '" + id + "'");
+    }
+  }
+  histories_ = std::move(histories);
 }
 
 std::optional<astro::Epoch> FleetBallisticEstimator::last_record(const std::string& id) const {
@@ -23,13 +36,22 @@ std::optional<astro::Epoch> FleetBallisticEstimator::last_record(const std::stri
 
 void FleetBallisticEstimator::record(const std::string& id, const astro::Epoch& epoch, double mean_a_m,
                                      double arc_g_total_kg_m, double arc_high_fraction) {
-  History& h = histories_[id];
+  BallisticArcHistory& h = histories_[id];
   if (!h.epochs.empty()) {
     h.g_total_kg_m.push_back(arc_g_total_kg_m);
     h.high_fraction.push_back(arc_high_fraction);
   }
   h.epochs.push_back(epoch);
   h.mean_a_m.push_back(mean_a_m);
+  // estimate() reads the last window_arcs + 1 records (and needs six): older ones change nothing.
+  const std::size_t keep = std::max<std::size_t>(options_.window_arcs + 1, 6);
+  if (h.epochs.size() > keep) {
+    const auto drop = static_cast<std::ptrdiff_t>(h.epochs.size() - keep);
+    h.epochs.erase(h.epochs.begin(), h.epochs.begin() + drop);
+    h.mean_a_m.erase(h.mean_a_m.begin(), h.mean_a_m.begin() + drop);
+    h.g_total_kg_m.erase(h.g_total_kg_m.begin(), h.g_total_kg_m.begin() + drop);
+    h.high_fraction.erase(h.high_fraction.begin(), h.high_fraction.begin() + drop);
+  }
 }
 
 std::vector<BallisticUpdate> FleetBallisticEstimator::estimate(double day_g_kg_m) const {
@@ -104,4 +126,4 @@ std::vector<BallisticUpdate> FleetBallisticEstimator::estimate(double day_g_kg_m
   return out;
 }
 
-}  // namespace dragfleet::sim
+}  // namespace dragfleet::estimator

@@ -1,8 +1,12 @@
-#include "sim/setup/model_setup.hpp"
+#include "controller/model_factory.hpp"
 
 #include <charconv>
+#include <cmath>
+#include <cstdio>
 #include <string>
 
+#include "astro/atmosphere/exponential_atmosphere.hpp"
+#include "astro/atmosphere/nrlmsise00_atmosphere.hpp"
 #include "astro/core/errors.hpp"
 #include "astro/gravity/egm96.hpp"
 #include "astro/gravity/j2_gravity.hpp"
@@ -10,7 +14,7 @@
 #include "astro/gravity/spherical_harmonic_gravity.hpp"
 #include "astro/gravity/zonal_gravity.hpp"
 
-namespace dragfleet::sim {
+namespace dragfleet::controller {
 
 namespace {
 
@@ -51,4 +55,45 @@ std::shared_ptr<const astro::GravityModel> make_gravity(std::string_view spec) {
   unknown(spec);
 }
 
-}  // namespace dragfleet::sim
+namespace {
+
+[[noreturn]] void unknown_atmosphere(std::string_view spec, const std::string& why = "") {
+  throw InvalidArgument("unknown atmosphere model '" + std::string(spec) + "'" + (why.empty() ? "" : ": " + why) +
+                        " (expected nrlmsise00, exponential or exponential:S with a scale S > 0)");
+}
+
+/// The scale of "exponential[:S]" (1 without S); throws for anything else.
+double exponential_scale(std::string_view spec) {
+  if (spec == "exponential") return 1.0;
+  if (spec.rfind("exponential:", 0) != 0) unknown_atmosphere(spec);
+  const std::string text(spec.substr(12));
+  char* end = nullptr;
+  const double scale = std::strtod(text.c_str(), &end);
+  if (text.empty() || end != text.c_str() + text.size() || !std::isfinite(scale) || !(scale > 0.0)) {
+    unknown_atmosphere(spec, "'" + text + "' is not a positive number");
+  }
+  return scale;
+}
+
+}  // namespace
+
+void check_atmosphere_spec(std::string_view spec) {
+  if (spec != "nrlmsise00") (void)exponential_scale(spec);
+}
+
+std::shared_ptr<const astro::Atmosphere> make_atmosphere(std::string_view spec,
+                                                         std::shared_ptr<const astro::SpaceWeather> space_weather) {
+  if (spec == "nrlmsise00") {
+    if (!space_weather) throw InvalidArgument("atmosphere model 'nrlmsise00' needs a space-weather source");
+    return std::make_shared<astro::Nrlmsise00Atmosphere>(std::move(space_weather));
+  }
+  return std::make_shared<astro::ExponentialAtmosphere>(exponential_scale(spec));
+}
+
+std::string exponential_atmosphere_spec(double scale) {
+  char buf[48];
+  std::snprintf(buf, sizeof buf, "exponential:%.17g", scale);
+  return buf;
+}
+
+}  // namespace dragfleet::controller

@@ -11,7 +11,7 @@
 
 #include "astro/time/epoch.hpp"
 
-namespace dragfleet::sim {
+namespace dragfleet::estimator {
 
 struct FleetBallisticOptions {
   double nominal_bc_low_kg_m2 = 0.0;   //!< the controller's prior before anything is learnt
@@ -30,9 +30,24 @@ struct BallisticUpdate {
   double bc_high_kg_m2 = 0.0;
 };
 
+/// One satellite's records: the mean a at each record epoch and, for each arc between two records, the modelled
+/// drag integral and the commanded high-drag share (g_total_kg_m[j] and high_fraction[j] belong to the arc that
+/// ends at record j + 1).
+struct BallisticArcHistory {
+  std::vector<astro::Epoch> epochs;
+  std::vector<double> mean_a_m;
+  std::vector<double> g_total_kg_m;
+  std::vector<double> high_fraction;
+};
+
 class FleetBallisticEstimator {
  public:
   explicit FleetBallisticEstimator(FleetBallisticOptions options);
+  /// ... continuing from records kept earlier (histories()); throws InvalidArgument for an inconsistent history.
+  FleetBallisticEstimator(FleetBallisticOptions options, std::map<std::string, BallisticArcHistory> histories);
+  /// The records in force: only the last max(window_arcs + 1, 6) records of each satellite are kept, since
+  /// estimate() reads no further back.
+  const std::map<std::string, BallisticArcHistory>& histories() const { return histories_; }
 
   /// The epoch of satellite `id`'s last record, if any.
   std::optional<astro::Epoch> last_record(const std::string& id) const;
@@ -51,14 +66,8 @@ class FleetBallisticEstimator {
   std::vector<BallisticUpdate> estimate(double day_g_kg_m) const;
 
  private:
-  struct History {
-    std::vector<astro::Epoch> epochs;
-    std::vector<double> mean_a_m;
-    std::vector<double> g_total_kg_m;   // modelled decay integral over the arc ending at record j + 1
-    std::vector<double> high_fraction;  // commanded share of high drag over that arc
-  };
   FleetBallisticOptions options_;
-  std::map<std::string, History> histories_;
+  std::map<std::string, BallisticArcHistory> histories_;
 };
 
-}  // namespace dragfleet::sim
+}  // namespace dragfleet::estimator

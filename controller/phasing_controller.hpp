@@ -18,9 +18,9 @@
 #include "estimator/control_authority.hpp"
 #include "estimator/relative_state_estimator.hpp"
 #include "estimator/relative_state_filter.hpp"
-#include "sim/high_drag_schedule.hpp"
+#include "controller/high_drag_schedule.hpp"
 
-namespace dragfleet::sim {
+namespace dragfleet::controller {
 
 struct PhasingSatelliteConfig {
   std::string id;
@@ -28,9 +28,29 @@ struct PhasingSatelliteConfig {
   double bc_high_kg_m2 = 0.0;  //!< ... in high drag
 };
 
+/// How the commands are planned (mutually exclusive; each has its own options in PhasingControllerOptions):
+enum class PlanningMethod {
+  /// Planet's coupled binary windows (Foster et al. Algorithm 3, simulated annealing) with station keeping;
+  /// `commands.per_pair_arrival` applies.
+  kAnnealedWindows,
+  /// Fractional daily duties realising the coupled lower bound exactly (command_gen/coupled_reachability.hpp), no
+  /// annealing; `commands.per_pair_arrival` applies.
+  kFractionalDuty,
+  /// Decoupled switching-curve feedback against a reference at a constant base duty
+  /// (command_gen/switching_feedback.hpp); `commands.feedback`, `release_unreachable_turn` apply.
+  kSwitchingFeedback,
+};
+const char* to_string(PlanningMethod method);
+
 struct PhasingControllerOptions {
-  std::string gravity = "egm96:10x10";  //!< controller's gravity model (sim/setup/model_setup.hpp spec)
-  estimator::RelativeStateOptions fit;   //!< fit span 1 day, samples every 60 s
+  std::string gravity = "egm96:10x10";  //!< controller's gravity model (controller/model_factory.hpp spec)
+  /// The fits' span (1 day) and sampling: 300 s, one RKF7(8) step per sample (fit_propagator_options).
+  estimator::RelativeStateOptions fit = [] {
+    estimator::RelativeStateOptions o;
+    o.sample_step_s = 300.0;
+    return o;
+  }();
+  PlanningMethod method = PlanningMethod::kAnnealedWindows;
   int authority_samples_per_orbit = 24;
   int horizon_steps = 250;               //!< planning horizon in steps of step_s
   double step_s = 86400.0;               //!< Eq. 6 discretisation (1 day at ~500 km)
@@ -49,11 +69,6 @@ struct PhasingControllerOptions {
   /// unmodelled density fluctuation, BC estimates still settling). Overshooting a slot costs a second flip-flop;
   /// arriving early costs a few days of station keeping. 0 = plan with the model as it is.
   double authority_margin = 0.0;
-  /// Continue (or repair) the previous plan at its arrival step unless a new plan is faster by a margin
-  /// (command_gen::CommandGenOptions::previous_phasing_steps): stable uploads from day to day. Off by default: on
-  /// the smoke scenario it phases at day 35 instead of 27 (a repaired plan keeps a late arrival the fresh search
-  /// would beat by less than the margin), and it does not make flock2p phase (docs/VALIDATION.md).
-  bool plan_continuity = false;
   /// Cycle-to-cycle Kalman filter of each pair's (theta, theta_dot) with the model of the commands flown since the
   /// previous plan (estimator/relative_state_filter.hpp). The OD noise sigmas are the measurement model.
   struct StateFilter {
@@ -63,7 +78,7 @@ struct PhasingControllerOptions {
     double authority_uncertainty = 0.3;     //!< 1-sigma relative error of the modelled authority
     double accel_sigma_fraction = 0.05;     //!< unmodelled relative acceleration, as a fraction of the authority
   } state_filter;
-  /// How the satellites fly a partial duty d: high drag for d of every 1/pulses of an orbit (sim::HighDragSchedule's
+  /// How the satellites fly a partial duty d: high drag for d of every 1/pulses of an orbit (controller::HighDragSchedule's
   /// duty period = orbit period / pulses). One pulse per orbit puts all of it at one orbital phase, where the density
   /// differs from the orbit mean (a circular orbit's geodetic altitude, hence its density, varies twice per orbit:
   /// ~30 % at 475 km); four pulses sample the orbit every 90 deg and cancel that second harmonic (sin-105: inside
@@ -96,7 +111,11 @@ struct PhasingControllerOptions {
   /// PhasingCyclePlan::nominal_lower_bound_s; off: that field is NaN and the cycle does one allocation (the
   /// simulator needs the bound only until the fleet is complete: flock3p's 88 x 88 matrices, twice a day).
   bool nominal_bound = true;
-  command_gen::CommandGenOptions commands;  //!< step/horizon are overwritten from the two fields above
+  /// step/horizon are overwritten from the fields above, and the method flags (switching_feedback,
+  /// fractional_duty, joint_turns, previous_phasing_steps) from `method`.
+  command_gen::CommandGenOptions commands;
+  /// Refuses a value out of range and an option the method cannot honour (release_unreachable_turn without
+  /// switching feedback, per_pair_arrival with it).
   void validate() const;
 };
 
@@ -137,13 +156,15 @@ struct PhasingCyclePlan {
   double nominal_lower_bound_s = 0.0;  //!< largest flip-flop time of the exact assignment with the unscaled model
   std::uint64_t seed = 0;               //!< command generator's annealing seed
   std::size_t phasing_steps = 0;        //!< the plan's arrival step N* (command_gen), from this plan's epoch
-  bool continued_previous = false;      //!< the previous plan was continued (repaired), not replaced
   command_gen::PlanStatus command_status = command_gen::PlanStatus::kNotConverged;
   estimator::RelativeStateEstimate estimate;
   estimator::ControlAuthorityProfile authority;
   allocator::AllocationResult allocation;
   command_gen::CommandSchedule commands;  //!< duty per step, for warm starts of the next cycle
   std::vector<SatelliteCommandPlan> satellites;  //!< reference first
+  /// The ballistic coefficients in force after this cycle (the campaign's estimates, or the priors), per satellite
+  /// of the fleet: what the next cycle will plan with.
+  std::vector<PhasingSatelliteConfig> ballistics;
   const SatelliteCommandPlan* find(const std::string& id) const;
 };
 
@@ -178,4 +199,4 @@ class PhasingController {
   std::shared_ptr<const astro::GravityModel> gravity_;
 };
 
-}  // namespace dragfleet::sim
+}  // namespace dragfleet::controller

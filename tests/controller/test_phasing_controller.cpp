@@ -7,22 +7,54 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fstream>
 #include <memory>
 #include <random>
 #include <sstream>
 
 #include "allocator/slot_vector.hpp"
 #include "astro/atmosphere/nrlmsise00_atmosphere.hpp"
-#include "scenario_loader.hpp"
-#include "sim/fleet_simulator.hpp"
-#include "sim/phasing_controller.hpp"
+#include "astro/elements/brouwer_lyddane.hpp"
+#include "astro/spaceweather/cssi_space_weather.hpp"
+#include "astro/core/constants.hpp"
+#include "controller/phasing_controller.hpp"
 
 using namespace dragfleet;
-using namespace dragfleet::sim;
+using namespace dragfleet::controller;
 
 namespace {
 
 constexpr double kDeg = 3.14159265358979323846 / 180.0;
+
+std::shared_ptr<const astro::SpaceWeather> cssi() {
+  static const auto sw = [] {
+    std::ifstream in(std::string(DRAGFLEET_DATA_DIR) + "/spaceweather/SpaceWeather-All-v1.2.txt");
+    std::ostringstream text;
+    text << in.rdbuf();
+    return std::make_shared<astro::CssiSpaceWeather>(astro::parse_cssi_space_weather(text.str(), "SpaceWeather-All-v1.2.txt"));
+  }();
+  return sw;
+}
+
+const astro::Epoch kEpoch = astro::Epoch::from_utc(2016, 6, 22);
+
+/// `n` satellites released together on a circular orbit at `altitude_km` (i = 97.4 deg) at kEpoch with along-track
+/// delta-v evenly spread over [-spread/2, spread/2] (the simulator's "uniform" deployment), ids sat-01...
+std::vector<estimator::SatelliteOd> deployed(int n, double altitude_km, double spread_m_s) {
+  astro::MeanKeplerian m;
+  m.epoch = kEpoch;
+  m.a_m = astro::constants::kEarthRadius + altitude_km * 1e3;
+  m.e = 0.0;
+  m.i_rad = 97.4 * kDeg;
+  const astro::CartesianState c = astro::mean_to_cartesian(m);
+  std::vector<estimator::SatelliteOd> out;
+  for (int k = 0; k < n; ++k) {
+    astro::CartesianState st = c;
+    st.v_eci_m_s += spread_m_s * (static_cast<double>(k) / (n - 1) - 0.5) * c.v_eci_m_s.normalized();
+    out.push_back({"sat-0" + std::to_string(k + 1), st});
+  }
+  return out;
+}
 
 struct Cycle {
   PhasingCyclePlan plan;
@@ -31,13 +63,8 @@ struct Cycle {
 
 // Four satellites just deployed at 450 km; the second and fourth have a 10 % lower / higher BC_L.
 Cycle run(bool model_drift, bool keep_turn = false, const PhasingCyclePlan* previous = nullptr, bool feedback = false) {
-  std::ostringstream doc;
-  doc << R"({"epoch": "2016-06-22T00:00:00Z", "orbit": {"altitude_km": 450},
-             "fleet": {"satellites": 4, "bc_low_kg_m2": 60, "bc_high_kg_m2": 20},
-             "deployment": {"pattern": "uniform", "total_spread_m_s": 0.1}})";
-  const Scenario s = parse_scenario(doc.str(), "test");
   std::mt19937_64 rng(1);
-  const auto od = deployment_states(s, rng);
+  const auto od = deployed(4, 450.0, 0.1);
   Cycle c;
   const double bc_low[] = {60.0, 54.0, 60.0, 66.0};
   for (std::size_t i = 0; i < od.size(); ++i) c.configs.push_back({od[i].id, bc_low[i], 20.0});
@@ -45,12 +72,10 @@ Cycle run(bool model_drift, bool keep_turn = false, const PhasingCyclePlan* prev
   opt.horizon_steps = 120;
   opt.model_low_drag_differential = model_drift;
   opt.keep_target_turn = keep_turn;
-  opt.commands.fractional_duty = true;
-  opt.commands.station_keeping.fractional_duty = true;
-  opt.commands.switching_feedback = feedback;
-  auto atmosphere = std::make_shared<astro::Nrlmsise00Atmosphere>(test_support::cssi());
+  opt.method = feedback ? PlanningMethod::kSwitchingFeedback : PlanningMethod::kFractionalDuty;
+  auto atmosphere = std::make_shared<astro::Nrlmsise00Atmosphere>(cssi());
   const PhasingController controller(c.configs, allocator::fixed_spacing_slots(4, 10.0 * kDeg), atmosphere, opt);
-  c.plan = controller.run_cycle(s.epoch + 3600.0, od, previous, rng);
+  c.plan = controller.run_cycle(kEpoch + 3600.0, od, previous, rng);
   return c;
 }
 
@@ -174,23 +199,19 @@ namespace {
 // Four satellites deployed at 450 km with a 2.5 m/s along-track spread, switching feedback with kept turns and no
 // planning margin over a 500-day horizon.
 Cycle run_release(const PhasingCyclePlan* previous, bool release) {
-  const Scenario s = parse_scenario(R"({"epoch": "2016-06-22T00:00:00Z", "orbit": {"altitude_km": 450},
-             "fleet": {"satellites": 4, "bc_low_kg_m2": 60, "bc_high_kg_m2": 20},
-             "deployment": {"pattern": "uniform", "total_spread_m_s": 2.5}})",
-                                    "test");
   std::mt19937_64 rng(1);
-  const auto od = deployment_states(s, rng);
+  const auto od = deployed(4, 450.0, 2.5);
   Cycle c;
   for (const auto& o : od) c.configs.push_back({o.id, 60.0, 20.0});
   PhasingControllerOptions opt;
   opt.horizon_steps = 500;
   opt.authority_margin = 0.0;
   opt.keep_target_turn = true;
-  opt.commands.switching_feedback = true;
+  opt.method = PlanningMethod::kSwitchingFeedback;
   opt.release_unreachable_turn = release;
-  auto atmosphere = std::make_shared<astro::Nrlmsise00Atmosphere>(test_support::cssi());
+  auto atmosphere = std::make_shared<astro::Nrlmsise00Atmosphere>(cssi());
   const PhasingController controller(c.configs, allocator::fixed_spacing_slots(4, 10.0 * kDeg), atmosphere, opt);
-  c.plan = controller.run_cycle(s.epoch + 3600.0, od, previous, rng);
+  c.plan = controller.run_cycle(kEpoch + 3600.0, od, previous, rng);
   return c;
 }
 

@@ -7,10 +7,10 @@
 #include <vector>
 
 #include "astro/core/errors.hpp"
-#include "sim/high_drag_schedule.hpp"
+#include "controller/high_drag_schedule.hpp"
 
 using namespace dragfleet;
-using namespace dragfleet::sim;
+using namespace dragfleet::controller;
 
 namespace {
 const astro::Epoch t0 = astro::Epoch::from_utc(2016, 6, 22);

@@ -1,4 +1,4 @@
-#include "sim/phasing_controller.hpp"
+#include "controller/phasing_controller.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -12,16 +12,25 @@
 #include "astro/elements/brouwer_lyddane.hpp"
 #include "astro/forces/ballistic_drag_force.hpp"
 #include "estimator/relative_angle.hpp"
-#include "sim/numerical_trajectory_source.hpp"
-#include "sim/setup/model_setup.hpp"
+#include "controller/numerical_trajectory_source.hpp"
+#include "controller/model_factory.hpp"
 
-namespace dragfleet::sim {
+namespace dragfleet::controller {
 
 const char* to_string(CycleStatus status) {
   switch (status) {
     case CycleStatus::kPlanned: return "planned";
     case CycleStatus::kRefusedStale: return "refused_stale_od";
     case CycleStatus::kFailed: return "failed";
+  }
+  return "unknown";
+}
+
+const char* to_string(PlanningMethod method) {
+  switch (method) {
+    case PlanningMethod::kAnnealedWindows: return "annealed_windows";
+    case PlanningMethod::kFractionalDuty: return "fractional_duty";
+    case PlanningMethod::kSwitchingFeedback: return "switching_feedback";
   }
   return "unknown";
 }
@@ -43,7 +52,15 @@ void PhasingControllerOptions::validate() const {
     throw InvalidArgument("controller: reference_time_weight = " + std::to_string(allocation.reference_time_weight) +
                           " must be in [0, 1e6]");
   }
-  if (commands.switching_feedback) command_gen::validate(commands.feedback);  // a bad base duty fails here, not mid-cycle
+  const bool feedback = method == PlanningMethod::kSwitchingFeedback;
+  if (feedback) command_gen::validate(commands.feedback);  // a bad base duty fails here, not mid-cycle
+  if (release_unreachable_turn && !(feedback && keep_target_turn)) {
+    throw InvalidArgument("controller: release_unreachable_turn needs the switching_feedback planner and keep_target_turn");
+  }
+  if (commands.per_pair_arrival && feedback) {
+    throw InvalidArgument("controller: per_pair_arrival does not apply to the switching_feedback planner (every pair "
+                          "arrives on its own there)");
+  }
   if (max_turn_releases < 0) {
     throw InvalidArgument("controller: max_turn_releases = " + std::to_string(max_turn_releases) + " must be >= 0");
   }
@@ -77,6 +94,13 @@ PhasingController::PhasingController(std::vector<PhasingSatelliteConfig> satelli
       atmosphere_(std::move(atmosphere)),
       options_(std::move(options)) {
   options_.validate();
+  // The planning method decides the generator's mode flags; the flags of methods that were measured worse and
+  // removed from the options (plan continuity, joint turns) stay off.
+  options_.commands.switching_feedback = options_.method == PlanningMethod::kSwitchingFeedback;
+  options_.commands.fractional_duty = options_.method == PlanningMethod::kFractionalDuty;
+  options_.commands.station_keeping.fractional_duty = options_.commands.fractional_duty;
+  options_.commands.joint_turns = false;
+  options_.commands.previous_phasing_steps = 0;
   if (!atmosphere_) throw InvalidArgument("controller: null atmosphere");
   if (satellites_.size() < 2) throw InvalidArgument("controller: a fleet needs at least two satellites");
   if (slots_rad_.size() + 1 < satellites_.size()) {
@@ -428,10 +452,6 @@ PhasingCyclePlan PhasingController::run_cycle(const astro::Epoch& epoch, const s
       if (auto prev = shifted_commands(*previous, epoch, plan.reference_id, non_ref, options_.step_s)) {
         cg.initial = command_gen::InitialSchedule::kPreviousPlan;
         cg.previous = std::move(*prev);
-        const auto elapsed = static_cast<std::size_t>(std::lround((epoch - previous->epoch) / options_.step_s));
-        if (options_.plan_continuity) {
-          cg.previous_phasing_steps = previous->phasing_steps > elapsed ? previous->phasing_steps - elapsed : 0;
-        }
       }
     }
     const command_gen::PhasingPlan cmd = command_gen::generate_phasing_plan(pp, cg, rng);
@@ -440,7 +460,6 @@ PhasingCyclePlan PhasingController::run_cycle(const astro::Epoch& epoch, const s
     plan.lower_bound_s = cmd.lower_bound_s;
     plan.seed = cmd.seed;
     plan.phasing_steps = cmd.phasing_steps;
-    plan.continued_previous = cmd.continued_previous;
     plan.commands = cmd.commands;
 
     const double period = astro::constants::kTwoPi *
@@ -473,7 +492,6 @@ PhasingCyclePlan PhasingController::run_cycle(const astro::Epoch& epoch, const s
     plan.status = CycleStatus::kPlanned;
     plan.message = "command generator: ";
     plan.message += cmd.status == command_gen::PlanStatus::kConverged ? "converged" : "best effort (not converged)";
-    if (cmd.continued_previous) plan.message += ", previous plan continued";
   } catch (const std::exception& e) {
     plan.status = CycleStatus::kFailed;
     plan.message = e.what();
@@ -481,4 +499,4 @@ PhasingCyclePlan PhasingController::run_cycle(const astro::Epoch& epoch, const s
   return plan;
 }
 
-}  // namespace dragfleet::sim
+}  // namespace dragfleet::controller

@@ -1,0 +1,14 @@
+# controller/: the controllers the daemon and the simulator both run - the Planet-style phasing campaign (daily
+# cycle, BC estimation, state that carries from cycle to cycle), its options codec, the fit propagator, the
+# high-drag schedule, and the one factory that turns model names into models.
+find_package(nlohmann_json REQUIRED)
+dragfleet_library(dragfleet_controller
+  SOURCES json_reader.cpp model_factory.cpp high_drag_schedule.cpp numerical_trajectory_source.cpp phasing_controller.cpp
+          phasing_campaign.cpp phasing_campaign_state.cpp phasing_options_codec.cpp
+  PUBLIC_LINKS dragfleet_astro_gravity dragfleet_astro_propagation dragfleet_astro_forces dragfleet_astro_atmosphere
+               dragfleet_astro_spaceweather dragfleet_astro_elements dragfleet_estimator dragfleet_allocator
+               dragfleet_command_gen nlohmann_json::nlohmann_json
+  PRIVATE_LINKS dragfleet_astro_aero)
+# The LQR rendezvous cycle of Mazal et al. (the daemon's lqr runner and the sim/lqr closed loop), its carried state
+# as JSON, and its options codec.
+target_sources(dragfleet_controller PRIVATE lqr_cycle.cpp lqr_cycle_state.cpp lqr_options_codec.cpp)

@@ -1,0 +1,20 @@
+#pragma once
+// LqrCycleState <-> JSON, exactly: numbers are written with the shortest representation that reads back to the
+// same double (nlohmann::json), epochs as their stored TAI parts (whole seconds and fraction, astro::Epoch::
+// from_tai_parts) beside a UTC string for people. dragfleetd keeps the state in the details of each plan
+// ("lqr_state") and the next cycle reads it back; decoding is strict (controller/json_reader.hpp): an unknown or
+// mistyped member is an OptionsError naming its path.
+#include <string_view>
+
+#include <nlohmann/json.hpp>
+
+#include "controller/lqr_cycle.hpp"
+
+namespace dragfleet::controller {
+
+nlohmann::json lqr_state_to_json(const LqrCycleState& state);
+
+/// `path`: where the object sits in its document ("details.lqr_state"), for messages; `source` prefixes them.
+LqrCycleState lqr_state_from_json(const nlohmann::json& json, std::string_view path = "", std::string_view source = "");
+
+}  // namespace dragfleet::controller

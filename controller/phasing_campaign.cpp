@@ -1,0 +1,196 @@
+#include "controller/phasing_campaign.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <random>
+
+#include "astro/core/constants.hpp"
+#include "astro/core/errors.hpp"
+
+namespace dragfleet::controller {
+
+namespace {
+
+constexpr double kMu = astro::constants::kMuEarth;
+
+// SplitMix64 finaliser (Steele, Lea & Flood 2014): a well-mixed 64-bit hash step.
+std::uint64_t mix(std::uint64_t z) {
+  z += 0x9E3779B97F4A7C15ull;
+  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+  z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+  return z ^ (z >> 31);
+}
+
+/// The fleet's prior for the BC estimator: the satellites' common prior, or the mean in 1/BC when they differ.
+std::pair<double, double> fleet_prior(const std::vector<PhasingSatelliteConfig>& fleet) {
+  const bool equal = std::all_of(fleet.begin(), fleet.end(), [&](const auto& s) {
+    return s.bc_low_kg_m2 == fleet.front().bc_low_kg_m2 && s.bc_high_kg_m2 == fleet.front().bc_high_kg_m2;
+  });
+  if (equal) return {fleet.front().bc_low_kg_m2, fleet.front().bc_high_kg_m2};
+  double xl = 0.0, xh = 0.0;
+  for (const auto& s : fleet) xl += 1.0 / s.bc_low_kg_m2, xh += 1.0 / s.bc_high_kg_m2;
+  const auto n = static_cast<double>(fleet.size());
+  return {n / xl, n / xh};
+}
+
+}  // namespace
+
+void PhasingCampaignOptions::finalise() {
+  if (!(slot_tolerance_rad > 0.0) || !(rate_tolerance_rad_s > 0.0)) {
+    throw InvalidArgument("campaign: slot and rate tolerances must be > 0");
+  }
+  if (bc_window_arcs < 2) throw InvalidArgument("campaign: bc_window_days must be >= 2");
+  if (!(bc_prior_relative_sigma > 0.0 && bc_prior_relative_sigma < 10.0)) {
+    throw InvalidArgument("campaign: bc_prior_relative_sigma must be in (0, 10)");
+  }
+  if (!(od_position_sigma_m >= 0.0 && od_position_sigma_m < 1e5) ||
+      !(od_velocity_sigma_m_s >= 0.0 && od_velocity_sigma_m_s < 1e2)) {
+    throw InvalidArgument("campaign: OD sigmas must be finite and >= 0");
+  }
+  // Station keeping holds each satellite inside half the phasing tolerances (the box of Planet's station keeping).
+  controller.commands.station_keeping.box_half_width_rad = 0.5 * slot_tolerance_rad;
+  controller.commands.station_keeping.box_rate_rad_s = 0.5 * rate_tolerance_rad_s;
+  controller.state_filter.od_position_sigma_m = od_position_sigma_m;
+  controller.state_filter.od_velocity_sigma_m_s = od_velocity_sigma_m_s;
+  controller.validate();
+}
+
+PhasingCyclePlan memory_of(const PhasingCyclePlan& plan) {
+  PhasingCyclePlan m;
+  m.epoch = plan.epoch;
+  m.status = plan.status;
+  m.reference_id = plan.reference_id;
+  m.step_s = plan.step_s;
+  m.phasing_steps = plan.phasing_steps;
+  m.commands = plan.commands;
+  for (const auto& s : plan.satellites) {
+    SatelliteCommandPlan k;
+    k.id = s.id;
+    k.is_reference = s.is_reference;
+    k.slot_index = s.slot_index;
+    k.slot_rad = s.slot_rad;
+    k.theta_rad = s.theta_rad;
+    k.theta_dot_rad_s = s.theta_dot_rad_s;
+    k.target_theta_rad = s.target_theta_rad;
+    k.turn_releases = s.turn_releases;
+    k.filtered = s.filtered;
+    if (s.filtered) {  // the filter's prediction: only read with a filtered state
+      k.predicted_theta_rad = s.predicted_theta_rad;
+      k.predicted_theta_dot_rad_s = s.predicted_theta_dot_rad_s;
+    }
+    k.drift_theta_ddot_rad_s2 = s.drift_theta_ddot_rad_s2;
+    m.satellites.push_back(std::move(k));
+  }
+  return m;
+}
+
+std::uint64_t cycle_seed(std::uint64_t campaign_seed, const astro::Epoch& epoch) {
+  const auto ns = static_cast<std::uint64_t>(epoch.tai_whole_seconds()) * 1'000'000'000ull +
+                  static_cast<std::uint64_t>(std::llround(epoch.tai_fraction_seconds() * 1e9));
+  return mix(mix(campaign_seed) ^ ns);
+}
+
+PhasingCampaign::PhasingCampaign(std::vector<PhasingSatelliteConfig> fleet, std::vector<double> slots_rad,
+                                 std::shared_ptr<const astro::Atmosphere> atmosphere, PhasingCampaignOptions options,
+                                 PhasingCampaignState state)
+    : fleet_(std::move(fleet)),
+      slots_rad_(std::move(slots_rad)),
+      atmosphere_(std::move(atmosphere)),
+      options_(std::move(options)),
+      state_(std::move(state)) {
+  options_.finalise();
+  if (fleet_.size() < 2) throw InvalidArgument("campaign: a fleet needs at least two satellites");
+  // Validates the fleet, the slots and the atmosphere once, at construction.
+  (void)PhasingController(fleet_, slots_rad_, atmosphere_, options_.controller);
+}
+
+std::vector<PhasingSatelliteConfig> PhasingCampaign::ballistics() const {
+  std::vector<PhasingSatelliteConfig> out = fleet_;
+  for (auto& s : out) {
+    if (const auto it = state_.ballistics.find(s.id); it != state_.ballistics.end()) s = it->second;
+  }
+  return out;
+}
+
+estimator::FleetBallisticOptions PhasingCampaign::ballistic_options(double mean_a_m) const {
+  estimator::FleetBallisticOptions b;
+  std::tie(b.nominal_bc_low_kg_m2, b.nominal_bc_high_kg_m2) = fleet_prior(fleet_);
+  b.window_arcs = options_.bc_window_arcs;
+  // 1-sigma of one cycle's mean a: the OD noise (radial position error x 2, along-track velocity error
+  // x 2 a^2 v / mu) propagated through the fit, and a floor of 10 m for the model error of the fit.
+  const double v = std::sqrt(kMu / mean_a_m);
+  b.arc_sigma_m = std::hypot(2.0 * options_.od_position_sigma_m,
+                             2.0 * v * mean_a_m * mean_a_m * options_.od_velocity_sigma_m_s / kMu, 10.0);
+  b.pooled_relative_sigma = options_.bc_prior_relative_sigma;
+  b.weighted_pooling = options_.bc_weighted_pooling;
+  return b;
+}
+
+PhasingCyclePlan PhasingCampaign::run_cycle(const astro::Epoch& epoch, const std::vector<estimator::SatelliteOd>& od) {
+  PhasingControllerOptions copt = options_.controller;
+  copt.nominal_bound = !state_.full_fleet_epoch.has_value();
+  const PhasingController controller(ballistics(), slots_rad_, atmosphere_, copt);
+  std::mt19937_64 rng(cycle_seed(options_.seed, epoch));
+  const PhasingCyclePlan* previous = state_.plan_in_force ? &*state_.plan_in_force : nullptr;
+  PhasingCyclePlan plan = controller.run_cycle(epoch, od, previous, rng);
+  if (plan.status != CycleStatus::kPlanned) {
+    plan.ballistics = ballistics();
+    return plan;
+  }
+  if (options_.bc_estimation) {
+    update_ballistics(plan);
+    for (const auto& s : plan.satellites) {
+      HighDragSchedule& c = state_.commanded[s.id];
+      c = c.replaced_from(epoch, s.schedule);
+    }
+  }
+  if (!state_.full_fleet_epoch && od.size() == fleet_.size()) {
+    state_.full_fleet_epoch = epoch;
+    state_.full_fleet_lower_bound_s = plan.nominal_lower_bound_s;
+  }
+  state_.plan_in_force = memory_of(plan);
+  state_.plan_q_ref_pa = plan.authority.q_ref_pa.empty() ? 0.0 : plan.authority.q_ref_pa.front();
+  ++state_.cycles_planned;
+  plan.ballistics = ballistics();
+  return plan;
+}
+
+// Planet's re-estimation: each satellite's numerically averaged mean a at this cycle (from the controller's own fit
+// of its OD) against the modelled drag integral of the commands it was given since its previous record; a batch
+// fit over the window updates the BCs the next cycle plans with.
+void PhasingCampaign::update_ballistics(const PhasingCyclePlan& plan) {
+  const double q_prev = state_.plan_in_force ? state_.plan_q_ref_pa : 0.0;
+  estimator::FleetBallisticEstimator estimator(ballistic_options(plan.estimate.reference_mean_radius_m),
+                                               std::move(state_.bc_histories));
+  for (const auto& est : plan.estimate.satellites) {
+    double g_total = -1.0, high_fraction = 0.0;
+    if (const auto last = estimator.last_record(est.id)) {
+      const double arc = plan.epoch - *last;
+      if (!(arc > 0.0)) continue;  // a second cycle at the same epoch (a re-run) adds no arc
+      // G = integral (a^2/mu) rho |v_rel| (v . v_rel) dt ~ 2 q a^1.5 / sqrt(mu) T (circular, v_rel ~ v).
+      if (q_prev > 0.0) g_total = 2.0 * q_prev * std::pow(est.mean_a_m, 1.5) / std::sqrt(kMu) * arc;
+      const auto c = state_.commanded.find(est.id);
+      high_fraction = c == state_.commanded.end() ? 0.0 : c->second.high_drag_seconds(*last, plan.epoch) / arc;
+    }
+    estimator.record(est.id, plan.epoch, est.mean_a_m, g_total, high_fraction);
+  }
+  // A day's worth of drag integral: a mode flown for more than two of them counts as flown in the window.
+  const double day_g = 2.0 * q_prev * std::pow(plan.estimate.reference_mean_radius_m, 1.5) / std::sqrt(kMu) *
+                       astro::constants::kSecondsPerDay;
+  for (const auto& u : estimator.estimate(day_g)) {
+    state_.ballistics[u.id] = {u.id, u.bc_low_kg_m2, u.bc_high_kg_m2};
+  }
+  state_.bc_histories = estimator.histories();
+  // The commanded windows are needed from each satellite's last record on.
+  for (auto& [id, schedule] : state_.commanded) {
+    const auto last = estimator.last_record(id);
+    if (!last) continue;
+    std::vector<DragWindow> keep;
+    for (const auto& w : schedule.windows()) {
+      if (w.end > *last) keep.push_back(w);
+    }
+    schedule = HighDragSchedule(std::move(keep), schedule.duty_period_s());
+  }
+}
+
+}  // namespace dragfleet::controller

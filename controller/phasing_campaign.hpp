@@ -1,0 +1,107 @@
+#pragma once
+// A phasing campaign: the Planet-style daily cycle (controller/phasing_controller.hpp) together with everything
+// that carries from one cycle to the next - the plan in force (reference, slot assignment and kept turns, the pair
+// state filter's memory, the command schedule that warm-starts the annealer), the ballistic-coefficient estimator
+// and its window of arcs (Planet's mitigation of the authority shortfall, Foster et al. 2017 Fig. 12: every
+// satellite's BCs re-estimated each cycle from its own decay against the commands it was given), and the bound of
+// the first full-fleet cycle. dragfleetd and the simulator run this one object; its state is a value
+// (PhasingCampaignState) that serialises to JSON and back exactly (controller/phasing_campaign_state.hpp), so a
+// daemon that stores it with each plan continues the same campaign after a restart.
+//
+// Randomness: each cycle's generator is seeded from the campaign seed and the cycle epoch (cycle_seed), so a cycle
+// is reproducible from its logged seed and epoch alone, whatever ran before it.
+#include <cstdint>
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "astro/atmosphere/atmosphere.hpp"
+#include "controller/high_drag_schedule.hpp"
+#include "controller/phasing_controller.hpp"
+#include "estimator/fleet_ballistic_estimator.hpp"
+
+namespace dragfleet::controller {
+
+struct PhasingCampaignOptions {
+  /// The daily cycle's options; the annealer's budget is 3e5 iterations per cycle (the validated scenarios' 2-3e5).
+  PhasingControllerOptions controller = [] {
+    PhasingControllerOptions o;
+    o.commands.annealing.k_max = 300000;
+    return o;
+  }();
+  std::string atmosphere = "nrlmsise00";  //!< the controller's density model (controller/model_factory.hpp spec)
+  std::uint64_t seed = 1;                 //!< campaign seed (cycle_seed)
+  double slot_tolerance_rad = 0.5 * 3.14159265358979323846 / 180.0;  //!< phased: |theta - slot| below this ...
+  double rate_tolerance_rad_s = 0.05 * 3.14159265358979323846 / 180.0 / 86400.0;  //!< ... and |theta_dot| below
+  /// Planet's mitigation: re-estimate each satellite's BC_L, BC_H every cycle (estimator/fleet_ballistic_estimator).
+  bool bc_estimation = true;
+  std::size_t bc_window_arcs = 30;      //!< the estimator's batch window, in cycles
+  bool bc_weighted_pooling = false;     //!< FleetBallisticOptions::weighted_pooling
+  double bc_prior_relative_sigma = 0.1; //!< FleetBallisticOptions::pooled_relative_sigma
+  /// The OD noise the controller assumes (per axis, 1 sigma): the state filter's measurement model and, propagated
+  /// into one cycle's mean a, the BC estimator's arc sigma.
+  double od_position_sigma_m = 10.0;
+  double od_velocity_sigma_m_s = 0.01;
+  /// Sets the derived fields of `controller` (station-keeping box = half the tolerances, the filter's OD sigmas)
+  /// and validates everything; throws InvalidArgument naming the option.
+  void finalise();
+};
+
+/// Everything the next cycle needs of the campaign so far.
+struct PhasingCampaignState {
+  /// The plan in force, reduced to what the next cycle reads (memory_of): reference, epoch, step, arrival step,
+  /// command rows, and per satellite its slot, state, target, turn releases, filter memory and modelled drift.
+  std::optional<PhasingCyclePlan> plan_in_force;
+  double plan_q_ref_pa = 0.0;  //!< the plan in force's dynamic pressure at its epoch (the BC arcs' drag model)
+  /// Current BC estimates per satellite (absent: the prior).
+  std::map<std::string, PhasingSatelliteConfig> ballistics;
+  std::map<std::string, estimator::BallisticArcHistory> bc_histories;
+  /// The high-drag windows each satellite was commanded, from its last BC record on (the arcs' high-drag share).
+  std::map<std::string, HighDragSchedule> commanded;
+  /// The controller's nominal bound at the first cycle with the whole fleet under control (the summary's bound);
+  /// once set, later cycles skip the second allocation.
+  std::optional<astro::Epoch> full_fleet_epoch;
+  double full_fleet_lower_bound_s = 0.0;
+  int cycles_planned = 0;
+};
+
+/// The plan reduced to what PhasingController::run_cycle reads of its `previous` (and what the state stores).
+PhasingCyclePlan memory_of(const PhasingCyclePlan& plan);
+
+/// The per-cycle seed: a hash of the campaign seed and the epoch's TAI nanoseconds.
+std::uint64_t cycle_seed(std::uint64_t campaign_seed, const astro::Epoch& epoch);
+
+class PhasingCampaign {
+ public:
+  /// `fleet`: every satellite of the fleet with its prior BCs (OD of a cycle may cover a subset: satellites not yet
+  /// commissioned). `atmosphere`: the controller's density model (from the factory with options.atmosphere and the
+  /// space-weather forecast). `state`: where the campaign stands (empty: a new campaign).
+  PhasingCampaign(std::vector<PhasingSatelliteConfig> fleet, std::vector<double> slots_rad,
+                  std::shared_ptr<const astro::Atmosphere> atmosphere, PhasingCampaignOptions options,
+                  PhasingCampaignState state = {});
+
+  /// One cycle at `epoch` from the latest OD: plans, then (for a new plan) records each satellite's arc for the BC
+  /// estimator, updates the estimates and makes the plan the one in force. A cycle that plans nothing (stale OD,
+  /// failure) leaves the state as it was. Never throws for operational failures.
+  PhasingCyclePlan run_cycle(const astro::Epoch& epoch, const std::vector<estimator::SatelliteOd>& od);
+
+  const PhasingCampaignState& state() const { return state_; }
+  const PhasingCampaignOptions& options() const { return options_; }
+  const std::vector<PhasingSatelliteConfig>& fleet() const { return fleet_; }
+  /// The BCs in force for every satellite of the fleet (estimate or prior).
+  std::vector<PhasingSatelliteConfig> ballistics() const;
+
+ private:
+  void update_ballistics(const PhasingCyclePlan& plan);
+  estimator::FleetBallisticOptions ballistic_options(double mean_a_m) const;
+
+  std::vector<PhasingSatelliteConfig> fleet_;  // priors
+  std::vector<double> slots_rad_;
+  std::shared_ptr<const astro::Atmosphere> atmosphere_;
+  PhasingCampaignOptions options_;
+  PhasingCampaignState state_;
+};
+
+}  // namespace dragfleet::controller

@@ -1,0 +1,169 @@
+#include "controller/phasing_options_codec.hpp"
+
+#include "astro/core/constants.hpp"
+#include "controller/model_factory.hpp"
+
+namespace dragfleet::controller {
+
+using nlohmann::json;
+
+namespace {
+
+constexpr double kDay = astro::constants::kSecondsPerDay;
+constexpr double kDeg = astro::constants::kDegToRad;
+
+PlanningMethod method_of(const std::string& name) {
+  if (name == "fractional_duty") return PlanningMethod::kFractionalDuty;
+  if (name == "switching_feedback") return PlanningMethod::kSwitchingFeedback;
+  return PlanningMethod::kAnnealedWindows;
+}
+
+/// The planner and the options that belong to it; an option of another planner is refused.
+void read_planner(JsonObjectReader& r, PhasingCampaignOptions& o) {
+  PhasingControllerOptions& c = o.controller;
+  c.method = method_of(r.string("planner", to_string(c.method),
+                                {"annealed_windows", "fractional_duty", "switching_feedback"}));
+  const bool feedback = c.method == PlanningMethod::kSwitchingFeedback;
+  for (const char* k : {"reference_duty", "feedback_curve_factor", "release_unreachable_turn", "turn_release_gain_days",
+                        "max_turn_releases"}) {
+    if (!feedback && r.has(k)) r.fail(k, std::string("applies to planner 'switching_feedback' only, not '") +
+                                             to_string(c.method) + "'");
+  }
+  if (feedback && r.has("per_pair_arrival")) {
+    r.fail("per_pair_arrival", "does not apply to planner 'switching_feedback' (every pair arrives on its own there)");
+  }
+  c.commands.per_pair_arrival = r.boolean("per_pair_arrival", c.commands.per_pair_arrival);
+  c.commands.feedback.reference_duty = r.number("reference_duty", c.commands.feedback.reference_duty, 0.01, 0.9);
+  c.commands.feedback.curve_factor = r.number("feedback_curve_factor", c.commands.feedback.curve_factor, 0.1, 1.0);
+  c.release_unreachable_turn = r.boolean("release_unreachable_turn", c.release_unreachable_turn);
+  c.turn_release_gain_s = r.number("turn_release_gain_days", c.turn_release_gain_s / kDay, 0.0, 10000.0) * kDay;
+  c.max_turn_releases = static_cast<int>(r.integer("max_turn_releases", c.max_turn_releases, 0, 100));
+}
+
+void read_models(JsonObjectReader& r, PhasingCampaignOptions& o) {
+  PhasingControllerOptions& c = o.controller;
+  c.gravity = r.string("gravity", c.gravity);
+  try {
+    (void)make_gravity(c.gravity);
+  } catch (const InvalidArgument& e) {
+    r.fail("gravity", e.what());
+  }
+  o.atmosphere = r.string("atmosphere", o.atmosphere);
+  try {
+    check_atmosphere_spec(o.atmosphere);
+  } catch (const InvalidArgument& e) {
+    r.fail("atmosphere", e.what());
+  }
+}
+
+void read_ballistics(JsonObjectReader& r, PhasingCampaignOptions& o) {
+  o.bc_estimation = r.boolean("bc_estimation", o.bc_estimation);
+  o.bc_window_arcs = static_cast<std::size_t>(r.integer("bc_window_days", static_cast<long long>(o.bc_window_arcs), 2, 365));
+  o.bc_weighted_pooling = r.boolean("bc_weighted_pooling", o.bc_weighted_pooling);
+  o.bc_prior_relative_sigma = r.number("bc_prior_relative_sigma", o.bc_prior_relative_sigma, 0.0, 5.0, true);
+}
+
+void read_state_filter(JsonObjectReader& r, PhasingCampaignOptions& o) {
+  auto& f = o.controller.state_filter;
+  f.enabled = r.boolean("state_filter", f.enabled);
+  f.authority_uncertainty = r.number("state_filter_authority_uncertainty", f.authority_uncertainty, 0.0, 5.0);
+  f.accel_sigma_fraction = r.number("state_filter_accel_sigma_fraction", f.accel_sigma_fraction, 0.0, 5.0);
+  o.od_position_sigma_m = r.number("od_position_sigma_m", o.od_position_sigma_m, 0.0, 1e4);
+  o.od_velocity_sigma_m_s = r.number("od_velocity_sigma_m_s", o.od_velocity_sigma_m_s, 0.0, 10.0);
+}
+
+}  // namespace
+
+PhasingCampaignOptions read_phasing_options(JsonObjectReader& r, const PhasingCampaignOptions& defaults) {
+  PhasingCampaignOptions o = defaults;
+  PhasingControllerOptions& c = o.controller;
+  read_models(r, o);
+  o.seed = static_cast<std::uint64_t>(r.integer("seed", static_cast<long long>(o.seed), 0, 9007199254740991LL));
+  c.step_s = kDay;  // the daemon plans in days; a scenario's cycle may be longer, never the Eq. 6 step
+  c.horizon_steps = static_cast<int>(r.integer("horizon_days", c.horizon_steps, 10, 2000));
+  c.commands.annealing.k_max = static_cast<std::uint64_t>(
+      r.integer("annealing_iterations", static_cast<long long>(c.commands.annealing.k_max), 0, 100000000));
+  c.max_od_age_s = r.number("max_od_age_days", c.max_od_age_s / kDay, 0.0, 30.0, true) * kDay;
+  c.fit.sample_step_s = r.number("fit_sample_step_s", c.fit.sample_step_s, 10.0, 3600.0);
+  o.slot_tolerance_rad = r.number("slot_tolerance_deg", o.slot_tolerance_rad / kDeg, 1e-4, 30.0) * kDeg;
+  o.rate_tolerance_rad_s =
+      r.number("rate_tolerance_deg_per_day", o.rate_tolerance_rad_s / kDeg * kDay, 1e-5, 10.0) * kDeg / kDay;
+  read_planner(r, o);
+  c.authority_margin = r.number("authority_margin", c.authority_margin, 0.0, 0.8);
+  c.keep_target_turn = r.boolean("keep_target_turn", c.keep_target_turn);
+  c.model_low_drag_differential = r.boolean("low_drag_differential", c.model_low_drag_differential);
+  c.allocation.reference_time_weight = r.number("reference_time_weight", c.allocation.reference_time_weight, 0.0, 1e6);
+  auto& h = c.allocation.hysteresis;
+  h.min_relative_improvement = r.number("reallocation_min_gain_fraction", h.min_relative_improvement, 0.0, 10.0);
+  h.min_absolute_improvement_s =
+      r.number("reallocation_min_gain_days", h.min_absolute_improvement_s / kDay, 0.0, 10000.0) * kDay;
+  auto& sk = c.commands.station_keeping;
+  sk.duty_cycle = r.number("station_keeping_duty", sk.duty_cycle, 0.0, 1.0);
+  sk.segment_steps = static_cast<std::size_t>(
+      r.integer("station_keeping_segment_days", static_cast<long long>(sk.segment_steps), 1, 365));
+  c.partial_duty_pulses_per_orbit =
+      static_cast<int>(r.integer("partial_duty_pulses_per_orbit", c.partial_duty_pulses_per_orbit, 1, 64));
+  read_state_filter(r, o);
+  read_ballistics(r, o);
+  try {
+    o.finalise();
+  } catch (const OptionsError&) {
+    throw;
+  } catch (const InvalidArgument& e) {
+    r.fail_at(r.path().empty() ? "<settings>" : r.path(), e.what());
+  }
+  return o;
+}
+
+PhasingCampaignOptions decode_phasing_options(const json& settings, std::string_view source) {
+  JsonObjectReader r(settings, "", source);
+  PhasingCampaignOptions o = read_phasing_options(r);
+  r.finish();
+  return o;
+}
+
+json encode_phasing_options(const PhasingCampaignOptions& o) {
+  const PhasingControllerOptions& c = o.controller;
+  json j = {
+      {"gravity", c.gravity},
+      {"atmosphere", o.atmosphere},
+      {"seed", o.seed},
+      {"horizon_days", c.horizon_steps},
+      {"annealing_iterations", c.commands.annealing.k_max},
+      {"max_od_age_days", c.max_od_age_s / kDay},
+      {"fit_sample_step_s", c.fit.sample_step_s},
+      {"slot_tolerance_deg", o.slot_tolerance_rad / kDeg},
+      {"rate_tolerance_deg_per_day", o.rate_tolerance_rad_s / kDeg * kDay},
+      {"planner", to_string(c.method)},
+      {"authority_margin", c.authority_margin},
+      {"keep_target_turn", c.keep_target_turn},
+      {"low_drag_differential", c.model_low_drag_differential},
+      {"reference_time_weight", c.allocation.reference_time_weight},
+      {"reallocation_min_gain_fraction", c.allocation.hysteresis.min_relative_improvement},
+      {"reallocation_min_gain_days", c.allocation.hysteresis.min_absolute_improvement_s / kDay},
+      {"station_keeping_duty", c.commands.station_keeping.duty_cycle},
+      {"station_keeping_segment_days", c.commands.station_keeping.segment_steps},
+      {"partial_duty_pulses_per_orbit", c.partial_duty_pulses_per_orbit},
+      {"state_filter", c.state_filter.enabled},
+      {"state_filter_authority_uncertainty", c.state_filter.authority_uncertainty},
+      {"state_filter_accel_sigma_fraction", c.state_filter.accel_sigma_fraction},
+      {"od_position_sigma_m", o.od_position_sigma_m},
+      {"od_velocity_sigma_m_s", o.od_velocity_sigma_m_s},
+      {"bc_estimation", o.bc_estimation},
+      {"bc_window_days", o.bc_window_arcs},
+      {"bc_weighted_pooling", o.bc_weighted_pooling},
+      {"bc_prior_relative_sigma", o.bc_prior_relative_sigma},
+  };
+  if (c.method == PlanningMethod::kSwitchingFeedback) {
+    j["reference_duty"] = c.commands.feedback.reference_duty;
+    j["feedback_curve_factor"] = c.commands.feedback.curve_factor;
+    j["release_unreachable_turn"] = c.release_unreachable_turn;
+    j["turn_release_gain_days"] = c.turn_release_gain_s / kDay;
+    j["max_turn_releases"] = c.max_turn_releases;
+  } else {
+    j["per_pair_arrival"] = c.commands.per_pair_arrival;
+  }
+  return j;
+}
+
+}  // namespace dragfleet::controller

@@ -1,0 +1,231 @@
+// The phasing campaign (controller/phasing_campaign.hpp): its state survives a JSON round trip exactly (a campaign
+// restored from its serialised state after every cycle plans bit for bit as the one that ran straight through),
+// the BC estimator learns from the commands it gave, and the per-cycle seed depends only on the campaign seed and
+// the epoch. The options codec (controller/phasing_options_codec.hpp): every key round-trips, every key reaches
+// the options, unknown and misplaced keys are refused with their path.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <memory>
+
+#include "allocator/slot_vector.hpp"
+#include "astro/core/constants.hpp"
+#include "astro/elements/brouwer_lyddane.hpp"
+#include "astro/forces/ballistic_drag_force.hpp"
+#include "astro/propagation/propagator.hpp"
+#include "controller/model_factory.hpp"
+#include "controller/phasing_campaign.hpp"
+#include "controller/phasing_campaign_state.hpp"
+#include "controller/phasing_options_codec.hpp"
+
+namespace dragfleet::controller {
+namespace {
+
+using nlohmann::json;
+constexpr double kDeg = astro::constants::kDegToRad;
+constexpr double kDay = astro::constants::kSecondsPerDay;
+const astro::Epoch kEpoch = astro::Epoch::from_utc(2016, 6, 22);
+
+/// Three satellites released at 380 km with a 0.05 m/s along-track spread; their "truth" is the controller's own
+/// exponential atmosphere with BCs 40 % below the prior (so the estimator has something to learn) and flies the
+/// commanded windows.
+struct MiniFleet {
+  std::vector<PhasingSatelliteConfig> priors;
+  std::vector<astro::CartesianState> states;
+  std::vector<std::shared_ptr<HighDragSchedule>> schedules;
+  std::shared_ptr<const astro::Atmosphere> atmosphere = make_atmosphere("exponential", nullptr);
+
+  MiniFleet() {
+    astro::MeanKeplerian m;
+    m.epoch = kEpoch;
+    m.a_m = astro::constants::kEarthRadius + 380e3;
+    m.i_rad = 97.0 * kDeg;
+    const astro::CartesianState c = astro::mean_to_cartesian(m);
+    for (int k = 0; k < 3; ++k) {
+      astro::CartesianState s = c;
+      s.v_eci_m_s += 0.05 * (0.5 * k - 0.5) * c.v_eci_m_s.normalized();
+      states.push_back(s);
+      priors.push_back({"sat-0" + std::to_string(k + 1), 90.0, 30.0});
+      schedules.push_back(std::make_shared<HighDragSchedule>());
+    }
+  }
+  std::vector<estimator::SatelliteOd> od() const {
+    std::vector<estimator::SatelliteOd> out;
+    for (std::size_t i = 0; i < states.size(); ++i) out.push_back({priors[i].id, states[i]});
+    return out;
+  }
+  void fly(const PhasingCyclePlan& plan, const astro::Epoch& t0) {
+    astro::PropagatorOptions po;
+    po.method = astro::IntegrationMethod::kRungeKuttaFehlberg78;
+    po.rel_tolerance = 1e-10;
+    po.max_step_s = 300.0;
+    for (std::size_t i = 0; i < states.size(); ++i) {
+      if (const auto* sp = plan.find(priors[i].id)) {
+        schedules[i] = std::make_shared<HighDragSchedule>(schedules[i]->replaced_from(t0, sp->schedule));
+      }
+      astro::ForceModel force(make_gravity("j2"));
+      force.add(std::make_shared<astro::BallisticDragForce>(atmosphere, astro::ModeBallisticCoefficients{54.0, 18.0, 27.0}));
+      force.set_attitude_law(std::make_shared<ScheduleAttitudeLaw>(schedules[i]));
+      states[i] = astro::Propagator(po).propagate_to(force, states[i], {t0 + kDay}).states.back();
+    }
+  }
+};
+
+PhasingCampaignOptions mini_options() {
+  PhasingCampaignOptions o;
+  o.atmosphere = "exponential";
+  o.seed = 42;
+  o.controller.gravity = "j2";
+  o.controller.horizon_steps = 60;
+  o.controller.commands.annealing.k_max = 20000;
+  o.slot_tolerance_rad = 1.0 * kDeg;
+  o.rate_tolerance_rad_s = 0.2 * kDeg / kDay;
+  o.bc_estimation = true;
+  return o;
+}
+
+std::string windows_text(const PhasingCyclePlan& p) {
+  std::string out;
+  for (const auto& s : p.satellites) {
+    for (const auto& w : s.schedule.windows()) {
+      char buf[96];
+      std::snprintf(buf, sizeof buf, "%s %.17g %.17g %.17g;", s.id.c_str(), w.start - kEpoch, w.end - kEpoch, w.duty);
+      out += buf;
+    }
+  }
+  return out;
+}
+
+TEST(PhasingCampaign, AStateRestoredFromJsonAfterEveryCyclePlansBitForBitAsTheCampaignThatRanThrough) {
+  const std::vector<double> slots = allocator::fixed_spacing_slots(3, 15.0 * kDeg);
+  MiniFleet fleet;
+  PhasingCampaign straight(fleet.priors, slots, fleet.atmosphere, mini_options());
+  PhasingCampaignState carried;
+  bool learnt = false;
+  for (int day = 0; day < 9; ++day) {
+    const astro::Epoch t = kEpoch + day * kDay;
+    const auto od = fleet.od();
+    const PhasingCyclePlan a = straight.run_cycle(t, od);
+    // The other campaign lives one cycle: built from the state the previous one left, as text.
+    const std::string text = campaign_state_to_json(carried).dump();
+    PhasingCampaign restored(fleet.priors, slots, fleet.atmosphere, mini_options(),
+                             campaign_state_from_json(json::parse(text)));
+    const PhasingCyclePlan b = restored.run_cycle(t, od);
+    carried = restored.state();
+    ASSERT_EQ(a.status, CycleStatus::kPlanned) << a.message;
+    ASSERT_EQ(b.status, CycleStatus::kPlanned) << b.message;
+    EXPECT_EQ(a.seed, b.seed);
+    EXPECT_EQ(a.fleet_phasing_time_s, b.fleet_phasing_time_s) << "day " << day;
+    EXPECT_EQ(windows_text(a), windows_text(b)) << "day " << day;
+    ASSERT_EQ(a.ballistics.size(), b.ballistics.size());
+    for (std::size_t i = 0; i < a.ballistics.size(); ++i) {
+      EXPECT_EQ(a.ballistics[i].bc_low_kg_m2, b.ballistics[i].bc_low_kg_m2) << "day " << day;
+      EXPECT_EQ(a.ballistics[i].bc_high_kg_m2, b.ballistics[i].bc_high_kg_m2) << "day " << day;
+      learnt = learnt || a.ballistics[i].bc_low_kg_m2 != 90.0;
+    }
+    EXPECT_EQ(campaign_state_to_json(straight.state()).dump(), campaign_state_to_json(restored.state()).dump());
+    fleet.fly(a, t);
+  }
+  // Six records are needed before the first estimate: by day 8 the estimator has moved off the prior.
+  EXPECT_TRUE(learnt);
+  EXPECT_EQ(straight.state().cycles_planned, 9);
+  // The window keeps only what the estimator reads.
+  for (const auto& [id, h] : straight.state().bc_histories) EXPECT_LE(h.epochs.size(), 31u) << id;
+}
+
+TEST(PhasingCampaign, ACycleThatPlansNothingLeavesTheStateAsItWas) {
+  MiniFleet fleet;
+  PhasingCampaign campaign(fleet.priors, allocator::fixed_spacing_slots(3, 15.0 * kDeg), fleet.atmosphere,
+                           mini_options());
+  ASSERT_EQ(campaign.run_cycle(kEpoch, fleet.od()).status, CycleStatus::kPlanned);
+  const std::string before = campaign_state_to_json(campaign.state()).dump();
+  // OD five days old at the cycle epoch: refused (max_od_age 3 days), no new commands.
+  const PhasingCyclePlan stale = campaign.run_cycle(kEpoch + 5.0 * kDay, fleet.od());
+  EXPECT_EQ(stale.status, CycleStatus::kRefusedStale);
+  EXPECT_EQ(campaign_state_to_json(campaign.state()).dump(), before);
+}
+
+TEST(PhasingCampaign, TheCycleSeedDependsOnlyOnTheCampaignSeedAndTheEpoch) {
+  EXPECT_EQ(cycle_seed(7, kEpoch), cycle_seed(7, kEpoch));
+  EXPECT_NE(cycle_seed(7, kEpoch), cycle_seed(8, kEpoch));
+  EXPECT_NE(cycle_seed(7, kEpoch), cycle_seed(7, kEpoch + 1e-9 * 1000.0));
+  EXPECT_NE(cycle_seed(7, kEpoch), cycle_seed(7, kEpoch + kDay));
+}
+
+TEST(CampaignState, MalformedDocumentsAreRefusedWithThePath) {
+  json doc = campaign_state_to_json(PhasingCampaignState{});
+  doc["version"] = 99;
+  EXPECT_THROW((void)campaign_state_from_json(doc), OptionsError);
+  doc = campaign_state_to_json(PhasingCampaignState{});
+  doc["bc_histories"] = {{"sat-01", {{"epochs", json::array({json::array({1, 2.5})})}}}};
+  try {
+    (void)campaign_state_from_json(doc);
+    FAIL() << "accepted a fraction of 2.5 s";
+  } catch (const OptionsError& e) {
+    EXPECT_NE(std::string(e.what()).find("bc_histories.sat-01.epochs[0]"), std::string::npos) << e.what();
+  }
+}
+
+/// Options with every key away from its default (switching feedback, so its keys are in the encoding).
+json non_default_settings() {
+  return {{"gravity", "zonal:4"}, {"atmosphere", "exponential:1.5"}, {"seed", 99}, {"horizon_days", 321},
+          {"annealing_iterations", 12345}, {"max_od_age_days", 2.0}, {"fit_sample_step_s", 120.0},
+          {"slot_tolerance_deg", 0.75}, {"rate_tolerance_deg_per_day", 0.125}, {"planner", "switching_feedback"},
+          {"reference_duty", 0.25}, {"feedback_curve_factor", 0.875}, {"release_unreachable_turn", true},
+          {"turn_release_gain_days", 45.0}, {"max_turn_releases", 3}, {"authority_margin", 0.125},
+          {"keep_target_turn", true}, {"low_drag_differential", true}, {"reference_time_weight", 2.0},
+          {"reallocation_min_gain_fraction", 0.5}, {"reallocation_min_gain_days", 30.0},
+          {"station_keeping_duty", 0.375}, {"station_keeping_segment_days", 12},
+          {"partial_duty_pulses_per_orbit", 4}, {"state_filter", true}, {"state_filter_authority_uncertainty", 0.5},
+          {"state_filter_accel_sigma_fraction", 0.25}, {"od_position_sigma_m", 20.0},
+          {"od_velocity_sigma_m_s", 0.02}, {"bc_estimation", false}, {"bc_window_days", 90},
+          {"bc_weighted_pooling", true}, {"bc_prior_relative_sigma", 0.25}};
+}
+
+TEST(PhasingOptionsCodec, SettingsToOptionsToSettingsIsTheIdentityForEveryKey) {
+  const json settings = non_default_settings();
+  EXPECT_EQ(encode_phasing_options(decode_phasing_options(settings)), settings);
+  // The other planners' keys too.
+  json annealed = settings;
+  for (const char* k : {"reference_duty", "feedback_curve_factor", "release_unreachable_turn", "turn_release_gain_days",
+                        "max_turn_releases"}) {
+    annealed.erase(k);
+  }
+  annealed["planner"] = "fractional_duty";
+  annealed["per_pair_arrival"] = true;
+  EXPECT_EQ(encode_phasing_options(decode_phasing_options(annealed)), annealed);
+  // Every key reaches the options: changing one alone changes the options' encoding.
+  const json defaults = encode_phasing_options(decode_phasing_options(json::object()));
+  for (const auto& [key, value] : settings.items()) {
+    if (key == "planner" || !defaults.contains(key)) continue;
+    json one = json::object();
+    one[key] = value;
+    if (key == "release_unreachable_turn") continue;  // needs the switching_feedback planner and kept turns
+    EXPECT_NE(encode_phasing_options(decode_phasing_options(one)), defaults) << key;
+  }
+}
+
+TEST(PhasingOptionsCodec, UnknownMistypedAndMisplacedKeysAreRefusedWithTheirPath) {
+  auto refused = [](const json& settings, const std::string& path) {
+    try {
+      (void)decode_phasing_options(settings);
+      ADD_FAILURE() << "accepted " << settings.dump();
+    } catch (const OptionsError& e) {
+      EXPECT_EQ(e.path(), path) << e.what();
+    }
+  };
+  refused({{"horizon_dayz", 100}}, "horizon_dayz");
+  refused({{"horizon_days", "100"}}, "horizon_days");
+  refused({{"horizon_days", 100.5}}, "horizon_days");
+  refused({{"authority_margin", 0.95}}, "authority_margin");
+  refused({{"planner", "plan_continuity"}}, "planner");
+  refused({{"reference_duty", 0.2}}, "reference_duty");  // annealed windows have no base duty
+  refused({{"planner", "switching_feedback"}, {"per_pair_arrival", true}}, "per_pair_arrival");
+  refused({{"gravity", "egm2008"}}, "gravity");
+  refused({{"atmosphere", "exponential:-1"}}, "atmosphere");
+  refused({{"plan_continuity", true}}, "plan_continuity");  // removed: measured worse
+  refused({{"joint_turns", true}}, "joint_turns");
+}
+
+}  // namespace
+}  // namespace dragfleet::controller

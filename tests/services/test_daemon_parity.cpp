@@ -1,0 +1,107 @@
+// One controller in production: the closed loop through a real dragfleetd (its phasing runner, its SQLite
+// campaign state, its command API) gives the in-process result exactly - the same daily truth, commands, BC
+// estimates and summary - for smoke and bc-lesson (here, label "integration") and flock2p (label "scenario"); and
+// a daemon killed with SIGKILL and restarted every 7 cycles continues the same campaign: the bc-lesson loop ends
+// bit for bit as without kills. Reference: the in-process run of the same scenario and seed (an independent code
+// path only in the transport: JSON over HTTP, SQLite, the command store).
+#include <gtest/gtest.h>
+
+#include <memory>
+
+#include "daemon_process.hpp"
+#include "scenario_loader.hpp"
+#include "services/cli/daemon_phasing_controller.hpp"
+#include "sim/fleet_simulator.hpp"
+#include "sim/simulation_output.hpp"
+
+namespace {
+
+using namespace dragfleet;
+using namespace dragfleet::testing;
+
+/// A dragfleetd on a temporary database with an operator token.
+struct Daemon {
+  TempDir dir;
+  std::string db = dir.file("dragfleet.db");
+  std::string token = create_token(db, "operator");
+  DaemonProcess process{db, dir.path().string()};
+  Daemon() { process.start(); }
+  client::HttpClient client() { return client::HttpClient("127.0.0.1", process.port(), token, 120.0); }
+};
+
+/// The daemon's link, killing the daemon with SIGKILL and starting it again on the same database before every
+/// `kill_every`-th cycle (0: never).
+class RestartingLink final : public sim::PhasingCampaignLink {
+ public:
+  RestartingLink(Daemon& daemon, int kill_every)
+      : daemon_(daemon), link_(daemon.client(), "parity"), kill_every_(kill_every) {}
+  std::string name() const override { return link_.name(); }
+  void configure(const std::vector<controller::PhasingSatelliteConfig>& fleet, const std::vector<double>& slots_rad,
+                 const controller::PhasingCampaignOptions& options) override {
+    link_.configure(fleet, slots_rad, options);
+  }
+  controller::PhasingCyclePlan run_cycle(const astro::Epoch& epoch, const std::vector<estimator::SatelliteOd>& od) override {
+    if (kill_every_ > 0 && cycles_ > 0 && cycles_ % kill_every_ == 0) {
+      daemon_.process.kill9();
+      daemon_.process.start();
+      link_.reconnect(daemon_.client());
+      ++restarts_;
+    }
+    ++cycles_;
+    return link_.run_cycle(epoch, od);
+  }
+  int restarts() const { return restarts_; }
+
+ private:
+  Daemon& daemon_;
+  cli::DaemonPhasingController link_;
+  int kill_every_;
+  int cycles_ = 0;
+  int restarts_ = 0;
+};
+
+nlohmann::json without_cpu(const sim::SimulationSummary& s) {
+  nlohmann::json j = sim::summary_json(s);
+  j.erase("controller_cpu_s_per_cycle");
+  return j;
+}
+
+std::string cycles_without_cpu(const sim::SimulationResult& r) {
+  std::string out;
+  for (const auto& c : r.cycles) {
+    out += std::to_string(c.day) + "," + c.status + "," + c.reference_id + "," + std::to_string(c.seed) + "," +
+           c.message + "\n";
+  }
+  return out;
+}
+
+/// In process and through the daemon (with kills every `kill_every` cycles): every output equal.
+void expect_parity(const std::string& scenario, int kill_every, int expected_restarts) {
+  const sim::Scenario s = sim::test_support::bundled_scenario(scenario);
+  const sim::SimulationResult in_process = sim::run_phasing_simulation(s, sim::test_support::cssi());
+  Daemon daemon;
+  RestartingLink link(daemon, kill_every);
+  const sim::SimulationResult through = sim::run_phasing_simulation(s, sim::test_support::cssi(), 0, std::nullopt, {}, &link);
+  EXPECT_EQ(link.restarts(), expected_restarts);
+  ASSERT_TRUE(in_process.summary.phased) << sim::summary_json(in_process.summary).dump(2);
+  EXPECT_EQ(without_cpu(through.summary), without_cpu(in_process.summary));
+  EXPECT_EQ(sim::daily_csv(through), sim::daily_csv(in_process));  // truth, slots, BC estimates per day
+  EXPECT_EQ(sim::commands_csv(through), sim::commands_csv(in_process));
+  EXPECT_EQ(cycles_without_cpu(through), cycles_without_cpu(in_process));
+  // The BC estimates moved off the prior: the daemon learnt them from its own stored campaign.
+  bool learnt = false;
+  for (const auto& d : through.daily) learnt = learnt || d.bc_high_estimate_kg_m2 != s.bc_high_kg_m2;
+  EXPECT_EQ(learnt, s.campaign.bc_estimation);
+  ::testing::Test::RecordProperty("phasing_time_days", std::to_string(through.summary.phasing_time_days));
+  ::testing::Test::RecordProperty("max_overshoot_deg", std::to_string(through.summary.max_overshoot_deg));
+}
+
+TEST(DaemonParity, SmokeThroughTheDaemonIsTheInProcessRun) { expect_parity("smoke", 0, 0); }
+
+TEST(DaemonParity, BcLessonThroughTheDaemonIsTheInProcessRun) { expect_parity("bc-lesson", 0, 0); }
+
+TEST(DaemonParity, BcLessonWithTheDaemonKilledEverySevenCyclesEndsAsWithoutKills) {
+  expect_parity("bc-lesson", 7, 8);  // 60 cycles: kills before cycles 7, 14, ..., 56
+}
+
+}  // namespace
