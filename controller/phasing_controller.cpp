@@ -94,13 +94,10 @@ PhasingController::PhasingController(std::vector<PhasingSatelliteConfig> satelli
       atmosphere_(std::move(atmosphere)),
       options_(std::move(options)) {
   options_.validate();
-  // The planning method decides the generator's mode flags; the flags of methods that were measured worse and
-  // removed from the options (plan continuity, joint turns) stay off.
+  // The planning method decides the generator's mode flags.
   options_.commands.switching_feedback = options_.method == PlanningMethod::kSwitchingFeedback;
   options_.commands.fractional_duty = options_.method == PlanningMethod::kFractionalDuty;
   options_.commands.station_keeping.fractional_duty = options_.commands.fractional_duty;
-  options_.commands.joint_turns = false;
-  options_.commands.previous_phasing_steps = 0;
   if (!atmosphere_) throw InvalidArgument("controller: null atmosphere");
   if (satellites_.size() < 2) throw InvalidArgument("controller: a fleet needs at least two satellites");
   if (slots_rad_.size() + 1 < satellites_.size()) {
@@ -224,6 +221,275 @@ std::size_t release_unreachable_turns(command_gen::PhasingProblem& pp, const std
 
 }  // namespace
 
+/// The working state of one cycle, stage to stage.
+struct PhasingController::Cycle {
+  const astro::Epoch& epoch;
+  const std::vector<estimator::SatelliteOd>& od;
+  const PhasingCyclePlan* previous;
+  PhasingCyclePlan& plan;
+  astro::MeanKeplerian reference_mean;
+  bool same_reference = false;  //!< the previous plan continues this one (filter, slot hysteresis, target turn)
+  std::map<std::string, estimator::PairEstimate> filtered;
+  allocator::AllocationProblem allocation;  //!< the slot problem (non-reference satellites, planning authority)
+  std::vector<std::string> non_reference;
+  command_gen::PhasingProblem commands;
+  command_gen::PhasingPlan generated;
+
+  /// The model's authority profile of satellite `id` (Eq. 2-5).
+  const std::vector<double>& model_authority(const std::string& id) const {
+    for (std::size_t i = 0; i < plan.authority.ids.size(); ++i) {
+      if (plan.authority.ids[i] == id) return plan.authority.theta_ddot_rad_s2[i];
+    }
+    throw Error("no authority profile for '" + id + "'");
+  }
+};
+
+/// The planning authority: the model's, less the margin.
+std::vector<double> PhasingController::planning_authority(const Cycle& c, const std::string& id) const {
+  std::vector<double> a = c.model_authority(id);
+  for (double& x : a) x *= 1.0 - options_.authority_margin;
+  return a;
+}
+
+/// Free relative acceleration in low drag (model_low_drag_differential): Eq. 5 with the pair's two low-drag BCs,
+/// d_k = theta_ddot_k (1/BC_L,i - 1/BC_L,ref) / (1/BC_H,i - 1/BC_L,i); no margin (it is not a command).
+std::vector<double> PhasingController::low_drag_drift(const Cycle& c, const std::string& id) const {
+  std::vector<double> d;
+  if (!options_.model_low_drag_differential || id == c.plan.reference_id) return d;
+  const auto& s = config(id);
+  const double ratio = (1.0 / s.bc_low_kg_m2 - 1.0 / config(c.plan.reference_id).bc_low_kg_m2) /
+                       (1.0 / s.bc_high_kg_m2 - 1.0 / s.bc_low_kg_m2);
+  d = c.model_authority(id);
+  for (double& x : d) x *= ratio;
+  return d;
+}
+
+/// Mean decay of the reference in low drag over the horizon; the others scale with their BC_L, BC_H.
+command_gen::DecayRates PhasingController::decay_rates(const Cycle& c, const std::string& id) const {
+  const auto& a_ref = c.plan.authority.reference_a_m;
+  const double horizon_s = options_.step_s * (a_ref.size() - 1);
+  const double ref_dadt_low = horizon_s > 0 ? (a_ref.back() - a_ref.front()) / horizon_s : 0.0;
+  const auto& s = config(id);
+  command_gen::DecayRates d;
+  d.da_dt_low_m_s = std::min(0.0, ref_dadt_low * config(c.plan.reference_id).bc_low_kg_m2 / s.bc_low_kg_m2);
+  d.da_dt_high_m_s = d.da_dt_low_m_s * s.bc_low_kg_m2 / s.bc_high_kg_m2;
+  return d;
+}
+
+// 1. Mean relative state from OD, with the controller's force model, every satellite in low drag over the fit span
+//    so that the fit sees the free relative motion (the commanded accelerations enter through Eq. 6).
+void PhasingController::estimate_state(Cycle& c) const {
+  NumericalTrajectorySource source(fit_propagator_options());
+  for (const auto& s : c.od) {
+    const auto& cfg = config(s.id);
+    astro::ModeBallisticCoefficients bc{cfg.bc_low_kg_m2, cfg.bc_high_kg_m2,
+                                        2.0 / (1.0 / cfg.bc_low_kg_m2 + 1.0 / cfg.bc_high_kg_m2)};
+    auto force = std::make_shared<astro::ForceModel>(gravity_);
+    force->add(std::make_shared<astro::BallisticDragForce>(atmosphere_, bc));
+    source.set_force_model(s.id, force);
+  }
+  estimator::RelativeStateOptions fit = options_.fit;
+  const PhasingCyclePlan* previous = c.previous;
+  if (previous && previous->status == CycleStatus::kPlanned &&
+      std::any_of(c.od.begin(), c.od.end(), [&](const auto& s) { return s.id == previous->reference_id; })) {
+    fit.reference_id = previous->reference_id;
+  }
+  c.plan.estimate = estimator::estimate_relative_state(c.od, c.epoch, source, fit);
+  c.plan.reference_id = c.plan.estimate.reference_id;
+  const auto ref_od = std::find_if(c.od.begin(), c.od.end(), [&](const auto& s) { return s.id == c.plan.reference_id; });
+  const astro::CartesianState ref_now = source.propagate(ref_od->id, ref_od->state, {c.epoch}).front();
+  c.reference_mean = astro::cartesian_to_mean_keplerian(ref_now);
+  c.same_reference = previous && previous->status == CycleStatus::kPlanned &&
+                     previous->reference_id == c.plan.reference_id;
+}
+
+// 2. Control authority over the horizon (Eq. 2-5) for every satellite under control.
+void PhasingController::model_authority(Cycle& c) const {
+  std::vector<estimator::SatelliteBallistics> ballistics;
+  for (const auto& s : c.plan.estimate.satellites) {
+    const auto& cfg = config(s.id);
+    ballistics.push_back({s.id, cfg.bc_low_kg_m2, cfg.bc_high_kg_m2});
+  }
+  estimator::ControlAuthorityOptions ca;
+  ca.step_s = options_.step_s;
+  ca.steps = options_.horizon_steps;
+  ca.samples_per_orbit = options_.authority_samples_per_orbit;
+  c.plan.authority = estimator::compute_control_authority(c.reference_mean, config(c.plan.reference_id).bc_low_kg_m2,
+                                                          *atmosphere_, ballistics, ca);
+}
+
+// 2b. Filter the pairs' states with the model of the commands flown since the previous plan.
+void PhasingController::filter_pairs(Cycle& c) const {
+  const auto& sf = options_.state_filter;
+  const PhasingCyclePlan* previous = c.same_reference ? c.previous : nullptr;
+  const double elapsed_s = previous ? c.epoch - previous->epoch : 0.0;
+  const auto k = static_cast<std::size_t>(std::max(0.0, std::round(elapsed_s / (previous ? previous->step_s : 1.0))));
+  for (auto& s : c.plan.estimate.satellites) {
+    if (s.id == c.plan.reference_id) continue;
+    const estimator::PairMeasurement z = estimator::measurement_from_od_noise(
+        s.theta_rad, s.theta_dot_rad_s, sf.od_position_sigma_m, sf.od_velocity_sigma_m_s, c.reference_mean.a_m);
+    estimator::PairEstimate e = estimator::initial_estimate(z);
+    const SatelliteCommandPlan* p = previous ? previous->find(s.id) : nullptr;
+    if (p && p->filtered && k < p->predicted_theta_rad.size() && k < p->predicted_theta_dot_rad_s.size() &&
+        std::abs(elapsed_s - static_cast<double>(k) * previous->step_s) < 1.0) {
+      // The plan predicted with (1 - margin) x the model's authority; Eq. 6 is linear in it.
+      // The modelled drift (not scaled) is taken out of the prediction first.
+      const double scale = 1.0 / (1.0 - options_.authority_margin);
+      double drift_theta = 0.0, drift_rate = 0.0;
+      const double ds = previous->step_s;
+      for (std::size_t j = 0; j < k && j < p->drift_theta_ddot_rad_s2.size(); ++j) {
+        drift_theta += p->drift_theta_ddot_rad_s2[j] * ds * ds * (static_cast<double>(k - j) - 0.5);
+        drift_rate += p->drift_theta_ddot_rad_s2[j] * ds;
+      }
+      estimator::PairProcessModel m;
+      m.interval_s = elapsed_s;
+      m.commanded_theta_rad =
+          (p->predicted_theta_rad[k] - p->theta_rad - elapsed_s * p->theta_dot_rad_s - drift_theta) * scale + drift_theta;
+      m.commanded_theta_dot_rad_s = (p->predicted_theta_dot_rad_s[k] - p->theta_dot_rad_s - drift_rate) * scale + drift_rate;
+      m.authority_uncertainty = sf.authority_uncertainty;
+      m.accel_sigma_rad_s2 = sf.accel_sigma_fraction * c.model_authority(s.id).front();
+      e = estimator::filter_pair(*p->filtered, m, z);
+    }
+    s.theta_rad = estimator::wrap_to_two_pi(e.theta_rad);
+    s.theta_dot_rad_s = e.theta_dot_rad_s;
+    e.theta_rad = s.theta_rad;
+    c.filtered[s.id] = e;
+  }
+}
+
+// 3. Slot allocation (exact by default) with hysteresis against the previous assignment.
+void PhasingController::allocate_slots(Cycle& c, std::mt19937_64& rng) const {
+  allocator::AllocationProblem& problem = c.allocation;
+  problem.slots_rad = slots_rad_;
+  problem.profile_step_s = options_.step_s;
+  problem.reference = {c.plan.reference_id, 0.0, planning_authority(c, c.plan.reference_id)};
+  // switching_feedback: the reference flies the base duty d0, so a pair's two accelerations are a_i - d0 r
+  // (forward, its own high drag) and d0 r (backward): the flip-flop costs of the law (command_gen/
+  // switching_feedback.hpp), with the reference's profile standing for the backward one, both scaled by the
+  // law's curve factor - the turn of each slot is then chosen with the room the law's early braking needs.
+  const bool feedback = options_.method == PlanningMethod::kSwitchingFeedback;
+  const double d0 = options_.commands.feedback.reference_duty;
+  const double curve = options_.commands.feedback.curve_factor;
+  for (const auto& s : c.plan.estimate.satellites) {
+    if (s.id == c.plan.reference_id) continue;
+    c.non_reference.push_back(s.id);
+    std::vector<double> a = planning_authority(c, s.id);
+    if (feedback) {
+      const auto& r = problem.reference.theta_ddot_profile_rad_s2;
+      for (std::size_t k = 0; k < a.size(); ++k) a[k] = curve * std::max(0.05 * a[k], a[k] - d0 * r[std::min(k, r.size() - 1)]);
+    }
+    problem.satellites.push_back({s.id, s.theta_rad, s.theta_dot_rad_s, 0.0, std::move(a)});
+  }
+  if (feedback) {
+    for (double& x : problem.reference.theta_ddot_profile_rad_s2) x *= curve * d0;
+  }
+  allocator::AllocationOptions alloc_opt = options_.allocation;
+  if (c.same_reference) {
+    for (const auto& s : c.previous->satellites) {
+      if (!s.is_reference && std::find(c.non_reference.begin(), c.non_reference.end(), s.id) != c.non_reference.end()) {
+        alloc_opt.hysteresis.previous.push_back({s.id, s.slot_index});
+      }
+    }
+  }
+  c.plan.allocation = allocator::allocate(problem, alloc_opt, rng);
+  if (c.plan.allocation.status == allocator::AllocationStatus::kInfeasible) {
+    throw Error("slot allocation infeasible: some satellite can reach no free slot");
+  }
+  c.plan.nominal_lower_bound_s = c.plan.allocation.new_max_phasing_time_s;
+  if (!options_.nominal_bound) {
+    c.plan.nominal_lower_bound_s = std::numeric_limits<double>::quiet_NaN();
+  } else if (options_.authority_margin > 0.0 || alloc_opt.reference_time_weight > 0.0) {
+    // The bound with the model as it is (no margin, no hysteresis, Planet's flip-flop costs): what an ideal
+    // controller could do.
+    allocator::AllocationProblem nominal = problem;
+    nominal.reference.theta_ddot_profile_rad_s2 = c.model_authority(c.plan.reference_id);
+    for (auto& s : nominal.satellites) s.theta_ddot_profile_rad_s2 = c.model_authority(s.id);
+    allocator::AllocationOptions nominal_opt = options_.allocation;
+    nominal_opt.hysteresis.previous.clear();
+    nominal_opt.reference_time_weight = 0.0;
+    c.plan.nominal_lower_bound_s = allocator::allocate(nominal, nominal_opt, rng).new_max_phasing_time_s;
+  }
+}
+
+// 4. The command problem: each pair from its estimated state to its slot's target, with the planning authority,
+//    decay and modelled drift; keep_target_turn and release_unreachable_turn choose the target's whole turn.
+std::vector<int> PhasingController::command_problem(Cycle& c, const command_gen::CommandGenOptions& cg,
+                                                    const std::mt19937_64& rng) const {
+  command_gen::PhasingProblem& pp = c.commands;
+  const auto& sats = c.allocation.satellites;
+  pp.reference = {c.plan.reference_id, planning_authority(c, c.plan.reference_id), decay_rates(c, c.plan.reference_id)};
+  std::vector<bool> kept(sats.size(), false);
+  std::vector<int> releases(sats.size(), 0);
+  for (std::size_t i = 0; i < sats.size(); ++i) {
+    const auto& a = c.plan.allocation.assignments[i];
+    double target = a.target_theta_rad;
+    // keep_target_turn: the same slot keeps the same point of the unwrapped relative angle, T = slot + 2 pi k with
+    // the previous cycle's k; theta is reported wrapped, so the new target is theta + (T_prev - theta_prev) - delta
+    // with delta the wrapped motion since (|delta| < pi: a day's drift is a few degrees).
+    const SatelliteCommandPlan* p = c.previous ? c.previous->find(a.satellite_id) : nullptr;
+    // A satellite's releases are counted over the campaign, whatever happened to its slot or the reference.
+    if (p) releases[i] = p->turn_releases;
+    // (a previous plan restored without its target has NaN there: not kept)
+    if (options_.keep_target_turn && c.same_reference && p && !p->is_reference && p->slot_index == a.slot_index &&
+        std::isfinite(p->target_theta_rad)) {
+      const double delta = std::remainder(sats[i].theta_rad - p->theta_rad, astro::constants::kTwoPi);
+      target = sats[i].theta_rad + (p->target_theta_rad - p->theta_rad) - delta;
+      kept[i] = true;
+    }
+    pp.satellites.push_back({sats[i].id, sats[i].theta_rad, sats[i].theta_dot_rad_s, target,
+                             planning_authority(c, sats[i].id), decay_rates(c, sats[i].id), low_drag_drift(c, sats[i].id)});
+  }
+  if (options_.method == PlanningMethod::kSwitchingFeedback && options_.release_unreachable_turn) {
+    std::vector<std::vector<double>> estimated(pp.satellites.size());
+    for (std::size_t i = 0; i < pp.satellites.size(); ++i) estimated[i] = c.model_authority(pp.satellites[i].id);
+    release_unreachable_turns(pp, kept, releases, options_.max_turn_releases, c.model_authority(c.plan.reference_id),
+                              estimated, cg, options_.turn_release_gain_s, rng);
+  }
+  return releases;
+}
+
+// 5. The plan per satellite: windows at UTC epochs, predictions, slot, the filter's memory.
+void PhasingController::fill_plan(Cycle& c, const std::vector<int>& releases) const {
+  PhasingCyclePlan& plan = c.plan;
+  const command_gen::PhasingPlan& cmd = c.generated;
+  plan.command_status = cmd.status;
+  plan.fleet_phasing_time_s = cmd.fleet_phasing_time_s;
+  plan.lower_bound_s = cmd.lower_bound_s;
+  plan.seed = cmd.seed;
+  plan.phasing_steps = cmd.phasing_steps;
+  plan.commands = cmd.commands;
+  const double a = c.reference_mean.a_m;
+  const double period = astro::constants::kTwoPi * std::sqrt(a * a * a / astro::constants::kMuEarth);
+  auto fill = [&](const command_gen::SatellitePlan& sp, bool is_ref) {
+    SatelliteCommandPlan out;
+    out.id = sp.id;
+    out.is_reference = is_ref;
+    out.target_theta_rad = sp.target_theta_rad;
+    out.phasing_time_s = sp.phasing_time_s;
+    out.flip_flop_time_s = sp.flip_flop_time_s;
+    out.altitude_lost_m = sp.decay.altitude_lost_m;
+    out.schedule = to_schedule(sp.windows, c.epoch, period / options_.partial_duty_pulses_per_orbit);
+    out.predicted_theta_rad = sp.theta_rad;
+    out.predicted_theta_dot_rad_s = sp.theta_dot_rad_s;
+    return out;
+  };
+  plan.satellites.push_back(fill(cmd.reference, true));
+  for (std::size_t i = 0; i < cmd.satellites.size(); ++i) {
+    SatelliteCommandPlan s = fill(cmd.satellites[i], false);
+    s.slot_index = plan.allocation.assignments[i].slot_index;
+    s.slot_rad = plan.allocation.assignments[i].slot_rad;
+    s.theta_rad = c.allocation.satellites[i].theta_rad;
+    s.theta_dot_rad_s = c.allocation.satellites[i].theta_dot_rad_s;
+    s.drift_theta_ddot_rad_s2 = c.commands.satellites[i].drift_theta_ddot_rad_s2;
+    s.turn_releases = releases[i];
+    if (const auto f = c.filtered.find(s.id); f != c.filtered.end()) s.filtered = f->second;
+    plan.satellites.push_back(std::move(s));
+  }
+  plan.status = CycleStatus::kPlanned;
+  plan.message = "command generator: ";
+  plan.message += cmd.status == command_gen::PlanStatus::kConverged ? "converged" : "best effort (not converged)";
+}
+
 PhasingCyclePlan PhasingController::run_cycle(const astro::Epoch& epoch, const std::vector<estimator::SatelliteOd>& od,
                                               const PhasingCyclePlan* previous, std::mt19937_64& rng) const {
   PhasingCyclePlan plan;
@@ -240,258 +506,26 @@ PhasingCyclePlan PhasingController::run_cycle(const astro::Epoch& epoch, const s
         return plan;
       }
     }
-    // 1. Mean relative state from OD, with the controller's force model, every satellite in low drag over the fit
-    //    span so that the fit sees the free relative motion (the commanded accelerations enter through Eq. 6).
-    NumericalTrajectorySource source(fit_propagator_options());
-    for (const auto& s : od) {
-      const auto& c = config(s.id);
-      astro::ModeBallisticCoefficients bc{c.bc_low_kg_m2, c.bc_high_kg_m2,
-                                          2.0 / (1.0 / c.bc_low_kg_m2 + 1.0 / c.bc_high_kg_m2)};
-      auto force = std::make_shared<astro::ForceModel>(gravity_);
-      force->add(std::make_shared<astro::BallisticDragForce>(atmosphere_, bc));
-      source.set_force_model(s.id, force);
-    }
-    estimator::RelativeStateOptions fit = options_.fit;
-    if (previous && previous->status == CycleStatus::kPlanned &&
-        std::any_of(od.begin(), od.end(), [&](const auto& s) { return s.id == previous->reference_id; })) {
-      fit.reference_id = previous->reference_id;
-    }
-    plan.estimate = estimator::estimate_relative_state(od, epoch, source, fit);
-    plan.reference_id = plan.estimate.reference_id;
-    const auto ref_od = std::find_if(od.begin(), od.end(), [&](const auto& s) { return s.id == plan.reference_id; });
-    const astro::CartesianState ref_now = source.propagate(ref_od->id, ref_od->state, {epoch}).front();
-    const astro::MeanKeplerian ref_mean = astro::cartesian_to_mean_keplerian(ref_now);
-
-    // 2. Control authority over the horizon (Eq. 2-5) for every satellite under control.
-    std::vector<estimator::SatelliteBallistics> ballistics;
-    for (const auto& s : plan.estimate.satellites) {
-      const auto& c = config(s.id);
-      ballistics.push_back({s.id, c.bc_low_kg_m2, c.bc_high_kg_m2});
-    }
-    estimator::ControlAuthorityOptions ca;
-    ca.step_s = options_.step_s;
-    ca.steps = options_.horizon_steps;
-    ca.samples_per_orbit = options_.authority_samples_per_orbit;
-    plan.authority = estimator::compute_control_authority(ref_mean, config(plan.reference_id).bc_low_kg_m2,
-                                                          *atmosphere_, ballistics, ca);
-    auto model_authority_of = [&](const std::string& id) -> const std::vector<double>& {
-      for (std::size_t i = 0; i < plan.authority.ids.size(); ++i) {
-        if (plan.authority.ids[i] == id) return plan.authority.theta_ddot_rad_s2[i];
-      }
-      throw Error("no authority profile for '" + id + "'");
-    };
-    // The planning authority: the model's, less the margin.
-    auto authority_of = [&](const std::string& id) {
-      std::vector<double> a = model_authority_of(id);
-      for (double& x : a) x *= 1.0 - options_.authority_margin;
-      return a;
-    };
-    // Free relative acceleration in low drag (model_low_drag_differential): Eq. 5 with the pair's two low-drag BCs,
-    // d_k = theta_ddot_k (1/BC_L,i - 1/BC_L,ref) / (1/BC_H,i - 1/BC_L,i); no margin (it is not a command).
-    auto drift_of = [&](const std::string& id) {
-      std::vector<double> d;
-      if (!options_.model_low_drag_differential || id == plan.reference_id) return d;
-      const auto& c = config(id);
-      const double ratio = (1.0 / c.bc_low_kg_m2 - 1.0 / config(plan.reference_id).bc_low_kg_m2) /
-                           (1.0 / c.bc_high_kg_m2 - 1.0 / c.bc_low_kg_m2);
-      d = model_authority_of(id);
-      for (double& x : d) x *= ratio;
-      return d;
-    };
-    // The previous plan continues this one (filter prediction, slot hysteresis, target turn) only with the same
-    // reference.
-    const bool same_reference = previous && previous->status == CycleStatus::kPlanned &&
-                                previous->reference_id == plan.reference_id;
-    // 2b. Filter the pairs' states with the model of the commands flown since the previous plan.
-    std::map<std::string, estimator::PairEstimate> filtered;
-    if (options_.state_filter.enabled) {
-      const auto& sf = options_.state_filter;
-      const double elapsed_s = same_reference ? epoch - previous->epoch : 0.0;
-      const auto k = static_cast<std::size_t>(std::max(0.0, std::round(elapsed_s / (same_reference ? previous->step_s : 1.0))));
-      for (auto& s : plan.estimate.satellites) {
-        if (s.id == plan.reference_id) continue;
-        const estimator::PairMeasurement z = estimator::measurement_from_od_noise(
-            s.theta_rad, s.theta_dot_rad_s, sf.od_position_sigma_m, sf.od_velocity_sigma_m_s, ref_mean.a_m);
-        estimator::PairEstimate e = estimator::initial_estimate(z);
-        const SatelliteCommandPlan* p = same_reference ? previous->find(s.id) : nullptr;
-        if (p && p->filtered && k < p->predicted_theta_rad.size() && k < p->predicted_theta_dot_rad_s.size() &&
-            std::abs(elapsed_s - static_cast<double>(k) * previous->step_s) < 1.0) {
-          // The plan predicted with (1 - margin) x the model's authority; Eq. 6 is linear in it.
-          // The modelled drift (not scaled) is taken out of the prediction first.
-          const double scale = 1.0 / (1.0 - options_.authority_margin);
-          double drift_theta = 0.0, drift_rate = 0.0;
-          const double ds = previous->step_s;
-          for (std::size_t j = 0; j < k && j < p->drift_theta_ddot_rad_s2.size(); ++j) {
-            drift_theta += p->drift_theta_ddot_rad_s2[j] * ds * ds * (static_cast<double>(k - j) - 0.5);
-            drift_rate += p->drift_theta_ddot_rad_s2[j] * ds;
-          }
-          estimator::PairProcessModel m;
-          m.interval_s = elapsed_s;
-          m.commanded_theta_rad =
-              (p->predicted_theta_rad[k] - p->theta_rad - elapsed_s * p->theta_dot_rad_s - drift_theta) * scale +
-              drift_theta;
-          m.commanded_theta_dot_rad_s = (p->predicted_theta_dot_rad_s[k] - p->theta_dot_rad_s - drift_rate) * scale +
-                                        drift_rate;
-          m.authority_uncertainty = sf.authority_uncertainty;
-          m.accel_sigma_rad_s2 = sf.accel_sigma_fraction * model_authority_of(s.id).front();
-          e = estimator::filter_pair(*p->filtered, m, z);
-        }
-        s.theta_rad = estimator::wrap_to_two_pi(e.theta_rad);
-        s.theta_dot_rad_s = e.theta_dot_rad_s;
-        e.theta_rad = s.theta_rad;
-        filtered[s.id] = e;
-      }
-    }
-
-    // Mean decay of the reference in low drag over the horizon; others scale with their BC_L, BC_H.
-    const double horizon_s = options_.step_s * (plan.authority.reference_a_m.size() - 1);
-    const double ref_dadt_low =
-        horizon_s > 0 ? (plan.authority.reference_a_m.back() - plan.authority.reference_a_m.front()) / horizon_s : 0.0;
-    auto decay_of = [&](const std::string& id) {
-      const auto& c = config(id);
-      command_gen::DecayRates d;
-      d.da_dt_low_m_s = std::min(0.0, ref_dadt_low * config(plan.reference_id).bc_low_kg_m2 / c.bc_low_kg_m2);
-      d.da_dt_high_m_s = d.da_dt_low_m_s * c.bc_low_kg_m2 / c.bc_high_kg_m2;
-      return d;
-    };
-
-    // 3. Slot allocation (exact by default) with hysteresis against the previous assignment.
-    allocator::AllocationProblem problem;
-    problem.slots_rad = slots_rad_;
-    problem.profile_step_s = options_.step_s;
-    problem.reference = {plan.reference_id, 0.0, authority_of(plan.reference_id)};
-    // switching_feedback: the reference flies the base duty d0, so a pair's two accelerations are a_i - d0 r
-    // (forward, its own high drag) and d0 r (backward): the flip-flop costs of the law (command_gen/
-    // switching_feedback.hpp), with the reference's profile standing for the backward one, both scaled by the
-    // law's curve factor - the turn of each slot is then chosen with the room the law's early braking needs.
-    const bool feedback = options_.commands.switching_feedback;
-    const double d0 = options_.commands.feedback.reference_duty;
-    const double curve = options_.commands.feedback.curve_factor;
-    std::vector<std::string> non_ref;
-    for (const auto& s : plan.estimate.satellites) {
-      if (s.id == plan.reference_id) continue;
-      non_ref.push_back(s.id);
-      std::vector<double> a = authority_of(s.id);
-      if (feedback) {
-        const auto& r = problem.reference.theta_ddot_profile_rad_s2;
-        for (std::size_t k = 0; k < a.size(); ++k) {
-          a[k] = curve * std::max(0.05 * a[k], a[k] - d0 * r[std::min(k, r.size() - 1)]);
-        }
-      }
-      problem.satellites.push_back({s.id, s.theta_rad, s.theta_dot_rad_s, 0.0, std::move(a)});
-    }
-    if (feedback) {
-      for (double& x : problem.reference.theta_ddot_profile_rad_s2) x *= curve * d0;
-    }
-    allocator::AllocationOptions alloc_opt = options_.allocation;
-    if (same_reference) {
-      for (const auto& s : previous->satellites) {
-        if (!s.is_reference && std::find(non_ref.begin(), non_ref.end(), s.id) != non_ref.end()) {
-          alloc_opt.hysteresis.previous.push_back({s.id, s.slot_index});
-        }
-      }
-    }
-    plan.allocation = allocator::allocate(problem, alloc_opt, rng);
-    if (plan.allocation.status == allocator::AllocationStatus::kInfeasible) {
-      throw Error("slot allocation infeasible: some satellite can reach no free slot");
-    }
-    plan.nominal_lower_bound_s = plan.allocation.new_max_phasing_time_s;
-    if (!options_.nominal_bound) {
-      plan.nominal_lower_bound_s = std::numeric_limits<double>::quiet_NaN();
-    } else if (options_.authority_margin > 0.0 || alloc_opt.reference_time_weight > 0.0) {
-      // The bound with the model as it is (no margin, no hysteresis, Planet's flip-flop costs): what an ideal
-      // controller could do.
-      allocator::AllocationProblem nominal = problem;
-      nominal.reference.theta_ddot_profile_rad_s2 = model_authority_of(plan.reference_id);
-      for (auto& s : nominal.satellites) s.theta_ddot_profile_rad_s2 = model_authority_of(s.id);
-      allocator::AllocationOptions nominal_opt = options_.allocation;
-      nominal_opt.hysteresis.previous.clear();
-      nominal_opt.reference_time_weight = 0.0;
-      plan.nominal_lower_bound_s = allocator::allocate(nominal, nominal_opt, rng).new_max_phasing_time_s;
-    }
-
-    // 4. Coupled command generation (Algorithm 3 + station keeping).
-    command_gen::PhasingProblem pp;
-    pp.reference = {plan.reference_id, authority_of(plan.reference_id), decay_of(plan.reference_id)};
-    std::vector<bool> kept(problem.satellites.size(), false);
-    std::vector<int> releases(problem.satellites.size(), 0);
-    for (std::size_t i = 0; i < problem.satellites.size(); ++i) {
-      const auto& a = plan.allocation.assignments[i];
-      double target = a.target_theta_rad;
-      // keep_target_turn: the same slot keeps the same point of the unwrapped relative angle, T = slot + 2 pi k with
-      // the previous cycle's k; theta is reported wrapped, so the new target is theta + (T_prev - theta_prev) - delta
-      // with delta the wrapped motion since (|delta| < pi: a day's drift is a few degrees).
-      const SatelliteCommandPlan* p = previous ? previous->find(a.satellite_id) : nullptr;
-      // A satellite's releases are counted over the campaign, whatever happened to its slot or the reference.
-      if (p) releases[i] = p->turn_releases;
-      // (a previous plan restored without its target - an older daemon record - has NaN there: not kept)
-      if (options_.keep_target_turn && same_reference && p && !p->is_reference && p->slot_index == a.slot_index &&
-          std::isfinite(p->target_theta_rad)) {
-        const double delta = std::remainder(problem.satellites[i].theta_rad - p->theta_rad, astro::constants::kTwoPi);
-        target = problem.satellites[i].theta_rad + (p->target_theta_rad - p->theta_rad) - delta;
-        kept[i] = true;
-      }
-      pp.satellites.push_back({problem.satellites[i].id, problem.satellites[i].theta_rad,
-                               problem.satellites[i].theta_dot_rad_s, target,
-                               authority_of(problem.satellites[i].id), decay_of(problem.satellites[i].id),
-                               drift_of(problem.satellites[i].id)});
-    }
+    Cycle c{epoch, od, previous, plan, {}, false, {}, {}, {}, {}, {}};
+    estimate_state(c);
+    model_authority(c);
+    if (options_.state_filter.enabled) filter_pairs(c);
+    allocate_slots(c, rng);
     command_gen::CommandGenOptions cg = options_.commands;
     cg.step_s = options_.step_s;
     cg.horizon_steps = static_cast<std::size_t>(options_.horizon_steps);
-    if (feedback && options_.release_unreachable_turn) {
-      std::vector<std::vector<double>> estimated(pp.satellites.size());
-      for (std::size_t i = 0; i < pp.satellites.size(); ++i) estimated[i] = model_authority_of(pp.satellites[i].id);
-      release_unreachable_turns(pp, kept, releases, options_.max_turn_releases, model_authority_of(plan.reference_id),
-                                estimated, cg, options_.turn_release_gain_s, rng);
-    }
+    const std::vector<int> releases = command_problem(c, cg, rng);
     // Part of the fleet not under control yet (commissioning): its satellites feel the reference's high drag and
     // cannot answer it, so the reference holds low drag whenever the others can do without it.
     cg.hold_reference = options_.commands.hold_reference || od.size() < satellites_.size();
     if (previous) {
-      if (auto prev = shifted_commands(*previous, epoch, plan.reference_id, non_ref, options_.step_s)) {
+      if (auto prev = shifted_commands(*previous, epoch, plan.reference_id, c.non_reference, options_.step_s)) {
         cg.initial = command_gen::InitialSchedule::kPreviousPlan;
         cg.previous = std::move(*prev);
       }
     }
-    const command_gen::PhasingPlan cmd = command_gen::generate_phasing_plan(pp, cg, rng);
-    plan.command_status = cmd.status;
-    plan.fleet_phasing_time_s = cmd.fleet_phasing_time_s;
-    plan.lower_bound_s = cmd.lower_bound_s;
-    plan.seed = cmd.seed;
-    plan.phasing_steps = cmd.phasing_steps;
-    plan.commands = cmd.commands;
-
-    const double period = astro::constants::kTwoPi *
-                          std::sqrt(ref_mean.a_m * ref_mean.a_m * ref_mean.a_m / astro::constants::kMuEarth);
-    auto fill = [&](const command_gen::SatellitePlan& sp, bool is_ref) {
-      SatelliteCommandPlan out;
-      out.id = sp.id;
-      out.is_reference = is_ref;
-      out.target_theta_rad = sp.target_theta_rad;
-      out.phasing_time_s = sp.phasing_time_s;
-      out.flip_flop_time_s = sp.flip_flop_time_s;
-      out.altitude_lost_m = sp.decay.altitude_lost_m;
-      out.schedule = to_schedule(sp.windows, epoch, period / options_.partial_duty_pulses_per_orbit);
-      out.predicted_theta_rad = sp.theta_rad;
-      out.predicted_theta_dot_rad_s = sp.theta_dot_rad_s;
-      return out;
-    };
-    plan.satellites.push_back(fill(cmd.reference, true));
-    for (std::size_t i = 0; i < cmd.satellites.size(); ++i) {
-      SatelliteCommandPlan s = fill(cmd.satellites[i], false);
-      s.slot_index = plan.allocation.assignments[i].slot_index;
-      s.slot_rad = plan.allocation.assignments[i].slot_rad;
-      s.theta_rad = problem.satellites[i].theta_rad;
-      s.theta_dot_rad_s = problem.satellites[i].theta_dot_rad_s;
-      s.drift_theta_ddot_rad_s2 = pp.satellites[i].drift_theta_ddot_rad_s2;
-      s.turn_releases = releases[i];
-      if (const auto f = filtered.find(s.id); f != filtered.end()) s.filtered = f->second;
-      plan.satellites.push_back(std::move(s));
-    }
-    plan.status = CycleStatus::kPlanned;
-    plan.message = "command generator: ";
-    plan.message += cmd.status == command_gen::PlanStatus::kConverged ? "converged" : "best effort (not converged)";
+    c.generated = command_gen::generate_phasing_plan(c.commands, cg, rng);
+    fill_plan(c, releases);
   } catch (const std::exception& e) {
     plan.status = CycleStatus::kFailed;
     plan.message = e.what();

@@ -112,7 +112,7 @@ struct PhasingControllerOptions {
   /// simulator needs the bound only until the fleet is complete: flock3p's 88 x 88 matrices, twice a day).
   bool nominal_bound = true;
   /// step/horizon are overwritten from the fields above, and the method flags (switching_feedback,
-  /// fractional_duty, joint_turns, previous_phasing_steps) from `method`.
+  /// fractional_duty) from `method`.
   command_gen::CommandGenOptions commands;
   /// Refuses a value out of range and an option the method cannot honour (release_unreachable_turn without
   /// switching feedback, per_pair_arrival with it).
@@ -190,7 +190,17 @@ class PhasingController {
                              const PhasingCyclePlan* previous, std::mt19937_64& rng) const;
 
  private:
+  struct Cycle;  // one cycle's working state (phasing_controller.cpp)
   const PhasingSatelliteConfig& config(const std::string& id) const;
+  std::vector<double> planning_authority(const Cycle& c, const std::string& id) const;
+  std::vector<double> low_drag_drift(const Cycle& c, const std::string& id) const;
+  command_gen::DecayRates decay_rates(const Cycle& c, const std::string& id) const;
+  void estimate_state(Cycle& c) const;
+  void model_authority(Cycle& c) const;
+  void filter_pairs(Cycle& c) const;
+  void allocate_slots(Cycle& c, std::mt19937_64& rng) const;
+  std::vector<int> command_problem(Cycle& c, const command_gen::CommandGenOptions& cg, const std::mt19937_64& rng) const;
+  void fill_plan(Cycle& c, const std::vector<int>& releases) const;
 
   std::vector<PhasingSatelliteConfig> satellites_;
   std::vector<double> slots_rad_;

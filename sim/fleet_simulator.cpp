@@ -285,24 +285,43 @@ std::vector<bool> record_day(const std::vector<TruthSatellite>& truth,
   return ok_flags;
 }
 
-/// Over the run, per satellite and slot: how far past the slot it went, on the far side from where it started
-/// while it kept that slot.
+/// Over the run, per satellite and slot: how far past the slot it went. A pass is a change of sign of the slot error
+/// between two days with |error| < 30 deg on both (not the wrap at 180 deg); the excursion on the far side counts
+/// when the satellite came back across the slot the same way, or was still on the far side within 30 deg at the end
+/// (an excursion that wraps around instead is a satellite on its way to a later turn of the slot, not an overshoot).
 double max_overshoot_deg(const std::vector<DailyRecord>& daily) {
+  constexpr double kPassDeg = 30.0;
   struct Track {
     double slot_deg = -1.0;
-    double approach_sign = 0.0;
+    double last_error_deg = 0.0;
+    bool far_side = false;     // past the slot since the last pass
+    double excursion_deg = 0.0;
   };
   std::map<std::string, Track> tracks;
   double worst = 0.0;
   for (const auto& d : daily) {
     if (d.slot_deg < 0.0) continue;
     Track& t = tracks[d.id];
-    if (t.slot_deg != d.slot_deg || t.approach_sign == 0.0) {
-      t.slot_deg = d.slot_deg;
-      t.approach_sign = d.slot_error_deg > 0.0 ? 1.0 : d.slot_error_deg < 0.0 ? -1.0 : 0.0;
+    const double e = d.slot_error_deg;
+    if (t.slot_deg != d.slot_deg) {
+      t = Track{d.slot_deg, e, false, 0.0};
       continue;
     }
-    worst = std::max(worst, -t.approach_sign * d.slot_error_deg);
+    const bool pass = (e > 0.0) != (t.last_error_deg > 0.0) && std::abs(e) < kPassDeg &&
+                      std::abs(t.last_error_deg) < kPassDeg;
+    if (pass) {
+      if (t.far_side) worst = std::max(worst, t.excursion_deg);  // came back: the excursion was an overshoot
+      t.far_side = !t.far_side;
+      t.excursion_deg = std::abs(e);
+    } else if ((e > 0.0) != (t.last_error_deg > 0.0)) {
+      t.far_side = false;  // wrapped around: on its way to another turn
+    } else if (t.far_side) {
+      t.excursion_deg = std::max(t.excursion_deg, std::abs(e));
+    }
+    t.last_error_deg = e;
+  }
+  for (const auto& [id, t] : tracks) {
+    if (t.far_side && std::abs(t.last_error_deg) < kPassDeg) worst = std::max(worst, t.excursion_deg);
   }
   return worst;
 }

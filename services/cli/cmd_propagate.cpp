@@ -34,14 +34,17 @@ std::shared_ptr<const astro::SurfaceForce> drag_force(const PropagateArgs& a, st
     }
     return nullptr;
   }
+  // The one factory of model names (controller/model_factory.hpp): nrlmsise00, exponential, exponential:S.
   std::shared_ptr<const astro::Atmosphere> atm;
-  if (a.atmosphere == "exponential") {
-    atm = std::make_shared<astro::ExponentialAtmosphere>();
-  } else if (a.atmosphere == "nrlmsise00") {
-    atm = std::make_shared<astro::Nrlmsise00Atmosphere>(
-        load_cssi("--space-weather", a.space_weather.empty() ? default_space_weather_file() : a.space_weather));
-  } else {
-    throw UsageError("option --atmosphere: unknown model '" + a.atmosphere + "' (expected none, exponential or nrlmsise00)");
+  try {
+    controller::check_atmosphere_spec(a.atmosphere);
+    atm = controller::make_atmosphere(
+        a.atmosphere, a.atmosphere == "nrlmsise00" ? load_cssi("--space-weather", a.space_weather.empty()
+                                                                                      ? default_space_weather_file()
+                                                                                      : a.space_weather)
+                                                   : nullptr);
+  } catch (const dragfleet::InvalidArgument& e) {
+    throw UsageError(std::string("option --atmosphere: ") + e.what() + " (or none)");
   }
   if (!a.shape.empty()) {
     if (!a.cd.empty() || !a.area_m2.empty()) throw UsageError("option --shape excludes --cd and --area-m2");

@@ -66,7 +66,7 @@ void validate_settings(const std::string& method, const json& settings) {
   try {
     if (method == "phasing") (void)controller::decode_phasing_options(settings);
   } catch (const controller::OptionsError& e) {
-    std::string pointer = "/settings";
+    std::string pointer = "/settings/";
     for (char ch : e.path()) pointer += ch == '.' ? '/' : ch;
     throw_unprocessable(pointer, std::string("settings: ") + e.what());
   } catch (const InvalidArgument& e) {

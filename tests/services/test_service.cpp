@@ -334,3 +334,24 @@ TEST_F(ServiceTest, AckValidatesCommandsAgainstThePlanAndSatellite) {
 }
 
 }  // namespace
+
+// A fleet's settings are its controller's options, read by the one codec: an unknown, mistyped or misplaced key
+// is a 422 naming it (JSON pointer), on POST and on PATCH, and nothing is stored; a valid change is stored.
+TEST_F(ServiceTest, FleetSettingsAreTheControllersOptionsAndUnknownKeysAreRefused) {
+  const json refused = call_json("POST", "/api/v1/fleets",
+                                 {{"name", "f"}, {"method", "phasing"}, {"settings", {{"horizon_dayz", 100}}}}, 422);
+  EXPECT_EQ(refused["error"]["details"]["field"], "/settings/horizon_dayz") << refused.dump();
+  EXPECT_NE(refused["error"]["message"].get<std::string>().find("horizon_dayz"), std::string::npos) << refused.dump();
+  call_json("GET", "/api/v1/fleets/f", json(), 404);
+  call_json("POST", "/api/v1/fleets",
+            {{"name", "f"}, {"method", "phasing"}, {"settings", {{"horizon_days", 100}, {"planner", "switching_feedback"}}}},
+            201);
+  const json mistyped = call_json("PATCH", "/api/v1/fleets/f", {{"settings", {{"horizon_days", "100"}}}}, 422);
+  EXPECT_EQ(mistyped["error"]["details"]["field"], "/settings/horizon_days") << mistyped.dump();
+  const json misplaced =
+      call_json("PATCH", "/api/v1/fleets/f", {{"settings", {{"planner", "annealed_windows"}, {"reference_duty", 0.2}}}}, 422);
+  EXPECT_EQ(misplaced["error"]["details"]["field"], "/settings/reference_duty") << misplaced.dump();
+  EXPECT_EQ(call_json("GET", "/api/v1/fleets/f", json(), 200)["settings"]["planner"], "switching_feedback");
+  call_json("PATCH", "/api/v1/fleets/f", {{"settings", {{"horizon_days", 150}}}}, 200);
+  EXPECT_EQ(call_json("GET", "/api/v1/fleets/f", json(), 200)["settings"]["horizon_days"], 150);
+}

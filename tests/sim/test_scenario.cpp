@@ -5,6 +5,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "controller/phasing_options_codec.hpp"
 #include "sim/scenario.hpp"
 
 using namespace dragfleet::sim;
@@ -60,4 +61,40 @@ TEST(Scenario, BadFilesNameTheKey) {
   expect_error_naming(R"({"epoch": "2016-06-22T00:00:00Z", "fleet": {"satellites": 5, "bc_low_kg_m2": 60, "bc_high_kg_m2": 20}, "controller": {"slots": {"kind": "custom", "angles_deg": [10, 20]}}})", "angles_deg");
   expect_error_naming(R"({"epoch": "2016-06-22T00:00:00Z", "fleet": {"satellites": 4, "bc_low_kg_m2": 60, "bc_high_kg_m2": 20}, "truth": {"atmosphere": "jb2008"}})", "truth.atmosphere");
   expect_error_naming("{not json", "not valid JSON");
+}
+
+// Every key a shipped phasing scenario gives its controller is accepted by the daemon's fleet settings and reaches
+// the campaign: the scenario's options, encoded as `simulate --against` sends them and decoded by the codec the
+// daemon validates settings with (controller/phasing_options_codec.hpp), are the same options (the encoding of the
+// decoded options equals the sent document, key for key).
+TEST(Scenario, EveryShippedControllerBlockReachesTheDaemonsCodecUnchanged) {
+  int checked = 0;
+  for (const auto& e : std::filesystem::directory_iterator(std::string(DRAGFLEET_SOURCE_DIR) + "/sim/scenarios")) {
+    const std::string text = read(e.path());
+    if (text.find("\"method\": \"lqr\"") != std::string::npos) continue;
+    const Scenario s = parse_scenario(text, e.path().filename().string());
+    const nlohmann::json settings = dragfleet::controller::encode_phasing_options(s.campaign);
+    EXPECT_EQ(dragfleet::controller::encode_phasing_options(dragfleet::controller::decode_phasing_options(settings)),
+              settings)
+        << e.path();
+    ++checked;
+  }
+  EXPECT_GE(checked, 5);  // smoke, bc-lesson, flock2p, flock3p, sin-105
+}
+
+TEST(Scenario, TheControllerBlockRefusesRemovedAndMisplacedOptions) {
+  const std::string base = R"({"epoch": "2016-06-22T00:00:00Z", "fleet": {"satellites": 4, "bc_low_kg_m2": 60,
+      "bc_high_kg_m2": 20}, "controller": )";
+  for (const auto& [block, key] : std::vector<std::pair<std::string, std::string>>{
+           {R"({"plan_continuity": true})", "controller.plan_continuity"},
+           {R"({"switching_feedback": true})", "controller.switching_feedback"},
+           {R"({"planner": "fractional_duty", "reference_duty": 0.2})", "controller.reference_duty"},
+           {R"({"seed": 3})", "controller.seed"}}) {
+    try {
+      (void)parse_scenario(base + block + "}", "t.json");
+      ADD_FAILURE() << "accepted " << block;
+    } catch (const ScenarioError& err) {
+      EXPECT_EQ(err.path(), key) << err.what();
+    }
+  }
 }
