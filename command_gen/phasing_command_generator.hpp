@@ -91,13 +91,6 @@ struct CommandGenOptions {
   StationKeepingOptions station_keeping;
   InitialSchedule initial = InitialSchedule::kCoupledWindows;
   CommandSchedule previous;          //!< kPreviousPlan: duty >= 0.5 counts as high drag; padded/truncated
-  /// kPreviousPlan continuity (receding-horizon planning with a warm start): the previous plan's arrival step N*,
-  /// counted from the new epoch (0 = unknown). The previous schedule is re-evaluated from the present state at that
-  /// step and, if needed, repaired there by annealing; a new plan replaces this continuation only when it arrives
-  /// earlier by more than max(replan_min_gain_fraction * N*, replan_min_gain_steps): stable uploads from day to
-  /// day. Measured in closed loop it did not speed phasing up (smoke: day 35 with it, 27 without), so the
-  /// controller's plan_continuity option that sets it is off by default.
-  std::size_t previous_phasing_steps = 0;
   /// Each pair must be inside its box already at its own arrival step N_i = ceil(T_ff,i / dt) + (N* - N_lb) + 0.1 N*
   /// <= N* (its flip-flop time, delayed as the fleet is by the coupling, with a slack), and still at N* (it holds by
   /// mirroring the reference): a pair off the critical path cannot drift past its slot and plan to come back by N*.
@@ -123,13 +116,6 @@ struct CommandGenOptions {
   /// box, so the daily replan never settles; a floor on the arrival horizon makes the final approach a receding-horizon
   /// correction with small duties (measured: sin-105 stuck at "2 days to go" for 40 days without it).
   std::size_t fractional_min_arrival_steps = 10;
-  /// fractional_duty: move a pair's target one turn ahead (slot + 2 pi (k + 1)) when it lies about a full turn behind
-  /// the angle where braking at once would leave the pair and the move lowers the coupled bound (the allocator picks
-  /// each pair's turn from two-satellite costs; flock3p day 130: 15 such pairs set the fleet's arrival at 471 days,
-  /// 359 with them moved, against a flip-flop bound of 348; docs/VALIDATION.md). In flock3p's closed loop it made
-  /// most plans converge (218 of 299 days, 758 of 759 with the BC estimation off) but did not phase the fleet: the
-  /// slowest satellites' drift-then-brake plans are re-timed every day. Off by default.
-  bool joint_turns = false;
   /// fractional_duty: when the coupled bound lies beyond the horizon, it is searched up to this factor x horizon
   /// (authorities held at their last value) and the plan is the time-optimal one cut at the horizon (status
   /// kHorizonTooShort, phasing_steps = the bound, beyond the horizon). 1 = clamp N* to the horizon (best effort).
@@ -144,12 +130,10 @@ struct CommandGenOptions {
   /// reference flies feedback.reference_duty throughout and every pair follows its own time-optimal feedback law
   /// with a conservative braking curve, so that a brake weaker than modelled is taken back by the other sign
   /// instead of a full turn. N* is the last pair's predicted arrival; no annealing, no coupled bound, and
-  /// per_pair_arrival, fractional_duty, joint_turns, hold_reference and the station-keeping options other than the
+  /// per_pair_arrival, fractional_duty, hold_reference and the station-keeping options other than the
   /// box are unused (the law keeps station too). Off by default.
   bool switching_feedback = false;
   SwitchingFeedbackOptions feedback;
-  double replan_min_gain_fraction = 0.10;
-  std::size_t replan_min_gain_steps = 2;
 };
 
 enum class PlanStatus {
@@ -180,7 +164,6 @@ struct PhasingPlan {
   double lower_bound_s = 0.0;           //!< flip-flop bound: max over the pairs of the two-satellite optimum
   double coupled_lower_bound_s = 0.0;   //!< coupled bound (command_gen/coupled_reachability.hpp), >= lower_bound_s
   std::size_t phasing_steps = 0;        //!< N*
-  bool continued_previous = false;      //!< kPreviousPlan: the (repaired) previous plan was kept
   std::size_t attempts = 0;
   double final_cost = 0.0;              //!< J at N* of the returned schedule
   std::uint64_t seed = 0;               //!< seed of the annealing's generator (drawn from the caller's)

@@ -1,8 +1,10 @@
-// The dependency direction of DESIGN.md, checked on the source text: astro <- estimator, allocator, command_gen,
-// planner3d <- sim <- services; storage <- services. And the numerical core does no I/O: its files include no
-// stream, database, network or logging header.
+// The dependency direction of docs/ARCHITECTURE.md, checked on the source text:
+//   astro <- estimator, allocator, command_gen, planner3d <- controller <- sim, services;  storage <- services
+// storage uses only astro's value types (epochs, vectors, errors); the daemon (services/daemon) never includes the
+// simulator; and the numerical core does no I/O: its files include no stream, database, network or logging header.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -21,10 +23,16 @@ const std::map<std::string, std::set<std::string>> kAllowed = {
     {"allocator", {"astro", "allocator"}},
     {"command_gen", {"astro", "allocator", "command_gen"}},
     {"planner3d", {"astro", "planner3d"}},
-    {"sim", {"astro", "estimator", "allocator", "command_gen", "planner3d", "sim"}},
-    {"storage", {"astro", "estimator", "allocator", "command_gen", "planner3d", "storage"}},
-    {"services", {"astro", "estimator", "allocator", "command_gen", "planner3d", "sim", "storage", "services"}},
+    {"controller", {"astro", "estimator", "allocator", "command_gen", "planner3d", "controller"}},
+    {"sim", {"astro", "estimator", "allocator", "command_gen", "planner3d", "controller", "sim"}},
+    {"storage", {"astro", "storage"}},
+    {"services", {"astro", "estimator", "allocator", "command_gen", "planner3d", "controller", "sim", "storage",
+                  "services"}},
 };
+
+// storage may use these parts of astro only (value types, no physics).
+const std::vector<std::string> kStorageAstro = {"astro/time/epoch.hpp", "astro/core/errors.hpp",
+                                                "astro/core/vector_types.hpp"};
 
 const std::set<std::string> kPureModules = {"astro", "estimator", "allocator", "command_gen", "planner3d"};
 const std::vector<std::string> kIoHeaders = {"iostream", "fstream", "sqlite3.h", "boost/asio", "boost/beast",
@@ -75,6 +83,32 @@ TEST(Architecture, ModulesIncludeOnlyModulesBelowThem) {
   }
   EXPECT_GT(files, 10u);
   for (const auto& v : violations) ADD_FAILURE() << v.file << " includes " << v.include;
+}
+
+TEST(Architecture, StorageUsesOnlyAstrosValueTypes) {
+  for (const auto& file : sources_of("storage")) {
+    for (const auto& inc : includes_of(file)) {
+      if (inc.rfind("astro/", 0) != 0) continue;
+      if (std::find(kStorageAstro.begin(), kStorageAstro.end(), inc) == kStorageAstro.end()) {
+        ADD_FAILURE() << file.string() << " includes " << inc << " (storage holds values, it computes nothing)";
+      }
+    }
+  }
+}
+
+// The product is the daemon: the simulator is never one of its dependencies (services/cli's simulate and the
+// tests close the loop through it).
+TEST(Architecture, TheDaemonDoesNotDependOnTheSimulator) {
+  std::size_t files = 0;
+  for (const std::string area : {"services/daemon", "services/ingest", "services/client", "services/report"}) {
+    for (const auto& file : sources_of(area)) {
+      ++files;
+      for (const auto& inc : includes_of(file)) {
+        if (inc.rfind("sim/", 0) == 0) ADD_FAILURE() << file.string() << " includes " << inc;
+      }
+    }
+  }
+  EXPECT_GT(files, 20u);
 }
 
 TEST(Architecture, NumericalCoreDoesNoIo) {

@@ -367,50 +367,6 @@ TEST(PhasingCommandGenerator, FractionalPerPairArrivalBringsPairsOffTheCriticalP
   check_plan(sc, per_pair, horizon);
 }
 
-TEST(PhasingCommandGenerator, JointTurnsMoveATargetAFullTurnBehindOneTurnAhead) {
-  // Twelve pairs falling behind their reference (-0.1 .. -1.2 deg/day). Each is aimed 2 deg AHEAD of the angle where
-  // braking at once would leave it, but a full turn back - the drift-then-brake choice of the allocator when the
-  // slot sits just ahead of that rest angle (flock3p day 130, docs/VALIDATION.md). Reaching those targets takes
-  // drifts of 2 pi / |theta_dot| or the reference's help for every pair; one turn ahead each pair needs only a short
-  // flip-flop. joint_turns must move the targets by exactly one turn, lower the coupled bound, and the plan must
-  // reach the moved targets (independent Eq. 6 integration, check_plan).
-  const auto fleet = testing::deployed_fleet(13, 0.5, 5.0, 9);
-  Scenario sc;
-  sc.problem.reference = {"ref", {fleet.reference_authority_rad_s2}, {}};
-  for (std::size_t i = 0; i < fleet.satellites.size(); ++i) {
-    const auto& s = fleet.satellites[i];
-    const double rate = -(0.1 + 0.1 * static_cast<double>(i)) * kDegPerDay;
-    const double rest = s.theta_rad - rate * rate / (2.0 * s.authority_rad_s2);
-    sc.problem.satellites.push_back(
-        {s.id, s.theta_rad, rate, rest + 2.0 * kDeg - 2.0 * M_PI, {s.authority_rad_s2}, {}, {}});
-  }
-  const std::size_t horizon = 400;
-  CommandGenOptions o = fractional_options(horizon);
-  std::mt19937_64 rng(3);
-  const PhasingPlan as_given = generate_phasing_plan(sc.problem, o, rng);
-  o.joint_turns = true;
-  const PhasingPlan joint = generate_phasing_plan(sc.problem, o, rng);
-  ASSERT_EQ(joint.status, PlanStatus::kConverged);
-  std::size_t moved = 0;
-  for (std::size_t i = 0; i < joint.satellites.size(); ++i) {
-    const double turns = (joint.satellites[i].target_theta_rad - sc.problem.satellites[i].target_theta_rad) / (2.0 * M_PI);
-    EXPECT_NEAR(turns, std::round(turns), 1e-12) << i;
-    EXPECT_TRUE(std::round(turns) == 0.0 || std::round(turns) == 1.0) << i;
-    moved += std::round(turns) == 1.0 ? 1 : 0;
-  }
-  EXPECT_GE(moved, 1U);
-  EXPECT_LT(joint.coupled_lower_bound_s, 0.8 * as_given.coupled_lower_bound_s);
-  RecordProperty("moved", std::to_string(moved));
-  RecordProperty("bound_days_as_given", std::to_string(as_given.coupled_lower_bound_s / kDay));
-  RecordProperty("bound_days_joint", std::to_string(joint.coupled_lower_bound_s / kDay));
-  Scenario moved_sc = sc;
-  for (std::size_t i = 0; i < joint.satellites.size(); ++i) {
-    moved_sc.problem.satellites[i].target_theta_rad = joint.satellites[i].target_theta_rad;
-  }
-  moved_sc.allocator_max_s = joint.lower_bound_s;  // check_plan compares the bound with itself here
-  check_plan(moved_sc, joint, horizon);
-}
-
 TEST(PhasingCommandGenerator, BenchmarkScenarioFitsA200DayHorizon) {
   // The benchmark case: 88 satellites, 200 days at 1-day steps, line scanner 1 deg behind, authority x 1.5
   // (rho ~ 9e-14 kg/m^3 at 505 km).
@@ -491,71 +447,6 @@ TEST(PhasingCommandGenerator, TimeVaryingAuthorityAndPreviousPlanWarmStart) {
   const PhasingPlan again = generate_phasing_plan(next, o, rng);
   EXPECT_EQ(again.status, PlanStatus::kConverged);
   EXPECT_LE(again.fleet_phasing_time_s, plan.fleet_phasing_time_s);  // a day closer to the goal
-}
-
-// Receding-horizon continuity: the next day's cycle from exactly the predicted state keeps the previous plan (the
-// same commands, arriving one step earlier) unless a new plan is faster by the margin; from a state pushed off
-// the prediction (a day of 2 % weaker drag than modelled) it repairs the previous plan at the same arrival step (a
-// plan at its bound has no slack: 10 % weaker already costs a day, which is what the controller's authority margin
-// is for).
-// The kept commands are checked against an independent integration of Eq. 6 (check_plan).
-TEST(PhasingCommandGenerator, PreviousPlanIsContinuedOrRepairedAtItsArrivalStep) {
-  const auto fleet = testing::deployed_fleet(12, 0.5, 5.0, 4);
-  Scenario sc = make_scenario(fleet, allocator::fixed_spacing_slots(12, -5.0 * kDeg));
-  const std::size_t horizon = 450;
-  std::mt19937_64 rng(5);
-  const PhasingPlan plan = generate_phasing_plan(sc.problem, options(horizon), rng);
-  ASSERT_EQ(plan.status, PlanStatus::kConverged) << plan.lower_bound_s / kDay;
-  ASSERT_GT(plan.phasing_steps, 20u);
-  auto next_day = [&](double authority_factor) {
-    Scenario n = sc;
-    const double r = sc.problem.reference.theta_ddot_rad_s2[0];
-    for (std::size_t i = 0; i < n.problem.satellites.size(); ++i) {
-      auto& s = n.problem.satellites[i];
-      const double g = authority_factor * (s.theta_ddot_rad_s2[0] * plan.commands.satellites[i][0] -
-                                           r * plan.commands.reference[0]);
-      s.theta_rad += s.theta_dot_rad_s * kDay + 0.5 * g * kDay * kDay;
-      s.theta_dot_rad_s += g * kDay;
-    }
-    CommandGenOptions o = options(horizon);
-    o.initial = InitialSchedule::kPreviousPlan;
-    o.previous.reference.assign(plan.commands.reference.begin() + 1, plan.commands.reference.end());
-    for (const auto& row : plan.commands.satellites) o.previous.satellites.emplace_back(row.begin() + 1, row.end());
-    o.previous_phasing_steps = plan.phasing_steps - 1;
-    return std::make_pair(n, o);
-  };
-  {
-    auto [n, o] = next_day(1.0);
-    const PhasingPlan again = generate_phasing_plan(n.problem, o, rng);
-    ASSERT_EQ(again.status, PlanStatus::kConverged);
-    EXPECT_TRUE(again.continued_previous);
-    EXPECT_EQ(again.phasing_steps, plan.phasing_steps - 1);
-    for (std::size_t k = 0; k + 1 < plan.phasing_steps; ++k) {
-      ASSERT_EQ(again.commands.reference[k], plan.commands.reference[k + 1]) << k;
-      for (std::size_t i = 0; i < plan.commands.satellites.size(); ++i) {
-        ASSERT_EQ(again.commands.satellites[i][k], plan.commands.satellites[i][k + 1]) << i << " " << k;
-      }
-    }
-    n.allocator_max_s = again.lower_bound_s;  // check_plan's bound check is for fresh scenarios
-    check_plan(n, again, horizon);
-  }
-  {
-    auto [n, o] = next_day(0.98);
-    const PhasingPlan repaired = generate_phasing_plan(n.problem, o, rng);
-    ASSERT_EQ(repaired.status, PlanStatus::kConverged);
-    EXPECT_TRUE(repaired.continued_previous);
-    EXPECT_EQ(repaired.phasing_steps, plan.phasing_steps - 1);
-    n.allocator_max_s = repaired.lower_bound_s;
-    check_plan(n, repaired, horizon);
-  }
-  {
-    // Without the arrival step the generator plans afresh (the earlier behaviour).
-    auto [n, o] = next_day(1.0);
-    o.previous_phasing_steps = 0;
-    const PhasingPlan fresh = generate_phasing_plan(n.problem, o, rng);
-    EXPECT_FALSE(fresh.continued_previous);
-    EXPECT_EQ(fresh.status, PlanStatus::kConverged);
-  }
 }
 
 // Per-pair arrival on a 12-satellite deployment: whatever the annealer reaches (open loop it often ends best effort:

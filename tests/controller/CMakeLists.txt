@@ -3,3 +3,7 @@ dragfleet_test(test_controller
   SOURCES test_high_drag_schedule.cpp test_numerical_trajectory_source.cpp test_phasing_controller.cpp
           test_phasing_campaign.cpp
   LINKS dragfleet_controller)
+# The LQR rendezvous cycle of Mazal et al. (the daemon's and the simulator's), its JSON state and options codec.
+dragfleet_test(test_controller_lqr
+  SOURCES test_lqr_cycle.cpp test_lqr_cycle_state.cpp test_lqr_options_codec.cpp
+  LINKS dragfleet_controller)

@@ -13,6 +13,7 @@
 
 #include "astro/atmosphere/nrlmsise00_atmosphere.hpp"
 #include "astro/core/constants.hpp"
+#include "astro/core/errors.hpp"
 #include "astro/elements/brouwer_lyddane.hpp"
 #include "astro/propagation/force_model.hpp"
 #include "astro/propagation/propagator.hpp"
@@ -184,10 +185,8 @@ TEST(LqrCycle, TheDensityEstimateInvertsEquation16OverTheCommandedAngles) {
   const double a0 = p0.config.plant.a0_m, k = 2.0 * std::sqrt(astro::constants::kMuEarth * a0);
   const double da_c = -k * 2.0e-12 * held_u_integral(p0.schedule, true, kDay);
   const double da_t = -k * 1.5e-12 * held_u_integral(p0.schedule, false, kDay);
-  const double ca = p0.chaser_mean.a_m - 6800.0e3 + 40.0, ta = p0.target_mean.a_m - 6800.01e3;  // round-trip offsets
   const astro::Epoch t1 = kT0 + kDay;
-  const LqrCyclePlan p1 = r.run_cycle(t1, od_of(false, t1, -40.0 + da_c - ca + ca, 19.0 * kDegToRad), od_of(true, t1, da_t));
-  (void)ta;
+  const LqrCyclePlan p1 = r.run_cycle(t1, od_of(false, t1, -40.0 + da_c, 19.0 * kDegToRad), od_of(true, t1, da_t));
   ASSERT_EQ(p1.status, LqrCycleStatus::kPlanned);
   ASSERT_TRUE(p1.arc_densities.has_value());
   const double obs_c = -(p1.chaser_mean.a_m - p0.chaser_mean.a_m) / (k * held_u_integral(p0.schedule, true, kDay));

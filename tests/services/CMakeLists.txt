@@ -59,3 +59,13 @@ dragfleet_test(test_services_parity_flock2p
 target_include_directories(test_services_parity_flock2p PRIVATE ${PROJECT_SOURCE_DIR}/tests/sim)
 add_dependencies(test_services_parity_flock2p dragfleetd)
 target_compile_definitions(test_services_parity_flock2p PRIVATE DRAGFLEETD_PATH="$<TARGET_FILE:dragfleetd>")
+
+# LQR parity: mazal-case-1 closed through the real dragfleetd (dragfleet simulate --against) against the in-process
+# run, and the exit code 2 of an --against run the daemon cannot serve (needs both binaries).
+dragfleet_test(test_services_lqr_against_daemon
+  SOURCES test_lqr_against_daemon.cpp
+  LINKS dragfleet_service_client dragfleet_astro_frames nlohmann_json::nlohmann_json
+  LABELS integration)
+add_dependencies(test_services_lqr_against_daemon dragfleetd dragfleet)
+target_compile_definitions(test_services_lqr_against_daemon PRIVATE DRAGFLEETD_PATH="$<TARGET_FILE:dragfleetd>"
+                                                                    DRAGFLEET_CLI_PATH="$<TARGET_FILE:dragfleet>")

@@ -92,6 +92,20 @@ void expect_parity(const std::string& scenario, int kill_every, int expected_res
   bool learnt = false;
   for (const auto& d : through.daily) learnt = learnt || d.bc_high_estimate_kg_m2 != s.bc_high_kg_m2;
   EXPECT_EQ(learnt, s.campaign.bc_estimation);
+  // ... and serves them: estimate-history shows them changing over the campaign, control-authority gives the
+  // estimated and the prior values apart.
+  client::HttpClient api = daemon.client();
+  const nlohmann::json history = nlohmann::json::parse(api.get("/api/v1/fleets/parity/estimate-history").body);
+  ASSERT_EQ(history["plans"].size(), in_process.cycles.size()) << history.dump().substr(0, 300);
+  const auto& first = history["plans"].front()["bc_estimates"];
+  const auto& last = history["plans"].back()["bc_estimates"];
+  ASSERT_EQ(first.size(), static_cast<std::size_t>(s.satellites));
+  EXPECT_EQ(first[0]["source"], "prior");
+  EXPECT_EQ(last[0]["source"], "estimated");
+  EXPECT_NE(last[0]["bc_high_kg_m2"], first[0]["bc_high_kg_m2"]);
+  EXPECT_EQ(last[0]["prior_bc_high_kg_m2"], s.bc_high_kg_m2);
+  const nlohmann::json authority = nlohmann::json::parse(api.get("/api/v1/fleets/parity/control-authority").body);
+  EXPECT_EQ(authority["bc_estimates"], last) << authority.dump().substr(0, 300);
   ::testing::Test::RecordProperty("phasing_time_days", std::to_string(through.summary.phasing_time_days));
   ::testing::Test::RecordProperty("max_overshoot_deg", std::to_string(through.summary.max_overshoot_deg));
 }

@@ -16,6 +16,8 @@
 #include "astro/core/constants.hpp"
 #include "astro/spaceweather/constant_space_weather.hpp"
 #include "command_gen/lqr/lqr_controller.hpp"
+#include "controller/lqr_cycle_state.hpp"
+#include "controller/lqr_options_codec.hpp"
 #include "sim/lqr/lqr_simulator.hpp"
 #include "tests/sim/lqr/lqr_test_support.hpp"
 
@@ -249,6 +251,117 @@ TEST(LqrSimulator, ProgressAndRecordInterval) {
   EXPECT_DOUBLE_EQ(r.records[1].t_s, 3600.0);
   ASSERT_EQ(seen.size(), 2u);
   EXPECT_DOUBLE_EQ(seen.back(), 2.0);
+}
+
+/// An external controller that is the in-process cycle behind the seam, its state through JSON text every cycle
+/// (as dragfleetd keeps it), recording what it was told and what it answered; `fail_at_cycle` makes that cycle
+/// plan nothing.
+class RecordingController final : public ExternalLqrController {
+ public:
+  std::string name() const override { return "recorder"; }
+  void configure(const controller::LqrCycleOptions& options, double mass_kg, double cycle_interval_s) override {
+    ++configured;
+    options_ = options;
+    mass_kg_ = mass_kg;
+    interval_s = cycle_interval_s;
+  }
+  controller::LqrCyclePlan run_cycle(const astro::Epoch& epoch, const astro::CartesianState& chaser_od,
+                                     const astro::CartesianState& target_od) override {
+    epochs.push_back(epoch);
+    od_epochs_match = od_epochs_match && chaser_od.epoch == epoch && target_od.epoch == epoch;
+    if (static_cast<int>(plans.size()) == fail_at_cycle) {
+      controller::LqrCyclePlan p;
+      p.status = controller::LqrCycleStatus::kFailed;
+      p.message = "the recorder refuses";
+      return p;
+    }
+    controller::LqrRendezvous r(options_, mass_kg_, {},
+                                controller::lqr_state_from_json(nlohmann::json::parse(state_json)));
+    plans.push_back(r.run_cycle(epoch, chaser_od, target_od));
+    state_json = controller::lqr_state_to_json(r.state()).dump();
+    return plans.back();
+  }
+  int configured = 0;
+  double interval_s = 0.0;
+  int fail_at_cycle = -1;
+  bool od_epochs_match = true;
+  std::vector<astro::Epoch> epochs;
+  std::vector<controller::LqrCyclePlan> plans;
+  std::string state_json = "{}";
+  const controller::LqrCycleOptions& options() const { return options_; }
+
+ private:
+  controller::LqrCycleOptions options_;
+  double mass_kg_ = 0.0;
+};
+
+TEST(LqrSimulator, ADailyCycleFliesTheScheduleItPlannedAndTheSeamChangesNothing) {
+  LqrScenario s = test::bundled_case("mazal-case-1");  // one cycle a day, density estimate on
+  s.days = 4.0;
+  s.output.checkpoint_days = {};
+  ASSERT_EQ(s.controller.cycle_interval_s, 86400.0);
+  const LqrSimulationResult in_process = run_lqr_simulation(s, test::cssi());
+  RecordingController recorder;
+  const LqrSimulationResult external = run_lqr_simulation(s, test::cssi(), {}, &recorder);
+  ASSERT_EQ(external.summary.status, "completed") << external.summary.message;
+  EXPECT_EQ(in_process.summary.controller, "in process");
+  EXPECT_EQ(external.summary.controller, "recorder");
+  // Configured once with what the daemon would decode; a cycle at the start of each day, OD at the cycle epoch.
+  EXPECT_EQ(recorder.configured, 1);
+  EXPECT_EQ(recorder.interval_s, 86400.0);
+  EXPECT_EQ(controller::encode_lqr_options(recorder.options()), controller::encode_lqr_options(lqr_run_options(s)));
+  ASSERT_EQ(recorder.epochs.size(), 4u);
+  for (int d = 0; d < 4; ++d) EXPECT_EQ(recorder.epochs[d], s.epoch + d * kSecondsPerDay);
+  EXPECT_TRUE(recorder.od_epochs_match);
+  EXPECT_EQ(external.summary.cycles, 4);
+  EXPECT_EQ(external.summary.controller_updates, 4 * 144);
+  // Each step flies the sample of the day's schedule, and the seam (with the state through JSON) changes nothing.
+  ASSERT_EQ(external.records.size(), in_process.records.size());
+  for (std::size_t k = 0; k + 1 < external.records.size(); ++k) {
+    const auto& sample = recorder.plans[k / 144].schedule.samples[k % 144];
+    EXPECT_EQ(external.records[k].beta_chaser_rad, sample.beta_chaser_rad) << k;
+    EXPECT_EQ(external.records[k].beta_target_rad, sample.beta_target_rad) << k;
+    EXPECT_EQ(external.records[k].nu_applied_per_m, sample.nu_applied_per_m) << k;
+    EXPECT_EQ(external.records[k].distance_m, in_process.records[k].distance_m) << k;
+  }
+  // The day-1 cycle re-estimated the densities from day 0's decay: the density that with the nominal C_B
+  // (C_D* = 2.2) gives the truth's drag over the day, i.e. int rho u_true dt / int u*(beta) dt (Eq. 10, 16), to the
+  // first-order Brouwer residual of a_bar (~0.5 m of ~20 m a day).
+  EXPECT_EQ(recorder.plans[0].density_source, "options");
+  EXPECT_EQ(recorder.plans[1].density_source, "decay estimate");
+  const double psi = std::atan(0.01 / 0.06), cb0 = 2.2 * std::hypot(0.06, 0.01) / (2.0 * 5.0);
+  double drag_c = 0.0, u_c = 0.0, drag_t = 0.0, u_t = 0.0;
+  for (std::size_t k = 0; k < 144; ++k) {
+    const LqrStepRecord& x = in_process.records[k];
+    drag_c += x.rho_chaser_kg_m3 * x.u_chaser_m2_kg;
+    drag_t += x.rho_target_kg_m3 * x.u_target_m2_kg;
+    u_c += cb0 * std::cos(x.beta_chaser_rad - psi);
+    u_t += cb0 * std::cos(x.beta_target_rad - psi);
+  }
+  EXPECT_NEAR(recorder.plans[1].config.densities.rho_chaser_kg_m3, drag_c / u_c, 0.05 * drag_c / u_c);
+  EXPECT_NEAR(recorder.plans[1].config.densities.rho_target_kg_m3, drag_t / u_t, 0.05 * drag_t / u_t);
+  EXPECT_EQ(external.summary.final.distance_km, in_process.summary.final.distance_km);
+}
+
+TEST(LqrSimulator, ACycleEveryHoldIsTheSampledLoopAndACycleThatPlansNothingStopsTheRun) {
+  LqrScenario s = test::bundled_case("mazal-case-1");
+  s.days = 1.0;
+  s.output.checkpoint_days = {};
+  s.controller.cycle_interval_s = 600.0;
+  s.controller.options.estimate_density = false;
+  const LqrSimulationResult r = run_lqr_simulation(s, test::cssi());
+  EXPECT_EQ(r.summary.cycles, 144);
+  EXPECT_EQ(r.summary.cycle_interval_s, 600.0);
+  s.controller.cycle_interval_s = 86400.0;
+  s.days = 3.0;
+  RecordingController recorder;
+  recorder.fail_at_cycle = 2;
+  const LqrSimulationResult stopped = run_lqr_simulation(s, test::cssi(), {}, &recorder);
+  EXPECT_EQ(stopped.summary.status, "stopped");
+  EXPECT_NE(stopped.summary.message.find("the recorder refuses"), std::string::npos) << stopped.summary.message;
+  EXPECT_EQ(stopped.records.size(), 2u * 144u);  // the two days flown; the third cycle's epoch is not recorded
+  EXPECT_DOUBLE_EQ(stopped.summary.days_simulated, 2.0 - 600.0 / kSecondsPerDay);
+  EXPECT_FALSE(stopped.summary.converged);
 }
 
 }  // namespace

@@ -1,0 +1,122 @@
+// LQR parity (issue acceptance): Mazal et al. case I (sim/scenarios/mazal-case-1.json, one cycle a day) closed
+// through the real dragfleetd - `dragfleet simulate --against` creates the lqr fleet and its pair there, posts the
+// simulated OD each day, runs the day's cycle as a job, downloads and acknowledges the pitch commands and flies
+// them in the truth model - ends within 1 m of the same scenario run in process. The daemon keeps the cycle's state
+// only in the details of each stored plan (details.lqr_state), so the parity also shows that state survives the
+// JSON round trip through storage exactly, 450 times. And an --against run the daemon cannot serve is refused with
+// exit code 2 before anything is created there, instead of running in process. Both binaries as child processes
+// (loopback, temporary database). Label "integration"; the parity test runs 450 days twice (~1 min).
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+
+#include "daemon_process.hpp"
+#include "integration_support.hpp"
+
+namespace {
+
+using namespace dragfleet;
+using namespace dragfleet::testing;
+using client::HttpClient;
+using nlohmann::json;
+
+/// Runs the CLI; returns (exit code, stdout and stderr).
+std::pair<int, std::string> cli(const std::string& args) {
+  const std::string command = std::string(DRAGFLEET_CLI_PATH) + " " + args + " 2>&1";
+  FILE* pipe = popen(command.c_str(), "r");
+  std::string out;
+  char buf[4096];
+  std::size_t n = 0;
+  while ((n = fread(buf, 1, sizeof buf, pipe)) > 0) out.append(buf, n);
+  const int status = pclose(pipe);
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
+}
+
+json read_json(const std::string& path) {
+  std::ifstream in(path);
+  return json::parse(in);
+}
+
+struct RealDaemon {
+  TempDir dir;
+  std::string db = dir.file("dragfleet.db");
+  std::string op_token = create_token(db, "operator");
+  DaemonProcess process{db, dir.path().string()};
+  RealDaemon() { process.start(); }
+  HttpClient op() { return HttpClient("127.0.0.1", process.port(), op_token, 60.0); }
+  std::string against() const {
+    return "--against http://127.0.0.1:" + std::to_string(process.port()) + " --token " + op_token;
+  }
+};
+
+TEST(LqrAgainstDaemon, MazalCaseOneThroughTheDaemonEndsWithinOneMetreOfTheInProcessRun) {
+  RealDaemon daemon;
+  const std::string in_dir = daemon.dir.file("in_process"), d_dir = daemon.dir.file("through_daemon");
+  auto [rc, log] = cli("simulate --scenario mazal-case-1 --out " + in_dir);
+  ASSERT_EQ(rc, 0) << log;
+  std::tie(rc, log) = cli("simulate --scenario mazal-case-1 " + daemon.against() + " --fleet case1 --out " + d_dir);
+  ASSERT_EQ(rc, 0) << log;
+  const json in = read_json(in_dir + "/summary.json"), through = read_json(d_dir + "/summary.json");
+  EXPECT_EQ(in["controller"]["cycles_by"], "in process");
+  EXPECT_EQ(through["controller"]["cycles_by"], "dragfleetd fleet 'case1'");
+  for (const json* s : {&in, &through}) {
+    EXPECT_EQ((*s)["status"], "completed") << s->dump(2);
+    EXPECT_EQ((*s)["days_simulated"], 450.0);
+    EXPECT_EQ((*s)["effort"]["cycles"], 450);
+    EXPECT_TRUE((*s)["converged"].get<bool>());
+  }
+  const double d_in_km = in["final"]["distance_km"].get<double>();
+  const double d_daemon_km = through["final"]["distance_km"].get<double>();
+  std::printf("mazal-case-1 final distance: in process %.9f km, through dragfleetd %.9f km (%.3e m apart)\n", d_in_km,
+              d_daemon_km, 1e3 * std::abs(d_daemon_km - d_in_km));
+  EXPECT_NEAR(d_daemon_km, d_in_km, 1e-3);  // 1 m
+  EXPECT_LT(d_in_km, 25.0);  // (and it is a rendezvous: the paper's 25.12 km, docs/validation/lqr_cases.md)
+
+  // The daemon's side: one plan a day by the lqr runner, each continuing the state of the one before.
+  HttpClient op = daemon.op();
+  const json plans = body_json(op.get("/api/v1/fleets/case1/plans?limit=1000"));
+  ASSERT_TRUE(plans.contains("plans")) << plans.dump().substr(0, 500);
+  EXPECT_EQ(plans["plans"].size(), 450u);
+  const json last = body_json(op.get("/api/v1/fleets/case1/plans/450"));
+  EXPECT_EQ(last["runner"], "lqr-controller") << last.dump().substr(0, 500);
+  const json& details = last["outputs"]["details"];
+  EXPECT_EQ(details["lqr_state"]["cycles_planned"], 450);
+  EXPECT_EQ(details["controller"]["density_source"], "decay estimate");
+  EXPECT_EQ(details["schedule"]["t_s"].size(), 145u);
+  // The pitch commands of the last day were downloaded and acknowledged as an upload would.
+  const std::string last_day = "2011-04-05T12:23:00.000Z";
+  for (const char* sat : {"chaser", "target"}) {
+    const json cmds = body_json(op.get(std::string("/api/v1/fleets/case1/commands?satellite=") + sat +
+                                       "&from=" + last_day + "&to=2011-04-06T12:23:00.000Z"));
+    ASSERT_EQ(cmds["commands"].size(), 1u) << cmds.dump().substr(0, 500);
+    EXPECT_EQ(cmds["commands"][0]["kind"], "pitch");
+    EXPECT_FALSE(cmds["commands"][0]["acknowledged_at"].is_null()) << sat;
+  }
+}
+
+TEST(LqrAgainstDaemon, AScenarioTheDaemonCannotRunIsRefusedWithExitCode2) {
+  RealDaemon daemon;
+  // mazal-case-2 runs a cycle at every 600-s hold (the paper's sampled loop); the daemon's cycle is daily.
+  const std::string out = daemon.dir.file("case2");
+  auto [rc, log] = cli("simulate --scenario mazal-case-2 " + daemon.against() + " --out " + out);
+  EXPECT_EQ(rc, 2) << log;
+  EXPECT_NE(log.find("controller.cycle_interval_s"), std::string::npos) << log;
+  EXPECT_EQ(log.find("day 1 of"), std::string::npos) << "ran anyway: " << log;
+  EXPECT_FALSE(std::filesystem::exists(out));
+  // Nothing was created on the daemon.
+  HttpClient op = daemon.op();
+  EXPECT_EQ(op.get("/api/v1/fleets/sim-mazal-case-2").status, 404);
+  // A scenario file that makes it daily goes through (3 days, to show the refusal was about the interval alone).
+  std::ifstream in(std::string(DRAGFLEET_SOURCE_DIR) + "/sim/scenarios/mazal-case-2.json");
+  json doc = json::parse(in);
+  doc["controller"]["cycle_interval_s"] = 86400.0;
+  const std::string daily = daemon.dir.file("case2-daily.json");
+  std::ofstream(daily) << doc.dump(2);
+  std::tie(rc, log) = cli("simulate --scenario " + daily + " --days 3 " + daemon.against() + " --out " + out);
+  EXPECT_EQ(rc, 0) << log;
+  EXPECT_EQ(read_json(out + "/summary.json")["effort"]["cycles"], 3);
+}
+
+}  // namespace
