@@ -370,11 +370,11 @@ void load_coupled_windows_if_cheaper(const PlanInputs& in, std::size_t n_star, c
   if (windows.cost() < annealer.cost()) annealer.load(windows.commands());
 }
 
-// Binary commands (Eq. 6c) by simulated annealing at N* (Foster et al. Algorithm 3: flip one command u_i,k, the final
-// states by Eq. 6, acceptance by Eq. 7; cost J of command_gen/command_annealer.hpp), inside an outer search on N*:
-// from n_start (the larger of the flip-flop and coupled bounds) N* grows by max(1, growth_per_attempt x n_start)
-// steps per attempt until every pair ends inside its arrival box, for at most max_attempts attempts and up to the
-// horizon. The iterations, attempts and final cost go into `plan`.
+// Binary commands (Eq. 6c) by simulated annealing at N* (Foster et al. Algorithm 3: perturb u - flips as printed, and
+// shifts -, final states by Eq. 6, acceptance by Eq. 7; cost J of command_gen/command_annealer.hpp), inside an outer
+// search on N*: from n_start (the larger of the flip-flop and coupled bounds) N* grows by
+// max(1, growth_per_attempt x n_start) steps per attempt until every pair ends inside its arrival box, for at most
+// max_attempts attempts and up to the horizon. The iterations, attempts and final cost go into `plan`.
 PhasingSegment annealed_phasing(const PlanInputs& in, const FlipFlopBound& bound, std::size_t flip_flop_steps,
                                 std::size_t n_start, std::mt19937_64& rng, PhasingPlan& plan) {
   const CommandGenOptions& o = in.options;
@@ -499,7 +499,7 @@ PhasingSegment fractional_phasing(const PlanInputs& in, std::size_t coupled_step
   if (bound_steps > in.horizon() && o.fractional_horizon_factor > 1.0) {
     ExtendedWindow longer = extended_window(in);
     const std::size_t longer_bound_steps = std::max(own_steps, longer.coupled_bound_steps);
-    // Not reachable within the longer window either: best effort over the horizon (N* = the horizon).
+    // Kept when the bound lies within it; otherwise best effort over the horizon (N* = the horizon).
     if (longer_bound_steps <= longer.dynamics.steps()) {
       if (!std::isfinite(plan.coupled_lower_bound_s)) {
         plan.coupled_lower_bound_s = static_cast<double>(longer.coupled_bound_steps) * in.step_s();
@@ -524,11 +524,12 @@ PhasingSegment fractional_phasing(const PlanInputs& in, std::size_t coupled_step
   }
   const CommandSchedule head{phasing.duties[0],
                              std::vector<std::vector<double>>(phasing.duties.begin() + 1, phasing.duties.end())};
-  const FleetTrajectory check =
+  // Converged when Eq. 6 over [0, N*] with these duties leaves every pair inside its arrival box.
+  const FleetTrajectory predicted =
       CoupledDynamics(in.step_s(), n_star, planning_rows.satellite_authority, planning_rows.reference_authority,
                       o.discretisation, planning.drift_window(0, n_star))
           .propagate(in.initial, head);
-  phasing.converged = inside_arrival_box(in, check, n_star);
+  phasing.converged = inside_arrival_box(in, predicted, n_star);
   return phasing;
 }
 

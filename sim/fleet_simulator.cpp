@@ -337,6 +337,14 @@ void summarise(const std::vector<std::vector<bool>>& phased_flags, const std::ve
     first_phased = c;
   }
   summary.days = static_cast<int>(std::lround(static_cast<double>(phased_flags.size()) * scenario.cycle_days));
+  int streak = 0;
+  for (std::size_t c = 0; c < phased_flags.size(); ++c) {
+    const auto& f = phased_flags[c];
+    const bool all = !f.empty() && std::all_of(f.begin(), f.end(), [](bool b) { return b; });
+    streak = all ? streak + 1 : 0;
+    if (all && summary.first_phased_day < 0.0) summary.first_phased_day = static_cast<double>(c) * scenario.cycle_days;
+    summary.longest_phased_days = std::max(summary.longest_phased_days, streak * scenario.cycle_days);
+  }
   summary.phased = first_phased >= 0;
   if (summary.phased) {
     summary.phasing_time_days = first_phased * scenario.cycle_days;

@@ -54,6 +54,8 @@ struct SimulationSummary {
   double lower_bound_days = 0.0;
   double ratio_to_lower_bound = 0.0;
   double days_phased_at_end = 0.0;  //!< how long the fleet has stayed phased at the end of the run
+  double first_phased_day = -1.0;   //!< first day with every satellite within tolerance (-1: never)
+  double longest_phased_days = 0.0; //!< the longest run of consecutive days with every satellite within tolerance
   double final_max_slot_error_deg = 0.0;          //!< on the last day, over the satellites
   double final_max_rate_error_deg_per_day = 0.0;  //!< on the last day
   /// Over the run: the farthest any satellite went past its assigned slot (on the side opposite to where it came

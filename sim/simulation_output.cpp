@@ -25,6 +25,8 @@ nlohmann::json summary_json(const SimulationSummary& s) {
           {"lower_bound_days", s.lower_bound_days},
           {"phasing_time_over_lower_bound", s.phased ? nlohmann::json(s.ratio_to_lower_bound) : nlohmann::json(nullptr)},
           {"days_phased_at_end", s.days_phased_at_end},
+          {"first_phased_day", s.first_phased_day >= 0.0 ? nlohmann::json(s.first_phased_day) : nlohmann::json(nullptr)},
+          {"longest_phased_days", s.longest_phased_days},
           {"final_max_slot_error_deg", s.final_max_slot_error_deg},
           {"final_max_rate_error_deg_per_day", s.final_max_rate_error_deg_per_day},
           {"max_overshoot_deg", s.max_overshoot_deg},

@@ -65,6 +65,12 @@ std::string normalised_time_of_day(const std::string& text, const std::string& f
 void validate_settings(const std::string& method, const json& settings) {
   try {
     if (method == "phasing") (void)controller::decode_phasing_options(settings);
+    if (method == "formation3d" && !settings.empty()) {
+      throw controller::OptionsError("'" + settings.begin().key() +
+                                         "' is not a known key: formation3d fleets take no settings (a maneuver's "
+                                         "options are given with the maneuver)",
+                                     settings.begin().key());
+    }
   } catch (const controller::OptionsError& e) {
     std::string pointer = "/settings/";
     for (char ch : e.path()) pointer += ch == '.' ? '/' : ch;

@@ -10,6 +10,9 @@
 //     before the 250-day checkpoint, widened by a factor of two (the distance swings over each orbit with the
 //     eccentricity difference, so a single instant is a matter of orbital phase; docs/validation/lqr_cases.md);
 //   * regulating the relative mean longitude instead of Eq. 11 removes the along-track offset of case I;
+//   * case I ships with dragfleetd's daily cycle and decay-estimated densities; the paper's sampled loop (a cycle
+//     every 600-s hold, fixed rho*) converges as well, while a daily cycle with the fixed rho* loses the loop once
+//     the decayed pair's true authority exceeds twice the nominal one (controller/lqr_cycle.hpp, estimate_density);
 //   * without co-rotation (I-III, hold-out) the out-of-plane amplitude at the end is the secular J2 node drift
 //     (Vallado Eq. 9-41) integrated over the run, a_T sin(i) |int (Omega_dot(a_C, e_C) - Omega_dot(a_T, e_T)) dt|,
 //     to 3 %; that drift is proportional to int Delta a dt = -Delta theta_0 / P0, which is why the hold-out's
@@ -121,6 +124,51 @@ TEST(MazalCaseOne, RelativeMeanLongitudeRemovesTheNodeOffset) {
   const LqrSimulationSummary& paper = run_case("mazal-case-1").summary;
   EXPECT_GT(paper.final.window_distance_max_km, 10.0);
   EXPECT_LT(rml.final.window_distance_max_km, 7.0);
+}
+
+void expect_paper_figures(const LqrSimulationSummary& s) {
+  const LqrSnapshot& c250 = checkpoint(s, 250.0);
+  EXPECT_NEAR(c250.out_of_plane_amplitude_km, 1.28, 0.128);
+  EXPECT_GE(25.12, 0.5 * c250.window_distance_min_km);
+  EXPECT_LE(25.12, 2.0 * c250.window_distance_max_km);
+}
+
+TEST(MazalCaseOne, ShipsWithTheDailyCycleOfTheDaemonAndTheSampledLoopConvergesToo) {
+  const LqrScenario shipped = test::bundled_case("mazal-case-1");
+  EXPECT_EQ(shipped.controller.cycle_interval_s, 86400.0);
+  EXPECT_TRUE(shipped.controller.options.estimate_density);
+  // The paper's loop: the controller samples the OD at every 600-s hold with rho* = 1.1e-12 fixed.
+  LqrScenario s = shipped;
+  s.controller.cycle_interval_s = 600.0;
+  s.controller.options.estimate_density = false;
+  const LqrSimulationSummary& sampled = run_lqr_simulation(s, test::cssi()).summary;
+  expect_converged(sampled);
+  expect_paper_figures(sampled);
+  EXPECT_EQ(sampled.cycles, 450 * 144);
+  const LqrSimulationSummary& daily = run_case("mazal-case-1").summary;
+  EXPECT_EQ(daily.cycles, 450);
+  // Both desaturate after the same 3.4 days of Eq. 41 and enter the Eq. 39 radius within a day of each other.
+  EXPECT_NEAR(daily.days_saturated, sampled.days_saturated, 0.1);
+  ASSERT_TRUE(daily.days_to_convergence_radius && sampled.days_to_convergence_radius);
+  EXPECT_NEAR(*daily.days_to_convergence_radius, *sampled.days_to_convergence_radius, 1.0);
+}
+
+TEST(MazalCaseOne, ADailyCycleWithTheFixedNominalDensityLosesTheLoopAsTheAirThickens) {
+  // One cycle a day flies the mean model's open-loop prediction; with rho* = 1.1e-12 the decayed pair's true
+  // authority passes twice the nominal one after day ~420 and each day's correction overshoots by more than the
+  // error it corrects: saturated again at the end, Delta a_bar ~ 200 m. The decay estimate (the shipped case)
+  // keeps the ratio near one.
+  LqrScenario s = test::bundled_case("mazal-case-1");
+  s.controller.options.estimate_density = false;
+  const LqrSimulationSummary& fixed = run_lqr_simulation(s, test::cssi()).summary;
+  EXPECT_EQ(fixed.status, "completed");
+  EXPECT_FALSE(fixed.converged);
+  ASSERT_TRUE(fixed.last_saturated_day.has_value());
+  EXPECT_GT(*fixed.last_saturated_day, 420.0);
+  EXPECT_GT(std::abs(fixed.final.delta_a_m), 50.0);
+  const LqrSimulationSummary& estimated = run_case("mazal-case-1").summary;
+  EXPECT_LT(*estimated.last_saturated_day, 10.0);
+  EXPECT_LT(std::abs(estimated.final.delta_a_m), 5.0);
 }
 
 }  // namespace
