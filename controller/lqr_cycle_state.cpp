@@ -39,8 +39,12 @@ json numbers_json(const std::vector<double>& xs) {
 
 }  // namespace
 
+bool is_lqr_state(const json& j) {
+  return j.is_object() && j.contains("kind") && j.at("kind").is_string() && j.at("kind").get<std::string>() == kLqrStateKind;
+}
+
 json lqr_state_to_json(const LqrCycleState& s) {
-  json j = json::object();
+  json j = {{"kind", kLqrStateKind}};
   if (s.a0_m) j["a0_m"] = *s.a0_m;
   if (s.inclination_rad) j["inclination_rad"] = *s.inclination_rad;
   if (s.reference_epoch) j["reference_epoch"] = epoch_json(*s.reference_epoch);
@@ -64,6 +68,7 @@ json lqr_state_to_json(const LqrCycleState& s) {
 
 LqrCycleState lqr_state_from_json(const json& doc, std::string_view path, std::string_view source) {
   JsonObjectReader r(doc, std::string(path), source);
+  (void)r.required_string("kind", {kLqrStateKind});
   LqrCycleState s;
   s.a0_m = r.optional_number("a0_m", astro::constants::kEarthRadius, 1e9, /*open_lo=*/true);
   s.inclination_rad = r.optional_number("inclination_rad", 0.0, astro::constants::kPi);

@@ -60,6 +60,22 @@ std::vector<ManeuverRecord> ManeuverRepository::list(std::int64_t fleet_id, std:
   return out;
 }
 
+std::vector<OrphanedManeuver> ManeuverRepository::list_orphaned() {
+  Statement s = db_.prepare(
+      "SELECT m.id, m.fleet_id, m.job_id, m.chief_satellite_id, m.deputy_satellite_id, m.request, m.status, m.result, "
+      "m.plan_id, m.created_at, m.updated_at, j.status, j.error FROM maneuvers m JOIN jobs j ON j.id = m.job_id "
+      "WHERE m.status = 'planning' AND j.status NOT IN ('queued', 'running') ORDER BY m.id");
+  std::vector<OrphanedManeuver> out;
+  while (s.step()) {
+    OrphanedManeuver o;
+    o.maneuver = read_maneuver(s);
+    o.job_status = s.column_text(11);
+    o.job_error = s.column_optional_text(12);
+    out.push_back(std::move(o));
+  }
+  return out;
+}
+
 void ManeuverRepository::update(const ManeuverRecord& m) {
   Statement s = db_.prepare(
       "UPDATE maneuvers SET status = ?2, result = ?3, plan_id = ?4, updated_at = ?5 WHERE id = ?1");

@@ -24,6 +24,13 @@ struct ManeuverRecord {
   std::string updated_at;
 };
 
+/// A maneuver still `planning` whose job has ended without settling it.
+struct OrphanedManeuver {
+  ManeuverRecord maneuver;
+  std::string job_status;  //!< failed | cancelled | succeeded
+  std::optional<std::string> job_error;
+};
+
 class ManeuverRepository {
  public:
   explicit ManeuverRepository(Database& db) : db_(db) {}
@@ -32,6 +39,9 @@ class ManeuverRepository {
   std::optional<ManeuverRecord> find_by_job(std::int64_t job_id);
   std::vector<ManeuverRecord> list(std::int64_t fleet_id, std::int64_t limit);
   void update(const ManeuverRecord& m);
+  /// Maneuvers `planning` whose job is no longer queued or running (interrupted by a restart, cancelled while
+  /// queued, or its outcome lost): the job's end never reached the maneuver. Oldest first.
+  std::vector<OrphanedManeuver> list_orphaned();
 
  private:
   Database& db_;

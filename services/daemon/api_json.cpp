@@ -1,5 +1,8 @@
 #include "services/daemon/api_json.hpp"
 
+#include <stdexcept>
+
+#include "services/ingest/strict_json.hpp"
 #include "storage/epoch_codec.hpp"
 
 namespace dragfleet::service {
@@ -15,7 +18,17 @@ std::string iso_of_tai_ns(std::int64_t tai_ns, int decimals) {
   return storage::from_tai_ns(tai_ns).to_iso8601_utc(decimals);
 }
 
-json stored_json(const std::string& text) { return text.empty() ? json(nullptr) : json::parse(text); }
+json stored_json(const std::string& text) {
+  if (text.empty()) return json(nullptr);
+  // The one strict reader here too: a column written before the request depth limit existed is refused (a 500
+  // for that request) instead of reaching the recursive dump of the response.
+  constexpr std::size_t kMaxStoredDepth = 256;
+  try {
+    return ingest::parse_json_strict(text, ingest::JsonLimits{kMaxStoredDepth});
+  } catch (const ingest::JsonInputError& e) {
+    throw std::runtime_error(std::string("a stored JSON column cannot be read: ") + e.what());
+  }
+}
 
 json fleet_json(const storage::FleetRecord& f) {
   return {{"name", f.name},

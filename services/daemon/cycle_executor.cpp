@@ -10,6 +10,7 @@
 #include "services/daemon/api_error.hpp"
 #include "services/daemon/api_json.hpp"
 #include "services/daemon/json_io.hpp"
+#include "services/ingest/state_checks.hpp"
 #include "storage/epoch_codec.hpp"
 #include "storage/job_repository.hpp"
 #include "storage/state_vector_repository.hpp"
@@ -112,6 +113,16 @@ CycleInputs gather_cycle_inputs(storage::Database& db, const storage::FleetRecor
       in.flags.push_back({{"satellite", s.name},
                           {"flag", "no_od"},
                           {"message", "no OD at or before the cycle epoch: no commands, stays in safe low-drag mode"}});
+      continue;
+    }
+    // OD the cycle cannot use (a state stored before ingest checked it, or under laxer limits): this satellite is
+    // left out like one without OD, instead of failing the cycle of the whole fleet in its propagation.
+    if (const auto reason = ingest::implausible_state(od->r_eci_m, od->v_eci_m_s, ingest::StateLimits{})) {
+      in.flags.push_back({{"satellite", s.name},
+                          {"flag", "unusable_od"},
+                          {"message", "latest OD (" + od->epoch_utc + ", state vector " + std::to_string(od->id) +
+                                          ") is not a plausible orbit: " + *reason +
+                                          "; no commands, stays in safe low-drag mode"}});
       continue;
     }
     const astro::Epoch od_epoch = storage::from_tai_ns(od->epoch_tai_ns);
@@ -279,6 +290,7 @@ JobOutcome CycleExecutor::run(const storage::JobRecord& job, JobControl& control
   out.result = json{{"status", status}, {"message", message}, {"flags", in.flags}};
   const std::string fleet_name = in.fleet.name;
   ctx_.metrics.observe_cycle(fleet_name, status, duration_s);
+  for (const auto& f : in.flags) ctx_.metrics.observe_cycle_exclusion(fleet_name, f.value("flag", ""));
   if (status == "succeeded") ctx_.metrics.set_last_successful_cycle(fleet_name, unix_time_of(ctx_.clock.now()));
   spdlog::info("cycle of fleet {} at {}: {} ({:.3f} s){}", fleet_name, cycle_epoch.to_iso8601_utc(3), status,
                duration_s, message.empty() ? "" : ": " + message);

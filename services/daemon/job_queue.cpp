@@ -3,6 +3,7 @@
 #include <spdlog/spdlog.h>
 
 #include <chrono>
+#include <limits>
 
 #include "storage/transaction.hpp"
 
@@ -40,6 +41,20 @@ JobQueue::~JobQueue() { stop(); }
 
 void JobQueue::register_kind(const std::string& kind, Work work) { work_[kind] = std::move(work); }
 
+void JobQueue::register_reconciler(const std::string& kind, Reconcile reconcile) {
+  reconcilers_[kind] = std::move(reconcile);
+}
+
+void JobQueue::reconcile(storage::Database& db, const std::vector<storage::JobRecord>& ended) {
+  for (const auto& [kind, settle] : reconcilers_) {
+    std::vector<storage::JobRecord> of_kind;
+    for (const auto& j : ended) {
+      if (j.kind == kind) of_kind.push_back(j);
+    }
+    settle(db, of_kind);
+  }
+}
+
 void JobQueue::enqueue(std::int64_t job_id) {
   {
     std::lock_guard lock(mutex_);
@@ -75,13 +90,30 @@ void JobQueue::publish_metrics() {
 }
 
 void JobQueue::start() {
+  {
+    std::lock_guard lock(mutex_);
+    if (started_) return;  // (recovery would fail the jobs this run is running)
+  }
   std::vector<std::int64_t> requeue;
+  std::size_t interrupted = 0;
   {
     auto lease = pool_.acquire();
     storage::Transaction tx(lease.db());
-    requeue = storage::JobRepository(lease.db()).recover_after_restart(clock_.now_iso());
+    storage::JobRepository repo(lease.db());
+    std::vector<std::int64_t> running;
+    for (const auto& j : repo.list(std::string("running"), std::numeric_limits<std::int64_t>::max())) {
+      running.push_back(j.id);
+    }
+    requeue = repo.recover_after_restart(clock_.now_iso());
+    std::vector<storage::JobRecord> ended;
+    for (const auto id : running) {
+      if (auto j = repo.find(id)) ended.push_back(*j);
+    }
+    interrupted = ended.size();
+    reconcile(lease.db(), ended);
     tx.commit();
   }
+  if (interrupted > 0) spdlog::warn("jobs: {} job(s) of the previous run were interrupted and are failed", interrupted);
   {
     std::lock_guard lock(mutex_);
     if (started_) return;
@@ -141,7 +173,12 @@ void JobQueue::run_one(std::int64_t id) {
     auto lease = pool_.acquire();
     storage::Transaction tx(lease.db());
     storage::JobRepository repo(lease.db());
-    if (!repo.mark_running(id, clock_.now_iso())) return;  // cancelled while queued
+    if (!repo.mark_running(id, clock_.now_iso())) {  // cancelled while queued: settle what it leaves behind
+      if (auto cancelled = repo.find(id)) reconcile(lease.db(), {*cancelled});
+      tx.commit();
+      if (commit_hook_) commit_hook_();
+      return;
+    }
     job = repo.find(id);
     tx.commit();
   }

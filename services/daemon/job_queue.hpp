@@ -4,7 +4,8 @@
 // running, runs the work registered for its kind, and stores the outcome and the job's final status in one
 // transaction. Cancel: the handler sets the row's flag (a queued job is cancelled at once) and request_cancel()
 // raises the in-memory flag the running work polls through JobControl. After a restart, start() fails the jobs
-// that were running (their work was lost) and requeues the queued ones.
+// that were running (their work was lost), settles what they leave behind (each kind's reconciler: a maneuver
+// still `planning`, a cycle without a run record) and requeues the queued ones.
 #include <atomic>
 #include <condition_variable>
 #include <cstdint>
@@ -47,6 +48,13 @@ class JobQueue {
   JobQueue& operator=(const JobQueue&) = delete;
 
   void register_kind(const std::string& kind, Work work);
+  /// Settles the objects of jobs of `kind` that ended without their work's outcome, in the transaction that finds
+  /// them: at start(), after the jobs the restart found running are failed ("interrupted"), with those jobs of the
+  /// kind (re-read: failed, error, finished_at); and when a worker drops a job cancelled while queued, with that
+  /// job. A reconciler may also sweep for objects left by earlier runs (it is called at every start, also with
+  /// no jobs).
+  using Reconcile = std::function<void(storage::Database& db, const std::vector<storage::JobRecord>& ended)>;
+  void register_reconciler(const std::string& kind, Reconcile reconcile);
   /// Called after each transaction that finishes a job has committed (cache invalidation).
   void set_commit_hook(std::function<void()> hook) { commit_hook_ = std::move(hook); }
   /// Call after the job row is committed.
@@ -70,7 +78,10 @@ class JobQueue {
   const Clock& clock_;
   Metrics& metrics_;
   std::size_t worker_count_;
+  void reconcile(storage::Database& db, const std::vector<storage::JobRecord>& ended);
+
   std::map<std::string, Work> work_;
+  std::map<std::string, Reconcile> reconcilers_;
   std::function<void()> commit_hook_;
   mutable std::mutex mutex_;
   std::condition_variable wake_;

@@ -5,6 +5,7 @@
 
 #include "astro/core/errors.hpp"
 #include "services/daemon/api_error.hpp"
+#include "services/ingest/strict_json.hpp"
 
 namespace dragfleet::service {
 
@@ -21,17 +22,31 @@ json parse_json_object_body(const HttpRequest& request, bool allow_empty) {
     throw ApiError(415, "unsupported_media_type",
                    "expected Content-Type application/json, got '" + request.header("content-type") + "'");
   }
-  json doc;
-  try {
-    doc = json::parse(request.body);
-  } catch (const json::parse_error& e) {
-    throw ApiError(400, "malformed_json", std::string("the body is not valid JSON: ") + e.what(),
-                   {{"byte", e.byte}});
-  } catch (const json::exception& e) {
-    throw ApiError(422, "invalid_field", std::string("a number is out of range: ") + e.what());
-  }
+  json doc = parse_json_text(request.body);
   if (!doc.is_object()) throw ApiError(422, "invalid_body", "the body must be a JSON object");
   return doc;
+}
+
+json parse_json_text(std::string_view text) {
+  using Kind = ingest::JsonInputError::Kind;
+  try {
+    return ingest::parse_json_strict(text, ingest::JsonLimits{kMaxJsonDepth});
+  } catch (const ingest::JsonInputError& e) {
+    switch (e.kind()) {
+      case Kind::kSyntax:
+        throw ApiError(400, "malformed_json", std::string("the body is not valid JSON: ") + e.what(),
+                       {{"byte", e.byte()}, {"line", e.line()}, {"column", e.column()}});
+      case Kind::kTooDeep:
+        throw ApiError(400, "json_too_deep",
+                       std::string(e.what()) + ": refused (the API's documents need far fewer levels)",
+                       {{"max_depth", kMaxJsonDepth}, {"field", e.pointer()}});
+      case Kind::kDuplicateKey:
+        throw ApiError(422, "duplicate_key", e.what(), {{"field", e.pointer()}});
+      case Kind::kNumberRange:
+        throw ApiError(422, "invalid_field", e.what(), {{"field", e.pointer()}});
+    }
+    throw;
+  }
 }
 
 void reject_unknown_keys(const json& obj, const std::set<std::string>& allowed, const std::string& pointer) {

@@ -1,19 +1,29 @@
 #pragma once
-// Strict reading of request bodies: the content type must be JSON (415), the text must parse (400), and every
-// field is checked for presence, type and range with a 422 naming it (JSON pointer) — a client's mistake never
-// reaches the code below as a surprise.
+// Strict reading of request bodies: the content type must be JSON (415), the text must parse (400) with at most
+// kMaxJsonDepth levels and no key given twice (422), and every field is checked for presence, type and range with
+// a 422 naming it (JSON pointer) — a client's mistake never reaches the code below as a surprise.
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <set>
 #include <string>
+#include <string_view>
 
 #include "astro/time/epoch.hpp"
 #include "services/daemon/http_message.hpp"
 
 namespace dragfleet::service {
 
+/// Deepest nesting of objects and arrays a request body may have (a deeper one is a 400 json_too_deep).
+inline constexpr std::size_t kMaxJsonDepth = 64;
+
 /// The body as a JSON object. An empty body is {} when `allow_empty`.
 nlohmann::json parse_json_object_body(const HttpRequest& request, bool allow_empty = false);
+
+/// Every JSON text a client sends is read here (ingest::parse_json_strict): nesting deeper than kMaxJsonDepth is a
+/// 400 json_too_deep, text that is not JSON a 400 malformed_json (byte, line, column), a key given twice in one
+/// object a 422 duplicate_key and a number beyond double range a 422 invalid_field (each with the JSON pointer in
+/// details.field); the messages are the service's, never the JSON library's.
+nlohmann::json parse_json_text(std::string_view text);
 
 /// 422 for any key of `obj` not in `allowed`.
 void reject_unknown_keys(const nlohmann::json& obj, const std::set<std::string>& allowed, const std::string& pointer);

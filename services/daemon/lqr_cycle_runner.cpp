@@ -29,13 +29,11 @@ const char* saturation_name(lqr::Saturation s) {
   return "none";
 }
 
-/// The state the plan in force carried (details.lqr_state), or a new manoeuvre's.
+/// The state stored with the plan in force, or a new manoeuvre's when there is none or it is another
+/// controller's (the fleet's method was changed). A malformed LQR state fails the cycle (OptionsError).
 controller::LqrCycleState previous_state(const FleetCycleRequest& request) {
-  if (!request.previous_plan || !request.previous_plan->is_object()) return {};
-  const json& plan = *request.previous_plan;
-  if (!plan.contains("details") || !plan.at("details").is_object() || !plan.at("details").contains("lqr_state")) return {};
-  return controller::lqr_state_from_json(plan.at("details").at("lqr_state"), "details.lqr_state",
-                                         "the plan in force");
+  if (!request.campaign_state || !controller::is_lqr_state(*request.campaign_state)) return {};
+  return controller::lqr_state_from_json(*request.campaign_state, "campaign_state", "the plan in force");
 }
 
 }  // namespace
@@ -135,7 +133,7 @@ CycleOutcome LqrCycleRunner::run(const FleetCycleRequest& request, JobControl& c
                              {"nu_desired_per_m", nu_des},
                              {"nu_applied_per_m", nu_app},
                              {"saturation", saturation}};
-  out.details["lqr_state"] = controller::lqr_state_to_json(rendezvous.state());
+  out.campaign_state = controller::lqr_state_to_json(rendezvous.state());
   return out;
 }
 

@@ -3,11 +3,12 @@
 // simulator runs) behind the CycleRunner seam. A fleet of exactly two satellites of one mass: the target (the
 // fleet's reference_satellite, else the first satellite) and the chaser. Each cycle decodes the fleet settings with
 // the options codec (controller/lqr_options_codec.hpp: max_od_age_days and an object "lqr"), continues from the
-// state the plan in force carried (details.lqr_state: the linearisation reference a0, i fixed at the first cycle,
-// controller/lqr_cycle_state.hpp), runs the cycle at the cycle epoch and answers one pitch window per satellite
-// over the horizon whose profile lists the held angles ({"hold_s", "samples": [{"t", "angle_deg"}]}), the
-// predicted relative state, the time the prediction settles inside the settling radius, and in the details the
-// schedule's inputs and saturation per step and the new state. Nominal densities: the settings' pair, or else
+// state stored with the plan in force (FleetCycleRequest::campaign_state: the linearisation reference a0, i fixed
+// at the first cycle and the decay arc, controller/lqr_cycle_state.hpp), runs the cycle at the cycle epoch and
+// answers one pitch window per satellite over the horizon whose profile lists the held angles ({"hold_s",
+// "samples": [{"t", "angle_deg"}]}), the predicted relative state, the time the prediction settles inside the
+// settling radius, the schedule's inputs and saturation per step in the details, and the new state
+// (CycleOutcome::campaign_state). Nominal densities: the settings' pair, or else
 // NRLMSISE-00 (CSSI space weather at the cycle epoch) averaged over each satellite's mean orbit.
 #include <string>
 

@@ -73,6 +73,11 @@ void Metrics::observe_cycle(const std::string& fleet, const std::string& status,
   cycle_duration_[fleet].observe(seconds, kCycleBuckets);
 }
 
+void Metrics::observe_cycle_exclusion(const std::string& fleet, const std::string& flag) {
+  std::lock_guard lock(mutex_);
+  ++exclusions_[{fleet, flag}];
+}
+
 void Metrics::set_last_successful_cycle(const std::string& fleet, double unix_time_s) {
   std::lock_guard lock(mutex_);
   last_success_[fleet] = unix_time_s;
@@ -114,6 +119,13 @@ std::string Metrics::render() const {
   for (const auto& [key, n] : cycles_) {
     out << "dragfleet_cycles_total{fleet=\"" << label(key.first) << "\",status=\"" << label(key.second) << "\"} "
         << n << '\n';
+  }
+  out << "# HELP dragfleet_cycle_excluded_satellites_total Satellites left out of a cycle, by fleet and flag "
+         "(disabled, no_od, unusable_od: latest OD not a plausible orbit).\n"
+         "# TYPE dragfleet_cycle_excluded_satellites_total counter\n";
+  for (const auto& [key, n] : exclusions_) {
+    out << "dragfleet_cycle_excluded_satellites_total{fleet=\"" << label(key.first) << "\",flag=\""
+        << label(key.second) << "\"} " << n << '\n';
   }
   out << "# HELP dragfleet_cycle_duration_seconds Wall time of controller cycles.\n"
          "# TYPE dragfleet_cycle_duration_seconds histogram\n";

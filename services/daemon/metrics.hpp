@@ -1,8 +1,9 @@
 #pragma once
 // Prometheus metrics of the daemon, rendered in the text exposition format 0.0.4
 // (https://prometheus.io/docs/instrumenting/exposition_formats/): requests by route, method and status, request
-// latency histogram by route, OD ingest counts, cycle durations and outcomes per fleet, the time of the last
-// successful cycle per fleet, and the job queue depth. Thread-safe.
+// latency histogram by route, OD ingest counts, cycle durations and outcomes per fleet, the satellites left out of
+// cycles (by fleet and flag), the time of the last successful cycle per fleet, and the job queue depth.
+// Thread-safe.
 #include <array>
 #include <cstdint>
 #include <map>
@@ -17,6 +18,8 @@ class Metrics {
   void observe_request(const std::string& route, const std::string& method, int status, double seconds);
   void add_ingest(std::int64_t accepted, std::int64_t duplicate, std::int64_t rejected);
   void observe_cycle(const std::string& fleet, const std::string& status, double seconds);
+  /// A satellite left out of a cycle of `fleet`, by its flag (disabled, no_od, unusable_od).
+  void observe_cycle_exclusion(const std::string& fleet, const std::string& flag);
   /// Unix time [s] of the fleet's last successful cycle.
   void set_last_successful_cycle(const std::string& fleet, double unix_time_s);
   void set_jobs(std::int64_t queued, std::int64_t running);
@@ -41,6 +44,7 @@ class Metrics {
   std::map<std::string, Histogram<kLatencyBuckets.size()>> latency_;
   std::array<std::uint64_t, 3> ingest_{};  //!< accepted, duplicate, rejected
   std::map<std::pair<std::string, std::string>, std::uint64_t> cycles_;
+  std::map<std::pair<std::string, std::string>, std::uint64_t> exclusions_;  //!< (fleet, flag)
   std::map<std::string, Histogram<kCycleBuckets.size()>> cycle_duration_;
   std::map<std::string, double> last_success_;
   std::map<std::pair<std::string, std::string>, std::uint64_t> jobs_finished_;

@@ -1,5 +1,6 @@
 #include "services/ingest/state_checks.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -34,10 +35,23 @@ std::optional<std::string> implausible_state(const astro::Vec3& r, const astro::
     return "position is " + km(radius) + " from the Earth's centre, beyond " + km(limits.max_radius_m) +
            ": not an Earth orbit (positions in metres where km are expected?)";
   }
-  const double escape = std::sqrt(2.0 * astro::constants::kMuEarth / radius);
-  if (v.norm() >= escape) {
-    return "speed " + km_s(v.norm()) + " is at or above the escape speed " + km_s(escape) +
+  const double mu = astro::constants::kMuEarth;
+  const double speed = v.norm();
+  const double escape = std::sqrt(2.0 * mu / radius);
+  if (speed >= escape) {
+    return "speed " + km_s(speed) + " is at or above the escape speed " + km_s(escape) +
            " at this radius: not a bound orbit (velocity in m/s where km/s are expected?)";
+  }
+  // Perigee of the osculating ellipse: r_p = p / (1 + e), p = h^2 / mu, e^2 = 1 + 2 E h^2 / mu^2 (E < 0 here).
+  const double h2 = r.cross(v).squaredNorm();
+  const double energy = 0.5 * speed * speed - mu / radius;
+  const double e = std::sqrt(std::max(0.0, 1.0 + 2.0 * energy * h2 / (mu * mu)));
+  const double perigee = (h2 / mu) / (1.0 + e);
+  const double perigee_altitude = perigee - astro::constants::kEarthRadius;
+  if (perigee_altitude < limits.min_altitude_m) {
+    return "speed " + km_s(speed) + " at " + km(altitude) + " altitude gives an orbit whose perigee is " +
+           km(perigee_altitude) + " above the equatorial radius, below the minimum altitude " +
+           km(limits.min_altitude_m) + ": not an orbiting satellite (velocity zero, too small or in the wrong unit?)";
   }
   return std::nullopt;
 }

@@ -1,5 +1,7 @@
 #include "services/ingest/state_vector_reader.hpp"
 
+#include "services/ingest/strict_json.hpp"
+
 #include <cmath>
 #include <nlohmann/json.hpp>
 #include <array>
@@ -168,13 +170,9 @@ class Reader final : public nlohmann::json_sax<json> {
     }
     return true;
   }
-  bool parse_error(std::size_t position, const std::string&, const nlohmann::detail::exception& e) override {
-    if (e.id == 406) {
-      // out_of_range 406: a number literal beyond double range (1e999) is not a finite value.
-      fail(where_ == Where::kVector ? vector_pointer() : "", std::string("a number is out of range: ") + e.what());
-    }
-    throw JsonSyntaxError("malformed JSON at byte " + std::to_string(position) + ": " + e.what());
-  }
+  // Syntax errors, numbers beyond double range, duplicate keys and nesting are the strict reader's
+  // (parse_json_events), which sees every event before this reader.
+  bool parse_error(std::size_t, const std::string&, const nlohmann::detail::exception&) override { return false; }
 
  private:
   enum class Where { kStart, kTop, kStates, kState, kVector, kDone };
@@ -232,7 +230,21 @@ StateVectorFormatError::StateVectorFormatError(std::string pointer, const std::s
 
 StateVectorDocument parse_state_vectors_json(std::string_view text) {
   Reader reader;
-  json::sax_parse(text.data(), text.data() + text.size(), &reader);
+  try {
+    parse_json_events(text, reader);
+  } catch (const JsonInputError& e) {
+    switch (e.kind()) {
+      case JsonInputError::Kind::kDuplicateKey:
+        fail(e.pointer(), "key given twice in one object: a key may appear only once");
+      case JsonInputError::Kind::kNumberRange:
+        fail(e.pointer(), "number beyond the range of a double (line " + std::to_string(e.line()) + ", column " +
+                              std::to_string(e.column()) + ")");
+      case JsonInputError::Kind::kTooDeep:
+      case JsonInputError::Kind::kSyntax:
+        break;
+    }
+    throw JsonSyntaxError(std::string("the text is not valid JSON: ") + e.what());
+  }
   RawDocument& raw = reader.doc;
   StateVectorDocument out;
   out.fleet = raw.fleet;

@@ -56,7 +56,7 @@ TEST(LqrCycleState, RoundTripIsExact) {
 TEST(LqrCycleState, DecodingIsStrictAndNamesThePath) {
   auto refused = [](json j, const std::string& path) {
     try {
-      (void)lqr_state_from_json(j, "details.lqr_state", "plan 3");
+      (void)lqr_state_from_json(j, "campaign_state", "plan 3");
       ADD_FAILURE() << "accepted " << j.dump();
     } catch (const OptionsError& e) {
       EXPECT_EQ(e.path(), path) << e.what();
@@ -65,22 +65,22 @@ TEST(LqrCycleState, DecodingIsStrictAndNamesThePath) {
   json j = lqr_state_to_json(full_state());
   json bad = j;
   bad["colour"] = 1;
-  refused(bad, "details.lqr_state.colour");
+  refused(bad, "campaign_state.colour");
   bad = j;
   bad["reference_epoch"]["tai_fraction_s"] = 1.0;
-  refused(bad, "details.lqr_state.reference_epoch.tai_fraction_s");
+  refused(bad, "campaign_state.reference_epoch.tai_fraction_s");
   bad = j;
   bad["reference_epoch"].erase("tai_whole_s");
-  refused(bad, "details.lqr_state.reference_epoch.tai_whole_s");
+  refused(bad, "campaign_state.reference_epoch.tai_whole_s");
   bad = j;
   bad["arc"]["beta_target_rad"].erase(0);
-  refused(bad, "details.lqr_state.arc.beta_target_rad");
+  refused(bad, "campaign_state.arc.beta_target_rad");
   bad = j;
   bad["cycles_planned"] = 1.5;
-  refused(bad, "details.lqr_state.cycles_planned");
+  refused(bad, "campaign_state.cycles_planned");
   bad = j;
   bad["density_estimate"].erase("rho_chaser_kg_m3");
-  refused(bad, "details.lqr_state.density_estimate.rho_chaser_kg_m3");
+  refused(bad, "campaign_state.density_estimate.rho_chaser_kg_m3");
 }
 
 }  // namespace

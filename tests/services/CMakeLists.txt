@@ -64,7 +64,7 @@ target_compile_definitions(test_services_parity_flock2p PRIVATE DRAGFLEETD_PATH=
 # run, and the exit code 2 of an --against run the daemon cannot serve (needs both binaries).
 dragfleet_test(test_services_lqr_against_daemon
   SOURCES test_lqr_against_daemon.cpp
-  LINKS dragfleet_service_client dragfleet_astro_frames nlohmann_json::nlohmann_json
+  LINKS dragfleet_service_client dragfleet_astro_frames nlohmann_json::nlohmann_json SQLite::SQLite3
   LABELS integration)
 add_dependencies(test_services_lqr_against_daemon dragfleetd dragfleet)
 target_compile_definitions(test_services_lqr_against_daemon PRIVATE DRAGFLEETD_PATH="$<TARGET_FILE:dragfleetd>"

@@ -2,11 +2,12 @@
 // through the real dragfleetd - `dragfleet simulate --against` creates the lqr fleet and its pair there, posts the
 // simulated OD each day, runs the day's cycle as a job, downloads and acknowledges the pitch commands and flies
 // them in the truth model - ends within 1 m of the same scenario run in process. The daemon keeps the cycle's state
-// only in the details of each stored plan (details.lqr_state), so the parity also shows that state survives the
-// JSON round trip through storage exactly, 450 times. And an --against run the daemon cannot serve is refused with
+// only with each stored plan (plans.campaign_state, JSON text), so the parity also shows that state survives the
+// round trip through storage exactly, 450 times. And an --against run the daemon cannot serve is refused with
 // exit code 2 before anything is created there, instead of running in process. Both binaries as child processes
 // (loopback, temporary database). Label "integration"; the parity test runs 450 days twice (~1 min).
 #include <gtest/gtest.h>
+#include <sqlite3.h>
 
 #include <cstdio>
 #include <filesystem>
@@ -37,6 +38,27 @@ std::pair<int, std::string> cli(const std::string& args) {
 json read_json(const std::string& path) {
   std::ifstream in(path);
   return json::parse(in);
+}
+
+/// plans.campaign_state of a fleet's plan version, read from the daemon's database (read-only, WAL).
+json stored_state(const std::string& db_path, const std::string& fleet, int version) {
+  sqlite3* db = nullptr;
+  json out;
+  if (sqlite3_open_v2(db_path.c_str(), &db, SQLITE_OPEN_READONLY, nullptr) == SQLITE_OK) {
+    sqlite3_stmt* st = nullptr;
+    sqlite3_prepare_v2(db,
+                       "SELECT p.campaign_state FROM plans p JOIN fleets f ON f.id = p.fleet_id "
+                       "WHERE f.name = ?1 AND p.version = ?2",
+                       -1, &st, nullptr);
+    sqlite3_bind_text(st, 1, fleet.c_str(), -1, SQLITE_TRANSIENT);
+    sqlite3_bind_int(st, 2, version);
+    if (sqlite3_step(st) == SQLITE_ROW && sqlite3_column_text(st, 0) != nullptr) {
+      out = json::parse(reinterpret_cast<const char*>(sqlite3_column_text(st, 0)));
+    }
+    sqlite3_finalize(st);
+  }
+  sqlite3_close(db);
+  return out;
 }
 
 struct RealDaemon {
@@ -82,9 +104,16 @@ TEST(LqrAgainstDaemon, MazalCaseOneThroughTheDaemonEndsWithinOneMetreOfTheInProc
   const json last = body_json(op.get("/api/v1/fleets/case1/plans/450"));
   EXPECT_EQ(last["runner"], "lqr-controller") << last.dump().substr(0, 500);
   const json& details = last["outputs"]["details"];
-  EXPECT_EQ(details["lqr_state"]["cycles_planned"], 450);
   EXPECT_EQ(details["controller"]["density_source"], "decay estimate");
   EXPECT_EQ(details["schedule"]["t_s"].size(), 145u);
+  // The reference a0 = a_bar_T(t0) of the first cycle, carried in the stored state to the last.
+  const json first = body_json(op.get("/api/v1/fleets/case1/plans/1"));
+  EXPECT_EQ(details["controller"]["a0_m"], first["outputs"]["details"]["controller"]["a0_m"]);
+  const json state = stored_state(daemon.db, "case1", 450);
+  EXPECT_EQ(state["kind"], "lqr") << state.dump().substr(0, 300);
+  EXPECT_EQ(state["cycles_planned"], 450);
+  EXPECT_EQ(state["a0_m"], details["controller"]["a0_m"]);
+  EXPECT_EQ(state["arc"]["beta_chaser_rad"].size(), 145u);
   // The pitch commands of the last day were downloaded and acknowledged as an upload would.
   const std::string last_day = "2011-04-05T12:23:00.000Z";
   for (const char* sat : {"chaser", "target"}) {

@@ -287,7 +287,7 @@ class RecordingController final : public ExternalLqrController {
   bool od_epochs_match = true;
   std::vector<astro::Epoch> epochs;
   std::vector<controller::LqrCyclePlan> plans;
-  std::string state_json = "{}";
+  std::string state_json = controller::lqr_state_to_json(controller::LqrCycleState{}).dump();
   const controller::LqrCycleOptions& options() const { return options_; }
 
  private:
