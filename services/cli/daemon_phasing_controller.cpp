@@ -68,23 +68,29 @@ double number_or(const json& obj, const char* key, double fallback) {
 controller::HighDragSchedule DaemonPhasingController::download_commands(const std::string& satellite,
                                                                         const astro::Epoch& epoch) {
   const std::string base = "/api/v1/fleets/" + url_encode(fleet_);
-  const std::string range = "?satellite=" + url_encode(satellite) + "&from=" + url_encode(epoch.to_iso8601_utc(6)) +
-                            "&to=" + url_encode((epoch + horizon_s_).to_iso8601_utc(6));
-  const json cmds = expect_success(client_.get(base + "/commands" + range), "--against: commands");
-  std::vector<controller::DragWindow> windows;
+  // The horizon in spans the API serves (at most 400 days a query); a window across two spans comes twice, once.
+  constexpr double kSpanS = 360.0 * kDay;
+  std::map<std::int64_t, controller::DragWindow> windows;
   std::map<std::int64_t, std::vector<std::int64_t>> pending;
-  for (const auto& c : cmds.at("commands")) {
-    const json& profile = c.at("profile");
-    const double duty = profile.is_object() && profile.contains("duty") ? profile.at("duty").get<double>() : 1.0;
-    if (profile.is_object() && profile.contains("period_s")) duty_period_s_ = profile.at("period_s").get<double>();
-    // The exact epochs (TAI ns) where the daemon serves them; the ISO strings are rounded to the millisecond.
-    const auto at = [&](const char* ns_key, const char* iso_key) {
-      return c.contains(ns_key) ? storage_epoch(c.at(ns_key).get<std::int64_t>())
-                                : astro::Epoch::parse_iso8601(c.at(iso_key).get<std::string>());
-    };
-    windows.push_back({at("start_tai_ns", "start"), at("end_tai_ns", "end"), duty});
-    if (c.at("acknowledged_at").is_null()) {
-      pending[c.at("plan_version").get<std::int64_t>()].push_back(c.at("id").get<std::int64_t>());
+  for (double from_s = 0.0; from_s < horizon_s_; from_s += kSpanS) {
+    const astro::Epoch from = epoch + from_s;
+    const astro::Epoch to = epoch + std::min(horizon_s_, from_s + kSpanS);
+    const std::string range = "?satellite=" + url_encode(satellite) + "&from=" + url_encode(from.to_iso8601_utc(9)) +
+                              "&to=" + url_encode(to.to_iso8601_utc(9));
+    const json cmds = expect_success(client_.get(base + "/commands" + range), "--against: commands");
+    for (const auto& c : cmds.at("commands")) {
+      const std::int64_t id = c.at("id").get<std::int64_t>();
+      if (windows.count(id)) continue;
+      const json& profile = c.at("profile");
+      const double duty = profile.is_object() && profile.contains("duty") ? profile.at("duty").get<double>() : 1.0;
+      if (profile.is_object() && profile.contains("period_s")) duty_period_s_ = profile.at("period_s").get<double>();
+      // The exact epochs (TAI ns) where the daemon serves them; the ISO strings are rounded to the millisecond.
+      const auto at = [&](const char* ns_key, const char* iso_key) {
+        return c.contains(ns_key) ? storage_epoch(c.at(ns_key).get<std::int64_t>())
+                                  : astro::Epoch::parse_iso8601(c.at(iso_key).get<std::string>());
+      };
+      windows[id] = {at("start_tai_ns", "start"), at("end_tai_ns", "end"), duty};
+      if (c.at("acknowledged_at").is_null()) pending[c.at("plan_version").get<std::int64_t>()].push_back(id);
     }
   }
   for (const auto& [v, ids] : pending) {
@@ -93,7 +99,9 @@ controller::HighDragSchedule DaemonPhasingController::download_commands(const st
                                          .dump()),
                    "--against: ack");
   }
-  return controller::HighDragSchedule(std::move(windows), duty_period_s_);
+  std::vector<controller::DragWindow> list;
+  for (const auto& [id, w] : windows) list.push_back(w);
+  return controller::HighDragSchedule(std::move(list), duty_period_s_);
 }
 
 controller::PhasingCyclePlan DaemonPhasingController::run_cycle(const astro::Epoch& epoch,

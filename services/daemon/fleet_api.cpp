@@ -1,6 +1,7 @@
 // Fleets, satellites, slot plans.
 #include <cmath>
 
+#include "controller/lqr_options_codec.hpp"
 #include "controller/phasing_options_codec.hpp"
 #include "services/daemon/api_error.hpp"
 #include "services/daemon/api_json.hpp"
@@ -65,6 +66,7 @@ std::string normalised_time_of_day(const std::string& text, const std::string& f
 void validate_settings(const std::string& method, const json& settings) {
   try {
     if (method == "phasing") (void)controller::decode_phasing_options(settings);
+    if (method == "lqr") (void)controller::decode_lqr_options(settings);
     if (method == "formation3d" && !settings.empty()) {
       throw controller::OptionsError("'" + settings.begin().key() +
                                          "' is not a known key: formation3d fleets take no settings (a maneuver's "
@@ -80,9 +82,20 @@ void validate_settings(const std::string& method, const json& settings) {
   }
 }
 
-void apply_fleet_fields(const json& body, storage::FleetRecord& f) {
+/// `db` is the transaction of a PATCH: the fleet exists, and its reference must be one of its satellites (a new
+/// fleet may name its reference before its satellites are added).
+void apply_fleet_fields(const json& body, storage::FleetRecord& f, storage::Database* db = nullptr) {
   if (auto v = optional_string(body, "reference_satellite", "")) {
     require_name(*v, "/reference_satellite");
+    if (db != nullptr && !storage::FleetRepository(*db).find_satellite(f.id, *v)) {
+      std::string names;
+      for (const auto& s : storage::FleetRepository(*db).list_satellites(f.id)) {
+        names += (names.empty() ? "" : ", ") + s.name;
+      }
+      throw_unprocessable("/reference_satellite",
+                          "reference_satellite '" + *v + "' is not a satellite of fleet '" + f.name + "' (" +
+                              (names.empty() ? std::string("it has none yet") : "its satellites: " + names) + ")");
+    }
     f.reference_satellite = *v;
   }
   if (auto v = optional_string(body, "cycle_utc", "")) f.cycle_utc = normalised_time_of_day(*v, "/cycle_utc");
@@ -144,7 +157,7 @@ HttpResponse patch_fleet(ServiceContext& ctx, RequestContext& rc) {
     if (auto m = optional_string(body, "method", ""); m && *m != f.method) {
       throw_conflict("the method of fleet '" + f.name + "' is " + f.method + " and cannot be changed; create a new fleet");
     }
-    apply_fleet_fields(body, f);
+    apply_fleet_fields(body, f, &db);
     f.updated_at = ctx.clock.now_iso();
     storage::FleetRepository(db).update_fleet(f);
     return json_response(200, fleet_detail(db, f));

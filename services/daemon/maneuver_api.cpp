@@ -1,5 +1,7 @@
 // 3D formation maneuvers: POST /api/v1/maneuvers (202 + job), status, accept (the yaw profiles become the yaw
 // command schedule of both satellites over the maneuver window, served by the commands endpoint).
+#include <spdlog/spdlog.h>
+
 #include <set>
 
 #include "astro/core/constants.hpp"
@@ -315,6 +317,25 @@ JobOutcome run_maneuver_job(ServiceContext& ctx, const storage::JobRecord& job, 
   return out;
 }
 
+// A maneuver whose job ended without settling it (the daemon stopped while it planned, the job was cancelled while
+// queued) takes the job's end: failed or cancelled, with the job's reason as its result's message.
+void settle_orphaned_maneuvers(ServiceContext& ctx, storage::Database& db) {
+  storage::ManeuverRepository maneuvers(db);
+  for (auto& o : maneuvers.list_orphaned()) {
+    storage::ManeuverRecord m = o.maneuver;
+    m.status = o.job_status == "cancelled" ? "cancelled" : "failed";
+    const std::string why = o.job_error.value_or(o.job_status == "succeeded"
+                                                     ? "the planning job ended without storing its result"
+                                                     : "the planning job ended without a result");
+    m.result_json = json{{"status", m.status}, {"message", why}, {"runner", ""}, {"iterations", 0},
+                         {"od", json::array()}}
+                        .dump();
+    m.updated_at = ctx.clock.now_iso();
+    maneuvers.update(m);
+    spdlog::warn("maneuver {}: {} ({}), its job {} ended while it was planning", m.id, m.status, why, m.job_id);
+  }
+}
+
 }  // namespace
 
 void register_maneuver_routes(Router& router, ServiceContext& ctx) {
@@ -334,6 +355,10 @@ void register_maneuver_routes(Router& router, ServiceContext& ctx) {
              [&ctx](RequestContext& rc) { return accept_maneuver(ctx, rc); });
   ctx.jobs.register_kind("maneuver", [&ctx](const storage::JobRecord& job, JobControl& control) {
     return run_maneuver_job(ctx, job, control);
+  });
+  // A sweep, not only the jobs just ended: it also settles maneuvers left `planning` by earlier versions.
+  ctx.jobs.register_reconciler("maneuver", [&ctx](storage::Database& db, const std::vector<storage::JobRecord>&) {
+    settle_orphaned_maneuvers(ctx, db);
   });
 }
 

@@ -2,9 +2,11 @@
 
 #include <spdlog/spdlog.h>
 
+#include <algorithm>
 #include <chrono>
 
 #include "services/daemon/api_error.hpp"
+#include "services/daemon/api_json.hpp"
 #include "services/daemon/api_routes.hpp"
 #include "storage/fleet_repository.hpp"
 #include "storage/plan_repository.hpp"
@@ -18,6 +20,50 @@ std::string join(const std::vector<std::string>& v) {
   for (const auto& s : v) out += (out.empty() ? "" : ", ") + s;
   return out;
 }
+
+// A cycle the daemon stopped in (its job now failed "interrupted") gets the run record it never wrote, so that the
+// fleet's cycle history and last_cycle say what happened; the plan in force stays.
+void record_interrupted_cycles(storage::Database& db, const std::vector<storage::JobRecord>& ended, Metrics& metrics) {
+  storage::PlanRepository plans(db);
+  storage::FleetRepository fleets(db);
+  for (const auto& job : ended) {
+    if (job.status != "failed" || !job.fleet_id) continue;
+    const auto fleet = fleets.find_fleet_by_id(*job.fleet_id);
+    if (!fleet) continue;
+    nlohmann::json request;
+    try {
+      request = stored_json(job.request_json);
+    } catch (const std::exception&) {
+      continue;  // not a request this service wrote
+    }
+    if (!request.contains("cycle_epoch_tai_ns") || !request.at("cycle_epoch_tai_ns").is_number_integer()) continue;
+    storage::CycleRunRecord run;
+    run.fleet_id = fleet->id;
+    run.job_id = job.id;
+    run.trigger = request.value("trigger", "manual");
+    run.cycle_epoch_tai_ns = request.at("cycle_epoch_tai_ns").get<std::int64_t>();
+    run.cycle_epoch_utc = request.value("cycle_epoch", "");
+    run.status = "failed";
+    run.message = job.error.value_or("interrupted: the daemon stopped while the cycle was running");
+    if (const auto plan = plans.latest_plan(fleet->id, "cycle")) {
+      run.message += " (plan version " + std::to_string(plan->version) + " stays in force)";
+    }
+    run.details_json = nlohmann::json{{"flags", nlohmann::json::array()}, {"stale", nlohmann::json::array()},
+                                      {"interrupted", true}}
+                           .dump();
+    run.started_at = job.started_at.value_or(job.created_at);
+    run.finished_at = job.finished_at.value_or(run.started_at);
+    try {
+      run.duration_s = std::max(0.0, astro::Epoch::parse_iso8601(run.finished_at) -
+                                         astro::Epoch::parse_iso8601(run.started_at));
+    } catch (const std::exception&) {
+      run.duration_s = 0.0;
+    }
+    plans.insert_cycle_run(run);
+    metrics.observe_cycle(fleet->name, "failed", run.duration_s);
+    spdlog::warn("cycle of fleet {} (job {}) was interrupted by the restart: recorded as failed", fleet->name, job.id);
+  }
+}
 }  // namespace
 
 Service::Service(DaemonConfig config, std::shared_ptr<storage::ConnectionPool> pool, std::shared_ptr<const Clock> clock,
@@ -29,6 +75,9 @@ Service::Service(DaemonConfig config, std::shared_ptr<storage::ConnectionPool> p
       ctx_{std::move(config), *pool_, *clock_, metrics_, jobs_, runners_},
       scheduler_(ctx_) {
   jobs_.set_commit_hook([this] { ctx_.generation.fetch_add(1); });
+  jobs_.register_reconciler("cycle", [this](storage::Database& db, const std::vector<storage::JobRecord>& ended) {
+    record_interrupted_cycles(db, ended, metrics_);
+  });
   register_system_routes(router_, ctx_);
   register_fleet_routes(router_, ctx_);
   register_ephemeris_routes(router_, ctx_);

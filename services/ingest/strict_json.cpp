@@ -32,7 +32,7 @@ TextPosition position_of(std::string_view text, std::size_t byte) {
   return p;
 }
 
-std::string quoted(const std::string& token) {
+std::string in_quotes(const std::string& token) {  // a key or a number literal, shortened
   if (token.size() <= kMaxShownToken) return "'" + token + "'";
   return "'" + token.substr(0, kMaxShownToken) + "...'";
 }
@@ -47,17 +47,46 @@ std::string where_in_text(std::string_view text, std::size_t byte) {
          std::to_string(byte) + ")";
 }
 
-/// What the lexer stopped on, in words.
-std::string syntax_problem(std::string_view text, std::size_t byte, const std::string& token) {
-  if (!token.empty() && token.front() == '"') {
-    return "malformed string " + quoted(token) +
-           " (a missing closing quote, an unescaped control character, a \\u escape without 4 hex digits, or bytes "
-           "that are not UTF-8)";
+/// Up to 24 bytes of the text ending at the error, control characters shown as '?'.
+std::string context_at(std::string_view text, std::size_t byte) {
+  const std::size_t end = std::min(byte + 1, text.size());
+  const std::size_t begin = end > 24 ? end - 24 : 0;
+  std::string out(text.substr(begin, end - begin));
+  for (char& c : out) {
+    if (static_cast<unsigned char>(c) < 0x20) c = '?';
   }
-  if (byte >= text.size() || token.empty() || token == "<U+0000>") {
+  return (begin > 0 ? "'..." : "'") + out + "'";
+}
+
+bool has(const std::string& s, const char* part) { return s.find(part) != std::string::npos; }
+
+/// What the parser stopped on, in the service's words. `library` is the parser's own message, read for its
+/// classification only (it is never shown: it names the library and its token names).
+std::string syntax_problem(std::string_view text, std::size_t byte, const std::string& library) {
+  if (has(library, "; expected end of input")) return "unexpected text after the end of the JSON value";
+  if (has(library, "invalid string")) {
+    if (has(library, "missing closing quote")) return "a string is not closed (missing '\"')";
+    if (has(library, "control character")) return "a control character in a string must be escaped (\\u00XX)";
+    if (has(library, "surrogate")) return "a \\u escape is an unpaired UTF-16 surrogate";
+    if (has(library, "\\u")) return "a \\u escape needs 4 hexadecimal digits";
+    if (has(library, "UTF-8")) return "the text is not valid UTF-8";
+    if (has(library, "backslash")) return "a backslash starts an unknown escape (\\\" \\\\ \\/ \\b \\f \\n \\r \\t \\u)";
+    return "a string is malformed";
+  }
+  if (has(library, "invalid number")) return "a number is malformed";
+  if (has(library, "invalid literal")) {
+    return "not a JSON value (true, false, null, a number, a \"string\", an object or an array)";
+  }
+  if (byte >= text.size() || has(library, "unexpected end of input")) {
     return "the text ends before the JSON value is complete";
   }
-  return "unexpected " + quoted(token);
+  const char c = text[byte];
+  std::string problem = "unexpected '" + std::string(1, static_cast<unsigned char>(c) < 0x20 ? '?' : c) + "'";
+  if (has(library, "; expected ':'")) return problem + ": a ':' must follow an object's key";
+  if (has(library, "; expected string literal")) return problem + ": an object's key must be a \"string\"";
+  if (has(library, "; expected '}'")) return problem + ": ',' or '}' must follow a member of an object";
+  if (has(library, "; expected ']'")) return problem + ": ',' or ']' must follow an element of an array";
+  return problem + ": a value (true, false, null, a number, a \"string\", an object or an array) was expected";
 }
 
 /// One open object or array while the text is read.
@@ -112,7 +141,7 @@ class Guard final : public nlohmann::json_sax<json> {
     if (seen(f, k)) {
       const std::string at = shortened(pointer(depth_ - 1) + json_pointer_segment(k));
       throw JsonInputError(JsonInputError::Kind::kDuplicateKey,
-                           "duplicate key " + quoted(k) + " at " + at + ": a key may appear only once in an object",
+                           "duplicate key " + in_quotes(k) + " at " + at + ": a key may appear only once in an object",
                            0, 0, 0, at);
     }
     f.key = k;
@@ -139,13 +168,14 @@ class Guard final : public nlohmann::json_sax<json> {
     if (e.id == 406) {  // out_of_range.406: a number literal beyond double range
       const std::string ptr = shortened(pending_pointer());
       throw JsonInputError(JsonInputError::Kind::kNumberRange,
-                           where_in_text(text_, byte) + ": the number " + quoted(last_token) +
+                           where_in_text(text_, byte) + ": the number " + in_quotes(last_token) +
                                (ptr.empty() ? "" : " at " + ptr) + " is beyond the range of a double",
                            byte, at.line, at.column, ptr);
     }
     throw JsonInputError(JsonInputError::Kind::kSyntax,
-                         where_in_text(text_, byte) + ": " + syntax_problem(text_, byte, last_token), byte, at.line,
-                         at.column, "");
+                         where_in_text(text_, byte) + ": " + syntax_problem(text_, byte, e.what()) + ", near " +
+                             context_at(text_, byte),
+                         byte, at.line, at.column, "");
   }
 
  private:

@@ -81,6 +81,14 @@ TEST(LqrCycleState, DecodingIsStrictAndNamesThePath) {
   bad = j;
   bad["density_estimate"].erase("rho_chaser_kg_m3");
   refused(bad, "campaign_state.density_estimate.rho_chaser_kg_m3");
+  // Tagged: another controller's state (a phasing campaign's, after a change of method) is not an LQR state.
+  EXPECT_TRUE(is_lqr_state(j));
+  bad = j;
+  bad.erase("kind");
+  EXPECT_FALSE(is_lqr_state(bad));
+  refused(bad, "campaign_state.kind");
+  EXPECT_FALSE(is_lqr_state(json{{"kind", "phasing"}, {"cycles_planned", 3}}));
+  EXPECT_FALSE(is_lqr_state(json::array()));
 }
 
 }  // namespace

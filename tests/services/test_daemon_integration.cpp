@@ -577,4 +577,58 @@ TEST(DaemonIntegration, KillNineLosesNoAcknowledgedStateVector) {
   EXPECT_GE(served, static_cast<std::int64_t>(acknowledged.size()));
 }
 
+// The crash of the real daemon: a request nesting ~52 000 levels (~105 kB) in a fleet's settings, a shape's panels
+// or a maneuver's options killed dragfleetd with SIGSEGV (the recursive dump of what it had parsed overflowed the
+// stack). Each is now a 400 json_too_deep, read and refused by the one strict reader; the daemon keeps serving and
+// stops cleanly (exit 0, not a signal).
+TEST(DaemonIntegration, DeeplyNestedJsonIsRefusedAndTheDaemonLives) {
+  Daemon d;
+  HttpClient op = d.op();
+  post_json(op, "/api/v1/fleets", {{"name", "demo"}, {"method", "lqr"}}, 201);
+  put_json(op, "/api/v1/fleets/demo/satellites/s1", kSatellite, 201);
+  put_json(op, "/api/v1/fleets/demo/satellites/s2", kSatellite, 201);
+  auto nested = [](std::size_t levels, const std::string& open, const std::string& inner, const std::string& close) {
+    std::string t;
+    for (std::size_t k = 0; k < levels; ++k) t += open;
+    t += inner;
+    for (std::size_t k = 0; k < levels; ++k) t += close;
+    return t;
+  };
+  const std::string deep = nested(52000, "{\"a\":", "1", "}");
+  const std::string formation = R"({"rho_m":1,"alpha0_deg":0,"rho_z_m":0,"beta0_deg":0,"d_m":0,"v_d_m_s":0})";
+  struct Probe {
+    std::string name, method, target, body;
+  };
+  const std::vector<Probe> probes = {
+      {"settings of a new fleet", "POST", "/api/v1/fleets", R"({"name":"deep","method":"lqr","settings":)" + deep + "}"},
+      {"settings by PATCH", "PATCH", "/api/v1/fleets/demo", R"({"settings":)" + deep + "}"},
+      {"a shape's panels", "PUT", "/api/v1/fleets/demo/satellites/s3",
+       R"({"mass_kg":5,"shape":{"panels":)" + nested(52000, "[", "{}", "]") + "}}"},
+      {"a maneuver's options", "POST", "/api/v1/maneuvers",
+       R"({"fleet":"demo","chief":"s1","deputy":"s2","start":"2030-01-01T00:00:00Z","initial":)" + formation +
+           ",\"final\":" + formation + ",\"options\":" + deep + "}"},
+      // Deeper still, within the 1 MiB body limit of the test configuration: 400 000 levels overflow even the
+      // 8 MiB stack of a release build in the recursive checks.
+      {"a shape's panels, 400 000 levels", "PUT", "/api/v1/fleets/demo/satellites/s4",
+       R"({"mass_kg":5,"shape":{"panels":)" + nested(400000, "[", "1", "]") + "}}"},
+  };
+  for (const Probe& p : probes) {
+    ASSERT_GT(p.body.size(), 100000u) << p.name;
+    const std::string before = database_checksum(d.db());
+    const HttpResult r = op.request(p.method, p.target, p.body);
+    EXPECT_EQ(r.status, 400) << p.name << ": " << r.body.substr(0, 300);
+    EXPECT_EQ(body_json(r)["error"]["code"], "json_too_deep") << p.name << ": " << r.body.substr(0, 300);
+    EXPECT_EQ(database_checksum(d.db()), before) << p.name << " changed the database";
+    ASSERT_EQ(op.get("/healthz").status, 200) << "dragfleetd died on " << p.name << "; see " << d.dir().path()
+                                              << "/daemon.log";
+  }
+  const HttpResult od = op.request("POST", "/api/v1/ephemerides",
+                                   R"({"frame":"GCRF","states":)" + nested(52000, "[", "1", "]") + "}");
+  EXPECT_GE(od.status, 400) << od.body.substr(0, 300);
+  EXPECT_LT(od.status, 500) << od.body.substr(0, 300);
+  EXPECT_EQ(op.get("/healthz").status, 200);
+  EXPECT_TRUE(body_json(op.get("/api/v1/fleets/demo"))["settings"].empty());
+  EXPECT_EQ(d.process().stop(), 0) << "dragfleetd did not exit cleanly";
+}
+
 }  // namespace

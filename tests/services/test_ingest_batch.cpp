@@ -1,5 +1,5 @@
 // From parsed ephemerides to stored ECI/SI states: frame conversion (ITRF -> ECI), the refusal of non-Earth
-// centres, unsupported frames, sub-surface or escape-speed values and far-future epochs.
+// centres, unsupported frames, sub-surface, non-orbiting (perigee) or escape-speed values and far-future epochs.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -56,9 +56,16 @@ TEST(IngestBatch, NonEarthCentreIsRefused) {
 // ITRF: a point at rest on the rotating Earth (v_ecef = 0) moves in ECI at omega x r, speed omega * rho with rho
 // the distance from the pole (closed form); the radius and z are unchanged by a rotation about the pole.
 TEST(IngestBatch, ItrfIsRotatedToEci) {
-  const auto batch =
-      batch_from_oem(parse_oem(oem("ITRF", "EARTH", "2024-03-01T00:00:00 4000 3000 4500 0 0 0")), {}, kNow);
-  // Zero velocity is below escape speed; the point is 6726 km from the centre (above 100 km altitude).
+  // A point at rest on the rotating Earth does not orbit (its perigee is deep inside the Earth): refused with the
+  // default limits, so this frame check lowers the altitude limit that the perigee check also uses.
+  const std::string at_rest = oem("ITRF", "EARTH", "2024-03-01T00:00:00 4000 3000 4500 0 0 0");
+  const auto refused = batch_from_oem(parse_oem(at_rest), {}, kNow);
+  ASSERT_EQ(refused.rejections.size(), 1u);
+  EXPECT_NE(refused.rejections[0].reason.find("perigee"), std::string::npos) << refused.rejections[0].reason;
+  ingest::StateLimits frames_only;
+  frames_only.min_altitude_m = -astro::constants::kEarthRadius;
+  const auto batch = batch_from_oem(parse_oem(at_rest), frames_only, kNow);
+  // Zero velocity is below escape speed; the point is 6726 km from the centre.
   ASSERT_EQ(batch.vectors.size(), 1u);
   const auto& v = batch.vectors[0];
   EXPECT_NEAR(v.r_eci_m.norm(), std::sqrt(4000.0 * 4000 + 3000 * 3000 + 4500 * 4500) * 1000.0, 1e-6);
@@ -81,6 +88,35 @@ TEST(IngestBatch, ImplausibleStatesAreRefusedWithTheReason) {
   EXPECT_NE(reason("GCRF", "2024-03-01T00:00:00 6878 0 0 0 7600 0").find("escape speed"), std::string::npos);
   EXPECT_NE(reason("TEME", "2024-03-01T00:00:00 6878 0 0 0 7.6 0").find("REF_FRAME"), std::string::npos);
   EXPECT_EQ(reason("EME2000", "2024-03-01T00:00:00 6878 0 0 0 7.6 0"), "(accepted)");
+}
+
+// A state must orbit: zero velocity, 7.6 m/s (km/s under an m/s key) or a perigee inside the atmosphere is
+// refused with the perigee named (the velocity that was accepted with 201 and then failed the fleet's cycle in
+// NRLMSISE-00 at -15.7 km); an eccentric orbit with its perigee above the limit is accepted.
+TEST(IngestBatch, StatesThatDoNotOrbitAreRefused) {
+  auto reason = [](const std::string& r_km, const std::string& v) {
+    const auto doc = parse_state_vectors_json(R"({"frame":"GCRF","states":[{"satellite":"a","epoch":"2024-02-29T00:00:00Z",)"
+                                              R"("r_km":)" + r_km + "," + v + "}]}");
+    const auto b = batch_from_json(doc, {}, kNow);
+    return b.rejections.empty() ? std::string("(accepted)") : b.rejections[0].reason;
+  };
+  const double mu = astro::constants::kMuEarth, re = astro::constants::kEarthRadius;
+  auto apogee_speed_km_s = [&](double apogee_alt_m, double perigee_alt_m) {
+    const double ra = re + apogee_alt_m, rp = re + perigee_alt_m, a = 0.5 * (ra + rp);
+    return std::sqrt(mu * (2.0 / ra - 1.0 / a)) / 1000.0;
+  };
+  std::string r = std::to_string((re + 500e3) / 1000.0);
+  r = "[" + r + ",0,0]";  // (in two steps: GCC 12 -Wrestrict false positive on "[" + string)
+  EXPECT_NE(reason(r, R"("v_km_s":[0,0,0])").find("perigee"), std::string::npos);
+  EXPECT_NE(reason(r, R"("v_m_s":[0,7.6,0])").find("perigee"), std::string::npos);
+  EXPECT_NE(reason(r, R"("v_km_s":[0,0.0076,0])").find("below the minimum altitude"), std::string::npos);
+  EXPECT_NE(reason(r, "\"v_km_s\":[0," + std::to_string(apogee_speed_km_s(500e3, 80e3)) + ",0]").find("perigee"),
+            std::string::npos);
+  EXPECT_EQ(reason(r, "\"v_km_s\":[0," + std::to_string(apogee_speed_km_s(500e3, 150e3)) + ",0]"), "(accepted)");
+  EXPECT_EQ(reason(r, R"("v_km_s":[0,1.0,7.54])"), "(accepted)");
+  // The check itself, as the daemon's cycle calls it on stored OD.
+  EXPECT_TRUE(ingest::implausible_state(astro::Vec3(re + 500e3, 0, 0), astro::Vec3::Zero(), {}).has_value());
+  EXPECT_FALSE(ingest::implausible_state(astro::Vec3(re + 500e3, 0, 0), astro::Vec3(0, 7612.0, 0), {}).has_value());
 }
 
 TEST(IngestBatch, FutureLimit) {

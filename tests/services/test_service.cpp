@@ -355,3 +355,346 @@ TEST_F(ServiceTest, FleetSettingsAreTheControllersOptionsAndUnknownKeysAreRefuse
   call_json("PATCH", "/api/v1/fleets/f", {{"settings", {{"horizon_days", 150}}}}, 200);
   EXPECT_EQ(call_json("GET", "/api/v1/fleets/f", json(), 200)["settings"]["horizon_days"], 150);
 }
+
+#include "storage/maneuver_repository.hpp"
+#include "storage/state_vector_repository.hpp"
+
+namespace {
+
+// `levels` times `open`, then `inner`, then `levels` times `close`.
+std::string nested_text(std::size_t levels, const std::string& open, const std::string& inner,
+                        const std::string& close) {
+  std::string t;
+  t.reserve(levels * (open.size() + close.size()) + inner.size());
+  for (std::size_t k = 0; k < levels; ++k) t += open;
+  t += inner;
+  for (std::size_t k = 0; k < levels; ++k) t += close;
+  return t;
+}
+
+const char* kFormation = R"({"rho_m":1,"alpha0_deg":0,"rho_z_m":0,"beta0_deg":0,"d_m":0,"v_d_m_s":0})";
+
+}  // namespace
+
+// The crash: a request nesting ~52 000 levels (~105 kB) in a fleet's settings, a shape's panels or a maneuver's
+// options was parsed, then its recursive dump overflowed the stack (SIGSEGV). Every JSON entry point now refuses
+// nesting deeper than 64 levels while it reads, with a 400 json_too_deep naming where; nothing is stored and the
+// service goes on serving.
+TEST_F(ServiceTest, DeeplyNestedBodiesAreRefusedAtEveryJsonEntryPoint) {
+  make_fleet("f");
+  call_json("POST", "/api/v1/ephemerides", states("f", "2024-03-01T10:30:00.000Z"), 201);
+  const std::string deep = nested_text(52000, "{\"a\":", "1", "}");
+  ASSERT_GT(deep.size(), 100000u);
+  struct Probe {
+    std::string method, target, body;
+  };
+  const std::vector<Probe> probes = {
+      {"POST", "/api/v1/fleets", R"({"name":"g","method":"phasing","settings":)" + deep + "}"},
+      {"POST", "/api/v1/fleets", R"({"name":"g","method":"lqr","settings":)" + deep + "}"},  // stored as given
+      {"PATCH", "/api/v1/fleets/f", R"({"settings":)" + deep + "}"},
+      {"PUT", "/api/v1/fleets/f/satellites/c",
+       R"({"mass_kg":5,"bc_low_kg_m2":50,"bc_high_kg_m2":15,"shape":{"panels":)" +
+           nested_text(52000, "[", "{}", "]") + "}}"},
+      {"POST", "/api/v1/maneuvers",
+       std::string(R"({"fleet":"f","chief":"a","deputy":"b","start":"2024-03-01T12:00:00Z","initial":)") + kFormation +
+           ",\"final\":" + kFormation + ",\"options\":" + deep + "}"},
+      {"POST", "/api/v1/fleets/f/cycles", R"({"x":)" + deep + "}"},
+      {"PUT", "/api/v1/fleets/f/slots", R"({"kind":"custom","angles_deg":)" + nested_text(52000, "[", "1", "]") + "}"},
+  };
+  for (const auto& p : probes) {
+    const HttpResponse r = call(p.method, p.target, p.body);
+    EXPECT_EQ(r.status, 400) << p.method << " " << p.target << ": " << r.body.substr(0, 300);
+    const json e = json::parse(r.body);
+    EXPECT_EQ(e["error"]["code"], "json_too_deep") << p.method << " " << p.target;
+    EXPECT_NE(e["error"]["message"].get<std::string>().find("deeper than 64 levels"), std::string::npos);
+    EXPECT_EQ(e["error"]["details"]["max_depth"], 64);
+  }
+  // The OD ingest reads through the same reader (its document has a fixed shape: refused at the first level
+  // that does not fit it).
+  for (const std::string& body : {R"({"frame":"GCRF","states":)" + nested_text(52000, "[", "1", "]") + "}",
+                                  R"({"fleet":)" + deep + "}"}) {
+    const HttpResponse r = call("POST", "/api/v1/ephemerides", body);
+    EXPECT_GE(r.status, 400) << r.body.substr(0, 300);
+    EXPECT_LT(r.status, 500) << r.body.substr(0, 300);
+  }
+  // Nothing was stored, the service serves on, and a document within the limit is read (and judged on its keys).
+  EXPECT_EQ(call("GET", "/healthz", "", "-").status, 200);
+  const json fleet = call_json("GET", "/api/v1/fleets/f", json(), 200);
+  EXPECT_TRUE(fleet["settings"].empty()) << fleet["settings"].dump();
+  call_json("GET", "/api/v1/fleets/g", json(), 404);
+  EXPECT_EQ(call_json("GET", "/api/v1/fleets/f/satellites", json(), 200)["satellites"].size(), 2u);
+  auto lease = pool_->acquire();
+  EXPECT_EQ(lease->scalar_int64("SELECT COUNT(*) FROM jobs"), 0);
+  const json within = call_json("PATCH", "/api/v1/fleets/f", json::parse(R"({"settings":)" +
+                                                                          nested_text(60, "{\"a\":", "1", "}") + "}"),
+                                422);
+  EXPECT_EQ(within["error"]["details"]["field"], "/settings/a") << within.dump();
+}
+
+// A key given twice in one object is refused (it used to take the last value silently), with its JSON pointer,
+// in request bodies and in OD documents alike.
+TEST_F(ServiceTest, DuplicateJsonKeysAreRefused) {
+  HttpResponse r = call("POST", "/api/v1/fleets", R"({"name":"f","method":"phasing","name":"g"})");
+  EXPECT_EQ(r.status, 422) << r.body;
+  json e = json::parse(r.body);
+  EXPECT_EQ(e["error"]["code"], "duplicate_key");
+  EXPECT_EQ(e["error"]["details"]["field"], "/name");
+  call_json("GET", "/api/v1/fleets/g", json(), 404);
+  call_json("GET", "/api/v1/fleets/f", json(), 404);
+  make_fleet("f");
+  r = call("PATCH", "/api/v1/fleets/f", R"({"settings":{"horizon_days":100,"horizon_days":150}})");
+  EXPECT_EQ(r.status, 422) << r.body;
+  EXPECT_EQ(json::parse(r.body)["error"]["details"]["field"], "/settings/horizon_days");
+  EXPECT_TRUE(call_json("GET", "/api/v1/fleets/f", json(), 200)["settings"].empty());
+  r = call("POST", "/api/v1/ephemerides",
+           R"({"fleet":"f","frame":"GCRF","states":[{"satellite":"a","epoch":"2024-03-01T10:00:00Z",)"
+           R"("r_km":[6878.137,0,0],"v_km_s":[0,1.0,7.54],"v_km_s":[0,0,0]}]})");
+  EXPECT_EQ(r.status, 422) << r.body;
+  e = json::parse(r.body);
+  EXPECT_EQ(e["error"]["code"], "invalid_state_vectors");
+  EXPECT_EQ(e["error"]["details"]["pointer"], "/states/0/v_km_s");
+  EXPECT_EQ(call_json("GET", "/api/v1/fleets/f/satellites/a", json(), 200)["od"]["state_vectors"], 0);
+}
+
+// Errors about the JSON text are in the service's words, with where; the library's exception text
+// ("[json.exception.parse_error.101] ...") never reaches a client.
+TEST_F(ServiceTest, JsonErrorsCarryNoLibraryText) {
+  make_fleet("f");
+  struct Probe {
+    std::string method, target, body;
+    int status;
+    std::string code;
+  };
+  const std::vector<Probe> probes = {
+      {"POST", "/api/v1/fleets", "{\"name\": \"x\",", 400, "malformed_json"},
+      {"POST", "/api/v1/fleets", "{\"name\": \"x\"}}", 400, "malformed_json"},
+      {"PATCH", "/api/v1/fleets/f", "{\"settings\": {\"horizon_days\": 1e999}}", 422, "invalid_field"},
+      {"PUT", "/api/v1/fleets/f/satellites/a", "{\"mass_kg\": tru}", 400, "malformed_json"},
+      {"POST", "/api/v1/ephemerides", "{\"states\": [ {", 400, "malformed_json"},
+      {"POST", "/api/v1/ephemerides", "{\"states\": [NaN]}", 400, "malformed_json"},
+      {"POST", "/api/v1/ephemerides",
+       R"({"frame":"GCRF","states":[{"satellite":"a","epoch":"2024-03-01T10:00:00Z","r_km":[1e999,0,0],"v_km_s":[0,7.6,0]}]})",
+       422, "invalid_state_vectors"},
+  };
+  for (const auto& p : probes) {
+    const HttpResponse r = call(p.method, p.target, p.body);
+    EXPECT_EQ(r.status, p.status) << p.target << " " << p.body << ": " << r.body;
+    const json e = json::parse(r.body);
+    EXPECT_EQ(e["error"]["code"], p.code) << r.body;
+    EXPECT_EQ(r.body.find("json.exception"), std::string::npos) << r.body;
+    EXPECT_EQ(r.body.find("parse_error"), std::string::npos) << r.body;
+    EXPECT_EQ(r.body.find("out_of_range"), std::string::npos) << r.body;
+  }
+  const json e = json::parse(call("POST", "/api/v1/fleets", "{\"name\": \"x\",\n \"method\": phasing}").body);
+  EXPECT_EQ(e["error"]["details"]["line"], 2);
+  EXPECT_EQ(e["error"]["details"]["column"], 12);  // the p of phasing
+  EXPECT_NE(e["error"]["message"].get<std::string>().find("line 2, column 12"), std::string::npos) << e.dump();
+  const json range = json::parse(call("PATCH", "/api/v1/fleets/f", "{\"settings\": {\"horizon_days\": 1e999}}").body);
+  EXPECT_EQ(range["error"]["details"]["field"], "/settings/horizon_days") << range.dump();
+}
+
+// A state vector must be an orbiting satellite's: zero velocity, or 7.6 m/s (a km/s value under an m/s key) used to
+// be accepted with 201 and then failed the next cycle of the whole fleet in the atmosphere model (perigee -15.7 km).
+TEST_F(ServiceTest, StatesThatDoNotOrbitAreRefusedOnIngest) {
+  make_fleet("f");
+  auto doc = [](const json& v, const char* v_key) {
+    return json{{"fleet", "f"},
+                {"frame", "GCRF"},
+                {"states", {{{"satellite", "a"}, {"epoch", "2024-03-01T10:00:00Z"}, {"r_km", {6878.137, 0, 0}}, {v_key, v}}}}};
+  };
+  for (const json& body : {doc({0, 0, 0}, "v_km_s"), doc({0, 7.6, 0}, "v_m_s"), doc({0, 0.0076, 0}, "v_km_s")}) {
+    const json e = call_json("POST", "/api/v1/ephemerides", body, 422);
+    EXPECT_EQ(e["error"]["code"], "rejected_states") << e.dump();
+    EXPECT_NE(e["error"]["details"]["rejections"][0]["reason"].get<std::string>().find("perigee"), std::string::npos)
+        << e.dump();
+  }
+  const json skipped = call_json("POST", "/api/v1/ephemerides?on_error=skip", doc({0, 0, 0}, "v_km_s"), 200);
+  EXPECT_EQ(skipped["accepted"], 0);
+  EXPECT_EQ(skipped["rejected"], 1);
+  EXPECT_EQ(call_json("GET", "/api/v1/fleets/f/satellites/a", json(), 200)["od"]["state_vectors"], 0);
+  call_json("POST", "/api/v1/ephemerides", doc({0, 1.0, 7.54}, "v_km_s"), 201);
+}
+
+// A satellite whose latest OD the cycle cannot use (not a plausible orbit: stored before ingest checked it) is left
+// out with the flag unusable_od and the reason, counted in the metrics; the cycle of the others goes on.
+TEST_F(ServiceTest, ACycleLeavesOutASatelliteWhoseOdIsUnusable) {
+  make_fleet("f");
+  call_json("PUT", "/api/v1/fleets/f/satellites/c", {{"mass_kg", 5.0}, {"bc_low_kg_m2", 50.0}, {"bc_high_kg_m2", 15.0}},
+            201);
+  json good = states("f", "2024-03-01T10:30:00.000Z");
+  good["states"].push_back({{"satellite", "c"},
+                            {"epoch", "2024-03-01T10:30:00.000Z"},
+                            {"r_km", {6877.0, -80.0, 0}},
+                            {"v_km_s", {0.08, 1.0, 7.54}}});
+  call_json("POST", "/api/v1/ephemerides", good, 201);
+  {
+    // b's newest state as an earlier version stored it: 7.6 m/s.
+    auto lease = pool_->acquire();
+    storage::Transaction tx(lease.db());
+    storage::StateVectorRepository vectors(lease.db());
+    storage::UploadRecord upload;
+    upload.received_at = "2024-03-01T10:50:00.000Z";
+    upload.format = "json";
+    upload.body_sha256 = "legacy";
+    const std::int64_t upload_id = vectors.insert_upload(upload);
+    std::vector<storage::StateVectorRecord> bad(1);
+    bad[0].satellite_id = lease->scalar_int64("SELECT id FROM satellites WHERE name = 'b'");
+    const astro::Epoch t = astro::Epoch::from_utc(2024, 3, 1, 10, 45, 0.0);
+    bad[0].epoch_tai_ns = storage::to_tai_ns(t);
+    bad[0].epoch_utc = t.to_iso8601_utc(6);
+    bad[0].r_eci_m = astro::Vec3(6878137.0, 0.0, 0.0);
+    bad[0].v_eci_m_s = astro::Vec3(0.0, 7.6, 0.0);
+    bad[0].source_frame = "GCRF";
+    bad[0].upload_id = upload_id;
+    ASSERT_EQ(vectors.insert(bad)[0], storage::InsertOutcome::kInserted);
+    tx.commit();
+  }
+  const json job = wait_job(call_json("POST", "/api/v1/fleets/f/cycles", json::object(), 202)["job_id"].get<std::int64_t>());
+  ASSERT_EQ(job["status"], "succeeded") << job.dump();
+  const json& flags = job["result"]["flags"];
+  ASSERT_EQ(flags.size(), 1u) << flags.dump();
+  EXPECT_EQ(flags[0]["satellite"], "b");
+  EXPECT_EQ(flags[0]["flag"], "unusable_od");
+  EXPECT_NE(flags[0]["message"].get<std::string>().find("perigee"), std::string::npos) << flags.dump();
+  // The cycle ran on a and c: b gets no commands (it stays in its safe low-drag mode).
+  const json plan = call_json("GET", "/api/v1/fleets/f/plans/1", json(), 200);
+  std::set<std::string> commanded;
+  for (const auto& c : plan["commands"]) commanded.insert(c["satellite"].get<std::string>());
+  EXPECT_EQ(commanded.count("b"), 0u) << plan.dump();
+  EXPECT_EQ(commanded.count("c"), 1u) << plan.dump();
+  const json runs = call_json("GET", "/api/v1/fleets/f/cycles", json(), 200);
+  EXPECT_EQ(runs["cycles"][0]["details"]["flags"][0]["flag"], "unusable_od");
+  const std::string metrics = call("GET", "/metrics", "", "-").body;
+  EXPECT_NE(metrics.find("dragfleet_cycle_excluded_satellites_total{fleet=\"f\",flag=\"unusable_od\"} 1"),
+            std::string::npos)
+      << metrics;
+}
+
+// After a crash during maneuver planning the job is failed "interrupted" at start-up - and now so is its maneuver
+// (it stayed "planning" for ever); a maneuver whose job was cancelled while queued is cancelled; an interrupted
+// cycle gets the run record it never wrote.
+TEST_F(ServiceTest, StartUpReconcilesInterruptedJobsWithTheirObjects) {
+  make_fleet("f");
+  call_json("POST", "/api/v1/ephemerides", states("f", "2024-03-01T10:30:00.000Z"), 201);
+  service_.reset();  // "the daemon stops"
+  std::int64_t planning = 0, cancelled = 0, cycle_job = 0;
+  {
+    auto lease = pool_->acquire();
+    storage::Transaction tx(lease.db());
+    storage::JobRepository jobs(lease.db());
+    storage::ManeuverRepository maneuvers(lease.db());
+    const std::int64_t fleet_id = lease->scalar_int64("SELECT id FROM fleets WHERE name = 'f'");
+    const std::int64_t a = lease->scalar_int64("SELECT id FROM satellites WHERE name = 'a'");
+    const std::int64_t b = lease->scalar_int64("SELECT id FROM satellites WHERE name = 'b'");
+    auto maneuver_of = [&](const std::string& job_status) {
+      storage::JobRecord j;
+      j.kind = "maneuver";
+      j.fleet_id = fleet_id;
+      j.status = job_status;
+      j.created_at = "2024-03-01T10:50:00.000Z";
+      const std::int64_t job_id = jobs.insert(j);
+      if (job_status == "cancelled") {
+        lease->execute("UPDATE jobs SET error = 'cancelled before it started' WHERE id = " + std::to_string(job_id));
+      }
+      storage::ManeuverRecord m;
+      m.fleet_id = fleet_id;
+      m.job_id = job_id;
+      m.chief_satellite_id = a;
+      m.deputy_satellite_id = b;
+      m.request_json = "{}";
+      m.status = "planning";
+      m.created_at = m.updated_at = "2024-03-01T10:50:00.000Z";
+      return maneuvers.insert(m);
+    };
+    planning = maneuver_of("running");
+    cancelled = maneuver_of("cancelled");
+    storage::JobRecord c;
+    c.kind = "cycle";
+    c.fleet_id = fleet_id;
+    c.status = "running";
+    c.created_at = "2024-03-01T10:55:00.000Z";
+    c.request_json = json{{"fleet", "f"},
+                          {"cycle_epoch", "2024-03-01T11:00:00.000Z"},
+                          {"cycle_epoch_tai_ns", storage::to_tai_ns(clock_->now())},
+                          {"trigger", "schedule"}}
+                         .dump();
+    cycle_job = jobs.insert(c);
+    tx.commit();
+  }
+  make_service();
+  json m = call_json("GET", "/api/v1/maneuvers/" + std::to_string(planning), json(), 200);
+  EXPECT_EQ(m["status"], "failed") << m.dump();
+  EXPECT_EQ(m["job"]["status"], "failed");
+  EXPECT_NE(m["result"]["message"].get<std::string>().find("interrupted"), std::string::npos) << m.dump();
+  m = call_json("GET", "/api/v1/maneuvers/" + std::to_string(cancelled), json(), 200);
+  EXPECT_EQ(m["status"], "cancelled") << m.dump();
+  EXPECT_NE(m["result"]["message"].get<std::string>().find("cancelled"), std::string::npos) << m.dump();
+  const json runs = call_json("GET", "/api/v1/fleets/f/cycles", json(), 200);
+  ASSERT_EQ(runs["cycles"].size(), 1u) << runs.dump();
+  EXPECT_EQ(runs["cycles"][0]["job_id"], cycle_job);
+  EXPECT_EQ(runs["cycles"][0]["status"], "failed");
+  EXPECT_EQ(runs["cycles"][0]["trigger"], "schedule");
+  EXPECT_NE(runs["cycles"][0]["message"].get<std::string>().find("interrupted"), std::string::npos) << runs.dump();
+  // A restart settles nothing twice.
+  make_service();
+  EXPECT_EQ(call_json("GET", "/api/v1/fleets/f/cycles", json(), 200)["cycles"].size(), 1u);
+  EXPECT_EQ(call_json("GET", "/api/v1/maneuvers/" + std::to_string(planning), json(), 200)["status"], "failed");
+  // A maneuver job cancelled while queued is settled by the worker that drops it, without a restart.
+  std::int64_t queued_job = 0, queued_maneuver = 0;
+  {
+    // A maneuver whose job is queued but not yet handed to the workers; cancelled before a worker takes it.
+    auto lease = pool_->acquire();
+    storage::Transaction tx(lease.db());
+    storage::JobRecord j;
+    j.kind = "maneuver";
+    j.fleet_id = lease->scalar_int64("SELECT id FROM fleets WHERE name = 'f'");
+    j.status = "queued";
+    j.created_at = "2024-03-01T11:00:00.000Z";
+    queued_job = storage::JobRepository(lease.db()).insert(j);
+    storage::ManeuverRecord mr;
+    mr.fleet_id = *j.fleet_id;
+    mr.job_id = queued_job;
+    mr.chief_satellite_id = lease->scalar_int64("SELECT id FROM satellites WHERE name = 'a'");
+    mr.deputy_satellite_id = lease->scalar_int64("SELECT id FROM satellites WHERE name = 'b'");
+    mr.request_json = "{}";
+    mr.status = "planning";
+    mr.created_at = mr.updated_at = "2024-03-01T11:00:00.000Z";
+    queued_maneuver = storage::ManeuverRepository(lease.db()).insert(mr);
+    tx.commit();
+  }
+  EXPECT_EQ(call_json("POST", "/api/v1/jobs/" + std::to_string(queued_job) + "/cancel", json::object(), 202)["status"],
+            "cancelled");
+  service_->jobs().enqueue(queued_job);
+  std::string status;
+  for (int k = 0; k < 3000 && status != "cancelled"; ++k) {
+    status = call_json("GET", "/api/v1/maneuvers/" + std::to_string(queued_maneuver), json(), 200)["status"];
+    std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  }
+  EXPECT_EQ(status, "cancelled");
+}
+
+// PATCH refuses a reference_satellite that names no satellite of the fleet (422 naming the field and the fleet's
+// satellites); a real one is stored; a new fleet may still name its reference before adding its satellites.
+TEST_F(ServiceTest, PatchRefusesAReferenceSatelliteThatIsNotInTheFleet) {
+  make_fleet("f");
+  const json e = call_json("PATCH", "/api/v1/fleets/f", {{"reference_satellite", "nope"}}, 422);
+  EXPECT_EQ(e["error"]["details"]["field"], "/reference_satellite") << e.dump();
+  EXPECT_NE(e["error"]["message"].get<std::string>().find("its satellites: a, b"), std::string::npos) << e.dump();
+  EXPECT_TRUE(call_json("GET", "/api/v1/fleets/f", json(), 200)["reference_satellite"].is_null());
+  EXPECT_EQ(call_json("PATCH", "/api/v1/fleets/f", {{"reference_satellite", "b"}}, 200)["reference_satellite"], "b");
+  call_json("POST", "/api/v1/fleets", {{"name", "g"}, {"method", "phasing"}, {"reference_satellite", "later"}}, 201);
+  const json none = call_json("PATCH", "/api/v1/fleets/g", {{"reference_satellite", "other"}}, 422);
+  EXPECT_NE(none["error"]["message"].get<std::string>().find("has none yet"), std::string::npos) << none.dump();
+}
+
+// LQR fleets too: their settings are the LQR cycle's options (controller/lqr_options_codec.hpp).
+TEST_F(ServiceTest, LqrFleetSettingsAreReadByTheLqrCodec) {
+  const json refused = call_json("POST", "/api/v1/fleets",
+                                 {{"name", "duo"}, {"method", "lqr"}, {"settings", {{"lqr", {{"q3", 1.0}}}}}}, 422);
+  EXPECT_EQ(refused["error"]["details"]["field"], "/settings/lqr/q3") << refused.dump();
+  call_json("POST", "/api/v1/fleets", {{"name", "duo"}, {"method", "lqr"}, {"settings", {{"lqr", {{"q1", 1e-16}}}}}},
+            201);
+  const json formation = call_json("POST", "/api/v1/fleets",
+                                   {{"name", "pair"}, {"method", "formation3d"}, {"settings", {{"horizon_days", 3}}}}, 422);
+  EXPECT_EQ(formation["error"]["details"]["field"], "/settings/horizon_days") << formation.dump();
+}

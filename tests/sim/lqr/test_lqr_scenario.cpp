@@ -5,7 +5,9 @@
 #include <string>
 
 #include "astro/core/constants.hpp"
+#include "controller/lqr_options_codec.hpp"
 #include "sim/lqr/lqr_scenario.hpp"
+#include "sim/lqr/lqr_simulator.hpp"
 #include "tests/sim/lqr/lqr_test_support.hpp"
 
 namespace dragfleet::sim {
@@ -109,6 +111,22 @@ TEST(LqrScenario, TheControllerBlockGoesThroughTheOptionsCodec) {
   const LqrScenario t = parse_lqr_scenario(with(R"("controller": {"s1_m2": 0.055})"), "faces");
   EXPECT_EQ(t.controller.options.s1_m2, 0.055);
   EXPECT_EQ(t.satellites.s1_m2, 0.06);
+}
+
+TEST(LqrScenario, EveryShippedControllerBlockReachesTheDaemonsCodecUnchanged) {
+  // What `simulate --against` sends as the fleet's settings is decoded by dragfleetd into the options the
+  // in-process run uses (lqr_run_options), for every bundled case.
+  for (const char* name : {"mazal-case-1", "mazal-case-2", "mazal-case-3", "mazal-case-4", "mazal-case-5",
+                           "mazal-holdout-60deg"}) {
+    SCOPED_TRACE(name);
+    const LqrScenario s = test::bundled_case(name);
+    const nlohmann::json sent = controller::encode_lqr_options(s.controller.options);
+    const controller::LqrCycleOptions decoded = controller::decode_lqr_options(nlohmann::json::parse(sent.dump()));
+    EXPECT_EQ(controller::encode_lqr_options(decoded), sent);
+    EXPECT_EQ(controller::encode_lqr_options(decoded), controller::encode_lqr_options(lqr_run_options(s)));
+    EXPECT_EQ(decoded.weights.q1_tilde, s.controller.options.weights.q1_tilde);
+    EXPECT_EQ(decoded.step_s, s.controller.options.step_s);
+  }
 }
 
 TEST(LqrScenario, TellsLqrFilesFromPhasingFiles) {
