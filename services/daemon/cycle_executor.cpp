@@ -270,7 +270,7 @@ JobOutcome CycleExecutor::run(const storage::JobRecord& job, JobControl& control
       message = outcome.message;
     } catch (const std::exception& e) {
       status = "failed";
-      message = std::string("the ") + runner->name() + " runner failed: " + e.what();
+      message = std::string("the ") + runner->name() + " runner failed: " + describe_error(e);
       outcome = CycleOutcome{};
     }
   }

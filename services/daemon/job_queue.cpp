@@ -5,6 +5,7 @@
 #include <chrono>
 #include <limits>
 
+#include "services/daemon/json_io.hpp"
 #include "storage/transaction.hpp"
 
 namespace dragfleet::service {
@@ -193,7 +194,7 @@ void JobQueue::run_one(std::int64_t id) {
       outcome = work->second(*job, control);
     } catch (const std::exception& e) {
       outcome = JobOutcome{};
-      outcome.error = e.what();
+      outcome.error = describe_error(e);
     }
   }
   auto finish = [&](const JobOutcome& o, bool with_writes) {
@@ -214,7 +215,7 @@ void JobQueue::run_one(std::int64_t id) {
   } catch (const std::exception& e) {
     // The outcome's writes were rolled back: record the job as failed so that nobody waits for it.
     JobOutcome failed;
-    failed.error = std::string("storing the outcome failed: ") + e.what();
+    failed.error = std::string("storing the outcome failed: ") + describe_error(e);
     finish(failed, false);
     outcome = std::move(failed);
   }

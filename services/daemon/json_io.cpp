@@ -138,6 +138,17 @@ double parse_time_of_day(const std::string& text, const std::string& field) {
   return h * 3600.0 + m * 60.0 + s;
 }
 
+std::string describe_error(const std::exception& e) {
+  const auto* library = dynamic_cast<const json::exception*>(&e);
+  if (library == nullptr) return e.what();
+  std::string text = e.what();
+  if (!text.empty() && text.front() == '[') {
+    const auto close = text.find("] ");
+    if (close != std::string::npos) text.erase(0, close + 2);
+  }
+  return "a JSON value is missing or has the wrong type (" + text + ")";
+}
+
 void require_finite_json(const json& doc) {
   if (doc.is_number_float() && !std::isfinite(doc.get<double>())) {
     throw dragfleet::NumericalError("a computed value is not finite");

@@ -3,6 +3,7 @@
 // kMaxJsonDepth levels and no key given twice (422), and every field is checked for presence, type and range with
 // a 422 naming it (JSON pointer) — a client's mistake never reaches the code below as a surprise.
 #include <nlohmann/json.hpp>
+#include <exception>
 #include <optional>
 #include <set>
 #include <string>
@@ -50,6 +51,10 @@ void require_name(const std::string& name, const std::string& field);
 
 /// "HH:MM:SS" (or "HH:MM") time of day; returns seconds of day.
 double parse_time_of_day(const std::string& text, const std::string& field);
+
+/// What an exception says, in the service's words: a JSON library exception (a runner reading a value of the wrong
+/// type) loses its "[json.exception.type_error.302] " prefix and says it is about a JSON value; others are what().
+std::string describe_error(const std::exception& e);
 
 /// Throws if a number in the document is not finite (before it would be written as null).
 void require_finite_json(const nlohmann::json& doc);

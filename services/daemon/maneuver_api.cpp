@@ -281,7 +281,7 @@ JobOutcome run_maneuver_job(ServiceContext& ctx, const storage::JobRecord& job, 
       }
     } catch (const std::exception& e) {
       outcome = ManeuverOutcome{};
-      error = std::string("the ") + runner->name() + " planner failed: " + e.what();
+      error = std::string("the ") + runner->name() + " planner failed: " + describe_error(e);
     }
   }
   json od = json::array();

@@ -698,3 +698,93 @@ TEST_F(ServiceTest, LqrFleetSettingsAreReadByTheLqrCodec) {
                                    {{"name", "pair"}, {"method", "formation3d"}, {"settings", {{"horizon_days", 3}}}}, 422);
   EXPECT_EQ(formation["error"]["details"]["field"], "/settings/horizon_days") << formation.dump();
 }
+
+// A job whose work trips over a JSON value (here a cycle request without its epoch) fails with the reason in the
+// service's words, not the library's "[json.exception.out_of_range.403] ...".
+TEST_F(ServiceTest, JobErrorsCarryNoLibraryText) {
+  make_fleet("f");
+  service_.reset();
+  std::int64_t id = 0;
+  {
+    auto lease = pool_->acquire();
+    storage::JobRecord j;
+    j.kind = "cycle";
+    j.fleet_id = lease->scalar_int64("SELECT id FROM fleets WHERE name = 'f'");
+    j.status = "queued";
+    j.created_at = "2024-03-01T10:59:00.000Z";
+    j.request_json = R"({"fleet":"f"})";
+    id = storage::JobRepository(lease.db()).insert(j);
+  }
+  make_service();
+  const json job = wait_job(id);
+  EXPECT_EQ(job["status"], "failed") << job.dump();
+  const std::string error = job["error"].get<std::string>();
+  EXPECT_EQ(error.find("json.exception"), std::string::npos) << error;
+  EXPECT_NE(error.find("a JSON value is missing or has the wrong type"), std::string::npos) << error;
+}
+
+#include "services/daemon/phasing_cycle_runner.hpp"
+
+// The fleet that one bad state poisoned, with the real phasing controller: a satellite whose newest stored state has
+// 7.6 m/s made every cycle of the fleet fail ("NRLMSISE-00: altitude_km = -15.7 outside [0, 1000] km"). Now that
+// satellite is left out (unusable_od) and the controller plans the others.
+TEST_F(ServiceTest, TheRealPhasingCycleGoesOnWithoutASatelliteWhoseOdIsUnusable) {
+  service_.reset();
+  RunnerRegistry registry;
+  registry.set_cycle_runner("phasing", std::make_shared<PhasingCycleRunner>(std::string(DRAGFLEET_DATA_DIR) +
+                                                                            "/spaceweather/SpaceWeather-All-v1.2.txt"));
+  DaemonConfig config;
+  config.scheduler_enabled = false;
+  config.db_path = db_path_;
+  service_ = std::make_unique<Service>(config, pool_, clock_, registry);
+  service_->start();
+  call_json("POST", "/api/v1/fleets",
+            {{"name", "f"}, {"method", "phasing"}, {"settings", {{"horizon_days", 40}, {"annealing_iterations", 2000}}}},
+            201);
+  const double mu = 3.986004415e14, r = 6378137.0 + 400e3, v = std::sqrt(mu / r), inc = 97.0 * M_PI / 180.0;
+  json od = {{"fleet", "f"}, {"frame", "GCRF"}, {"states", json::array()}};
+  const char* names[] = {"a", "b", "c"};
+  for (int k = 0; k < 3; ++k) {
+    call_json("PUT", std::string("/api/v1/fleets/f/satellites/") + names[k],
+              {{"mass_kg", 5.0}, {"bc_low_kg_m2", 90.0}, {"bc_high_kg_m2", 30.0}}, 201);
+    const double u = 0.002 * k;  // a few km apart along track
+    od["states"].push_back({{"satellite", names[k]},
+                            {"epoch", "2024-03-01T10:00:00.000Z"},
+                            {"r_km", {r * std::cos(u) / 1000.0, r * std::sin(u) * std::cos(inc) / 1000.0,
+                                      r * std::sin(u) * std::sin(inc) / 1000.0}},
+                            {"v_km_s", {-v * std::sin(u) / 1000.0, v * std::cos(u) * std::cos(inc) / 1000.0,
+                                        v * std::cos(u) * std::sin(inc) / 1000.0}}});
+  }
+  call_json("POST", "/api/v1/ephemerides", od, 201);
+  {
+    // c's newest state as an earlier version accepted it: 7.6 m/s.
+    auto lease = pool_->acquire();
+    storage::StateVectorRepository vectors(lease.db());
+    storage::UploadRecord upload;
+    upload.received_at = "2024-03-01T10:40:00.000Z";
+    upload.format = "json";
+    upload.body_sha256 = "legacy";
+    std::vector<storage::StateVectorRecord> bad(1);
+    bad[0].upload_id = vectors.insert_upload(upload);
+    bad[0].satellite_id = lease->scalar_int64("SELECT id FROM satellites WHERE name = 'c'");
+    const astro::Epoch t = astro::Epoch::from_utc(2024, 3, 1, 10, 30, 0.0);
+    bad[0].epoch_tai_ns = storage::to_tai_ns(t);
+    bad[0].epoch_utc = t.to_iso8601_utc(6);
+    bad[0].r_eci_m = astro::Vec3(r, 0.0, 0.0);
+    bad[0].v_eci_m_s = astro::Vec3(0.0, 7.6, 0.0);
+    bad[0].source_frame = "GCRF";
+    ASSERT_EQ(vectors.insert(bad)[0], storage::InsertOutcome::kInserted);
+  }
+  const std::int64_t id = call_json("POST", "/api/v1/fleets/f/cycles", json::object(), 202)["job_id"].get<std::int64_t>();
+  json job;
+  for (int k = 0; k < 600; ++k) {  // the real controller: up to a minute on a loaded machine
+    job = wait_job(id);
+    if (!job.is_null()) break;
+  }
+  ASSERT_EQ(job["status"], "succeeded") << job.dump();
+  ASSERT_EQ(job["result"]["flags"].size(), 1u) << job.dump();
+  EXPECT_EQ(job["result"]["flags"][0]["satellite"], "c");
+  EXPECT_EQ(job["result"]["flags"][0]["flag"], "unusable_od");
+  const json plan = call_json("GET", "/api/v1/fleets/f/plans/1", json(), 200);
+  for (const auto& c : plan["commands"]) EXPECT_NE(c["satellite"], "c") << c.dump();
+}
