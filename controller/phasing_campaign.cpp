@@ -74,11 +74,14 @@ PhasingCyclePlan memory_of(const PhasingCyclePlan& plan) {
     k.target_theta_rad = s.target_theta_rad;
     k.turn_releases = s.turn_releases;
     k.filtered = s.filtered;
-    if (s.filtered) {  // the filter's prediction: only read with a filtered state
-      k.predicted_theta_rad = s.predicted_theta_rad;
-      k.predicted_theta_dot_rad_s = s.predicted_theta_dot_rad_s;
+    const auto head = [](const std::vector<double>& v) {
+      return std::vector<double>(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(std::min(v.size(), kFilterMemorySteps + 1)));
+    };
+    if (s.filtered) {  // the filter's prediction: only read with a filtered state, at the elapsed step
+      k.predicted_theta_rad = head(s.predicted_theta_rad);
+      k.predicted_theta_dot_rad_s = head(s.predicted_theta_dot_rad_s);
     }
-    k.drift_theta_ddot_rad_s2 = s.drift_theta_ddot_rad_s2;
+    k.drift_theta_ddot_rad_s2 = head(s.drift_theta_ddot_rad_s2);
     m.satellites.push_back(std::move(k));
   }
   return m;
@@ -139,9 +142,15 @@ PhasingCyclePlan PhasingCampaign::run_cycle(const astro::Epoch& epoch, const std
   }
   if (options_.bc_estimation) {
     update_ballistics(plan);
+    const astro::Epoch until = epoch + kCommandMemoryS;
     for (const auto& s : plan.satellites) {
-      HighDragSchedule& c = state_.commanded[s.id];
-      c = c.replaced_from(epoch, s.schedule);
+      const HighDragSchedule replaced = state_.commanded[s.id].replaced_from(epoch, s.schedule);
+      std::vector<DragWindow> kept;
+      for (const auto& w : replaced.windows()) {
+        if (w.start < until) kept.push_back(w);
+      }
+      state_.commanded[s.id] = HighDragSchedule(std::move(kept), replaced.duty_period_s());
+      state_.commanded_until[s.id] = until;
     }
   }
   if (!state_.full_fleet_epoch && od.size() == fleet_.size()) {
@@ -167,8 +176,11 @@ void PhasingCampaign::update_ballistics(const PhasingCyclePlan& plan) {
     if (const auto last = estimator.last_record(est.id)) {
       const double arc = plan.epoch - *last;
       if (!(arc > 0.0)) continue;  // a second cycle at the same epoch (a re-run) adds no arc
-      // G = integral (a^2/mu) rho |v_rel| (v . v_rel) dt ~ 2 q a^1.5 / sqrt(mu) T (circular, v_rel ~ v).
-      if (q_prev > 0.0) g_total = 2.0 * q_prev * std::pow(est.mean_a_m, 1.5) / std::sqrt(kMu) * arc;
+      // G = integral (a^2/mu) rho |v_rel| (v . v_rel) dt ~ 2 q a^1.5 / sqrt(mu) T (circular, v_rel ~ v); an arc past
+      // the remembered commands has no model.
+      const auto until = state_.commanded_until.find(est.id);
+      const bool remembered = until == state_.commanded_until.end() || plan.epoch <= until->second;
+      if (q_prev > 0.0 && remembered) g_total = 2.0 * q_prev * std::pow(est.mean_a_m, 1.5) / std::sqrt(kMu) * arc;
       const auto c = state_.commanded.find(est.id);
       high_fraction = c == state_.commanded.end() ? 0.0 : c->second.high_drag_seconds(*last, plan.epoch) / arc;
     }

@@ -58,14 +58,23 @@ struct PhasingCampaignState {
   /// Current BC estimates per satellite (absent: the prior).
   std::map<std::string, PhasingSatelliteConfig> ballistics;
   std::map<std::string, estimator::BallisticArcHistory> bc_histories;
-  /// The high-drag windows each satellite was commanded, from its last BC record on (the arcs' high-drag share).
+  /// The high-drag windows each satellite was commanded, from its last BC record on (the arcs' high-drag share),
+  /// kept up to commanded_until: an arc that ends later than that counts as unmodelled (kCommandMemoryS).
   std::map<std::string, HighDragSchedule> commanded;
+  std::map<std::string, astro::Epoch> commanded_until;
   /// The controller's nominal bound at the first cycle with the whole fleet under control (the summary's bound);
   /// once set, later cycles skip the second allocation.
   std::optional<astro::Epoch> full_fleet_epoch;
   double full_fleet_lower_bound_s = 0.0;
   int cycles_planned = 0;
 };
+
+/// How far ahead of the plan in force the state remembers it: the filter's prediction and the modelled drift for
+/// kFilterMemorySteps steps (a cycle later than that starts the pair filter afresh), the commanded windows for
+/// kCommandMemoryS (a BC arc that ends later counts as unmodelled). Without the bound a 600-day plan of 88
+/// satellites would be stored in full with every daily plan.
+inline constexpr std::size_t kFilterMemorySteps = 31;
+inline constexpr double kCommandMemoryS = 60.0 * 86400.0;
 
 /// The plan reduced to what PhasingController::run_cycle reads of its `previous` (and what the state stores).
 PhasingCyclePlan memory_of(const PhasingCyclePlan& plan);

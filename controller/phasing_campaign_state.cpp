@@ -217,12 +217,15 @@ json campaign_state_to_json(const PhasingCampaignState& state) {
   for (const auto& [id, h] : state.bc_histories) histories[id] = history_json(h);
   json commanded = json::object();
   for (const auto& [id, s] : state.commanded) commanded[id] = schedule_json(s);
+  json commanded_until = json::object();
+  for (const auto& [id, t] : state.commanded_until) commanded_until[id] = epoch_json(t);
   return {{"version", kCampaignStateVersion},
           {"plan_in_force", state.plan_in_force ? plan_json(*state.plan_in_force) : json(nullptr)},
           {"plan_q_ref_pa", number_json(state.plan_q_ref_pa)},
           {"ballistics", ballistics},
           {"bc_histories", histories},
           {"commanded", commanded},
+          {"commanded_until", commanded_until},
           {"full_fleet_epoch", state.full_fleet_epoch ? epoch_json(*state.full_fleet_epoch) : json(nullptr)},
           {"full_fleet_lower_bound_s", number_json(state.full_fleet_lower_bound_s)},
           {"cycles_planned", state.cycles_planned}};
@@ -247,6 +250,9 @@ PhasingCampaignState campaign_state_from_json(const json& doc) {
   }
   for (const auto& [id, c] : member(doc, "commanded", root).items()) {
     s.commanded[id] = schedule_of(c, root + ".commanded." + id);
+  }
+  for (const auto& [id, t] : member(doc, "commanded_until", root).items()) {
+    s.commanded_until[id] = epoch_of(t, root + ".commanded_until." + id);
   }
   if (const json& e = member(doc, "full_fleet_epoch", root); !e.is_null()) {
     s.full_fleet_epoch = epoch_of(e, root + ".full_fleet_epoch");

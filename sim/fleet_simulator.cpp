@@ -6,6 +6,7 @@
 #include <cmath>
 #include <ctime>
 #include <exception>
+#include <limits>
 #include <map>
 #include <mutex>
 #include <thread>
@@ -53,6 +54,7 @@ struct TruthSatellite {
   std::shared_ptr<controller::HighDragSchedule> schedule = std::make_shared<controller::HighDragSchedule>();
   double commission_day = 0.0;
   double initial_altitude_km = 0.0;  // Brouwer mean a - R_E at deployment
+  bool reentered = false;            // its truth propagation hit the propagator's minimum altitude
 };
 
 }  // namespace
@@ -115,6 +117,7 @@ namespace {
 /// The sky of the scenario: the truth's density (its base model with the unmodelled fluctuation) and gravity.
 struct TruthSky {
   std::shared_ptr<const astro::SpaceWeather> space_weather;
+  std::shared_ptr<const astro::Atmosphere> base_atmosphere;  //!< the truth's density model without the fluctuation
   std::shared_ptr<const astro::Atmosphere> atmosphere;
   std::shared_ptr<const astro::GravityModel> gravity;
 };
@@ -126,6 +129,7 @@ TruthSky truth_sky(const Scenario& scenario, std::shared_ptr<const astro::SpaceW
   if (scenario.space_weather == "constant") sky.space_weather = std::make_shared<astro::ConstantSpaceWeather>();
   if (!sky.space_weather) throw InvalidArgument("scenario '" + scenario.name + "' needs the CSSI space-weather history");
   const auto base = controller::make_atmosphere(truth_atmosphere_spec(scenario), sky.space_weather);
+  sky.base_atmosphere = base;
   std::uniform_real_distribution<double> phase(0.0, astro::constants::kTwoPi);
   sky.atmosphere = std::make_shared<FluctuatingAtmosphere>(base, scenario.mismatch.density_fluctuation_amplitude,
                                                            scenario.mismatch.density_fluctuation_period_s, phase(rng),
@@ -183,11 +187,19 @@ std::vector<std::vector<astro::CartesianState>> fly_cycle(std::vector<TruthSatel
     const auto law = std::make_shared<controller::ScheduleAttitudeLaw>(t.schedule, t.duty, scenario.epoch);
     force.set_attitude_law(law);
     const astro::TrajectoryResult r = propagate_truth(popt, force, *law, t.state, epochs);
-    if (!r.summary.ok()) throw NumericalError("truth propagation of '" + t.id + "' stopped: " + r.summary.message);
-    if (r.states.size() != epochs.size()) throw NumericalError("truth propagation of '" + t.id + "' missed a sample epoch");
     tracks[i].reserve(epochs.size() + 1);
     tracks[i].push_back(t.state);
     for (const auto& x : r.states) tracks[i].push_back(x);
+    if (r.summary.status == astro::PropagationStatus::kSurfaceHit) {
+      // Re-entry is an outcome of the run, not a failure of the simulator: the satellite stays where it came down
+      // (the track is padded with that state so the day's records keep their shape) and the loop ends the run.
+      t.reentered = true;
+      t.state = r.summary.final_state;
+      while (tracks[i].size() < epochs.size() + 1) tracks[i].push_back(t.state);
+      return;
+    }
+    if (!r.summary.ok()) throw NumericalError("truth propagation of '" + t.id + "' stopped: " + r.summary.message);
+    if (r.states.size() != epochs.size()) throw NumericalError("truth propagation of '" + t.id + "' missed a sample epoch");
     t.state = r.states.back();
   });
   return tracks;
@@ -351,6 +363,9 @@ void summarise(const std::vector<std::vector<bool>>& phased_flags, const std::ve
     summary.days_phased_at_end = summary.days - summary.phasing_time_days;
     summary.ratio_to_lower_bound =
         summary.lower_bound_days > 0 ? summary.phasing_time_days / summary.lower_bound_days : 0.0;
+    summary.ratio_to_oracle_bound = summary.oracle_lower_bound_days > 0
+                                        ? summary.phasing_time_days / summary.oracle_lower_bound_days
+                                        : std::numeric_limits<double>::quiet_NaN();
   }
   summary.max_overshoot_deg = max_overshoot_deg(result.daily);
   const std::size_t last = result.daily.size() - truth.size();
@@ -378,6 +393,50 @@ void summarise(const std::vector<std::vector<bool>>& phased_flags, const std::ve
   }
   summary.altitude_loss_km_mean = loss_sum / static_cast<double>(truth.size());
 }
+
+/// The oracle bound (known to the simulator only): the largest flip-flop time of Planet's exact slot assignment
+/// (Foster et al. Appendix B costs, no margin) at the scenario epoch, from the true deployment states, with every
+/// satellite's TRUE ballistic coefficients and the truth's density model without its fluctuation - what a
+/// controller that knew the truth could at best do. NaN when no assignment exists.
+double oracle_lower_bound_s(const Scenario& scenario, const std::vector<TruthSatellite>& truth, const TruthSky& sky) {
+  std::vector<controller::PhasingSatelliteConfig> fleet;
+  std::vector<estimator::SatelliteOd> od;
+  for (const auto& t : truth) {
+    fleet.push_back({t.id, t.bc.low_drag_kg_m2, t.bc.high_drag_kg_m2});
+    od.push_back({t.id, t.state});
+  }
+  controller::PhasingControllerOptions o = scenario.campaign.controller;
+  o.method = controller::PlanningMethod::kAnnealedWindows;
+  o.authority_margin = 0.0;
+  o.allocation.reference_time_weight = 0.0;
+  o.state_filter.enabled = false;
+  o.release_unreachable_turn = false;
+  o.commands.per_pair_arrival = false;
+  o.commands.annealing.k_max = 1;  // only the allocation's bound is read
+  o.nominal_bound = true;
+  const controller::PhasingController oracle(fleet, scenario_slots(scenario), sky.base_atmosphere, o);
+  std::mt19937_64 rng(1);
+  const controller::PhasingCyclePlan plan = oracle.run_cycle(scenario.epoch, od, nullptr, rng);
+  return plan.status == controller::CycleStatus::kPlanned ? plan.allocation.new_max_phasing_time_s
+                                                          : std::numeric_limits<double>::quiet_NaN();
+}
+
+/// The satellites that re-entered in the cycle just flown, into the summary; true if any did.
+bool record_reentries(const std::vector<TruthSatellite>& truth, const Scenario& scenario, SimulationSummary& summary) {
+  bool any = false;
+  for (const auto& t : truth) {
+    if (!t.reentered) continue;
+    const bool known = std::any_of(summary.reentries.begin(), summary.reentries.end(),
+                                   [&](const Reentry& r) { return r.satellite == t.id; });
+    if (known) continue;
+    summary.reentries.push_back({t.id, (t.state.epoch - scenario.epoch) / kSecondsPerDay,
+                                 (t.state.r_eci_m.norm() - astro::constants::kEarthRadius) / 1e3});
+    any = true;
+  }
+  if (any) summary.status = "reentry";
+  return any;
+}
+
 
 }  // namespace
 
@@ -409,6 +468,7 @@ SimulationResult run_phasing_simulation(const Scenario& scenario, std::shared_pt
   summary.scenario = scenario.name;
   summary.satellites = scenario.satellites;
   summary.seed = run_seed;
+  summary.oracle_lower_bound_days = oracle_lower_bound_s(scenario, truth, sky) / kSecondsPerDay;
   PlanInForce in_force;
   in_force.ballistics = fleet;
   std::vector<std::vector<bool>> phased_flags;
@@ -438,6 +498,7 @@ SimulationResult run_phasing_simulation(const Scenario& scenario, std::shared_pt
     const auto tracks = fly_cycle(truth, sky, scenario, t_c, cycle_s);
     phased_flags.push_back(record_day(truth, tracks, in_force, scenario, t_c, day, cycle_s, result.daily));
     if (progress) progress(static_cast<int>(std::min<double>(n_days, (c + 1) * scenario.cycle_days)), n_days);
+    if (record_reentries(truth, scenario, summary)) break;  // the run ends with the day of the re-entry
   }
   summary.controller_cpu_s_mean = summary.cycles > 0 ? cpu_sum / summary.cycles : 0.0;
   summarise(phased_flags, truth, scenario, result);

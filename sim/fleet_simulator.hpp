@@ -45,14 +45,28 @@ struct CycleRecord {
   std::vector<std::pair<std::string, controller::DragWindow>> windows;  //!< windows issued for the coming cycle
 };
 
+/// A satellite whose truth came down to the propagator's minimum altitude (80 km): the run ends that day.
+struct Reentry {
+  std::string satellite;
+  double day = 0.0;          //!< days since the scenario epoch
+  double altitude_km = 0.0;  //!< geocentric |r| - R_E where the propagation stopped
+};
+
 struct SimulationSummary {
   std::string scenario;
+  /// "completed" (all the days), or "reentry" (a satellite re-entered: the run ended that day; see reentries).
+  std::string status = "completed";
+  std::vector<Reentry> reentries;
   bool phased = false;
   double phasing_time_days = -1.0;  //!< first day from which every satellite stays within tolerance (-1: never)
   /// The controller's nominal bound: the largest flip-flop time of the exact assignment at the first cycle with the
   /// whole fleet under control, from the scenario epoch (days).
   double lower_bound_days = 0.0;
   double ratio_to_lower_bound = 0.0;
+  /// The oracle bound: Planet's exact-assignment flip-flop bound at the scenario epoch with the TRUE authority of
+  /// the truth model (true BCs, density without its fluctuation), from the deployment states (days; NaN if none).
+  double oracle_lower_bound_days = 0.0;
+  double ratio_to_oracle_bound = 0.0;  //!< phasing time / oracle bound (NaN if not phased)
   double days_phased_at_end = 0.0;  //!< how long the fleet has stayed phased at the end of the run
   double first_phased_day = -1.0;   //!< first day with every satellite within tolerance (-1: never)
   double longest_phased_days = 0.0; //!< the longest run of consecutive days with every satellite within tolerance

@@ -1,5 +1,6 @@
 #include "sim/simulation_output.hpp"
 
+#include <cmath>
 #include <cstdio>
 #include <sstream>
 
@@ -16,14 +17,23 @@ std::string csv_text(const std::string& s) {
   for (char ch : s) out += ch == '"' ? std::string("\"\"") : std::string(1, ch);
   return out + "\"";
 }
+nlohmann::json finite_or_null(double x) { return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(nullptr); }
 }  // namespace
 
 nlohmann::json summary_json(const SimulationSummary& s) {
+  nlohmann::json reentries = nlohmann::json::array();
+  for (const auto& r : s.reentries) {
+    reentries.push_back({{"satellite", r.satellite}, {"day", r.day}, {"altitude_km", r.altitude_km}});
+  }
   return {{"scenario", s.scenario},
+          {"status", s.status},
+          {"reentries", reentries},
           {"phased", s.phased},
           {"phasing_time_days", s.phased ? nlohmann::json(s.phasing_time_days) : nlohmann::json(nullptr)},
           {"lower_bound_days", s.lower_bound_days},
           {"phasing_time_over_lower_bound", s.phased ? nlohmann::json(s.ratio_to_lower_bound) : nlohmann::json(nullptr)},
+          {"oracle_lower_bound_days", finite_or_null(s.oracle_lower_bound_days)},
+          {"phasing_time_over_oracle_bound", s.phased ? finite_or_null(s.ratio_to_oracle_bound) : nlohmann::json(nullptr)},
           {"days_phased_at_end", s.days_phased_at_end},
           {"first_phased_day", s.first_phased_day >= 0.0 ? nlohmann::json(s.first_phased_day) : nlohmann::json(nullptr)},
           {"longest_phased_days", s.longest_phased_days},

@@ -175,7 +175,9 @@ void JobQueue::run_one(std::int64_t id) {
     storage::Transaction tx(lease.db());
     storage::JobRepository repo(lease.db());
     if (!repo.mark_running(id, clock_.now_iso())) {  // cancelled while queued: settle what it leaves behind
-      if (auto cancelled = repo.find(id)) reconcile(lease.db(), {*cancelled});
+      if (auto cancelled = repo.find(id); cancelled && cancelled->status == "cancelled") {
+        reconcile(lease.db(), {*cancelled});
+      }
       tx.commit();
       if (commit_hook_) commit_hook_();
       return;

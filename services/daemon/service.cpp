@@ -30,6 +30,9 @@ void record_interrupted_cycles(storage::Database& db, const std::vector<storage:
     if (job.status != "failed" || !job.fleet_id) continue;
     const auto fleet = fleets.find_fleet_by_id(*job.fleet_id);
     if (!fleet) continue;
+    bool recorded = false;  // (once per job)
+    for (const auto& r : plans.list_cycle_runs(fleet->id, 20)) recorded = recorded || r.job_id == job.id;
+    if (recorded) continue;
     nlohmann::json request;
     try {
       request = stored_json(job.request_json);

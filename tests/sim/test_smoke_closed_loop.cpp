@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <map>
 
 #include "scenario_loader.hpp"
@@ -85,4 +86,25 @@ TEST(FractionalDutiesAndStateFilter, SpreadTwelveFromOnePointToATenthOfADegree) 
   RecordProperty("phasing_days_filter_on", std::to_string(on.summary.phasing_time_days));
   RecordProperty("phasing_days_filter_off", std::to_string(t_off));
   RecordProperty("lower_bound_days", std::to_string(on.summary.lower_bound_days));
+}
+
+// Decay is an outcome, not a crash: a fleet released at 200 km re-enters within days; the run ends with the day
+// of the re-entry, says which satellite came down, when and where, and keeps every record up to it.
+TEST(ClosedLoop, AReentryEndsTheRunAsAnOutcome) {
+  const Scenario s = parse_scenario(R"({"epoch": "2016-06-22T00:00:00Z", "days": 30, "orbit": {"altitude_km": 200},
+      "fleet": {"satellites": 3, "bc_low_kg_m2": 150, "bc_high_kg_m2": 50},
+      "deployment": {"pattern": "uniform", "total_spread_m_s": 0.05},
+      "truth": {"atmosphere": "exponential", "space_weather": "constant"},
+      "controller": {"horizon_days": 20, "annealing_iterations": 1000}})",
+                                    "reentry");
+  const SimulationResult r = run_phasing_simulation(s, nullptr);
+  ASSERT_EQ(r.summary.status, "reentry") << summary_json(r.summary).dump(2);
+  ASSERT_FALSE(r.summary.reentries.empty());
+  const Reentry& first = r.summary.reentries.front();
+  EXPECT_LT(first.day, 30.0);
+  EXPECT_NEAR(first.altitude_km, 80.0, 25.0);  // geocentric |r| - R_E at the propagator's 80 km geodetic stop
+  EXPECT_LT(r.summary.days, 30);
+  EXPECT_EQ(r.daily.size(), static_cast<std::size_t>(r.summary.days) * 3u);
+  EXPECT_EQ(static_cast<double>(r.summary.days), std::floor(first.day) + 1.0);
+  RecordProperty("reentry_day", std::to_string(first.day));
 }
