@@ -12,7 +12,7 @@ dragfleet_target_options(dragfleet_cli_daemon_link)
 
 add_executable(dragfleet
   cli/main.cpp cli/output_directory.cpp cli/cmd_elements.cpp cli/cmd_propagate.cpp
-  cli/cmd_simulate.cpp cli/cmd_atmosphere.cpp cli/cmd_aero.cpp cli/space_weather_option.cpp
+  cli/cmd_simulate.cpp cli/cmd_montecarlo.cpp cli/cmd_atmosphere.cpp cli/cmd_aero.cpp cli/space_weather_option.cpp
   cli/cmd_allocate.cpp cli/allocation_input.cpp cli/cmd_plan.cpp cli/cmd_plan3d.cpp
   cli/daemon_lqr_controller.cpp cli/cmd_post_oem.cpp cli/cmd_fleet.cpp cli/cmd_commands.cpp cli/cmd_ack.cpp
   cli/cmd_maneuver.cpp cli/cmd_upload.cpp)

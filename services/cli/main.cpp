@@ -6,6 +6,7 @@
 
 #include "astro/core/errors.hpp"
 #include "services/cli/cli_common.hpp"
+#include "services/cli/cmd_montecarlo.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{"dragfleet: drag-only fleet control, flight-dynamics tools"};
@@ -13,6 +14,7 @@ int main(int argc, char** argv) {
   dragfleet::cli::register_elements(app);
   dragfleet::cli::register_propagate(app);
   dragfleet::cli::register_simulate(app);
+  dragfleet::cli::register_montecarlo(app);
   dragfleet::cli::register_atmosphere(app);
   dragfleet::cli::register_aero(app);
   dragfleet::cli::register_allocate(app);
