@@ -68,30 +68,11 @@ void Scenario::validate() const {
   mismatch.validate();
 }
 
-Scenario parse_scenario(std::string_view json_text, std::string_view source) {
-  json doc;
-  try {
-    doc = json::parse(json_text);
-  } catch (const json::parse_error& e) {
-    throw ScenarioError(std::string(source) + ": not valid JSON: " + e.what());
-  }
-  Scenario s;
-  ObjectReader top(doc, "", source);
-  s.name = top.string("name", std::string(source));
-  s.description = top.string("description", "");
-  (void)top.string("method", "phasing", {"phasing"});  // "lqr" documents go to sim/lqr
-  {
-    const std::string epoch = top.required_string("epoch");
-    try {
-      s.epoch = astro::Epoch::parse_iso8601(epoch);
-    } catch (const dragfleet::Error& e) {
-      top.fail("epoch", std::string("is not a valid UTC epoch: ") + e.what());
-    }
-  }
-  s.days = static_cast<int>(top.integer("days", s.days, 1, 2000));
-  s.seed = static_cast<unsigned long long>(top.integer("seed", 1, 0, 2147483647));
-  if (!top.has("fleet")) top.fail("fleet", "is required");
+namespace {
 
+/// "orbit": the common deployment orbit.
+void read_orbit(ObjectReader& top, Scenario& s) {
+  const std::string_view source = top.source();
   if (const json* o = top.object("orbit")) {
     ObjectReader r(*o, "orbit", source);
     s.altitude_km = r.number("altitude_km", s.altitude_km, 150.0, 1000.0);
@@ -101,6 +82,11 @@ Scenario parse_scenario(std::string_view json_text, std::string_view source) {
     s.eccentricity = r.number("eccentricity", s.eccentricity, 0.0, 0.05);
     r.finish();
   }
+}
+
+/// "fleet": size, mass and the prior BCs (or C_D with the two cross-sections).
+void read_fleet(ObjectReader& top, Scenario& s) {
+  const std::string_view source = top.source();
   {
     const json* o = top.object("fleet");
     if (!o) top.fail("fleet", "is required");
@@ -123,6 +109,11 @@ Scenario parse_scenario(std::string_view json_text, std::string_view source) {
     }
     r.finish();
   }
+}
+
+/// "deployment": the release pattern and the commissioning stagger.
+void read_deployment(ObjectReader& top, Scenario& s) {
+  const std::string_view source = top.source();
   if (const json* o = top.object("deployment")) {
     ObjectReader r(*o, "deployment", source);
     const std::string p = r.string("pattern", "random", {"uniform", "random", "two_groups", "none"});
@@ -134,6 +125,11 @@ Scenario parse_scenario(std::string_view json_text, std::string_view source) {
     s.commissioning_stagger_days = r.number("commissioning_stagger_days", 0.0, 0.0, 1000.0);
     r.finish();
   }
+}
+
+/// "truth": the sky (gravity, density model and its match, space weather) and its mismatch with the controller.
+void read_truth(ObjectReader& top, Scenario& s) {
+  const std::string_view source = top.source();
   if (const json* o = top.object("truth")) {
     ObjectReader r(*o, "truth", source);
     s.truth_gravity = r.string("gravity", s.truth_gravity);
@@ -153,12 +149,22 @@ Scenario parse_scenario(std::string_view json_text, std::string_view source) {
     s.duty.fraction = r.number("duty_cycle_fraction", 0.0, 0.0, 0.9);
     r.finish();
   }
+}
+
+/// "od": the OD products' noise.
+void read_od(ObjectReader& top, Scenario& s) {
+  const std::string_view source = top.source();
   if (const json* o = top.object("od")) {
     ObjectReader r(*o, "od", source);
     s.od_position_sigma_m = r.number("position_sigma_m", s.od_position_sigma_m, 0.0, 1e4);
     s.od_velocity_sigma_m_s = r.number("velocity_sigma_m_s", s.od_velocity_sigma_m_s, 0.0, 10.0);
     r.finish();
   }
+}
+
+/// "controller": the cycle, the slot plan and the campaign's options (controller/phasing_options_codec.hpp).
+void read_controller(ObjectReader& top, Scenario& s) {
+  const std::string_view source = top.source();
   {
     const json empty = json::object();
     const json* o = top.object("controller");
@@ -186,6 +192,40 @@ Scenario parse_scenario(std::string_view json_text, std::string_view source) {
     s.campaign = controller::read_phasing_options(r, defaults);
     r.finish();
   }
+}
+
+}  // namespace
+
+Scenario parse_scenario(std::string_view json_text, std::string_view source) {
+  json doc;
+  try {
+    doc = json::parse(json_text);
+  } catch (const json::parse_error& e) {
+    throw ScenarioError(std::string(source) + ": not valid JSON: " + e.what());
+  }
+  Scenario s;
+  ObjectReader top(doc, "", source);
+  s.name = top.string("name", std::string(source));
+  s.description = top.string("description", "");
+  (void)top.string("method", "phasing", {"phasing"});  // "lqr" documents go to sim/lqr
+  {
+    const std::string epoch = top.required_string("epoch");
+    try {
+      s.epoch = astro::Epoch::parse_iso8601(epoch);
+    } catch (const dragfleet::Error& e) {
+      top.fail("epoch", std::string("is not a valid UTC epoch: ") + e.what());
+    }
+  }
+  s.days = static_cast<int>(top.integer("days", s.days, 1, 2000));
+  s.seed = static_cast<unsigned long long>(top.integer("seed", 1, 0, 2147483647));
+  if (!top.has("fleet")) top.fail("fleet", "is required");
+  read_orbit(top, s);
+  read_fleet(top, s);
+  read_deployment(top, s);
+  read_truth(top, s);
+  read_od(top, s);  // before the controller block, whose OD noise model defaults to it
+  read_controller(top, s);
+
   top.finish();
   s.validate();
   return s;

@@ -69,3 +69,12 @@ dragfleet_test(test_services_lqr_against_daemon
 add_dependencies(test_services_lqr_against_daemon dragfleetd dragfleet)
 target_compile_definitions(test_services_lqr_against_daemon PRIVATE DRAGFLEETD_PATH="$<TARGET_FILE:dragfleetd>"
                                                                     DRAGFLEET_CLI_PATH="$<TARGET_FILE:dragfleet>")
+
+# dragfleet montecarlo (the real CLI binary): a campaign of smoke runs in parallel, one run reproduced alone, the
+# merge of split outputs, a failing run, a bad --vary key.
+dragfleet_test(test_montecarlo
+  SOURCES test_montecarlo.cpp
+  LINKS nlohmann_json::nlohmann_json
+  LABELS integration)
+add_dependencies(test_montecarlo dragfleet)
+target_compile_definitions(test_montecarlo PRIVATE DRAGFLEET_CLI_PATH="$<TARGET_FILE:dragfleet>")
