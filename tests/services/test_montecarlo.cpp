@@ -183,4 +183,38 @@ TEST(MonteCarlo, BadVaryExitsTwo) {
   EXPECT_FALSE(fs::exists(dir / "x"));
 }
 
+TEST(MonteCarlo, MergeRecomputesTheQuantilesOverThePhasedRuns) {
+  Dir dir;
+  const std::string header =
+      "run,seed,status,phased,phasing_time_days,lower_bound_days,oracle_lower_bound_days,"
+      "phasing_time_over_oracle_bound,final_max_slot_error_deg,max_overshoot_deg,altitude_loss_km_max,wall_s,message\n";
+  fs::create_directories(dir / "p");
+  fs::create_directories(dir / "q");
+  std::ofstream(dir / "p/runs.csv") << header << "0,7,ok,1,20,10,10,2,0.1,0.2,3,1,\n"
+                                    << "2,9,ok,1,10,10,10,1,0.1,0.2,1,1,\n";
+  std::ofstream(dir / "q/runs.csv") << header << "1,8,ok,0,,10,10,,5,0.2,9,1,\n"
+                                    << "3,10,failed,,,,,,,,,0.1,\"dragfleet: x, y\"\n"
+                                    << "4,11,ok,1,30,10,10,3,0.1,0.2,2,1,\n";
+  ASSERT_EQ(cli("montecarlo --merge " + (dir / "p") + " " + (dir / "q") + " --out " + (dir / "m")), 0);
+  const Csv m = read_csv(dir / "m/runs.csv");
+  ASSERT_EQ(m.rows.size(), 5u);
+  for (int k = 0; k < 5; ++k) EXPECT_EQ(m.rows[k][0], std::to_string(k));
+  EXPECT_NE(slurp(dir / "m/runs.csv").find("\"dragfleet: x, y\""), std::string::npos);
+  const auto s = nlohmann::json::parse(slurp(dir / "m/summary.json"));
+  EXPECT_EQ(s["runs"], 5);
+  EXPECT_EQ(s["ok"], 4);
+  EXPECT_EQ(s["failed"], 1);
+  EXPECT_DOUBLE_EQ(s["success_rate"].get<double>(), 0.6);
+  const auto& r = s["phasing_time_over_oracle_bound"];
+  EXPECT_DOUBLE_EQ(r["min"].get<double>(), 1.0);
+  EXPECT_DOUBLE_EQ(r["p10"].get<double>(), 1.2);
+  EXPECT_DOUBLE_EQ(r["median"].get<double>(), 2.0);
+  EXPECT_DOUBLE_EQ(r["p90"].get<double>(), 2.8);
+  EXPECT_DOUBLE_EQ(r["max"].get<double>(), 3.0);
+  EXPECT_DOUBLE_EQ(s["altitude_loss_km_max"]["max"].get<double>(), 3.0);  // the unphased run's 9 km is not counted
+  const std::string html = slurp(dir / "m/report.html");
+  EXPECT_NE(html.find("<svg"), std::string::npos);
+  EXPECT_EQ(html.find("<script"), std::string::npos);
+}
+
 }  // namespace
