@@ -170,7 +170,7 @@ PhasingCyclePlan PhasingCampaign::run_cycle(const astro::Epoch& epoch, const std
 void PhasingCampaign::update_ballistics(const PhasingCyclePlan& plan) {
   const double q_prev = state_.plan_in_force ? state_.plan_q_ref_pa : 0.0;
   estimator::FleetBallisticEstimator estimator(ballistic_options(plan.estimate.reference_mean_radius_m),
-                                               std::move(state_.bc_histories));
+                                               state_.bc_histories);
   for (const auto& est : plan.estimate.satellites) {
     double g_total = -1.0, high_fraction = 0.0;
     if (const auto last = estimator.last_record(est.id)) {

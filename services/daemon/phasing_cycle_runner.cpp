@@ -140,8 +140,17 @@ CycleOutcome PhasingCycleRunner::run(const FleetCycleRequest& request, JobContro
   // version accepted and this one refuses fails the cycle with the key's path.
   controller::PhasingCampaignOptions options = controller::decode_phasing_options(request.settings, "fleet settings");
   if (request.reference_satellite) options.controller.fit.reference_id = *request.reference_satellite;
+  // The campaign continues from the state stored with the plan in force. A document this version cannot read (a
+  // newer or damaged one) must not stop the fleet for good: the campaign starts afresh and the plan says so.
   controller::PhasingCampaignState state;
-  if (request.campaign_state) state = controller::campaign_state_from_json(*request.campaign_state);
+  std::string reset_reason;
+  if (request.campaign_state) {
+    try {
+      state = controller::campaign_state_from_json(*request.campaign_state);
+    } catch (const controller::OptionsError& e) {
+      reset_reason = e.what();
+    }
+  }
   controller::PhasingCampaign campaign(priors, slot_vector(request.slots, fleet_config.size()),
                                        controller::make_atmosphere(options.atmosphere, options.atmosphere == "nrlmsise00"
                                                                                   ? space_weather_.get()
@@ -149,8 +158,12 @@ CycleOutcome PhasingCycleRunner::run(const FleetCycleRequest& request, JobContro
                                        std::move(state));
   control.report_progress({{"stage", "planning"}, {"satellites", request.od.size()}});
   const controller::PhasingCyclePlan plan = campaign.run_cycle(request.cycle_epoch, request.od);
-  out.details["continued_campaign"] = request.campaign_state.has_value();
+  out.details["continued_campaign"] = request.campaign_state.has_value() && reset_reason.empty();
   out.message = plan.message;
+  if (!reset_reason.empty()) {
+    out.details["campaign_state_reset"] = reset_reason;
+    out.message += "; the stored campaign state could not be read (" + reset_reason + "): a new campaign was started";
+  }
   out.details["seed"] = options.seed;
   out.details["command_generator_seed"] = plan.seed;
   out.details["reference"] = plan.reference_id;

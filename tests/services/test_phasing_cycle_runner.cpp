@@ -128,3 +128,17 @@ TEST(PhasingCycleRunner, KeptTurnsSurviveTheStoredWarmStart) {
   }
   EXPECT_EQ(checked, 2u);
 }
+
+// A stored campaign state this version cannot read does not stop the fleet for good: the cycle plans as a new
+// campaign and says so in its message and details.
+TEST(PhasingCycleRunner, AnUnreadableCampaignStateStartsAFreshCampaignAndSaysSo) {
+  service::PhasingCycleRunner runner(std::string(DRAGFLEET_DATA_DIR) + "/spaceweather/SpaceWeather-All-v1.2.txt");
+  service::NullJobControl control;
+  service::FleetCycleRequest req = deployed_fleet();
+  req.campaign_state = nlohmann::json{{"version", 99}};
+  const service::CycleOutcome out = runner.run(req, control);
+  ASSERT_EQ(out.status, service::CycleStatus::kSucceeded) << out.message;
+  EXPECT_EQ(out.details["continued_campaign"], false);
+  EXPECT_TRUE(out.details.contains("campaign_state_reset"));
+  EXPECT_NE(out.message.find("new campaign"), std::string::npos) << out.message;
+}
