@@ -13,6 +13,18 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 option(DRAGFLEET_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(DRAGFLEET_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(DRAGFLEET_BUILD_BENCH "Build the Google Benchmark programs" ON)
+option(DRAGFLEET_FUZZ "Build the libFuzzer targets of tests/fuzz (clang only; instruments every library)" OFF)
+if(DRAGFLEET_FUZZ)
+  # The one global exception to per-target flags: libFuzzer needs every library it calls instrumented
+  # (coverage + ASan/UBSan), the same sanitizers as DRAGFLEET_SANITIZE (cmake/DragfleetTarget.cmake).
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "DRAGFLEET_FUZZ=ON needs clang++ (libFuzzer); CMAKE_CXX_COMPILER is ${CMAKE_CXX_COMPILER} "
+                        "(${CMAKE_CXX_COMPILER_ID}). Configure a separate build dir with CXX=clang++, e.g. deploy/fuzz.sh.")
+  endif()
+  add_compile_options(-fsanitize=address,undefined,fuzzer-no-link -fno-sanitize-recover=undefined
+                      -fno-omit-frame-pointer -g)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(DragfleetTarget)

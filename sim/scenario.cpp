@@ -200,7 +200,7 @@ Scenario parse_scenario(std::string_view json_text, std::string_view source) {
   json doc;
   try {
     doc = json::parse(json_text);
-  } catch (const json::parse_error& e) {
+  } catch (const json::exception& e) {  // parse errors, and numbers beyond double range (out_of_range)
     throw ScenarioError(std::string(source) + ": not valid JSON: " + e.what());
   }
   Scenario s;

@@ -98,3 +98,9 @@ TEST(Scenario, TheControllerBlockRefusesRemovedAndMisplacedOptions) {
     }
   }
 }
+
+// Found by tests/fuzz/fuzz_scenario: a number beyond double range (1e999) escaped the reader as the JSON
+// library's out_of_range exception; it is a refused document like any other malformed one.
+TEST(Scenario, ANumberBeyondDoubleRangeIsARefusedDocument) {
+  EXPECT_THROW((void)parse_scenario(R"({"epoch": 1e999})", "overflow.json"), ScenarioError);
+}
