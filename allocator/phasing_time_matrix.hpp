@@ -28,7 +28,7 @@ struct PhasingTimeMatrix {
 /// flip-flop is charged its time + w x its reference phase, and a pair falling behind may instead drift and brake
 /// with its own authority (solve_coast_then_brake_to_slot, charged its time); the cheaper of the two is used.
 /// With a large w the reference fires only for pairs that cannot do without it (ahead of it, or drifting too
-/// slowly to get anywhere): flock3p's bound fell from ~1.2 x to the flip-flop bound (docs/VALIDATION.md).
+/// slowly to get anywhere): flock3p's bound fell from ~1.2 x to the flip-flop bound (docs/HISTORY.md).
 struct PairCosting {
   FlipFlopMethod method = FlipFlopMethod::kAuto;
   int neighbours = 1;

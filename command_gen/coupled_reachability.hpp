@@ -101,7 +101,7 @@ std::vector<std::vector<double>> coupled_duty_schedule(const CoupledDynamics& dy
 /// (tol_theta_rad, tol_rate_rad_s) of its target at n_star. Returns n_i per satellite (n_star where unchanged).
 /// Why: with one fleet arrival every pair off the critical path may spend its slack drifting first, and a daily
 /// replan whose critical pair moves (a noisy estimate, a far turn) postpones those drifts again and again -
-/// flock3p's slowest satellites then flew 0-15 % high drag when they needed 100 % (docs/VALIDATION.md). Measured in
+/// flock3p's slowest satellites then flew 0-15 % high drag when they needed 100 % (docs/HISTORY.md). Measured in
 /// that closed loop it did not make them commit: their own plans are drift-then-brake and were re-timed every day.
 std::vector<std::size_t> advance_arrivals(const CoupledDynamics& dynamics, std::size_t n_star,
                                           const std::vector<PairState>& initial,

@@ -488,7 +488,7 @@ bool inside_arrival_box(const PlanInputs& in, const FleetTrajectory& trajectory,
 // A coupled bound beyond the horizon is searched further (extended_window): the commands inside the horizon are then
 // the first steps of the time-optimal plan. Clamping N* to the horizon instead plans a fleet arrival that cannot
 // happen, and the least-gap W of that plan gave the critical pairs a fraction of their authority (flock3p, 2 m/s
-// spread: the slowest pairs flew net ~20 % high drag when they needed 100 %, docs/VALIDATION.md).
+// spread: the slowest pairs flew net ~20 % high drag when they needed 100 %, docs/HISTORY.md).
 PhasingSegment fractional_phasing(const PlanInputs& in, std::size_t coupled_steps, PhasingPlan& plan) {
   const CommandGenOptions& o = in.options;
   plan.attempts = 1;

@@ -2,7 +2,7 @@
 // Decoupled switching-curve feedback for differential-drag phasing: every pair steers itself against a reference
 // that flies a constant base duty.
 //
-// Why (our design, measured on flock3p; docs/VALIDATION.md): with the reference in low drag, a pair can only be
+// Why (our design, measured on flock3p; docs/HISTORY.md): with the reference in low drag, a pair can only be
 // pushed AHEAD (its own high drag); relative to such a reference the time-optimal manoeuvre of a slow pair is
 // drift-then-brake, which sits on the edge of feasibility - a brake that turns out a few percent weaker than
 // planned leaves the pair past its slot with nothing to bring it back but a full turn (84 days of drift for

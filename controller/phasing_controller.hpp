@@ -100,7 +100,7 @@ struct PhasingControllerOptions {
   /// turn_release_gain_s earlier than at the kept one - i.e. the kept turn is out of the law's reach and the pair
   /// would overshoot its slot and come back. Why: a satellite's first turn is chosen on its commissioning day with
   /// the fleet's pooled BC prior (flock3p: 1.3-1.9 x its own later estimate of the authority), and a kept turn that
-  /// needs more brake than the satellite has costs a 300-day return (docs/VALIDATION.md, session 8). Only the
+  /// needs more brake than the satellite has costs a 300-day return (docs/HISTORY.md, session 8). Only the
   /// further turn is offered, only for a worse arrival by the gain, and at most max_turn_releases times per
   /// satellite: released every time the model said so (flock3p, 760 days), the Doves whose authority estimate kept
   /// falling coasted from turn to turn (sat-64: -2.9 deg/day from day 240 to 600; 81 of 87 arrived, 83 without).

@@ -200,7 +200,7 @@ TEST(PhasingCommandGenerator, FractionalDutiesArriveAtTheCoupledBoundItself) {
 }
 
 // Free drift (each pair's low-drag BC difference, command_gen/coupled_dynamics.hpp): flock3p's truth gives a
-// 1-sigma drift of 5 % of the high-drag authority (measured from the closed-loop runs, docs/VALIDATION.md). A
+// 1-sigma drift of 5 % of the high-drag authority (measured from the closed-loop runs, docs/HISTORY.md). A
 // fractional plan given the drift rows arrives exactly (checked by the independent integration WITH the drift);
 // the same fleet planned without them and flown with the drift misses its slots by degrees.
 TEST(PhasingCommandGenerator, FractionalPlanWithLowDragDriftArrivesUnderThatDrift) {
@@ -452,7 +452,7 @@ TEST(PhasingCommandGenerator, TimeVaryingAuthorityAndPreviousPlanWarmStart) {
 // Per-pair arrival on a 12-satellite deployment: whatever the annealer reaches (open loop it often ends best effort:
 // the per-pair boxes are harder to meet than one common N*), the predicted trajectories are those of the commands,
 // by an independent step-by-step integration of Eq. 6. Its benefit is a closed-loop one (flock2p phased only with
-// it, docs/VALIDATION.md); the mean predicted phasing time with and without is recorded, not asserted.
+// it, docs/HISTORY.md); the mean predicted phasing time with and without is recorded, not asserted.
 TEST(PhasingCommandGenerator, PerPairArrivalPredictionsAreThoseOfItsCommands) {
   const auto fleet = testing::deployed_fleet(12, 0.5, 5.0, 4);
   const Scenario sc = make_scenario(fleet, allocator::fixed_spacing_slots(12, -5.0 * kDeg));

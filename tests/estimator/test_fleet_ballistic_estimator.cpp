@@ -48,7 +48,7 @@ std::map<std::string, BallisticUpdate> run(std::size_t window_arcs) {
 // window A's 20 days of brakes have left it by day 60 and its BC_H is the fleet's 22 (true 28: 27 % more brake
 // believed than it has); with a 120-day window they are still in it and A keeps its own. That is flock3p's
 // lesson of session 9: its slowest Doves coast for weeks between brakes, and with the 30-day window every coast
-// took the fleet's BC_H and the braking curve chattered between coasting and full brake (docs/VALIDATION.md).
+// took the fleet's BC_H and the braking curve chattered between coasting and full brake (docs/HISTORY.md).
 // The flown modes are estimated from the data either way.
 TEST(FleetBallisticEstimator, AModeNotFlownInTheWindowTakesTheFleetsValue) {
   const auto short_window = run(30);
