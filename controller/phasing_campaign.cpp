@@ -33,6 +33,16 @@ std::pair<double, double> fleet_prior(const std::vector<PhasingSatelliteConfig>&
   return {n / xl, n / xh};
 }
 
+/// The windows of `schedule` that end after `after` and start before `before` (either bound optional).
+HighDragSchedule windows_between(const HighDragSchedule& schedule, std::optional<astro::Epoch> after,
+                                 std::optional<astro::Epoch> before) {
+  std::vector<DragWindow> kept;
+  for (const auto& w : schedule.windows()) {
+    if ((!after || w.end > *after) && (!before || w.start < *before)) kept.push_back(w);
+  }
+  return HighDragSchedule(std::move(kept), schedule.duty_period_s());
+}
+
 }  // namespace
 
 void PhasingCampaignOptions::finalise() {
@@ -93,19 +103,19 @@ std::uint64_t cycle_seed(std::uint64_t campaign_seed, const astro::Epoch& epoch)
   return mix(mix(campaign_seed) ^ ns);
 }
 
+static PhasingCampaignOptions finalised(PhasingCampaignOptions options) {
+  options.finalise();
+  return options;
+}
+
 PhasingCampaign::PhasingCampaign(std::vector<PhasingSatelliteConfig> fleet, std::vector<double> slots_rad,
                                  std::shared_ptr<const astro::Atmosphere> atmosphere, PhasingCampaignOptions options,
                                  PhasingCampaignState state)
     : fleet_(std::move(fleet)),
-      slots_rad_(std::move(slots_rad)),
-      atmosphere_(std::move(atmosphere)),
-      options_(std::move(options)),
-      state_(std::move(state)) {
-  options_.finalise();
-  if (fleet_.size() < 2) throw InvalidArgument("campaign: a fleet needs at least two satellites");
-  // Validates the fleet, the slots and the atmosphere once, at construction.
-  (void)PhasingController(fleet_, slots_rad_, atmosphere_, options_.controller);
-}
+      options_(finalised(std::move(options))),
+      state_(std::move(state)),
+      // Validates the fleet (at least two satellites, BC_L > BC_H > 0), the slots and the atmosphere.
+      controller_(ballistics(), std::move(slots_rad), std::move(atmosphere), options_.controller) {}
 
 std::vector<PhasingSatelliteConfig> PhasingCampaign::ballistics() const {
   std::vector<PhasingSatelliteConfig> out = fleet_;
@@ -130,12 +140,11 @@ estimator::FleetBallisticOptions PhasingCampaign::ballistic_options(double mean_
 }
 
 PhasingCyclePlan PhasingCampaign::run_cycle(const astro::Epoch& epoch, const std::vector<estimator::SatelliteOd>& od) {
-  PhasingControllerOptions copt = options_.controller;
-  copt.nominal_bound = !state_.full_fleet_epoch.has_value();
-  const PhasingController controller(ballistics(), slots_rad_, atmosphere_, copt);
+  for (const auto& s : ballistics()) controller_.set_ballistics(s.id, s.bc_low_kg_m2, s.bc_high_kg_m2);
+  controller_.set_nominal_bound(!state_.full_fleet_epoch.has_value());
   std::mt19937_64 rng(cycle_seed(options_.seed, epoch));
   const PhasingCyclePlan* previous = state_.plan_in_force ? &*state_.plan_in_force : nullptr;
-  PhasingCyclePlan plan = controller.run_cycle(epoch, od, previous, rng);
+  PhasingCyclePlan plan = controller_.run_cycle(epoch, od, previous, rng);
   if (plan.status != CycleStatus::kPlanned) {
     plan.ballistics = ballistics();
     return plan;
@@ -144,19 +153,12 @@ PhasingCyclePlan PhasingCampaign::run_cycle(const astro::Epoch& epoch, const std
     update_ballistics(plan);
     const astro::Epoch until = epoch + kCommandMemoryS;
     for (const auto& s : plan.satellites) {
-      const HighDragSchedule replaced = state_.commanded[s.id].replaced_from(epoch, s.schedule);
-      std::vector<DragWindow> kept;
-      for (const auto& w : replaced.windows()) {
-        if (w.start < until) kept.push_back(w);
-      }
-      state_.commanded[s.id] = HighDragSchedule(std::move(kept), replaced.duty_period_s());
+      HighDragSchedule& commanded = state_.commanded[s.id];
+      commanded = windows_between(commanded.replaced_from(epoch, s.schedule), std::nullopt, until);
       state_.commanded_until[s.id] = until;
     }
   }
-  if (!state_.full_fleet_epoch && od.size() == fleet_.size()) {
-    state_.full_fleet_epoch = epoch;
-    state_.full_fleet_lower_bound_s = plan.nominal_lower_bound_s;
-  }
+  if (!state_.full_fleet_epoch && od.size() == fleet_.size()) state_.full_fleet_epoch = epoch;
   state_.plan_in_force = memory_of(plan);
   state_.plan_q_ref_pa = plan.authority.q_ref_pa.empty() ? 0.0 : plan.authority.q_ref_pa.front();
   ++state_.cycles_planned;
@@ -195,13 +197,7 @@ void PhasingCampaign::update_ballistics(const PhasingCyclePlan& plan) {
   state_.bc_histories = estimator.histories();
   // The commanded windows are needed from each satellite's last record on.
   for (auto& [id, schedule] : state_.commanded) {
-    const auto last = estimator.last_record(id);
-    if (!last) continue;
-    std::vector<DragWindow> keep;
-    for (const auto& w : schedule.windows()) {
-      if (w.end > *last) keep.push_back(w);
-    }
-    schedule = HighDragSchedule(std::move(keep), schedule.duty_period_s());
+    if (const auto last = estimator.last_record(id)) schedule = windows_between(schedule, *last, std::nullopt);
   }
 }
 

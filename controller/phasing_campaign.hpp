@@ -62,10 +62,9 @@ struct PhasingCampaignState {
   /// kept up to commanded_until: an arc that ends later than that counts as unmodelled (kCommandMemoryS).
   std::map<std::string, HighDragSchedule> commanded;
   std::map<std::string, astro::Epoch> commanded_until;
-  /// The controller's nominal bound at the first cycle with the whole fleet under control (the summary's bound);
-  /// once set, later cycles skip the second allocation.
+  /// The first cycle with the whole fleet under control: its plan carries the nominal bound (the simulator's
+  /// summary bound); later cycles skip that second allocation.
   std::optional<astro::Epoch> full_fleet_epoch;
-  double full_fleet_lower_bound_s = 0.0;
   int cycles_planned = 0;
 };
 
@@ -107,10 +106,9 @@ class PhasingCampaign {
   estimator::FleetBallisticOptions ballistic_options(double mean_a_m) const;
 
   std::vector<PhasingSatelliteConfig> fleet_;  // priors
-  std::vector<double> slots_rad_;
-  std::shared_ptr<const astro::Atmosphere> atmosphere_;
   PhasingCampaignOptions options_;
   PhasingCampaignState state_;
+  PhasingController controller_;  // its BCs set from the state before every cycle
 };
 
 }  // namespace dragfleet::controller

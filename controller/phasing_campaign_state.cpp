@@ -49,12 +49,15 @@ double number_at(const json& obj, const char* key, const std::string& path) {
   return number_of(member(obj, key, path), path + "." + key);
 }
 
-std::vector<double> numbers_at(const json& obj, const char* key, const std::string& path) {
-  const json& v = member(obj, key, path);
-  if (!v.is_array()) bad(path + "." + key, "must be an array of numbers");
+std::vector<double> numbers_of(const json& v, const std::string& path) {
+  if (!v.is_array()) bad(path, "must be an array of numbers");
   std::vector<double> out;
-  for (std::size_t k = 0; k < v.size(); ++k) out.push_back(number_of(v[k], path + "." + key + "[" + std::to_string(k) + "]"));
+  for (std::size_t k = 0; k < v.size(); ++k) out.push_back(number_of(v[k], path + "[" + std::to_string(k) + "]"));
   return out;
+}
+
+std::vector<double> numbers_at(const json& obj, const char* key, const std::string& path) {
+  return numbers_of(member(obj, key, path), path + "." + key);
 }
 
 template <typename T>
@@ -152,7 +155,7 @@ PhasingCyclePlan plan_of(const json& j, const std::string& path) {
   const json& rows = member(j, "satellite_commands", path);
   if (!rows.is_array()) bad(path + ".satellite_commands", "must be an array");
   for (std::size_t k = 0; k < rows.size(); ++k) {
-    p.commands.satellites.push_back(numbers_at(json{{"row", rows[k]}}, "row", path + ".satellite_commands[" + std::to_string(k) + "]"));
+    p.commands.satellites.push_back(numbers_of(rows[k], path + ".satellite_commands[" + std::to_string(k) + "]"));
   }
   const json& sats = member(j, "satellites", path);
   if (!sats.is_array()) bad(path + ".satellites", "must be an array");
@@ -227,7 +230,6 @@ json campaign_state_to_json(const PhasingCampaignState& state) {
           {"commanded", commanded},
           {"commanded_until", commanded_until},
           {"full_fleet_epoch", state.full_fleet_epoch ? epoch_json(*state.full_fleet_epoch) : json(nullptr)},
-          {"full_fleet_lower_bound_s", number_json(state.full_fleet_lower_bound_s)},
           {"cycles_planned", state.cycles_planned}};
 }
 
@@ -257,7 +259,6 @@ PhasingCampaignState campaign_state_from_json(const json& doc) {
   if (const json& e = member(doc, "full_fleet_epoch", root); !e.is_null()) {
     s.full_fleet_epoch = epoch_of(e, root + ".full_fleet_epoch");
   }
-  s.full_fleet_lower_bound_s = number_at(doc, "full_fleet_lower_bound_s", root);
   s.cycles_planned = integer_at<int>(doc, "cycles_planned", root);
   return s;
 }
