@@ -25,14 +25,6 @@ std::int64_t to_tai_ns(const astro::Epoch& epoch) {
   return whole * kNsPerSecond + std::llround(frac * 1e9);
 }
 
-astro::Epoch from_tai_ns(std::int64_t tai_ns) {
-  std::int64_t whole = tai_ns / kNsPerSecond;
-  std::int64_t rem = tai_ns % kNsPerSecond;
-  if (rem < 0) {
-    rem += kNsPerSecond;
-    --whole;
-  }
-  return astro::Epoch::from_tai_seconds_since_j2000(static_cast<double>(whole)) + static_cast<double>(rem) * 1e-9;
-}
+astro::Epoch from_tai_ns(std::int64_t tai_ns) { return astro::Epoch::from_tai_nanoseconds(tai_ns); }
 
 }  // namespace dragfleet::storage

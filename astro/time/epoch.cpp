@@ -127,6 +127,17 @@ Epoch Epoch::from_tai_parts(std::int64_t whole_seconds, double fraction_seconds)
   return Epoch(whole_seconds, fraction_seconds);
 }
 
+Epoch Epoch::from_tai_nanoseconds(std::int64_t tai_ns) {
+  constexpr std::int64_t kNsPerSecond = 1'000'000'000;
+  std::int64_t whole = tai_ns / kNsPerSecond;
+  std::int64_t rem = tai_ns % kNsPerSecond;
+  if (rem < 0) {
+    rem += kNsPerSecond;
+    --whole;
+  }
+  return Epoch(whole, 0.0) + static_cast<double>(rem) * 1e-9;
+}
+
 Epoch Epoch::from_mjd_utc(double mjd_utc) {
   if (!std::isfinite(mjd_utc)) throw InvalidArgument("non-finite MJD");
   const double day_f = std::floor(mjd_utc);

@@ -45,6 +45,8 @@ class Epoch {
   /// From the stored representation (tai_whole_seconds(), tai_fraction_seconds()): exact, for serialising an epoch
   /// without loss. Throws InvalidArgument for a fraction outside [0, 1) or not finite.
   static Epoch from_tai_parts(std::int64_t whole_seconds, double fraction_seconds);
+  /// From integer TAI nanoseconds since J2000 TAI (how the daemon stores and serves epochs: storage/epoch_codec).
+  static Epoch from_tai_nanoseconds(std::int64_t tai_ns);
   std::int64_t tai_whole_seconds() const { return tai_whole_s_; }  //!< [s] whole TAI seconds since J2000 TAI
   double tai_fraction_seconds() const { return tai_frac_s_; }      //!< [s] in [0, 1)
 

@@ -51,14 +51,6 @@ void DaemonPhasingController::configure(const std::vector<controller::PhasingSat
 
 namespace {
 
-/// An epoch given as TAI nanoseconds since J2000 (the daemon's stored resolution), as storage/epoch_codec decodes it.
-astro::Epoch storage_epoch(std::int64_t tai_ns) {
-  std::int64_t whole = tai_ns / 1'000'000'000;
-  std::int64_t rem = tai_ns % 1'000'000'000;
-  if (rem < 0) rem += 1'000'000'000, --whole;
-  return astro::Epoch::from_tai_parts(whole, 0.0) + static_cast<double>(rem) * 1e-9;
-}
-
 double number_or(const json& obj, const char* key, double fallback) {
   return obj.contains(key) && obj.at(key).is_number() ? obj.at(key).get<double>() : fallback;
 }
@@ -86,7 +78,7 @@ controller::HighDragSchedule DaemonPhasingController::download_commands(const st
       if (profile.is_object() && profile.contains("period_s")) duty_period_s_ = profile.at("period_s").get<double>();
       // The exact epochs (TAI ns) where the daemon serves them; the ISO strings are rounded to the millisecond.
       const auto at = [&](const char* ns_key, const char* iso_key) {
-        return c.contains(ns_key) ? storage_epoch(c.at(ns_key).get<std::int64_t>())
+        return c.contains(ns_key) ? astro::Epoch::from_tai_nanoseconds(c.at(ns_key).get<std::int64_t>())
                                   : astro::Epoch::parse_iso8601(c.at(iso_key).get<std::string>());
       };
       windows[id] = {at("start_tai_ns", "start"), at("end_tai_ns", "end"), duty};
