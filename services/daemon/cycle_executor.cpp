@@ -54,6 +54,17 @@ std::string days(double seconds) {
 
 }  // namespace
 
+SatelliteConfig satellite_config(const storage::SatelliteRecord& s) {
+  SatelliteConfig c;
+  c.id = s.name;
+  c.mass_kg = s.mass_kg;
+  c.bc_low_kg_m2 = s.bc_low_kg_m2.value_or(0.0);
+  c.bc_high_kg_m2 = s.bc_high_kg_m2.value_or(0.0);
+  c.shape = s.shape_json ? stored_json(*s.shape_json) : json(nullptr);
+  for (const auto& m : stored_json(s.attitude_modes_json)) c.attitude_modes.push_back(m.get<std::string>());
+  return c;
+}
+
 SlotPlanConfig slot_plan_config(const std::string& kind, std::optional<double> spacing_deg, const json& angles_deg) {
   SlotPlanConfig c;
   if (kind == "fixed") {
@@ -100,13 +111,7 @@ CycleInputs gather_cycle_inputs(storage::Database& db, const storage::FleetRecor
       in.flags.push_back({{"satellite", s.name}, {"flag", "disabled"}, {"message", "disabled by configuration"}});
       continue;
     }
-    SatelliteConfig cfg;
-    cfg.id = s.name;
-    cfg.mass_kg = s.mass_kg;
-    cfg.bc_low_kg_m2 = s.bc_low_kg_m2.value_or(0.0);
-    cfg.bc_high_kg_m2 = s.bc_high_kg_m2.value_or(0.0);
-    cfg.shape = s.shape_json ? stored_json(*s.shape_json) : json(nullptr);
-    for (const auto& m : stored_json(s.attitude_modes_json)) cfg.attitude_modes.push_back(m.get<std::string>());
+    const SatelliteConfig cfg = satellite_config(s);
     r.fleet_satellites.push_back(cfg);
     const auto od = vectors.latest_at_or_before(s.id, epoch_ns);
     if (!od) {

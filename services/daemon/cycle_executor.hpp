@@ -38,6 +38,9 @@ struct CycleInputs {
 CycleInputs gather_cycle_inputs(storage::Database& db, const storage::FleetRecord& fleet,
                                 const astro::Epoch& cycle_epoch);
 
+/// A satellite's configuration as runners receive it (cycles and maneuvers), from its stored record.
+SatelliteConfig satellite_config(const storage::SatelliteRecord& satellite);
+
 /// Parses a slot plan document ({"kind": ..., "spacing_deg": ..., "angles_deg": [...]}).
 SlotPlanConfig slot_plan_config(const std::string& kind, std::optional<double> spacing_deg,
                                 const nlohmann::json& angles_deg);

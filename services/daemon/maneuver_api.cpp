@@ -8,6 +8,7 @@
 #include "services/daemon/api_error.hpp"
 #include "services/daemon/api_json.hpp"
 #include "services/daemon/api_routes.hpp"
+#include "services/daemon/cycle_executor.hpp"
 #include "services/daemon/json_io.hpp"
 #include "services/daemon/maneuver_runner.hpp"
 #include "storage/epoch_codec.hpp"
@@ -61,17 +62,6 @@ json yaw_json(const std::vector<YawSample>& samples) {
     out.push_back(j);
   }
   return out;
-}
-
-SatelliteConfig satellite_config(const storage::SatelliteRecord& s) {
-  SatelliteConfig c;
-  c.id = s.name;
-  c.mass_kg = s.mass_kg;
-  c.bc_low_kg_m2 = s.bc_low_kg_m2.value_or(0.0);
-  c.bc_high_kg_m2 = s.bc_high_kg_m2.value_or(0.0);
-  c.shape = s.shape_json ? stored_json(*s.shape_json) : json(nullptr);
-  for (const auto& m : stored_json(s.attitude_modes_json)) c.attitude_modes.push_back(m.get<std::string>());
-  return c;
 }
 
 std::string names_of(storage::Database& db, std::int64_t id) {
