@@ -36,15 +36,21 @@ class TempDir {
   std::filesystem::path path_;
 };
 
-/// Runs a command, returns its stdout (throws if it exits non-zero).
-inline std::string run_capture(const std::string& command) {
+/// Runs a command; returns its exit code (-1 if it did not exit normally) and its stdout.
+inline std::pair<int, std::string> run_with_status(const std::string& command) {
   FILE* pipe = popen(command.c_str(), "r");
   if (pipe == nullptr) throw std::runtime_error("popen failed: " + command);
   std::string out;
   char buf[4096];
   std::size_t n = 0;
   while ((n = fread(buf, 1, sizeof buf, pipe)) > 0) out.append(buf, n);
-  const int rc = pclose(pipe);
+  const int status = pclose(pipe);
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
+}
+
+/// Runs a command, returns its stdout (throws if it exits non-zero).
+inline std::string run_capture(const std::string& command) {
+  auto [rc, out] = run_with_status(command);
   if (rc != 0) throw std::runtime_error("command failed (" + std::to_string(rc) + "): " + command);
   while (!out.empty() && (out.back() == '\n' || out.back() == '\r')) out.pop_back();
   return out;

@@ -25,14 +25,7 @@ using nlohmann::json;
 
 /// Runs the CLI; returns (exit code, stdout and stderr).
 std::pair<int, std::string> cli(const std::string& args) {
-  const std::string command = std::string(DRAGFLEET_CLI_PATH) + " " + args + " 2>&1";
-  FILE* pipe = popen(command.c_str(), "r");
-  std::string out;
-  char buf[4096];
-  std::size_t n = 0;
-  while ((n = fread(buf, 1, sizeof buf, pipe)) > 0) out.append(buf, n);
-  const int status = pclose(pipe);
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
+  return run_with_status(std::string(DRAGFLEET_CLI_PATH) + " " + args + " 2>&1");
 }
 
 json read_json(const std::string& path) {
