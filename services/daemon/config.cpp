@@ -55,7 +55,8 @@ DaemonConfig load_config_file(const std::string& path) {
   }
   DaemonConfig c;
   static const std::map<std::string, std::set<std::string>> kSections = {
-      {"server", {"listen", "io_threads", "body_limit_bytes", "request_timeout_s", "idle_timeout_s"}},
+      {"server", {"listen", "io_threads", "body_limit_bytes", "request_timeout_s", "idle_timeout_s", "read_workers",
+                  "read_queue_limit"}},
       {"database", {"path"}},
       {"jobs", {"workers"}},
       {"ingest", {"min_altitude_km", "max_radius_km", "max_future_s"}},
@@ -81,6 +82,8 @@ DaemonConfig load_config_file(const std::string& path) {
   c.body_limit_bytes = get<std::size_t>(server, "server", "body_limit_bytes", path, c.body_limit_bytes);
   c.request_timeout_s = get<double>(server, "server", "request_timeout_s", path, c.request_timeout_s);
   c.idle_timeout_s = get<double>(server, "server", "idle_timeout_s", path, c.idle_timeout_s);
+  c.read_workers = get<std::size_t>(server, "server", "read_workers", path, c.read_workers);
+  c.read_queue_limit = get<std::size_t>(server, "server", "read_queue_limit", path, c.read_queue_limit);
   c.db_path = get<std::string>(section("database"), "database", "path", path, c.db_path);
   c.workers = get<std::size_t>(section("jobs"), "jobs", "workers", path, c.workers);
   const toml::table& ingest = section("ingest");
@@ -117,6 +120,10 @@ void apply_listen(DaemonConfig& config, const std::string& host_port) {
 void validate(const DaemonConfig& c) {
   if (c.io_threads < 1 || c.io_threads > 64) throw ConfigError("server.io_threads must be 1..64");
   if (c.workers < 1 || c.workers > 64) throw ConfigError("jobs.workers must be 1..64");
+  if (c.read_workers < 1 || c.read_workers > 64) throw ConfigError("server.read_workers must be 1..64");
+  if (c.read_queue_limit < 1 || c.read_queue_limit > 100000) {
+    throw ConfigError("server.read_queue_limit must be 1..100000");
+  }
   if (c.body_limit_bytes < 1024) throw ConfigError("server.body_limit_bytes must be at least 1024");
   if (!(c.request_timeout_s > 0.0)) throw ConfigError("server.request_timeout_s must be positive");
   if (!(c.idle_timeout_s > 0.0)) throw ConfigError("server.idle_timeout_s must be positive");

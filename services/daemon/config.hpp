@@ -18,6 +18,8 @@ struct DaemonConfig {
   std::size_t body_limit_bytes = 32u * 1024u * 1024u;  //!< larger bodies get 413
   double request_timeout_s = 30.0;  //!< to read one request (headers and body)
   double idle_timeout_s = 60.0;     //!< keep-alive connection without a request
+  std::size_t read_workers = 2;        //!< threads of the heavy handlers (read_pool.hpp), off the I/O threads
+  std::size_t read_queue_limit = 64;   //!< heavy requests waiting beyond this get 503 + Retry-After
   // [database]
   std::string db_path = "./var/dragfleet.db";
   // [jobs]
