@@ -1,5 +1,6 @@
 #include "services/ingest/oem_reader.hpp"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <map>
@@ -27,13 +28,29 @@ std::vector<std::string_view> split_blanks(std::string_view s) {
   return out;
 }
 
+/// Longest piece of the file an error message quotes [bytes]: a line of a broken file can be the whole file.
+constexpr std::size_t kExcerptBytes = 80;
+/// Longest keyword the reader accepts: the CCSDS keywords have at most 20 characters.
+constexpr std::size_t kMaxKeywordBytes = 64;
+/// Longest epoch text handed to the epoch parser (whose message quotes it): "YYYY-MM-DDThh:mm:ss" + 9 decimals
+/// + a zone designator is 38 characters.
+constexpr std::size_t kMaxEpochBytes = 64;
+
+/// The text in quotes, cut to kExcerptBytes with "..." and its length when longer. Control and non-ASCII bytes
+/// are escaped later, by OemParseError, for the whole message.
 std::string quoted(std::string_view s) {
   // Built by append: GCC 12 warns falsely (-Wrestrict, PR 105329) on "'" + std::string(s) + "'".
   std::string out;
-  out.reserve(s.size() + 2);
+  out.reserve(std::min(s.size(), kExcerptBytes) + 32);
   out.push_back('\'');
-  out.append(s);
+  out.append(s.substr(0, kExcerptBytes));
+  if (s.size() > kExcerptBytes) out.append("...");
   out.push_back('\'');
+  if (s.size() > kExcerptBytes) {
+    out.append(" (");
+    out.append(std::to_string(s.size()));
+    out.append(" bytes)");
+  }
   return out;
 }
 
@@ -96,6 +113,10 @@ void check_key_syntax(const Line& l) {
     const bool ok = (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_';
     if (!ok) fail(l.number, l.key, "malformed keyword " + quoted(l.key) + " (upper-case letters, digits, '_')");
   }
+  if (l.key.size() > kMaxKeywordBytes) {
+    fail(l.number, l.key, "keyword " + quoted(l.key) + " is longer than " + std::to_string(kMaxKeywordBytes) +
+                              " characters");
+  }
   if (l.value.empty()) fail(l.number, l.key, "keyword " + std::string(l.key) + " has no value");
 }
 
@@ -108,12 +129,21 @@ void store(KeyValues& kv, const Line& l, std::string_view section) {
   kv.emplace(std::string(l.key), KeyValue{std::string(l.value), l.number});
 }
 
-astro::Epoch epoch_of(const KeyValue& kv, std::string_view keyword, astro::TimeScale scale) {
-  try {
-    return astro::Epoch::parse_iso8601(kv.value, scale);
-  } catch (const dragfleet::Error& e) {
-    fail(kv.line, keyword, std::string(keyword) + ": " + e.what());
+/// An epoch of the file; `what` names it in the error ("EPOCH", "epoch of the data line").
+astro::Epoch parse_epoch(std::string_view text, astro::TimeScale scale, int line, std::string_view keyword,
+                         std::string_view what) {
+  if (text.size() > kMaxEpochBytes) {
+    fail(line, keyword, std::string(what) + ": " + quoted(text) + " is too long to be an ISO-8601 epoch");
   }
+  try {
+    return astro::Epoch::parse_iso8601(text, scale);
+  } catch (const dragfleet::Error& e) {
+    fail(line, keyword, std::string(what) + ": " + e.what());
+  }
+}
+
+astro::Epoch epoch_of(const KeyValue& kv, std::string_view keyword, astro::TimeScale scale) {
+  return parse_epoch(kv.value, scale, kv.line, keyword, keyword);
 }
 
 std::string upper(std::string_view s) {
@@ -143,13 +173,18 @@ const std::set<std::string, std::less<>>& metadata_keywords() {
 class Parser {
  public:
   explicit Parser(std::string_view text) {
+    // A UTF-8 byte-order mark (EF BB BF) before the first line is an encoding signature, not content (Unicode
+    // 15.0 Sec. 23.8); editors on Windows write one. KVN is ASCII (502.0-B-3 Sec. 7.1), so only the mark is dropped.
+    constexpr std::string_view kUtf8Bom = "\xEF\xBB\xBF";
+    if (text.substr(0, kUtf8Bom.size()) == kUtf8Bom) text.remove_prefix(kUtf8Bom.size());
+    // Line ends: LF, CR LF and a lone CR (files from classic Mac OS tools and some exporters) each end one line.
     int number = 0;
     std::size_t start = 0;
     while (start <= text.size()) {
-      std::size_t end = text.find('\n', start);
+      std::size_t end = text.find_first_of("\r\n", start);
       if (end == std::string_view::npos) end = text.size();
       lines_.push_back(classify(++number, text.substr(start, end - start)));
-      start = end + 1;
+      start = end + (text.substr(end, 2) == "\r\n" ? 2 : 1);
     }
   }
 
@@ -206,11 +241,14 @@ class Parser {
         fail(l.number, "", "expected KEYWORD = value in the header, found " + quoted(l.text));
       }
       check_key_syntax(l);
-      if (l.key == "MESSAGE_ID" && version_ < 3) {
-        fail(l.number, l.key, "MESSAGE_ID is not part of CCSDS_OEM_VERS " + message_.header.version +
+      // Header keywords of 502.0-B-3: CREATION_DATE, ORIGINATOR; CLASSIFICATION and MESSAGE_ID are new in
+      // version 3.0 and refused in earlier ones (502.0-B-2 has neither).
+      const bool v3_only = l.key == "CLASSIFICATION" || l.key == "MESSAGE_ID";
+      if (v3_only && version_ < 3) {
+        fail(l.number, l.key, std::string(l.key) + " is not part of CCSDS_OEM_VERS " + message_.header.version +
                                   " (it was added in version 3.0)");
       }
-      if (l.key != "CREATION_DATE" && l.key != "ORIGINATOR" && l.key != "MESSAGE_ID") {
+      if (l.key != "CREATION_DATE" && l.key != "ORIGINATOR" && !v3_only) {
         fail(l.number, l.key, "unknown header keyword " + quoted(l.key));
       }
       store(kv, l, "header");
@@ -222,6 +260,7 @@ class Parser {
     message_.header.creation_date = epoch_of(kv.at("CREATION_DATE"), "CREATION_DATE", astro::TimeScale::kUtc);
     message_.header.originator = kv.at("ORIGINATOR").value;
     if (kv.count("MESSAGE_ID") != 0) message_.header.message_id = kv.at("MESSAGE_ID").value;
+    if (kv.count("CLASSIFICATION") != 0) message_.header.classification = kv.at("CLASSIFICATION").value;
     if (pos_ == lines_.size()) fail(last_line(), "META_START", "the message has no segment (no META_START)");
   }
 
@@ -379,11 +418,7 @@ class Parser {
       }
       OemState st;
       st.line = l.number;
-      try {
-        st.epoch = astro::Epoch::parse_iso8601(tokens[0], m.time_scale);
-      } catch (const dragfleet::Error& e) {
-        fail(l.number, "", std::string("epoch of the data line: ") + e.what());
-      }
+      st.epoch = parse_epoch(tokens[0], m.time_scale, l.number, "", "epoch of the data line");
       double v[9] = {};
       for (std::size_t k = 0; k < values; ++k) {
         const std::optional<double> x = parse_number(tokens[k + 1]);
@@ -452,11 +487,7 @@ class Parser {
           close_matrix(l.number);
           cov = OemCovariance{};
           cov.line = l.number;
-          try {
-            cov.epoch = astro::Epoch::parse_iso8601(l.value, m.time_scale);
-          } catch (const dragfleet::Error& e) {
-            fail(l.number, "EPOCH", std::string("EPOCH: ") + e.what());
-          }
+          cov.epoch = parse_epoch(l.value, m.time_scale, l.number, "EPOCH", "EPOCH");
           if (cov.epoch < m.start_time || m.stop_time < cov.epoch) {
             fail(l.number, "EPOCH", "covariance EPOCH " + std::string(l.value) +
                                         " is outside START_TIME..STOP_TIME of the segment starting at line " +
@@ -544,10 +575,41 @@ std::string located(int line, const std::string& keyword, const std::string& mes
   out += message;
   return out;
 }
+
+// Printable ASCII as is, a backslash doubled, every other byte as \xNN: a NUL of the file no longer ends what()
+// early, a control byte cannot rewrite a terminal line, and the message is valid UTF-8 (and JSON-safe) even when
+// an excerpt was cut inside a multi-byte character.
+std::string escaped(std::string_view s) {
+  static constexpr char kHex[] = "0123456789ABCDEF";
+  std::string out;
+  out.reserve(s.size());
+  for (const char ch : s) {
+    const auto b = static_cast<unsigned char>(ch);
+    if (b == '\\') {
+      out += "\\\\";
+    } else if (b >= 0x20 && b < 0x7F) {
+      out += ch;
+    } else {
+      out += "\\x";
+      out += kHex[b >> 4];
+      out += kHex[b & 0xF];
+    }
+  }
+  return out;
+}
+
+// The keyword as reported: a malformed one (the file's bytes) is cut like any excerpt and escaped.
+std::string reported_keyword(std::string_view keyword) {
+  std::string k = escaped(keyword.substr(0, kExcerptBytes));
+  if (keyword.size() > kExcerptBytes) k += "...";
+  return k;
+}
 }  // namespace
 
 OemParseError::OemParseError(int line, std::string keyword, const std::string& message)
-    : ParseError(located(line, keyword, message)), line_(line), keyword_(std::move(keyword)) {}
+    : ParseError(located(line, reported_keyword(keyword), escaped(message))),
+      line_(line),
+      keyword_(reported_keyword(keyword)) {}
 
 std::size_t OemMessage::state_count() const {
   std::size_t n = 0;

@@ -13,6 +13,12 @@
 // the same count in the whole segment, finite, at strictly increasing epochs inside START/STOP; covariance
 // blocks (from version 2.0) hold EPOCH, optional COV_REF_FRAME and 6 lower-triangular rows of 1..6 numbers;
 // segments of one OBJECT_ID do not overlap in time.
+//
+// Text: a UTF-8 byte-order mark before the first line is skipped; LF, CR LF and a lone CR each end a line. Header
+// keywords are those of the OEM header of 502.0-B-3 (CREATION_DATE, ORIGINATOR, and from version 3.0 CLASSIFICATION and
+// MESSAGE_ID, both kept in OemHeader). An error quotes at most 80 bytes of the file's text per excerpt, and every
+// byte outside printable ASCII is written as \xNN (a backslash as \\), so a NUL or a control byte of the file
+// cannot cut or garble the message.
 #include <optional>
 #include <string>
 #include <string_view>
@@ -40,7 +46,8 @@ struct OemHeader {
   std::string version;  //!< "1.0", "2.0" or "3.0"
   astro::Epoch creation_date;
   std::string originator;
-  std::optional<std::string> message_id;
+  std::optional<std::string> message_id;      //!< version 3.0
+  std::optional<std::string> classification;  //!< version 3.0: user-defined classification / caveats
   std::vector<std::string> comments;
 };
 

@@ -3,6 +3,9 @@
 dragfleet_test(test_services_ingest
   SOURCES test_oem_reader.cpp test_state_vector_reader.cpp test_ingest_batch.cpp
   LINKS dragfleet_ingest dragfleet_astro_frames)
+dragfleet_test(test_services_ingest_oem_text
+  SOURCES test_oem_reader_real_files.cpp
+  LINKS dragfleet_ingest)
 dragfleet_test(test_services_daemon
   SOURCES test_service.cpp
   LINKS dragfleet_service)
