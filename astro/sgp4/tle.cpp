@@ -3,6 +3,7 @@
 #include <charconv>
 #include <cmath>
 #include <cstdint>
+#include <initializer_list>
 
 namespace dragfleet::astro::sgp4 {
 
@@ -35,6 +36,15 @@ std::string_view trim(std::string_view s) {
 }
 
 bool is_digit(char c) { return c >= '0' && c <= '9'; }
+
+/// Concatenation by append: GCC 12 warns falsely (-Wrestrict, PR 105329) on "'" + std::string(s) + "'".
+std::string concat(std::initializer_list<std::string_view> parts) {
+  std::string out;
+  for (const auto p : parts) out.append(p);
+  return out;
+}
+
+std::string quoted(std::string_view s) { return concat({"'", s, "'"}); }
 
 /// One line of the pair, with the location of each field for the errors.
 class TleLine {
@@ -78,7 +88,7 @@ class TleLine {
     std::size_t k = 0;
     while (k < s.size() && is_digit(s[k])) ++k;
     if (k == 0 || k + 2 != s.size() || (s[k] != '-' && s[k] != '+') || !is_digit(s[k + 1])) {
-      fail(name, first, last, "'" + std::string(raw) + "' is not an implied-decimal number like ' 12345-4'");
+      fail(name, first, last, quoted(raw) + " is not an implied-decimal number like ' 12345-4'");
     }
     text += "0.";
     text.append(s.substr(0, k));
@@ -93,8 +103,8 @@ class TleLine {
     const std::string_view s = trim(raw);
     bool ok = !s.empty();
     for (const char c : s) ok = ok && is_digit(c);
-    if (!ok) fail(name, first, last, "'" + std::string(raw) + "' is not a run of digits");
-    return parse(name, first, last, "0." + std::string(s));
+    if (!ok) fail(name, first, last, quoted(raw) + " is not a run of digits");
+    return parse(name, first, last, concat({"0.", s}));
   }
 
   long integer(const char* name, int first, int last, bool blank_is_zero) const {
@@ -104,14 +114,14 @@ class TleLine {
     long v = 0;
     const auto [ptr, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
     if (s.empty() || ec != std::errc() || ptr != s.data() + s.size()) {
-      fail(name, first, last, "'" + std::string(raw) + "' is not an integer");
+      fail(name, first, last, quoted(raw) + " is not an integer");
     }
     return v;
   }
 
   void check_checksum(bool verify) const {
     const std::string_view c = field("checksum", kLineLength, kLineLength);
-    if (!is_digit(c[0])) fail("checksum", kLineLength, kLineLength, "'" + std::string(c) + "' is not a digit");
+    if (!is_digit(c[0])) fail("checksum", kLineLength, kLineLength, quoted(c) + " is not a digit");
     if (static_cast<int>(text_.size()) > kLineLength) {
       fail("line length", kLineLength + 1, static_cast<int>(text_.size()),
            "a TLE line has 69 characters; this one has " + std::to_string(text_.size()));
@@ -137,7 +147,7 @@ class TleLine {
     double v = 0.0;
     const auto [ptr, ec] = std::from_chars(t.data(), t.data() + t.size(), v);
     if (t.empty() || ec != std::errc() || ptr != t.data() + t.size() || !std::isfinite(v)) {
-      fail(name, first, last, "'" + std::string(s) + "' is not a number");
+      fail(name, first, last, quoted(s) + " is not a number");
     }
     return v;
   }
@@ -161,11 +171,11 @@ Epoch parse_epoch(const TleLine& l1) {
   bool ok = !whole.empty() && ec == std::errc() && ptr == whole.data() + whole.size();
   double fraction = 0.0;
   if (ok && dot != std::string_view::npos) {
-    const std::string frac_text = "0" + std::string(day_field.substr(dot));
+    const std::string frac_text = concat({"0", day_field.substr(dot)});
     const auto [p2, e2] = std::from_chars(frac_text.data(), frac_text.data() + frac_text.size(), fraction);
     ok = e2 == std::errc() && p2 == frac_text.data() + frac_text.size() && frac_text.size() > 2;
   }
-  if (!ok) l1.fail("epoch day", 21, 32, "'" + std::string(day_field) + "' is not a day of year ddd.dddddddd");
+  if (!ok) l1.fail("epoch day", 21, 32, quoted(day_field) + " is not a day of year ddd.dddddddd");
   const int days_in_year = is_leap(year) ? 366 : 365;
   if (doy < 1 || doy > days_in_year) {
     l1.fail("epoch day", 21, 32,

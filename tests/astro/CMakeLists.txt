@@ -3,3 +3,6 @@ foreach(area core time frames elements gravity propagation relative spaceweather
     add_subdirectory(${area})
   endif()
 endforeach()
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/sgp4/CMakeLists.txt)
+  add_subdirectory(sgp4)  # SGP4/SDP4 and TLE (tests/astro/sgp4)
+endif()
