@@ -7,3 +7,7 @@ dragfleet_library(dragfleet_ingest
   SOURCES oem_reader.cpp state_vector_reader.cpp reference_frame.cpp state_checks.cpp ingest_batch.cpp
           strict_json.cpp
   PUBLIC_LINKS dragfleet_astro_frames dragfleet_astro_time nlohmann_json::nlohmann_json)
+# CCSDS OMM (KVN, XML, CelesTrak/Space-Track JSON) with SGP4 mean elements, read into astro::sgp4::GpElementSet.
+target_sources(dragfleet_ingest PRIVATE omm_message.cpp omm_kvn_reader.cpp omm_xml_reader.cpp omm_json_reader.cpp
+                                        xml_element_reader.cpp)
+target_link_libraries(dragfleet_ingest PUBLIC dragfleet_astro_sgp4)

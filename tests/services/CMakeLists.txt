@@ -7,7 +7,7 @@ dragfleet_test(test_services_ingest_oem_text
   SOURCES test_oem_reader_real_files.cpp
   LINKS dragfleet_ingest)
 dragfleet_test(test_services_daemon
-  SOURCES test_service.cpp
+  SOURCES test_service.cpp test_read_routes.cpp
   LINKS dragfleet_service)
 dragfleet_test(test_services_dashboard
   SOURCES test_dashboard_api.cpp
@@ -81,3 +81,8 @@ dragfleet_test(test_montecarlo
   LABELS integration)
 add_dependencies(test_montecarlo dragfleet)
 target_compile_definitions(test_montecarlo PRIVATE DRAGFLEET_CLI_PATH="$<TARGET_FILE:dragfleet>")
+
+# CCSDS OMM readers (KVN, XML, JSON) and the XML element reader (issue 23).
+dragfleet_test(test_services_omm
+  SOURCES test_omm_reader.cpp test_xml_element_reader.cpp
+  LINKS dragfleet_ingest dragfleet_astro_sgp4)
