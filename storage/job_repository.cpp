@@ -43,10 +43,12 @@ std::optional<JobRecord> JobRepository::find(std::int64_t id) {
   return read_job(s);
 }
 
-std::vector<JobRecord> JobRepository::list(std::optional<std::string> status, std::int64_t limit) {
+std::vector<JobRecord> JobRepository::list(std::optional<std::string> status, std::int64_t limit,
+                                           std::optional<std::int64_t> before_id) {
   Statement s = db_.prepare("SELECT " + std::string(kColumns) +
-                            " FROM jobs WHERE (?1 IS NULL OR status = ?1) ORDER BY id DESC LIMIT ?2");
-  s.bind(1, status).bind(2, limit);
+                            " FROM jobs WHERE (?1 IS NULL OR status = ?1) AND (?3 IS NULL OR id < ?3) "
+                            "ORDER BY id DESC LIMIT ?2");
+  s.bind(1, status).bind(2, limit).bind(3, before_id);
   std::vector<JobRecord> out;
   while (s.step()) out.push_back(read_job(s));
   return out;

@@ -32,7 +32,9 @@ class JobRepository {
   std::int64_t insert(const JobRecord& job);
   std::optional<JobRecord> find(std::int64_t id);
   /// Newest first; status filter optional.
-  std::vector<JobRecord> list(std::optional<std::string> status, std::int64_t limit);
+  /// Newest first; with `before_id`, only the older ones.
+  std::vector<JobRecord> list(std::optional<std::string> status, std::int64_t limit,
+                              std::optional<std::int64_t> before_id = std::nullopt);
   /// queued -> running; false if the job is no longer queued (cancelled meanwhile).
   bool mark_running(std::int64_t id, const std::string& started_at);
   void set_progress(std::int64_t id, const std::string& progress_json);

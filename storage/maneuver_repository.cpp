@@ -51,10 +51,11 @@ std::optional<ManeuverRecord> ManeuverRepository::find_by_job(std::int64_t job_i
   return read_maneuver(s);
 }
 
-std::vector<ManeuverRecord> ManeuverRepository::list(std::int64_t fleet_id, std::int64_t limit) {
+std::vector<ManeuverRecord> ManeuverRepository::list(std::int64_t fleet_id, std::int64_t limit,
+                                                     std::optional<std::int64_t> before_id) {
   Statement s = db_.prepare("SELECT " + std::string(kColumns) +
-                            " FROM maneuvers WHERE fleet_id = ?1 ORDER BY id DESC LIMIT ?2");
-  s.bind(1, fleet_id).bind(2, limit);
+                            " FROM maneuvers WHERE fleet_id = ?1 AND (?3 IS NULL OR id < ?3) ORDER BY id DESC LIMIT ?2");
+  s.bind(1, fleet_id).bind(2, limit).bind(3, before_id);
   std::vector<ManeuverRecord> out;
   while (s.step()) out.push_back(read_maneuver(s));
   return out;

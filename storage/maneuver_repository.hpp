@@ -37,7 +37,9 @@ class ManeuverRepository {
   std::int64_t insert(const ManeuverRecord& m);
   std::optional<ManeuverRecord> find(std::int64_t id);
   std::optional<ManeuverRecord> find_by_job(std::int64_t job_id);
-  std::vector<ManeuverRecord> list(std::int64_t fleet_id, std::int64_t limit);
+  /// Newest first; with `before_id`, only the older ones.
+  std::vector<ManeuverRecord> list(std::int64_t fleet_id, std::int64_t limit,
+                                   std::optional<std::int64_t> before_id = std::nullopt);
   void update(const ManeuverRecord& m);
   /// Maneuvers `planning` whose job is no longer queued or running (interrupted by a restart, cancelled while
   /// queued, or its outcome lost): the job's end never reached the maneuver. Oldest first.

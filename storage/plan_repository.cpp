@@ -119,13 +119,22 @@ std::optional<PlanRecord> PlanRepository::find_plan_by_id(std::int64_t plan_id) 
   return read_plan(s);
 }
 
-std::vector<PlanRecord> PlanRepository::list_plans(std::int64_t fleet_id, std::int64_t limit) {
+std::vector<PlanRecord> PlanRepository::list_plans(std::int64_t fleet_id, std::int64_t limit,
+                                                   std::optional<std::int64_t> before_version) {
   Statement s = db_.prepare("SELECT " + std::string(kPlanColumns) +
-                            " FROM plans WHERE fleet_id = ?1 ORDER BY version DESC LIMIT ?2");
-  s.bind(1, fleet_id).bind(2, limit);
+                            " FROM plans WHERE fleet_id = ?1 AND (?3 IS NULL OR version < ?3) "
+                            "ORDER BY version DESC LIMIT ?2");
+  s.bind(1, fleet_id).bind(2, limit).bind(3, before_version);
   std::vector<PlanRecord> out;
   while (s.step()) out.push_back(read_plan(s));
   return out;
+}
+
+std::int64_t PlanRepository::latest_plan_id(std::int64_t fleet_id) {
+  Statement s = db_.prepare("SELECT COALESCE(MAX(id), 0) FROM plans WHERE fleet_id = ?1");
+  s.bind(1, fleet_id);
+  s.step();
+  return s.column_int64(0);
 }
 
 std::vector<CommandRecord> PlanRepository::commands_of_plan(std::int64_t plan_id) {
@@ -218,10 +227,11 @@ std::int64_t PlanRepository::insert_cycle_run(const CycleRunRecord& r) {
   return db_.last_insert_rowid();
 }
 
-std::vector<CycleRunRecord> PlanRepository::list_cycle_runs(std::int64_t fleet_id, std::int64_t limit) {
+std::vector<CycleRunRecord> PlanRepository::list_cycle_runs(std::int64_t fleet_id, std::int64_t limit,
+                                                            std::optional<std::int64_t> before_id) {
   Statement s = db_.prepare("SELECT " + std::string(kRunColumns) +
-                            " FROM cycle_runs WHERE fleet_id = ?1 ORDER BY id DESC LIMIT ?2");
-  s.bind(1, fleet_id).bind(2, limit);
+                            " FROM cycle_runs WHERE fleet_id = ?1 AND (?3 IS NULL OR id < ?3) ORDER BY id DESC LIMIT ?2");
+  s.bind(1, fleet_id).bind(2, limit).bind(3, before_id);
   std::vector<CycleRunRecord> out;
   while (s.step()) out.push_back(read_run(s));
   return out;

@@ -90,8 +90,11 @@ class PlanRepository {
   std::optional<PlanRecord> latest_plan(std::int64_t fleet_id, const std::string& kind);
   std::optional<PlanRecord> find_plan(std::int64_t fleet_id, std::int64_t version);
   std::optional<PlanRecord> find_plan_by_id(std::int64_t plan_id);
-  /// Newest first.
-  std::vector<PlanRecord> list_plans(std::int64_t fleet_id, std::int64_t limit);
+  /// Newest first; with `before_version`, only the older ones (the next page of a list).
+  std::vector<PlanRecord> list_plans(std::int64_t fleet_id, std::int64_t limit,
+                                     std::optional<std::int64_t> before_version = std::nullopt);
+  /// Id of the fleet's newest plan of any kind, 0 if none: changes exactly when a plan is added.
+  std::int64_t latest_plan_id(std::int64_t fleet_id);
   std::vector<CommandRecord> commands_of_plan(std::int64_t plan_id);
   std::int64_t command_count(std::int64_t plan_id);
 
@@ -105,8 +108,9 @@ class PlanRepository {
   std::int64_t mark_acknowledged(std::int64_t ack_id, const std::vector<std::int64_t>& command_ids);
 
   std::int64_t insert_cycle_run(const CycleRunRecord& run);
-  /// Newest first.
-  std::vector<CycleRunRecord> list_cycle_runs(std::int64_t fleet_id, std::int64_t limit);
+  /// Newest first; with `before_id`, only the older ones.
+  std::vector<CycleRunRecord> list_cycle_runs(std::int64_t fleet_id, std::int64_t limit,
+                                              std::optional<std::int64_t> before_id = std::nullopt);
   std::optional<CycleRunRecord> last_cycle_run(std::int64_t fleet_id, std::optional<std::string> status);
 
  private:

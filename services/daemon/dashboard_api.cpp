@@ -13,6 +13,8 @@
 #include "services/daemon/api_json.hpp"
 #include "services/daemon/api_routes.hpp"
 #include "services/daemon/json_io.hpp"
+#include "services/daemon/page_cursor.hpp"
+#include "services/daemon/response_cache.hpp"
 #include "services/web_assets/web_assets.hpp"
 #include "storage/epoch_codec.hpp"
 #include "storage/job_repository.hpp"
@@ -125,13 +127,19 @@ json decimated(const json& points, std::int64_t max) {
   return out;
 }
 
-HttpResponse theta_history(ServiceContext& ctx, RequestContext& rc) {
+/// Theta over the stored OD reads every state of the span and the outputs of every plan: the answer is kept for one
+/// database generation (it depends on OD, plans and the fleet's settings; any commit may change one of them).
+HttpResponse theta_history(ServiceContext& ctx, ResponseCache& cache, RequestContext& rc) {
   const std::int64_t max_points = integer_query(rc, "max_points", 5000, 100000);
   std::optional<std::int64_t> from_q, to_q;
   if (auto v = rc.query_value("from")) from_q = storage::to_tai_ns(parse_epoch_field(*v, "from"));
   if (auto v = rc.query_value("to")) to_q = storage::to_tai_ns(parse_epoch_field(*v, "to"));
   if (from_q && to_q && !(*from_q < *to_q)) throw_unprocessable("to", "to must be after from");
-  return read_snapshot(ctx, [&](storage::Database& db) {
+  const std::uint64_t generation = ctx.generation.load();  // before the snapshot: a later commit misses next time
+  const std::string key = rc.param("fleet") + '\x1f' + std::to_string(max_points) + '\x1f' +
+                          (from_q ? std::to_string(*from_q) : "") + '\x1f' + (to_q ? std::to_string(*to_q) : "");
+  if (auto hit = cache.find(key, generation)) return *hit;
+  HttpResponse response = read_snapshot(ctx, [&](storage::Database& db) {
     const auto f = fleet_or_404(db, rc.param("fleet"));
     const auto sats = storage::FleetRepository(db).list_satellites(f.id);
     const std::string ref_name = reference_of(db, f, sats);
@@ -214,15 +222,22 @@ HttpResponse theta_history(ServiceContext& ctx, RequestContext& rc) {
               {"kind", "osculating theta (Planet Eq. 1) at the OD epochs the satellite shares with the reference"},
               {"satellites", out_sats}});
   });
+  cache.store(key, generation, response);
+  return response;
 }
 
 // ---- GET /api/v1/fleets/{fleet}/estimate-history ----
 
-HttpResponse estimate_history(ServiceContext& ctx, RequestContext& rc) {
+/// Depends on the stored plans alone: rendered once per plan (the fleet's newest plan id is the stamp).
+HttpResponse estimate_history(ServiceContext& ctx, ResponseCache& cache, RequestContext& rc) {
   const std::int64_t limit = integer_query(rc, "limit", 200, 1000);
   return read_snapshot(ctx, [&](storage::Database& db) {
     const auto f = fleet_or_404(db, rc.param("fleet"));
-    auto plans = storage::PlanRepository(db).list_plans(f.id, limit);
+    storage::PlanRepository repository(db);
+    const auto stamp = static_cast<std::uint64_t>(repository.latest_plan_id(f.id));
+    const std::string key = std::to_string(f.id) + '\x1f' + std::to_string(limit);
+    if (auto hit = cache.find(key, stamp)) return *hit;
+    auto plans = repository.list_plans(f.id, limit);
     std::reverse(plans.begin(), plans.end());
     json list = json::array();
     for (const auto& p : plans) {
@@ -251,14 +266,17 @@ HttpResponse estimate_history(ServiceContext& ctx, RequestContext& rc) {
                       {"bc_estimates", bc.is_array() ? bc : json::array()},
                       {"slot_assignment", slots.is_object() ? slots : json::object()}});
     }
-    return json_response(200, {{"fleet", f.name}, {"plans", list}});
+    HttpResponse r = json_response(200, {{"fleet", f.name}, {"plans", list}});
+    cache.store(key, stamp, r);
+    return r;
   });
 }
 
 // ---- GET /api/v1/maneuvers ----
 
 HttpResponse list_maneuvers(ServiceContext& ctx, RequestContext& rc) {
-  const std::int64_t limit = integer_query(rc, "limit", 50, 1000);
+  const PageRequest page = page_request(rc, "maneuvers", 50, 1000);
+  const std::int64_t limit = page.limit + 1;  // one more than served: tells whether there is a next page
   return read_snapshot(ctx, [&](storage::Database& db) {
     storage::FleetRepository fleets(db);
     std::vector<storage::FleetRecord> which;
@@ -267,10 +285,12 @@ HttpResponse list_maneuvers(ServiceContext& ctx, RequestContext& rc) {
     std::vector<std::pair<storage::ManeuverRecord, std::string>> all;
     storage::ManeuverRepository maneuvers(db);
     for (const auto& f : which) {
-      for (auto& m : maneuvers.list(f.id, limit)) all.emplace_back(std::move(m), f.name);
+      for (auto& m : maneuvers.list(f.id, limit, page.after)) all.emplace_back(std::move(m), f.name);
     }
     std::sort(all.begin(), all.end(), [](const auto& a, const auto& b) { return a.first.id > b.first.id; });
     if (static_cast<std::int64_t>(all.size()) > limit) all.resize(static_cast<std::size_t>(limit));
+    const std::size_t fetched = all.size();
+    all.resize(std::min(fetched, static_cast<std::size_t>(page.limit)));
     storage::JobRepository jobs(db);
     auto name_of = [&](std::int64_t id) {
       const auto s = fleets.find_satellite_by_id(id);
@@ -294,7 +314,9 @@ HttpResponse list_maneuvers(ServiceContext& ctx, RequestContext& rc) {
                       {"created_at", m.created_at},
                       {"updated_at", m.updated_at}});
     }
-    return json_response(200, {{"maneuvers", list}});
+    return json_response(
+        200, {{"maneuvers", list},
+              {"next_cursor", next_cursor("maneuvers", page, fetched, all.empty() ? 0 : all.back().first.id)}});
   });
 }
 
@@ -308,12 +330,16 @@ void register_dashboard_routes(Router& router, ServiceContext& ctx) {
     return json_response(200, {{"name", rc.principal->name}, {"role", to_string(rc.principal->role)}});
   });
   router.add("GET", "/api/v1/fleets/{fleet}/od-freshness", Access::kRead,
-             [&ctx](RequestContext& rc) { return od_freshness(ctx, rc); });
+             [&ctx](RequestContext& rc) { return od_freshness(ctx, rc); }, Cost::kHeavy);
+  auto theta_cache = std::make_shared<ResponseCache>(128, 64u << 20);
   router.add("GET", "/api/v1/fleets/{fleet}/theta-history", Access::kRead,
-             [&ctx](RequestContext& rc) { return theta_history(ctx, rc); });
+             [&ctx, theta_cache](RequestContext& rc) { return theta_history(ctx, *theta_cache, rc); }, Cost::kHeavy);
+  auto estimates_cache = std::make_shared<ResponseCache>(128, 32u << 20);
   router.add("GET", "/api/v1/fleets/{fleet}/estimate-history", Access::kRead,
-             [&ctx](RequestContext& rc) { return estimate_history(ctx, rc); });
-  router.add("GET", "/api/v1/maneuvers", Access::kRead, [&ctx](RequestContext& rc) { return list_maneuvers(ctx, rc); });
+             [&ctx, estimates_cache](RequestContext& rc) { return estimate_history(ctx, *estimates_cache, rc); },
+             Cost::kHeavy);
+  router.add("GET", "/api/v1/maneuvers", Access::kRead, [&ctx](RequestContext& rc) { return list_maneuvers(ctx, rc); },
+             Cost::kHeavy);
 }
 
 }  // namespace dragfleet::service

@@ -4,6 +4,7 @@
 // (422, or 409 when a state conflicts with a stored one at the same epoch) and nothing is stored; with
 // on_error=skip the valid states are stored and the refused ones listed. Re-posting the same states is idempotent
 // (counted as duplicates, 200). The commit (WAL, synchronous=FULL) is on disk before the 2xx is sent.
+#include <algorithm>
 #include <limits>
 #include <map>
 
@@ -12,6 +13,7 @@
 #include "services/daemon/api_routes.hpp"
 #include "services/daemon/auth.hpp"
 #include "services/daemon/json_io.hpp"
+#include "services/daemon/page_cursor.hpp"
 #include "services/ingest/ingest_batch.hpp"
 #include "storage/epoch_codec.hpp"
 #include "storage/state_vector_repository.hpp"
@@ -263,7 +265,7 @@ HttpResponse post_ephemerides(ServiceContext& ctx, RequestContext& rc) {
 
 void register_ephemeris_routes(Router& router, ServiceContext& ctx) {
   router.add("POST", "/api/v1/ephemerides", Access::kOperate,
-             [&ctx](RequestContext& rc) { return post_ephemerides(ctx, rc); });
+             [&ctx](RequestContext& rc) { return post_ephemerides(ctx, rc); }, Cost::kHeavy);
   router.add("GET", "/api/v1/fleets/{fleet}/satellites/{sat}/states", Access::kRead, [&ctx](RequestContext& rc) {
     return read_snapshot(ctx, [&](storage::Database& db) {
       const auto f = fleet_or_404(db, rc.param("fleet"));
@@ -272,22 +274,21 @@ void register_ephemeris_routes(Router& router, ServiceContext& ctx) {
       std::int64_t to = std::numeric_limits<std::int64_t>::max();
       if (auto v = rc.query_value("from")) from = storage::to_tai_ns(parse_epoch_field(*v, "from"));
       if (auto v = rc.query_value("to")) to = storage::to_tai_ns(parse_epoch_field(*v, "to"));
-      std::int64_t limit = 1000;
-      if (auto v = rc.query_value("limit")) {
-        try {
-          limit = std::stoll(*v);
-        } catch (const std::exception&) {
-          throw_unprocessable("limit", "limit must be an integer");
-        }
-        if (limit < 1 || limit > 100000) throw_unprocessable("limit", "limit must be 1..100000");
+      // Oldest first: a cursor continues after the epoch of the last state served.
+      const PageRequest page = page_request(rc, "states", 1000, 100000);
+      if (page.after) {
+        const std::int64_t after = *page.after;
+        from = std::max(from, after == std::numeric_limits<std::int64_t>::max() ? after : after + 1);
       }
+      auto states = storage::StateVectorRepository(db).list(s.id, from, to, page.limit + 1);
+      const std::size_t fetched = states.size();
+      states.resize(std::min(fetched, static_cast<std::size_t>(page.limit)));
       json out = {{"satellite", s.name}, {"fleet", f.name}, {"states", json::array()}};
-      for (const auto& v : storage::StateVectorRepository(db).list(s.id, from, to, limit)) {
-        out["states"].push_back(state_vector_json(v));
-      }
+      for (const auto& v : states) out["states"].push_back(state_vector_json(v));
+      out["next_cursor"] = next_cursor("states", page, fetched, states.empty() ? 0 : states.back().epoch_tai_ns);
       return json_response(200, out);
     });
-  });
+  }, Cost::kHeavy);
 }
 
 }  // namespace dragfleet::service

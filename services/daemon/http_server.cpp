@@ -114,11 +114,17 @@ class Session : public std::enable_shared_from_this<Session> {
     for (const auto& field : req) in.headers[lower(field.name_string())] = std::string(field.value());
     in.body = std::move(req.body());
     in.remote = remote_;
+    const bool keep_alive = req.keep_alive();
     const auto t0 = std::chrono::steady_clock::now();
-    HttpResponse out = handler_(in);
-    const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-    spdlog::debug("{} {} {} -> {} ({} B, {:.2f} ms)", remote_, in.method, in.target, out.status, out.body.size(), ms);
-    reply(std::move(out), req.keep_alive());
+    std::string what = in.method + " " + in.target;
+    handler_(std::move(in), [self = shared_from_this(), keep_alive, t0, what = std::move(what)](HttpResponse out) {
+      const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+      spdlog::debug("{} {} -> {} ({} B, {:.2f} ms)", self->remote_, what, out.status, out.body.size(), ms);
+      // Back onto the session's strand: a worker thread must not touch the stream.
+      asio::dispatch(self->stream_.get_executor(), [self, keep_alive, out = std::move(out)]() mutable {
+        self->reply(std::move(out), keep_alive);
+      });
+    });
   }
 
   /// `drain`: the client may still be sending a body we refused; read and discard it after the response (a
@@ -133,6 +139,8 @@ class Session : public std::enable_shared_from_this<Session> {
     res->keep_alive(keep_alive);
     res->prepare_payload();
     response_ = res;
+    // The read's deadline may have run out while a worker computed the answer: the write gets its own.
+    stream_.expires_after(seconds(options_.request_timeout_s));
     http::async_write(stream_, *res,
                       beast::bind_front_handler(&Session::on_write, shared_from_this(), keep_alive, drain));
   }

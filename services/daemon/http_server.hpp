@@ -3,7 +3,8 @@
 // an io_context run by a few I/O threads. Each session reads the request header under the idle timeout, the body
 // under the request timeout and within the body limit (413 before reading a body announced too large), answers
 // "100 Continue" when asked, hands the request to the pure handler, writes the response, and keeps the connection
-// alive if the client wants. Long work never runs here: the handler only queues jobs.
+// alive if the client wants. Long work never runs here: the handler answers through a completion callback, from
+// the I/O thread for cheap routes or later from a worker thread (the session waits without blocking its thread).
 #include <functional>
 #include <memory>
 #include <string>
@@ -21,7 +22,8 @@ struct ServerOptions {
   double idle_timeout_s = 60.0;
 };
 
-using RequestHandler = std::function<HttpResponse(const HttpRequest&)>;
+/// Called with each request and the completion to call exactly once with its response (from any thread).
+using RequestHandler = std::function<void(HttpRequest, std::function<void(HttpResponse)>)>;
 
 class HttpServer {
  public:

@@ -1,7 +1,10 @@
 // Jobs: status, progress and result; cancel.
+#include <algorithm>
+
 #include "services/daemon/api_error.hpp"
 #include "services/daemon/api_json.hpp"
 #include "services/daemon/api_routes.hpp"
+#include "services/daemon/page_cursor.hpp"
 #include "storage/job_repository.hpp"
 
 namespace dragfleet::service {
@@ -29,12 +32,17 @@ void register_job_routes(Router& router, ServiceContext& ctx) {
     if (status && kStatuses.count(*status) == 0) {
       throw_unprocessable("status", "status must be one of queued, running, succeeded, failed, cancelled");
     }
+    const PageRequest page = page_request(rc, "jobs", 100, 1000);
     return read_snapshot(ctx, [&](storage::Database& db) {
       json out = {{"jobs", json::array()}, {"queue_depth", ctx.jobs.depth()}, {"running", ctx.jobs.running()}};
-      for (const auto& j : storage::JobRepository(db).list(status, 100)) out["jobs"].push_back(job_json(j));
+      auto jobs = storage::JobRepository(db).list(status, page.limit + 1, page.after);
+      const std::size_t fetched = jobs.size();
+      jobs.resize(std::min(fetched, static_cast<std::size_t>(page.limit)));
+      for (const auto& j : jobs) out["jobs"].push_back(job_json(j));
+      out["next_cursor"] = next_cursor("jobs", page, fetched, jobs.empty() ? 0 : jobs.back().id);
       return json_response(200, out);
     });
-  });
+  }, Cost::kHeavy);
   router.add("GET", "/api/v1/jobs/{id}", Access::kRead, [&ctx](RequestContext& rc) {
     const std::int64_t id = job_id_param(rc);
     return read_snapshot(ctx, [&](storage::Database& db) {

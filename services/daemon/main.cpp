@@ -79,7 +79,8 @@ int serve(const RunArgs& args) {
   mallopt(M_TRIM_THRESHOLD, 256 * 1024 * 1024);
   spdlog::info("dragfleetd starting: database {}", config.db_path);
   migrate_database(config.db_path);
-  auto pool = std::make_shared<storage::ConnectionPool>(config.db_path, config.io_threads + config.workers + 3);
+  auto pool = std::make_shared<storage::ConnectionPool>(config.db_path,
+                                                        config.io_threads + config.read_workers + config.workers + 3);
   auto clock = std::make_shared<SystemClock>();
   Service service(config, pool, clock, wire_runners(config));
   ServerOptions options;
@@ -89,7 +90,9 @@ int serve(const RunArgs& args) {
   options.body_limit_bytes = config.body_limit_bytes;
   options.request_timeout_s = config.request_timeout_s;
   options.idle_timeout_s = config.idle_timeout_s;
-  HttpServer server(options, [&service](const HttpRequest& request) { return service.handle(request); });
+  HttpServer server(options, [&service](HttpRequest request, std::function<void(HttpResponse)> done) {
+    service.handle_async(std::move(request), std::move(done));
+  });
   const unsigned short port = server.listen();
   service.start();
   if (config.port_file) write_port_file(*config.port_file, port);

@@ -340,7 +340,7 @@ void register_maneuver_routes(Router& router, ServiceContext& ctx) {
       if (const auto job = storage::JobRepository(db).find(m->job_id)) out["job"] = job_json(*job);
       return json_response(200, out);
     });
-  });
+  }, Cost::kHeavy);  // (a planned maneuver carries its trajectories)
   router.add("POST", "/api/v1/maneuvers/{id}/accept", Access::kOperate,
              [&ctx](RequestContext& rc) { return accept_maneuver(ctx, rc); });
   ctx.jobs.register_kind("maneuver", [&ctx](const storage::JobRecord& job, JobControl& control) {

@@ -1,18 +1,19 @@
 // Cycles (run now, history), plans (every version kept, with its inputs), command schedules (JSON or CSV for
 // the upload tools), acknowledgements, and what the plan in force predicts (relative state, control authority,
 // phasing time; a proposed slot plan can be evaluated without committing it).
+#include <algorithm>
 #include <cmath>
 #include <limits>
-#include <mutex>
 #include <set>
 #include <sstream>
-#include <unordered_map>
 
 #include "services/daemon/api_error.hpp"
 #include "services/daemon/api_json.hpp"
 #include "services/daemon/api_routes.hpp"
 #include "services/daemon/cycle_executor.hpp"
 #include "services/daemon/json_io.hpp"
+#include "services/daemon/page_cursor.hpp"
+#include "services/daemon/response_cache.hpp"
 #include "storage/epoch_codec.hpp"
 
 namespace dragfleet::service {
@@ -90,27 +91,7 @@ std::string csv_field(const std::string& s) {
 
 // GET commands is what the upload tools and dashboards poll: rendered answers are kept for one database generation
 // (ServiceContext::generation, bumped after every commit), keyed by the full query.
-class CommandsCache {
- public:
-  std::optional<HttpResponse> find(const std::string& key, std::uint64_t generation) {
-    std::lock_guard lock(mutex_);
-    const auto it = entries_.find(key);
-    if (it == entries_.end() || it->second.first != generation) return std::nullopt;
-    return it->second.second;
-  }
-  void store(const std::string& key, std::uint64_t generation, const HttpResponse& response) {
-    std::lock_guard lock(mutex_);
-    if (entries_.size() >= kCapacity) entries_.clear();
-    entries_[key] = {generation, response};
-  }
-
- private:
-  static constexpr std::size_t kCapacity = 512;
-  std::mutex mutex_;
-  std::unordered_map<std::string, std::pair<std::uint64_t, HttpResponse>> entries_;
-};
-
-HttpResponse get_commands(ServiceContext& ctx, CommandsCache& cache, RequestContext& rc) {
+HttpResponse get_commands(ServiceContext& ctx, ResponseCache& cache, RequestContext& rc) {
   // Default "from" is now, to the whole second (so that pollers share answers within a second).
   const astro::Epoch clock_now = ctx.clock.now();
   const astro::Epoch now = clock_now - (clock_now.seconds_of_day_utc() - std::floor(clock_now.seconds_of_day_utc()));
@@ -217,33 +198,76 @@ HttpResponse post_ack(ServiceContext& ctx, RequestContext& rc) {
   });
 }
 
-/// A detail of the plan in force ("relative_state", ...), 404 if there is no plan or the runner gave none.
-HttpResponse plan_detail(ServiceContext& ctx, RequestContext& rc, const std::string& key) {
+/// The answer of plan_detail for the fleet's newest cycle plan.
+HttpResponse plan_detail_of(const storage::FleetRecord& f, const std::optional<storage::PlanRecord>& plan,
+                            const std::string& key) {
+  if (!plan) throw ApiError(404, "no_plan", "fleet '" + f.name + "' has no plan yet: run a cycle");
+  const json outputs = stored_json(plan->outputs_json);
+  json out = {{"fleet", f.name},
+              {"plan_version", plan->version},
+              {"runner", plan->runner},
+              {"cycle_epoch", iso_of_tai_ns(plan->cycle_epoch_tai_ns)}};
+  if (key == "phasing_time") {
+    out["phasing_time_s"] = outputs.value("phasing_time_s", json(nullptr));
+    out["decay_cost_m"] = outputs.value("decay_cost_m", json(nullptr));
+    out["predictions"] = outputs.value("predictions", json::array());
+    out["slot_assignment"] = outputs.value("details", json::object()).value("slot_assignment", json(nullptr));
+    return json_response(200, out);
+  }
+  const json details = outputs.value("details", json::object());
+  if (!details.contains(key)) {
+    throw ApiError(404, "not_available",
+                   "the plan in force (version " + std::to_string(plan->version) + ", runner " + plan->runner +
+                       ") provides no " + key);
+  }
+  out[key] = details.at(key);
+  if (key == "control_authority" && details.contains("bc_estimates")) out["bc_estimates"] = details.at("bc_estimates");
+  return json_response(200, out);
+}
+
+/// A detail of the plan in force ("relative_state", ...), 404 if there is no plan or the runner gave none. The
+/// answer depends on the stored plan alone: rendered once per plan (the fleet's newest plan id is the stamp).
+HttpResponse plan_detail(ServiceContext& ctx, ResponseCache& cache, RequestContext& rc, const std::string& key) {
   return read_snapshot(ctx, [&](storage::Database& db) {
     const auto f = fleet_or_404(db, rc.param("fleet"));
-    const auto plan = storage::PlanRepository(db).latest_plan(f.id, "cycle");
-    if (!plan) throw ApiError(404, "no_plan", "fleet '" + f.name + "' has no plan yet: run a cycle");
-    const json outputs = stored_json(plan->outputs_json);
-    json out = {{"fleet", f.name},
-                {"plan_version", plan->version},
-                {"runner", plan->runner},
-                {"cycle_epoch", iso_of_tai_ns(plan->cycle_epoch_tai_ns)}};
-    if (key == "phasing_time") {
-      out["phasing_time_s"] = outputs.value("phasing_time_s", json(nullptr));
-      out["decay_cost_m"] = outputs.value("decay_cost_m", json(nullptr));
-      out["predictions"] = outputs.value("predictions", json::array());
-      out["slot_assignment"] = outputs.value("details", json::object()).value("slot_assignment", json(nullptr));
-      return json_response(200, out);
+    storage::PlanRepository plans(db);
+    const auto stamp = static_cast<std::uint64_t>(plans.latest_plan_id(f.id));
+    const std::string cache_key = std::to_string(f.id) + '\x1f' + key;
+    if (auto hit = cache.find(cache_key, stamp)) return *hit;
+    HttpResponse r = plan_detail_of(f, plans.latest_plan(f.id, "cycle"), key);
+    cache.store(cache_key, stamp, r);
+    return r;
+  });
+}
+
+/// Items per page of the list routes at most (a page is one read transaction: its work stays bounded).
+constexpr std::int64_t kMaxPage = 1000;
+
+/// GET plans: summaries (with the OD each plan used), newest first, a page at a time. A page holds stored plans
+/// only (immutable once written), so it is rendered once until the fleet's next plan.
+HttpResponse list_plans(ServiceContext& ctx, ResponseCache& cache, RequestContext& rc) {
+  const PageRequest page = page_request(rc, "plans", 50, kMaxPage);
+  return read_snapshot(ctx, [&](storage::Database& db) {
+    const auto f = fleet_or_404(db, rc.param("fleet"));
+    storage::PlanRepository plans(db);
+    const auto stamp = static_cast<std::uint64_t>(plans.latest_plan_id(f.id));
+    const std::string key = std::to_string(f.id) + '\x1f' + std::to_string(page.limit) + '\x1f' +
+                            (page.after ? std::to_string(*page.after) : std::string());
+    if (auto hit = cache.find(key, stamp)) return *hit;
+    auto list = plans.list_plans(f.id, page.limit + 1, page.after);
+    const std::size_t fetched = list.size();
+    list.resize(std::min(fetched, static_cast<std::size_t>(page.limit)));
+    json out = {{"fleet", f.name}, {"plans", json::array()}};
+    for (const auto& p : list) {
+      json summary = plan_summary_json(p, plans.command_count(p.id));
+      const json inputs = stored_json(p.inputs_json);
+      summary["od"] = inputs.value("od", json::array());
+      out["plans"].push_back(summary);
     }
-    const json details = outputs.value("details", json::object());
-    if (!details.contains(key)) {
-      throw ApiError(404, "not_available",
-                     "the plan in force (version " + std::to_string(plan->version) + ", runner " + plan->runner +
-                         ") provides no " + key);
-    }
-    out[key] = details.at(key);
-    if (key == "control_authority" && details.contains("bc_estimates")) out["bc_estimates"] = details.at("bc_estimates");
-    return json_response(200, out);
+    out["next_cursor"] = next_cursor("plans", page, fetched, list.empty() ? 0 : list.back().version);
+    HttpResponse r = json_response(200, out);
+    cache.store(key, stamp, r);
+    return r;
   });
 }
 
@@ -294,42 +318,38 @@ void register_plan_routes(Router& router, ServiceContext& ctx) {
   router.add("POST", "/api/v1/fleets/{fleet}/cycles", Access::kOperate,
              [&ctx, cycles](RequestContext& rc) { return post_cycle(ctx, *cycles, rc); });
   router.add("GET", "/api/v1/fleets/{fleet}/cycles", Access::kRead, [&ctx](RequestContext& rc) {
-    const std::int64_t limit = integer_query(rc, "limit", 50, 10000);
+    const PageRequest page = page_request(rc, "cycles", 50, kMaxPage);
     return read_snapshot(ctx, [&](storage::Database& db) {
       const auto f = fleet_or_404(db, rc.param("fleet"));
+      auto runs = storage::PlanRepository(db).list_cycle_runs(f.id, page.limit + 1, page.after);
+      const std::size_t fetched = runs.size();
+      runs.resize(std::min(fetched, static_cast<std::size_t>(page.limit)));
       json out = {{"fleet", f.name}, {"cycles", json::array()}};
-      for (const auto& r : storage::PlanRepository(db).list_cycle_runs(f.id, limit)) out["cycles"].push_back(cycle_run_json(r));
+      for (const auto& r : runs) out["cycles"].push_back(cycle_run_json(r));
+      out["next_cursor"] = next_cursor("cycles", page, fetched, runs.empty() ? 0 : runs.back().id);
       return json_response(200, out);
     });
-  });
-  router.add("GET", "/api/v1/fleets/{fleet}/plans", Access::kRead, [&ctx](RequestContext& rc) {
-    const std::int64_t limit = integer_query(rc, "limit", 50, 10000);
-    return read_snapshot(ctx, [&](storage::Database& db) {
-      const auto f = fleet_or_404(db, rc.param("fleet"));
-      storage::PlanRepository plans(db);
-      json out = {{"fleet", f.name}, {"plans", json::array()}};
-      for (const auto& p : plans.list_plans(f.id, limit)) {
-        json summary = plan_summary_json(p, plans.command_count(p.id));
-        const json inputs = stored_json(p.inputs_json);
-        summary["od"] = inputs.value("od", json::array());
-        out["plans"].push_back(summary);
-      }
-      return json_response(200, out);
-    });
-  });
+  }, Cost::kHeavy);
+  auto plans_cache = std::make_shared<ResponseCache>(256, 32u << 20);
+  router.add("GET", "/api/v1/fleets/{fleet}/plans", Access::kRead, [&ctx, plans_cache](RequestContext& rc) {
+    return list_plans(ctx, *plans_cache, rc);
+  }, Cost::kHeavy);
   router.add("GET", "/api/v1/fleets/{fleet}/plans/{version}", Access::kRead,
-             [&ctx](RequestContext& rc) { return get_plan(ctx, rc); });
-  auto commands_cache = std::make_shared<CommandsCache>();
+             [&ctx](RequestContext& rc) { return get_plan(ctx, rc); }, Cost::kHeavy);
+  auto commands_cache = std::make_shared<ResponseCache>(512, 64u << 20);
   router.add("GET", "/api/v1/fleets/{fleet}/commands", Access::kRead,
              [&ctx, commands_cache](RequestContext& rc) { return get_commands(ctx, *commands_cache, rc); });
   router.add("POST", "/api/v1/fleets/{fleet}/commands/{plan}/ack", Access::kAck,
              [&ctx](RequestContext& rc) { return post_ack(ctx, rc); });
-  router.add("GET", "/api/v1/fleets/{fleet}/relative-state", Access::kRead,
-             [&ctx](RequestContext& rc) { return plan_detail(ctx, rc, "relative_state"); });
-  router.add("GET", "/api/v1/fleets/{fleet}/control-authority", Access::kRead,
-             [&ctx](RequestContext& rc) { return plan_detail(ctx, rc, "control_authority"); });
-  router.add("GET", "/api/v1/fleets/{fleet}/phasing-time", Access::kRead,
-             [&ctx](RequestContext& rc) { return plan_detail(ctx, rc, "phasing_time"); });
+  auto details_cache = std::make_shared<ResponseCache>(256, 32u << 20);
+  for (const auto& [route, key] : {std::pair<const char*, const char*>{"relative-state", "relative_state"},
+                                   {"control-authority", "control_authority"},
+                                   {"phasing-time", "phasing_time"}}) {
+    router.add("GET", std::string("/api/v1/fleets/{fleet}/") + route, Access::kRead,
+               [&ctx, details_cache, key = std::string(key)](RequestContext& rc) {
+                 return plan_detail(ctx, *details_cache, rc, key);
+               }, Cost::kHeavy);
+  }
   router.add("POST", "/api/v1/fleets/{fleet}/phasing-time", Access::kOperate,
              [&ctx, cycles](RequestContext& rc) { return post_phasing_preview(ctx, *cycles, rc); });
   ctx.jobs.register_kind("cycle", [cycles](const storage::JobRecord& job, JobControl& control) {

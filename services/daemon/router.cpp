@@ -28,13 +28,14 @@ std::optional<std::string> RequestContext::query_value(const std::string& name) 
   return it->second;
 }
 
-void Router::add(std::string method, std::string pattern, Access access, Handler handler) {
+void Router::add(std::string method, std::string pattern, Access access, Handler handler, Cost cost) {
   Route r;
   r.method = std::move(method);
   r.segments = split_path(pattern);
   r.pattern = std::move(pattern);
   r.access = access;
   r.handler = std::move(handler);
+  r.cost = cost;
   routes_.push_back(std::move(r));
 }
 

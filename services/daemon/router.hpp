@@ -26,17 +26,23 @@ struct RequestContext {
 
 using Handler = std::function<HttpResponse(RequestContext&)>;
 
+/// Where the service runs a handler: kLight on the HTTP I/O thread that read the request (a few indexed rows or a
+/// cached answer), kHeavy on the worker pool (many rows, computation, large bodies), refused with 503 when its
+/// queue is full.
+enum class Cost { kLight, kHeavy };
+
 struct Route {
   std::string method;
   std::string pattern;
   Access access = Access::kRead;
   Handler handler;
+  Cost cost = Cost::kLight;
   std::vector<std::string> segments;  //!< pattern split at '/'
 };
 
 class Router {
  public:
-  void add(std::string method, std::string pattern, Access access, Handler handler);
+  void add(std::string method, std::string pattern, Access access, Handler handler, Cost cost = Cost::kLight);
 
   struct Match {
     const Route* route = nullptr;

@@ -76,7 +76,8 @@ Service::Service(DaemonConfig config, std::shared_ptr<storage::ConnectionPool> p
       runners_(std::move(runners)),
       jobs_(*pool_, *clock_, metrics_, config.workers),
       ctx_{std::move(config), *pool_, *clock_, metrics_, jobs_, runners_},
-      scheduler_(ctx_) {
+      scheduler_(ctx_),
+      reads_(ctx_.config.read_workers, ctx_.config.read_queue_limit) {
   jobs_.set_commit_hook([this] { ctx_.generation.fetch_add(1); });
   jobs_.register_reconciler("cycle", [this](storage::Database& db, const std::vector<storage::JobRecord>& ended) {
     record_interrupted_cycles(db, ended, metrics_);
@@ -111,10 +112,36 @@ void Service::start() {
 }
 
 void Service::stop() {
+  reads_.stop();  // (the requests already queued are answered first)
   if (!started_) return;
   scheduler_.stop();
   jobs_.stop();
   started_ = false;
+}
+
+void Service::handle_async(HttpRequest request, std::function<void(HttpResponse)> done) {
+  std::string path;
+  std::map<std::string, std::string> query;
+  const Route* route = split_target(request.target, path, query) ? router_.match(request.method, path).route : nullptr;
+  if (route == nullptr || route->cost == Cost::kLight) return done(handle(request));
+  const std::string method = request.method;
+  auto task = [this, request = std::move(request), done]() mutable {
+    HttpResponse response;
+    try {
+      response = handle(request);
+    } catch (...) {  // handle() never throws; this keeps a worker thread alive should that ever change
+      response = error_response(500, "internal", "internal error; the request changed nothing (see the daemon log)");
+    }
+    done(std::move(response));
+  };
+  if (reads_.try_submit(std::move(task))) return;
+  HttpResponse busy = error_response(
+      503, "overloaded",
+      "the server is answering " + std::to_string(reads_.queue_limit()) + " queued heavy requests; retry shortly",
+      {{"queue_limit", reads_.queue_limit()}, {"retry_after_s", 1}});
+  busy.headers.emplace_back("Retry-After", "1");
+  metrics_.observe_request(route->pattern, method, busy.status, 0.0);
+  done(std::move(busy));
 }
 
 HttpResponse Service::dispatch(const HttpRequest& request, std::string& route) {

@@ -2,6 +2,7 @@
 // The service: the pure request -> response handler (routing, authentication, roles, JSON errors, metrics) over
 // the database, plus the background parts (job workers, daily scheduler). No sockets here: http_server.cpp feeds
 // it, and tests call handle() directly.
+#include <functional>
 #include <memory>
 
 #include "services/daemon/clock.hpp"
@@ -9,6 +10,7 @@
 #include "services/daemon/http_message.hpp"
 #include "services/daemon/job_queue.hpp"
 #include "services/daemon/metrics.hpp"
+#include "services/daemon/read_pool.hpp"
 #include "services/daemon/router.hpp"
 #include "services/daemon/runner_registry.hpp"
 #include "services/daemon/scheduler.hpp"
@@ -28,6 +30,10 @@ class Service {
 
   /// Never throws: every failure becomes a JSON error response (a client's mistake a 4xx, ours a 500).
   HttpResponse handle(const HttpRequest& request);
+  /// What the HTTP server calls: a light route is handled at once on the calling (I/O) thread, a heavy one
+  /// (Cost::kHeavy) on the worker pool, or answered 503 + Retry-After at once when the pool's queue is full.
+  /// `done` is called exactly once, on whichever thread produced the response.
+  void handle_async(HttpRequest request, std::function<void(HttpResponse)> done);
 
   /// Starts the job workers (recovering the jobs of a previous run) and, if configured, the scheduler.
   void start();
@@ -49,6 +55,7 @@ class Service {
   ServiceContext ctx_;
   Router router_;
   Scheduler scheduler_;
+  ReadPool reads_;
   bool started_ = false;
 };
 

@@ -7,7 +7,7 @@ dragfleet_test(test_services_ingest_oem_text
   SOURCES test_oem_reader_real_files.cpp
   LINKS dragfleet_ingest)
 dragfleet_test(test_services_daemon
-  SOURCES test_service.cpp
+  SOURCES test_service.cpp test_read_routes.cpp
   LINKS dragfleet_service)
 dragfleet_test(test_services_dashboard
   SOURCES test_dashboard_api.cpp

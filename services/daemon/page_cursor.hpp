@@ -1,0 +1,33 @@
+#pragma once
+// Keyset pagination of the list routes: `limit` (items per page) and an opaque `cursor` taken from the previous
+// page's `next_cursor` (null on the last page). A cursor names its list and the key of the last item served, so a
+// page starts after that item however many rows were added meanwhile (no offsets: nothing is skipped or served
+// twice by a concurrent insert). Clients must treat it as opaque: base64url of "<list>:<key>".
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <string_view>
+
+#include <nlohmann/json.hpp>
+
+#include "services/daemon/router.hpp"
+
+namespace dragfleet::service {
+
+struct PageRequest {
+  std::int64_t limit = 50;
+  std::optional<std::int64_t> after;  //!< key of the last item of the previous page
+};
+
+/// `limit` in [1, max_limit] (422 naming it otherwise) and `cursor` (400 invalid_cursor if it was not made by
+/// encode_cursor for this `list`).
+PageRequest page_request(const RequestContext& rc, std::string_view list, std::int64_t default_limit,
+                         std::int64_t max_limit);
+
+std::string encode_cursor(std::string_view list, std::int64_t key);
+
+/// The page's `next_cursor`: null when `fetched` (the repository was asked for limit + 1 rows) shows no more rows.
+nlohmann::json next_cursor(std::string_view list, const PageRequest& page, std::size_t fetched,
+                           std::int64_t last_key_served);
+
+}  // namespace dragfleet::service
