@@ -1,0 +1,1 @@
+dragfleet_bench(bench_astro_elements SOURCES bench_mean_semi_major_axis.cpp LINKS dragfleet_astro_elements)
