@@ -10,14 +10,6 @@ GravityConstants gravity_constants(GravityModel model) {
   GravityConstants c;
   switch (model) {
     case GravityModel::kWgs72Old:
-      // Spacetrack Report #3: xke given directly, mu printed for reference only.
-      c.mu_km3_s2 = 398600.79964;
-      c.radius_km = 6378.135;
-      c.xke = 0.0743669161;
-      c.j2 = 0.001082616;
-      c.j3 = -0.00000253881;
-      c.j4 = -0.00000165597;
-      break;
     case GravityModel::kWgs72:
       c.mu_km3_s2 = 398600.8;
       c.radius_km = 6378.135;
@@ -25,6 +17,11 @@ GravityConstants gravity_constants(GravityModel model) {
       c.j2 = 0.001082616;
       c.j3 = -0.00000253881;
       c.j4 = -0.00000165597;
+      if (model == GravityModel::kWgs72Old) {
+        // Spacetrack Report #3: the WGS-72 harmonics with xke given directly (mu printed for reference only).
+        c.mu_km3_s2 = 398600.79964;
+        c.xke = 0.0743669161;
+      }
       break;
     case GravityModel::kWgs84:
       c.mu_km3_s2 = 398600.5;

@@ -5,6 +5,8 @@
 #include <cstdint>
 #include <initializer_list>
 
+#include "astro/core/text_lines.hpp"
+
 namespace dragfleet::astro::sgp4 {
 
 TleParseError::TleParseError(int text_line, int tle_line, std::string field, int first_column, int last_column,
@@ -29,11 +31,7 @@ std::string_view trim_right(std::string_view s) {
   return s;
 }
 
-std::string_view trim(std::string_view s) {
-  s = trim_right(s);
-  while (!s.empty() && (s.front() == ' ' || s.front() == '\t')) s.remove_prefix(1);
-  return s;
-}
+std::string_view trim(std::string_view s) { return trim_blanks(s); }
 
 bool is_digit(char c) { return c >= '0' && c <= '9'; }
 
@@ -326,21 +324,12 @@ GpElementSet parse_tle_lines(std::string_view name_line, std::string_view line1,
 }
 
 std::vector<GpElementSet> parse_tle_text(std::string_view text, const TleParseOptions& options) {
-  struct Line {
-    std::string_view text;
-    int number;
-  };
-  std::vector<Line> lines;
-  int number = 0;
-  std::size_t pos = 0;
-  while (pos <= text.size()) {
-    const std::size_t end = std::min(text.find('\n', pos), text.size());
-    ++number;
-    const std::string_view l = text.substr(pos, end - pos);
-    if (!trim(l).empty()) lines.push_back({l, number});
-    if (end == text.size()) break;
-    pos = end + 1;
+  std::vector<NumberedLine> lines;
+  const std::vector<NumberedLine> all = numbered_lines(text);
+  for (const NumberedLine& l : all) {
+    if (!trim(l.text).empty()) lines.push_back(l);
   }
+  const int number = all.empty() ? 1 : all.back().number;
   std::vector<GpElementSet> out;
   const auto starts = [](std::string_view l, char c) { return l.size() >= 2 && l[0] == c && l[1] == ' '; };
   std::size_t k = 0;
