@@ -23,6 +23,9 @@ target_link_libraries(dragfleet PRIVATE dragfleet_cli_daemon_link dragfleet_sim 
 target_compile_definitions(dragfleet PRIVATE DRAGFLEET_DATA_DIR="${DRAGFLEET_DATA_DIR}"
                                           DRAGFLEET_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/sim/scenarios")
 dragfleet_target_options(dragfleet)
+# dragfleet tle: SGP4 states of TLE / OMM element sets (issue 23).
+target_sources(dragfleet PRIVATE cli/cmd_tle.cpp)
+target_link_libraries(dragfleet PRIVATE dragfleet_astro_sgp4 dragfleet_ingest)
 
 # ---- dragfleetd service (helper "service"): OD readers, service library, daemon; see services/daemon/ ----
 add_subdirectory(web_assets)

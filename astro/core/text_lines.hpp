@@ -1,6 +1,7 @@
 #pragma once
 // Line-oriented text for the pure parsers (TLE in astro/sgp4, the OMM KVN reader of services/ingest): blanks
 // trimmed, lines split on LF with a CR before it dropped, each line numbered from 1 for error messages.
+#include <algorithm>
 #include <string_view>
 #include <vector>
 

@@ -7,6 +7,7 @@
 #include "astro/core/errors.hpp"
 #include "services/cli/cli_common.hpp"
 #include "services/cli/cmd_montecarlo.hpp"
+#include "services/cli/cmd_tle.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{"dragfleet: drag-only fleet control, flight-dynamics tools"};
@@ -26,6 +27,7 @@ int main(int argc, char** argv) {
   dragfleet::cli::register_ack(app);
   dragfleet::cli::register_maneuver(app);
   dragfleet::cli::register_upload(app);
+  dragfleet::cli::register_tle(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

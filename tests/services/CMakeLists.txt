@@ -86,3 +86,13 @@ target_compile_definitions(test_montecarlo PRIVATE DRAGFLEET_CLI_PATH="$<TARGET_
 dragfleet_test(test_services_omm
   SOURCES test_omm_reader.cpp test_xml_element_reader.cpp
   LINKS dragfleet_ingest dragfleet_astro_sgp4)
+
+# dragfleet tle propagate (the real CLI binary): SI states, OMM = TLE, decay as a status, GCRF, exit 2 (issue 23).
+dragfleet_test(test_cli_tle
+  SOURCES test_cli_tle.cpp
+  LINKS nlohmann_json::nlohmann_json
+  LABELS integration)
+add_dependencies(test_cli_tle dragfleet)
+# (daemon_process.hpp's run_with_status; the daemon itself is not started.)
+target_compile_definitions(test_cli_tle PRIVATE DRAGFLEET_CLI_PATH="$<TARGET_FILE:dragfleet>"
+                                               DRAGFLEETD_PATH="$<TARGET_FILE:dragfleetd>")
