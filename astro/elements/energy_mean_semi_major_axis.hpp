@@ -22,18 +22,42 @@
 //   a - a'' = a gamma2 [(3 cos^2 i - 1)((a/r)^3 - eta^-3) + 3 sin^2 i (a/r)^3 cos(2w + 2f)],
 // Schaub & Junkins Eq. F.7 (checked numerically: the two agree to O(J2^2), scaling with J2^2).
 //
-// Frame: z must be the axis of the J2 field (the same assumption as brouwer_lyddane.hpp). Only J2 enters: the
-// other zonal and the tesseral harmonics of a real field leave their own short-period terms (metres to tens of
-// metres at LEO), and drag changes the energy (a'' is then the instantaneous mean value).
+// Higher zonal harmonics. J3..JL leave short-period terms of their own in a (J3: 64 m peak to peak at 400 km,
+// i = 97 deg), removed the same way: their exact potential mu J_n Re^n P_n(z/r) / r^(n+1) joins the energy, and
+// their orbit average joins the mean Hamiltonian. Averaged over the argument of latitude of a circular orbit, the
+// addition theorem of Legendre polynomials (pole at angle i from the orbit normal, the satellite at 90 deg from
+// it) gives <P_n(sin(latitude))> = P_n(0) P_n(cos i), so each adds (mu/a'') J_n (Re/a'')^n P_n(0) P_n(cos i''):
+// nothing for odd n, and for n = 2 the term above (P2(0) = -1/2) without its eta^-3. The eccentricity terms of
+// these averages are dropped: long-period errors of order e J_n (Re/a)^n a (a few centimetres for J3 at e = 1e-3).
+//
+// Frame: z must be the axis of the zonal field (the same assumption as brouwer_lyddane.hpp). The tesseral
+// harmonics of a real field still leave their short-period terms, and drag changes the energy (a'' is then the
+// instantaneous mean value).
+#include <array>
+#include <span>
+
 #include "astro/core/constants.hpp"
 #include "astro/elements/orbit_state.hpp"
 
 namespace dragfleet::astro {
 
-/// a'' [m] of an ECI state (see the header comment). Throws InvalidArgument for a non-finite state, r = 0, an
-/// unbound orbit (E >= 0), bad J2 / Re, or the critical inclination band of brouwer_lyddane.hpp (through the
-/// first-order map that supplies e'' and i''); NumericalError if the Newton solve for a'' does not converge.
+/// Highest zonal degree the zonal form takes.
+inline constexpr int kMaxZonalDegree = 20;
+
+/// EGM96's unnormalised zonal coefficients J2..J8 (astro/core/constants.hpp), with Re = kEarthRadiusEgm96.
+inline constexpr std::array<double, 7> kEgm96ZonalJ2ToJ8 = {constants::kJ2, constants::kJ3, constants::kJ4,
+                                                             constants::kJ5, constants::kJ6, constants::kJ7,
+                                                             constants::kJ8};
+
+/// a'' [m] of an ECI state under point mass + J2 (see the header comment). Throws InvalidArgument for a
+/// non-finite state, r = 0, an unbound orbit (E >= 0), bad J2 / Re, or the critical inclination band of
+/// brouwer_lyddane.hpp (through the first-order map that supplies e'' and i''); NumericalError if the Newton
+/// solve for a'' does not converge.
 double energy_mean_semi_major_axis(const CartesianState& state, double j2 = constants::kJ2,
                                    double re_m = constants::kEarthRadius);
+
+/// Same under the zonal field j_2_to_l[k] = J_(k+2): J2..JL with 2 <= L <= kMaxZonalDegree (InvalidArgument for
+/// an empty, too long or non-finite list).
+double energy_mean_semi_major_axis(const CartesianState& state, std::span<const double> j_2_to_l, double re_m);
 
 }  // namespace dragfleet::astro

@@ -33,7 +33,7 @@ void BM_FirstOrderFixedPointMeanA(benchmark::State& state) {
 }
 BENCHMARK(BM_FirstOrderFixedPointMeanA);
 
-// The estimator path now: energy integral + one pass of the first-order map for e'', i''.
+// Energy integral under J2 + one pass of the first-order map for e'', i''.
 void BM_EnergyMeanA(benchmark::State& state) {
   CartesianState s = leo_state();
   for (auto _ : state) {
@@ -42,5 +42,15 @@ void BM_EnergyMeanA(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_EnergyMeanA);
+
+// The same with EGM96's zonal field J2..J8 (the estimator's choice).
+void BM_EnergyMeanAZonalJ2ToJ8(benchmark::State& state) {
+  CartesianState s = leo_state();
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(energy_mean_semi_major_axis(s, kEgm96ZonalJ2ToJ8, constants::kEarthRadiusEgm96));
+    s.r_eci_m.x() += 1e-3;
+  }
+}
+BENCHMARK(BM_EnergyMeanAZonalJ2ToJ8);
 
 }  // namespace

@@ -11,7 +11,9 @@
 // see J2SquaredScaling, so it is the theory's truncation, not an error of the map). The target of
 // |mean a - a0| < 20 m is therefore NOT reachable with a first-order theory at this altitude: measured 26.7-35.5 m
 // depending on the start phase, 22.3 m about the one-day average. The bounds asserted below are the measured
-// figures rounded up (40 m from the start, 25 m from the average); the lead has been told.
+// figures rounded up (40 m from the start, 25 m from the average); the lead has been told. A mean a that meets
+// the target (0.2 mm) is the energy integral, astro/elements/energy_mean_semi_major_axis.hpp, tested in
+// test_energy_mean_semi_major_axis.cpp; this file keeps the first-order map's own figures.
 #include <gtest/gtest.h>
 
 #include <array>

@@ -16,6 +16,7 @@
 #include <cstdio>
 #include <limits>
 #include <memory>
+#include <utility>
 #include <vector>
 
 #include "astro/core/constants.hpp"
@@ -24,6 +25,7 @@
 #include "astro/elements/energy_mean_semi_major_axis.hpp"
 #include "astro/elements/keplerian_conversion.hpp"
 #include "astro/gravity/j2_gravity.hpp"
+#include "astro/gravity/zonal_gravity.hpp"
 #include "astro/propagation/propagator.hpp"
 
 namespace dragfleet::astro {
@@ -34,10 +36,9 @@ using constants::kEarthRadius;
 using constants::kJ2;
 using constants::kMuEarth;
 
-std::vector<CartesianState> one_day_j2(const MeanKeplerian& m0, double j2) {
+std::vector<CartesianState> one_day(const MeanKeplerian& m0, double j2, std::shared_ptr<const GravityModel> field) {
   const CartesianState s0 = mean_to_cartesian(m0, j2);
-  // Same mu, Re and J2 as the maps, so that the only model difference is the theory's truncation.
-  const ForceModel force(std::make_shared<J2Gravity>(kMuEarth, kEarthRadius, j2));
+  const ForceModel force(std::move(field));
   PropagatorOptions o;
   o.method = IntegrationMethod::kRungeKuttaFehlberg78;
   o.rel_tolerance = 1e-13;
@@ -46,6 +47,11 @@ std::vector<CartesianState> one_day_j2(const MeanKeplerian& m0, double j2) {
   const TrajectoryResult traj = sample(force, s0, s0.epoch + constants::kSecondsPerDay, 60.0, o);
   EXPECT_TRUE(traj.summary.ok()) << traj.summary.message;
   return traj.states;
+}
+
+std::vector<CartesianState> one_day_j2(const MeanKeplerian& m0, double j2) {
+  // Same mu, Re and J2 as the maps, so that the only model difference is the theory's truncation.
+  return one_day(m0, j2, std::make_shared<J2Gravity>(kMuEarth, kEarthRadius, j2));
 }
 
 struct Spread {
@@ -72,8 +78,7 @@ struct Figures {
   int samples = 0;
 };
 
-Figures measure(const MeanKeplerian& m0, double j2 = kJ2) {
-  const std::vector<CartesianState> states = one_day_j2(m0, j2);
+Figures measure_states(const std::vector<CartesianState>& states, double j2) {
   std::vector<double> a_first, a_energy;
   Figures f;
   for (const CartesianState& s : states) {
@@ -86,6 +91,8 @@ Figures measure(const MeanKeplerian& m0, double j2 = kJ2) {
   f.samples = static_cast<int>(states.size());
   return f;
 }
+
+Figures measure(const MeanKeplerian& m0, double j2 = kJ2) { return measure_states(one_day_j2(m0, j2), j2); }
 
 void report(const char* name, const Figures& f) {
   std::printf("[figure] %s: %d samples; first-order Brouwer mean a: peak-to-peak %.3f m, max from start %.3f m; "
@@ -142,6 +149,35 @@ TEST(EnergyMeanSemiMajorAxis, DiffersFromTheFirstOrderMapByJ2SquaredOnly) {
               full.max_difference_m, half.max_difference_m, ratio);
   EXPECT_LT(full.max_difference_m, 40.0);
   EXPECT_NEAR(ratio, 4.0, 0.2);
+}
+
+// Under the zonal field J2..J8 (EGM96) the J2-only forms keep J3..J8's own short-period terms in a; the zonal
+// form removes them too (header comment: averaged P_n through the addition theorem), up to long-period terms of
+// order e J_n (Re/a)^n a. Reference as above: mean a constant under an axisymmetric field.
+TEST(EnergyMeanSemiMajorAxis, ZonalFormIsFlatUnderJ2ToJ8) {
+  for (double u0_deg : {0.0, 90.0}) {
+    const MeanKeplerian m0 = leo(400e3, 97.0, 1e-3, 0.0, u0_deg * kDegToRad);
+    const std::vector<CartesianState> states = one_day(m0, kJ2, std::make_shared<ZonalGravity>(8));
+    const Figures j2_only = measure_states(states, kJ2);
+    std::vector<double> a_zonal;
+    for (const CartesianState& s : states) {
+      a_zonal.push_back(energy_mean_semi_major_axis(s, kEgm96ZonalJ2ToJ8, constants::kEarthRadiusEgm96));
+    }
+    const Spread zonal = spread_of(a_zonal);
+    std::printf("[figure] 400 km, i = 97 deg, e = 1e-3, u0 = %.0f deg, zonal J2..J8 field: mean a peak-to-peak "
+                "%.3f m (first-order map), %.3f m (energy, J2 only), %.4f m (energy, J2..J8)\n",
+                u0_deg, j2_only.first_order.peak_to_peak_m, j2_only.energy.peak_to_peak_m, zonal.peak_to_peak_m);
+    EXPECT_GT(j2_only.energy.peak_to_peak_m, 20.0);  // J3's once-per-orbit term is there to be removed
+    EXPECT_LE(zonal.peak_to_peak_m, 0.1);
+  }
+}
+
+// The zonal form with J2 alone is the J2 form (same equations, one coefficient).
+TEST(EnergyMeanSemiMajorAxis, ZonalFormWithJ2AloneIsTheJ2Form) {
+  for (const CartesianState& s : one_day_j2(leo(400e3, 97.0, 1e-3, 0.0, 0.0), kJ2)) {
+    const double j2[] = {kJ2};
+    EXPECT_NEAR(energy_mean_semi_major_axis(s, j2, kEarthRadius), energy_mean_semi_major_axis(s), 1e-8);
+  }
 }
 
 // J2 = 0: the energy is Keplerian and a'' is the vis-viva a = -mu / (2E), i.e. the osculating a (Vallado Alg. 9).
