@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <sstream>
 #include <string>
 
 #include "astro/core/errors.hpp"
@@ -15,14 +14,6 @@ namespace {
 
 constexpr int kMaxNewtonIterations = 20;
 constexpr double kNewtonTolerance = 1e-14;  // relative step in a'' at which the solve stops [-]
-
-std::string describe(const CartesianState& s) {
-  std::ostringstream msg;
-  msg.precision(17);
-  msg << "r_eci_m = (" << s.r_eci_m.x() << ", " << s.r_eci_m.y() << ", " << s.r_eci_m.z() << "), v_eci_m_s = ("
-      << s.v_eci_m_s.x() << ", " << s.v_eci_m_s.y() << ", " << s.v_eci_m_s.z() << "), mu = " << s.mu_m3_s2;
-  return msg.str();
-}
 
 using Coefficients = std::array<double, kMaxZonalDegree + 1>;  // index n: degree n (no heap: called per sample)
 
@@ -45,13 +36,11 @@ double energy_mean_semi_major_axis(const CartesianState& state, double j2, doubl
 }
 
 double energy_mean_semi_major_axis(const CartesianState& state, std::span<const double> j_2_to_l, double re_m) {
+  // Vallado Alg. 9 first: it refuses (quoting the state) what has no elements - non-finite input, r = 0, mu <= 0,
+  // rectilinear and unbound orbits.
+  const Keplerian osc = cartesian_to_keplerian(state);
   const double mu = state.mu_m3_s2;
   const double r = state.r_eci_m.norm();
-  if (!state.r_eci_m.allFinite() || !state.v_eci_m_s.allFinite() || !(r > 0.0) || !(mu > 0.0) ||
-      !std::isfinite(mu)) {
-    throw InvalidArgument("energy_mean_semi_major_axis: need a finite state with r > 0 and mu > 0: " +
-                          describe(state));
-  }
   const bool coefficients_ok = !j_2_to_l.empty() && j_2_to_l.size() <= static_cast<std::size_t>(kMaxZonalDegree - 1) &&
                                std::all_of(j_2_to_l.begin(), j_2_to_l.end(), [](double j) { return std::isfinite(j); });
   if (!coefficients_ok || !(re_m > 0.0) || !std::isfinite(re_m)) {
@@ -67,12 +56,13 @@ double energy_mean_semi_major_axis(const CartesianState& state, std::span<const 
     zonal += j_2_to_l[static_cast<std::size_t>(n - 2)] * ratio_n * p_lat[static_cast<std::size_t>(n)];
   }
   const double energy = 0.5 * state.v_eci_m_s.squaredNorm() - mu / r * (1.0 - zonal);
-  if (!(energy < 0.0)) {
-    throw InvalidArgument("energy_mean_semi_major_axis: the orbit is not bound (energy >= 0): " + describe(state));
+  if (!(energy < 0.0)) {  // bound in the point-mass field (osc exists) but not with the zonal terms
+    throw InvalidArgument("energy_mean_semi_major_axis: the orbit is not bound under the zonal field (E = " +
+                          std::to_string(energy) + " m^2/s^2, osculating a = " + std::to_string(osc.a_m) + " m)");
   }
   // e'', i'' to O(J2^2) from the first-order map (S&J Eq. F.2); they enter a'' only through the zonal terms.
   const double j2 = j_2_to_l[0];
-  const MeanKeplerian first = osculating_to_mean_first_order(cartesian_to_keplerian(state), j2, re_m);
+  const MeanKeplerian first = osculating_to_mean_first_order(osc, j2, re_m);
   const double eta2 = (1.0 - first.e) * (1.0 + first.e);
   const double eta3 = eta2 * std::sqrt(eta2);
   // Mean Hamiltonian E = -mu/(2a) + sum_n mu k_n / a^(n+1) with k_n = J_n Re^n P_n(0) P_n(cos i'') [m^n], and the
@@ -102,7 +92,8 @@ double energy_mean_semi_major_axis(const CartesianState& state, std::span<const 
     a -= step;
     if (std::abs(step) <= kNewtonTolerance * a) return a;
   }
-  throw NumericalError("energy_mean_semi_major_axis: Newton solve for a'' did not converge for " + describe(state));
+  throw NumericalError("energy_mean_semi_major_axis: Newton solve for a'' did not converge (E = " +
+                       std::to_string(energy) + " m^2/s^2, osculating a = " + std::to_string(osc.a_m) + " m)");
 }
 
 }  // namespace dragfleet::astro
