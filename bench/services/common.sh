@@ -1,8 +1,8 @@
 # Shared by the service benchmarks: start a dragfleetd on a loopback ephemeral port with a fresh database.
-# Needs DRAGFLEET_BUILD_DIR (default: build) with dragfleetd built in Release.
+# Needs DRAGFLEET_BUILD_DIR (default: build) with dragfleetd built in Release, or DRAGFLEETD naming the binary.
 set -euo pipefail
 build_dir="${DRAGFLEET_BUILD_DIR:-build}"
-dragfleetd="$build_dir/services/daemon/dragfleetd"
+dragfleetd="${DRAGFLEETD:-$build_dir/services/daemon/dragfleetd}"  # DRAGFLEETD: another binary (a baseline build)
 [ -x "$dragfleetd" ] || { echo "bench: $dragfleetd not built (cmake --build $build_dir --target dragfleetd)" >&2; exit 1; }
 work="$(mktemp -d /tmp/dragfleet_bench.XXXXXX)"
 daemon_pid=""

@@ -19,7 +19,7 @@ struct DaemonConfig {
   double request_timeout_s = 30.0;  //!< to read one request (headers and body)
   double idle_timeout_s = 60.0;     //!< keep-alive connection without a request
   std::size_t read_workers = 2;        //!< threads of the heavy handlers (read_pool.hpp), off the I/O threads
-  std::size_t read_queue_limit = 64;   //!< heavy requests waiting beyond this get 503 + Retry-After
+  std::size_t read_queue_limit = 32;   //!< heavy requests waiting beyond this get 503 + Retry-After (bounds the wait)
   // [database]
   std::string db_path = "./var/dragfleet.db";
   // [jobs]

@@ -7,9 +7,9 @@
 namespace dragfleet::service {
 
 namespace {
-// Linux schedules each thread by its own nice value: at +5 (weight 335 against 1024) an I/O thread that wakes up
+// Linux schedules each thread by its own nice value: at +10 (weight 110 against 1024) an I/O thread that wakes up
 // takes the core from a worker at once, and the workers still get every cycle the I/O threads leave.
-constexpr int kWorkerNice = 5;
+constexpr int kWorkerNice = 10;
 
 void lower_own_priority() {
   const auto tid = static_cast<id_t>(::syscall(SYS_gettid));
