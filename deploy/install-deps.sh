@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Installs dragfleet's build and run dependencies from Debian 12 packages. Idempotent: packages already present
-# are left alone, so re-running costs one dpkg query. Needs root (or sudo).
+# are left alone, so re-running costs one dpkg query. Needs root (or sudo). wrk is the HTTP load generator of
+# bench/services.
 set -euo pipefail
 
 packages=(
@@ -9,7 +10,7 @@ packages=(
   nlohmann-json3-dev libspdlog-dev libfmt-dev libsqlite3-dev sqlite3
   libgtest-dev libgmock-dev libbenchmark-dev libcli11-dev
   coinor-libipopt-dev libtomlplusplus-dev libssl-dev
-  curl ca-certificates
+  curl ca-certificates wrk
   chromium chromium-driver fonts-dejavu-core
 )
 # The web front end (web/) is built with Node.js >= 18 and npm (its packages come from npm ci during the build,
