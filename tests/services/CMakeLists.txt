@@ -96,3 +96,12 @@ add_dependencies(test_cli_tle dragfleet)
 # (daemon_process.hpp's run_with_status; the daemon itself is not started.)
 target_compile_definitions(test_cli_tle PRIVATE DRAGFLEET_CLI_PATH="$<TARGET_FILE:dragfleet>"
                                                DRAGFLEETD_PATH="$<TARGET_FILE:dragfleetd>")
+
+# Soak and fault test (issue 25): three fleets under concurrent clients for DRAGFLEET_SOAK_SECONDS (default 600),
+# kill -9 every minute; label "soak", outside the default run (ctest -L soak).
+dragfleet_test(test_services_soak
+  SOURCES test_soak.cpp
+  LINKS dragfleet_service_client dragfleet_storage dragfleet_astro_frames nlohmann_json::nlohmann_json SQLite::SQLite3
+  LABELS soak)
+add_dependencies(test_services_soak dragfleetd)
+target_compile_definitions(test_services_soak PRIVATE DRAGFLEETD_PATH="$<TARGET_FILE:dragfleetd>")

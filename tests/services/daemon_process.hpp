@@ -110,6 +110,7 @@ class DaemonProcess {
   void kill9() { signal_and_wait(SIGKILL); }
   unsigned short port() const { return port_; }
   bool running() const { return pid_ > 0; }
+  pid_t pid() const { return pid_; }
 
  private:
   int signal_and_wait(int sig) {
