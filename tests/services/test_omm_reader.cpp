@@ -185,5 +185,24 @@ TEST(OmmReader, StructureErrors) {
   EXPECT_THROW(parse_omm_json("42"), OmmParseError);
 }
 
+TEST(OmmReader, EveryTruncationIsAParseError) {
+  // Each form cut at every byte: a message or a ParseError (OmmParseError, the XML reader's or the JSON
+  // reader's), never another exception or a crash.
+  for (const std::string& text : {std::string(kKvn), std::string(kXml), std::string(kJson)}) {
+    int refused = 0;
+    for (std::size_t n = 0; n < text.size(); ++n) {
+      const std::string cut = text.substr(0, n);
+      try {
+        if (text[0] == 'C') parse_omm_kvn(cut);
+        else if (text[0] == '<') parse_omm_xml(cut);
+        else parse_omm_json(cut);
+      } catch (const ParseError&) {
+        ++refused;
+      }
+    }
+    EXPECT_GT(refused, static_cast<int>(text.size()) - 40);
+  }
+}
+
 }  // namespace
 }  // namespace dragfleet::ingest

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <random>
 
 #include "astro/core/constants.hpp"
 #include "astro/sgp4/tle.hpp"
@@ -175,6 +176,37 @@ TEST(Tle, LongerLinesAreRefused) {
   EXPECT_EQ(parse_error(kVanguardLine1, kVanguardLine2 + "  0.0 1440.0 360.0").field(), "line length");
   // Trailing blanks and CR are not content.
   EXPECT_NO_THROW(parse_tle_lines("", kVanguardLine1 + "  \r", kVanguardLine2 + " "));
+}
+
+TEST(Tle, RandomEditsEitherParseOrNameAField) {
+  // 20 000 random edits (a character replaced, removed or inserted) of a valid pair: each parses into a set SGP4
+  // accepts or is refused with a TleParseError naming a field - never another exception.
+  std::mt19937 rng(20061);  // seeded: reproducible
+  const std::string alphabet = "0123456789 .-+AZaz#";
+  int parsed = 0, refused = 0;
+  for (int k = 0; k < 20000; ++k) {
+    std::string l[2] = {kVanguardLine1, kVanguardLine2};
+    std::string& line = l[rng() % 2];
+    const std::size_t at = rng() % line.size();
+    const char c = alphabet[rng() % alphabet.size()];
+    switch (rng() % 3) {
+      case 0: line[at] = c; break;
+      case 1: line.erase(at, 1); break;
+      default: line.insert(at, 1, c); break;
+    }
+    try {
+      const GpElementSet s = parse_tle_lines("", l[0], l[1]);
+      EXPECT_GE(s.eccentricity, 0.0);
+      EXPECT_LT(s.eccentricity, 1.0);
+      EXPECT_GT(s.mean_motion_rad_s, 0.0);
+      ++parsed;
+    } catch (const TleParseError& e) {
+      EXPECT_FALSE(e.field().empty());
+      ++refused;
+    }
+  }
+  EXPECT_GT(parsed, 100);  // the checksum lets through edits of blanks and same-sum edits
+  EXPECT_GT(refused, 15000);
 }
 
 }  // namespace
