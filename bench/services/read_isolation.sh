@@ -4,7 +4,8 @@
 # all three for the same SECONDS on a fleet of 20 satellites with 10 days of half-hourly OD and 10 plan versions
 # (test-double runner). Acceptance of issue 25: /healthz and commands p99 < 20 ms under 100 connections.
 # Mode "cached" asks for the same theta-history every time (after the first, the daemon's cached answer); mode
-# "uncached" gives every request another max_points (theta_uncached.lua), so that each one is computed afresh.
+# "uncached" gives every request another max_points, so that each one is computed afresh (theta_hammer.lua, which
+# also makes the hammer wait Retry-After after a 503, as a client should).
 #   DRAGFLEET_BUILD_DIR=build [DRAGFLEETD=/path/to/other/dragfleetd] bench/services/read_isolation.sh [seconds] [connections] [cached|uncached]
 # DRAGFLEETD runs another binary (the baseline: a build of an earlier commit). Figures: docs/performance/service.md.
 cd "$(dirname "$0")/../.."
@@ -13,8 +14,7 @@ duration="${1:-20}"
 connections="${2:-100}"
 mode="${3:-cached}"
 case "$mode" in
-  cached) script=() ;;
-  uncached) script=(-s bench/services/theta_uncached.lua) ;;
+  cached | uncached) export THETA_MODE="$mode" ;;
   *) echo "bench: mode must be cached or uncached" >&2; exit 2 ;;
 esac
 command -v wrk >/dev/null 2>&1 || { echo "bench: wrk is missing (deploy/install-deps.sh installs it)" >&2; exit 1; }
@@ -23,7 +23,7 @@ python3 bench/services/seed_fleet.py 20 10 1800 10
 base="http://127.0.0.1:$port"
 auth="Authorization: Bearer $token"
 # wrk's default 2 s timeout would hide the slow answers of the baseline: give each request 10 s.
-wrk -t2 -c"$connections" -d"${duration}s" --timeout 10s --latency -H "$auth" "${script[@]}" \
+wrk -t2 -c"$connections" -d"${duration}s" --timeout 10s --latency -H "$auth" -s bench/services/theta_hammer.lua \
   "$base/api/v1/fleets/demo/theta-history" \
   >"$work/theta.txt" &
 heavy=$!

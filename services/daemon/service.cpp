@@ -125,23 +125,36 @@ void Service::handle_async(HttpRequest request, std::function<void(HttpResponse)
   const Route* route = split_target(request.target, path, query) ? router_.match(request.method, path).route : nullptr;
   if (route == nullptr || route->cost == Cost::kLight) return done(handle(request));
   const std::string method = request.method;
-  auto task = [this, request = std::move(request), done]() mutable {
+  const auto queued_at = std::chrono::steady_clock::now();
+  auto task = [this, request = std::move(request), done, queued_at, pattern = route->pattern]() mutable {
     HttpResponse response;
-    try {
-      response = handle(request);
-    } catch (...) {  // handle() never throws; this keeps a worker thread alive should that ever change
-      response = error_response(500, "internal", "internal error; the request changed nothing (see the daemon log)");
+    if (std::chrono::steady_clock::now() - queued_at > kMaxQueueWait) {
+      // The pool fell this far behind (the machine is loaded): the client is told to come back instead of
+      // being served after its patience, or its timeout, ran out.
+      response = overloaded();
+      metrics_.observe_request(pattern, request.method, response.status, 0.0);
+    } else {
+      try {
+        response = handle(request);
+      } catch (...) {  // handle() never throws; this keeps a worker thread alive should that ever change
+        response = error_response(500, "internal", "internal error; the request changed nothing (see the daemon log)");
+      }
     }
     done(std::move(response));
   };
   if (reads_.try_submit(std::move(task))) return;
-  HttpResponse busy = error_response(
-      503, "overloaded",
-      "the server is answering " + std::to_string(reads_.queue_limit()) + " queued heavy requests; retry shortly",
-      {{"queue_limit", reads_.queue_limit()}, {"retry_after_s", 1}});
-  busy.headers.emplace_back("Retry-After", "1");
+  HttpResponse busy = overloaded();
   metrics_.observe_request(route->pattern, method, busy.status, 0.0);
   done(std::move(busy));
+}
+
+HttpResponse Service::overloaded() const {
+  HttpResponse r = error_response(
+      503, "overloaded",
+      "the server is busy with its queue of " + std::to_string(reads_.queue_limit()) + " expensive requests; retry shortly",
+      {{"queue_limit", reads_.queue_limit()}, {"retry_after_s", 1}});
+  r.headers.emplace_back("Retry-After", "1");
+  return r;
 }
 
 HttpResponse Service::dispatch(const HttpRequest& request, std::string& route) {

@@ -2,6 +2,7 @@
 // The service: the pure request -> response handler (routing, authentication, roles, JSON errors, metrics) over
 // the database, plus the background parts (job workers, daily scheduler). No sockets here: http_server.cpp feeds
 // it, and tests call handle() directly.
+#include <chrono>
 #include <functional>
 #include <memory>
 
@@ -46,6 +47,11 @@ class Service {
 
  private:
   HttpResponse dispatch(const HttpRequest& request, std::string& route);
+  /// 503 overloaded with Retry-After: the worker pool's queue is full, or a request waited in it too long.
+  HttpResponse overloaded() const;
+
+  /// A heavy request that waited this long in the queue is answered 503 instead of being run.
+  static constexpr std::chrono::seconds kMaxQueueWait{2};
 
   std::shared_ptr<storage::ConnectionPool> pool_;
   std::shared_ptr<const Clock> clock_;
