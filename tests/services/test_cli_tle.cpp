@@ -8,7 +8,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
-#include "tests/services/daemon_process.hpp"
+#include "daemon_process.hpp"
 
 namespace {
 
