@@ -96,4 +96,11 @@ std::string exponential_atmosphere_spec(double scale) {
   return buf;
 }
 
+std::shared_ptr<const astro::EarthOrientation> make_earth_orientation(std::string_view eop_text, std::string source_name) {
+  auto table = std::make_shared<const astro::EopTable>(astro::EopTable::parse_iers_finals(eop_text, std::move(source_name)));
+  return std::make_shared<const astro::EarthOrientation>(std::move(table), astro::EopFallback::kZero);
+}
+
+std::string default_eop_file(const std::string& data_dir) { return data_dir + "/iers/finals.all.iau2000.txt"; }
+
 }  // namespace dragfleet::controller

@@ -6,6 +6,7 @@
 #include <string_view>
 
 #include "astro/atmosphere/atmosphere.hpp"
+#include "astro/frames/earth_orientation.hpp"
 #include "astro/gravity/gravity_model.hpp"
 #include "astro/spaceweather/space_weather.hpp"
 
@@ -24,5 +25,13 @@ std::shared_ptr<const astro::Atmosphere> make_atmosphere(std::string_view spec,
 void check_atmosphere_spec(std::string_view spec);
 /// "exponential:S" with S printed to round-trip exactly.
 std::string exponential_atmosphere_spec(double scale);
+
+/// The Earth orientation model of an IERS finals2000A file's text (the IERS 2010 CIO theory; outside the file's span
+/// the EOP are taken as zero, EopFallback::kZero, which the model's description and values_at().from_data say).
+/// Throws ParseError naming `source_name` for a malformed file.
+std::shared_ptr<const astro::EarthOrientation> make_earth_orientation(std::string_view eop_text, std::string source_name);
+
+/// Where the bundled EOP file lives under a data directory: DATA_DIR/iers/finals.all.iau2000.txt.
+std::string default_eop_file(const std::string& data_dir);
 
 }  // namespace dragfleet::controller

@@ -55,7 +55,7 @@ AtmosphereSample ExponentialAtmosphere::sample(const Epoch& epoch, const Vec3& r
 
 double ExponentialAtmosphere::density(const Epoch& epoch, const Vec3& r_eci_m) const {
   if (!r_eci_m.allFinite()) throw InvalidArgument("ExponentialAtmosphere: non-finite ECI position");
-  const Geodetic g = ecef_to_geodetic(eci_to_ecef_position(r_eci_m, epoch));
+  const Geodetic g = ecef_to_geodetic(eci_to_ecef_position(r_eci_m, epoch, *earth_));
   return density_at_altitude(g.altitude_m);
 }
 

@@ -9,6 +9,7 @@
 #include <array>
 
 #include "astro/atmosphere/atmosphere.hpp"
+#include "astro/frames/earth_orientation.hpp"
 
 namespace dragfleet::astro {
 
@@ -54,9 +55,12 @@ class ExponentialAtmosphere : public Atmosphere {
   double density(const Epoch& epoch, const Vec3& r_eci_m) const override;
 
   double scale_factor() const { return scale_factor_; }
+  /// The Earth orientation the geodetic altitude is computed with (the standard model at construction).
+  const EarthOrientation& earth_orientation() const { return *earth_; }
 
  private:
   double scale_factor_;
+  std::shared_ptr<const EarthOrientation> earth_ = EarthOrientation::standard();
 };
 
 }  // namespace dragfleet::astro

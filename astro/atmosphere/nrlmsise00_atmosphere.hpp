@@ -7,6 +7,7 @@
 
 #include "astro/atmosphere/atmosphere.hpp"
 #include "astro/atmosphere/nrlmsise00.hpp"
+#include "astro/frames/earth_orientation.hpp"
 #include "astro/spaceweather/space_weather.hpp"
 
 namespace dragfleet::astro {
@@ -40,11 +41,14 @@ class Nrlmsise00Atmosphere : public Atmosphere {
 
   const Nrlmsise00AtmosphereOptions& options() const { return options_; }
   const Nrlmsise00Flags& flags() const { return flags_; }
+  /// The Earth orientation the geodetic coordinates are computed with (the standard model at construction).
+  const EarthOrientation& earth_orientation() const { return *earth_; }
 
  private:
   std::shared_ptr<const SpaceWeather> space_weather_;
   Nrlmsise00AtmosphereOptions options_;
   Nrlmsise00Flags flags_;  //!< options_.flags with switch 9 set
+  std::shared_ptr<const EarthOrientation> earth_ = EarthOrientation::standard();
 };
 
 }  // namespace dragfleet::astro

@@ -5,7 +5,6 @@
 
 #include "astro/core/constants.hpp"
 #include "astro/core/errors.hpp"
-#include "astro/time/earth_rotation.hpp"
 
 namespace dragfleet::astro {
 
@@ -19,27 +18,24 @@ Vec3 unit(const Vec3& v, const char* what) {
 }
 }  // namespace
 
-Mat3 dcm_ecef_eci(const Epoch& epoch) {
-  const double theta = gmst_iau82(epoch);
-  const double c = std::cos(theta), s = std::sin(theta);
-  Mat3 m;
-  m << c, s, 0.0, -s, c, 0.0, 0.0, 0.0, 1.0;  // R3(theta)
-  return m;
+Mat3 dcm_ecef_eci(const Epoch& epoch, const EarthOrientation& earth) { return earth.dcm_itrf_gcrf(epoch); }
+
+Vec3 eci_to_ecef_position(const Vec3& r_eci_m, const Epoch& epoch, const EarthOrientation& earth) {
+  return earth.dcm_itrf_gcrf(epoch) * r_eci_m;
 }
 
-Vec3 eci_to_ecef_position(const Vec3& r_eci_m, const Epoch& epoch) { return dcm_ecef_eci(epoch) * r_eci_m; }
-
-Vec3 ecef_to_eci_position(const Vec3& r_ecef_m, const Epoch& epoch) {
-  return dcm_ecef_eci(epoch).transpose() * r_ecef_m;
+Vec3 ecef_to_eci_position(const Vec3& r_ecef_m, const Epoch& epoch, const EarthOrientation& earth) {
+  return earth.dcm_itrf_gcrf(epoch).transpose() * r_ecef_m;
 }
 
-Vec3 eci_to_ecef_velocity(const Vec3& r_eci_m, const Vec3& v_eci_m_s, const Epoch& epoch) {
-  return dcm_ecef_eci(epoch) * (v_eci_m_s - kOmegaEarth.cross(r_eci_m));
+Vec3 eci_to_ecef_velocity(const Vec3& r_eci_m, const Vec3& v_eci_m_s, const Epoch& epoch,
+                          const EarthOrientation& earth) {
+  return earth.itrf_to_gcrf(epoch).inverse().velocity(r_eci_m, v_eci_m_s);
 }
 
-Vec3 ecef_to_eci_velocity(const Vec3& r_ecef_m, const Vec3& v_ecef_m_s, const Epoch& epoch) {
-  const Mat3 r_t = dcm_ecef_eci(epoch).transpose();
-  return r_t * v_ecef_m_s + kOmegaEarth.cross(r_t * r_ecef_m);
+Vec3 ecef_to_eci_velocity(const Vec3& r_ecef_m, const Vec3& v_ecef_m_s, const Epoch& epoch,
+                          const EarthOrientation& earth) {
+  return earth.itrf_to_gcrf(epoch).velocity(r_ecef_m, v_ecef_m_s);
 }
 
 Vec3 velocity_relative_to_atmosphere_eci(const Vec3& r_eci_m, const Vec3& v_eci_m_s) {

@@ -1,24 +1,28 @@
 #pragma once
-// Reference frames: ECI (EME2000/GCRF treated as one) <-> ECEF by the Earth rotation angle about the pole
-// (GMST IAU-82; precession, nutation and polar motion neglected, see DESIGN.md), WGS-84 geodetic coordinates,
-// and the orbit-attached triads of Traub Sec. 2.2 (LVLH Eq. 9, Frenet Eq. 10, body frame with yaw).
+// Reference frames: ECI (= GCRF) <-> ECEF (= ITRF) through an EarthOrientation model (IERS 2010 by default:
+// astro/frames/earth_orientation.hpp; any other pair of frames: astro/frames/frame.hpp), WGS-84 geodetic
+// coordinates, and the orbit-attached triads of Traub Sec. 2.2 (LVLH Eq. 9, Frenet Eq. 10, body frame with yaw).
 // Naming: dcm_AB rotates a vector expressed in B into A (v_A = dcm_AB * v_B).
 #include "astro/core/vector_types.hpp"
+#include "astro/frames/earth_orientation.hpp"
 #include "astro/time/epoch.hpp"
 
 namespace dragfleet::astro {
 
-/// Rotation ECI -> ECEF at the epoch: R3(GMST).
-Mat3 dcm_ecef_eci(const Epoch& epoch);
+/// Rotation ECI (GCRF) -> ECEF (ITRF) at the epoch: r_ecef = dcm * r_eci.
+Mat3 dcm_ecef_eci(const Epoch& epoch, const EarthOrientation& earth);
 
-Vec3 eci_to_ecef_position(const Vec3& r_eci_m, const Epoch& epoch);
-Vec3 ecef_to_eci_position(const Vec3& r_ecef_m, const Epoch& epoch);
-/// Velocity seen in ECEF: R (v - omega x r).
-Vec3 eci_to_ecef_velocity(const Vec3& r_eci_m, const Vec3& v_eci_m_s, const Epoch& epoch);
-Vec3 ecef_to_eci_velocity(const Vec3& r_ecef_m, const Vec3& v_ecef_m_s, const Epoch& epoch);
+Vec3 eci_to_ecef_position(const Vec3& r_eci_m, const Epoch& epoch, const EarthOrientation& earth);
+Vec3 ecef_to_eci_position(const Vec3& r_ecef_m, const Epoch& epoch, const EarthOrientation& earth);
+/// Velocity seen in ECEF (the Earth's rotation, LOD included, removed).
+Vec3 eci_to_ecef_velocity(const Vec3& r_eci_m, const Vec3& v_eci_m_s, const Epoch& epoch,
+                          const EarthOrientation& earth);
+Vec3 ecef_to_eci_velocity(const Vec3& r_ecef_m, const Vec3& v_ecef_m_s, const Epoch& epoch,
+                          const EarthOrientation& earth);
 
 /// Velocity of the satellite relative to an atmosphere that co-rotates rigidly with the Earth, in ECI
-/// (Traub Eq. 2 without winds): v_rel = v - omega_E x r.
+/// (Traub Eq. 2 without winds): v_rel = v - omega_E x r, omega_E along the GCRF z axis (the true pole is
+/// within 0.4 deg of it until 2030: < 3 m/s of a 7.6 km/s relative wind).
 Vec3 velocity_relative_to_atmosphere_eci(const Vec3& r_eci_m, const Vec3& v_eci_m_s);
 
 /// WGS-84 geodetic coordinates.

@@ -82,7 +82,7 @@ SphericalHarmonicGravity::SphericalHarmonicGravity(const GravityField& field, in
 }
 
 Vec3 SphericalHarmonicGravity::acceleration_eci(const Epoch& epoch, const Vec3& r_eci_m) const {
-  const Mat3 dcm = dcm_ecef_eci(epoch);
+  const Mat3 dcm = earth_->dcm_itrf_gcrf(epoch);
   return dcm.transpose() * acceleration_ecef(dcm * r_eci_m);
 }
 

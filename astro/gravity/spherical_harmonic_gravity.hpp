@@ -1,7 +1,7 @@
 #pragma once
 // Full spherical-harmonic gravity of a fully normalised field (EGM96 or a parsed one), truncated at run time to
-// degree N and order M (default 10 x 10). Evaluated in the Earth-fixed frame: r_ecef = dcm_ecef_eci(epoch) r_eci,
-// a_eci = dcm_ecef_eci(epoch)^T a_ecef (astro/frames/frames.hpp).
+// degree N and order M (default 10 x 10). Evaluated in the Earth-fixed frame (ITRF): r_ecef = D r_eci,
+// a_eci = D^T a_ecef with D = EarthOrientation::dcm_itrf_gcrf(epoch) of the standard model at construction.
 //
 // Method: Cunningham's V/W recursion in Cartesian coordinates (Montenbruck & Gill, Satellite Orbits, Sec. 3.2.4-3.2.5,
 // Eq. 3.29-3.33), rewritten for fully normalised Vbar_nm = N_nm V_nm with
@@ -10,6 +10,7 @@
 // singularity at the poles (no division by cos(latitude)).
 #include <vector>
 
+#include "astro/frames/earth_orientation.hpp"
 #include "astro/gravity/gravity_field.hpp"
 #include "astro/gravity/gravity_model.hpp"
 
@@ -31,6 +32,7 @@ class SphericalHarmonicGravity final : public GravityModel {
   double radius() const { return radius_m_; }  //!< [m]
   int degree() const { return degree_; }
   int order() const { return order_; }
+  const EarthOrientation& earth_orientation() const { return *earth_; }
 
  private:
   void accelerate(const Vec3& r_m, double* v, double* w, double out[3]) const;
@@ -47,6 +49,7 @@ class SphericalHarmonicGravity final : public GravityModel {
   // Recursion factors of Vbar/Wbar up to degree + 1: column (n > m) and sectorial (n = m).
   std::vector<double> rec_a_, rec_b_;
   std::vector<double> rec_sect_;
+  std::shared_ptr<const EarthOrientation> earth_ = EarthOrientation::standard();
 };
 
 }  // namespace dragfleet::astro

@@ -66,7 +66,7 @@ void BM_AdapterSample(benchmark::State& state) {
   g.latitude_rad = 0.6;
   g.longitude_rad = -1.2;
   g.altitude_m = 400e3;
-  Vec3 r = ecef_to_eci_position(geodetic_to_ecef(g), epoch);
+  Vec3 r = ecef_to_eci_position(geodetic_to_ecef(g), epoch, atmosphere.earth_orientation());
   for (auto _ : state) {
     benchmark::DoNotOptimize(r);
     benchmark::DoNotOptimize(atmosphere.sample(epoch, r));

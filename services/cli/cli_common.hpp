@@ -50,5 +50,6 @@ void register_commands(CLI::App& app);
 void register_ack(CLI::App& app);
 void register_maneuver(CLI::App& app);
 void register_upload(CLI::App& app);
+void register_frames(CLI::App& app);
 
 }  // namespace dragfleet::cli

@@ -36,7 +36,7 @@ void run(const AeroArgs& a) {
   const auto sw = load_cssi("--space-weather", a.space_weather.empty() ? default_space_weather_file() : a.space_weather);
   const astro::Nrlmsise00Atmosphere atm(sw);
   const astro::Vec3 r_ecef = astro::geodetic_to_ecef({0.0, 0.0, alt_km * 1e3});
-  const astro::Vec3 r_eci = astro::ecef_to_eci_position(r_ecef, epoch);
+  const astro::Vec3 r_eci = astro::ecef_to_eci_position(r_ecef, epoch, atm.earth_orientation());
   const double v_circ = std::sqrt(astro::constants::kMuEarth / r_eci.norm());
   const double speed = v_circ - astro::constants::kEarthRotationRate * r_eci.norm();
   const astro::FlowConditions flow = astro::flow_conditions_from_sample(atm.sample(epoch, r_eci), speed);

@@ -8,6 +8,7 @@
 #include "services/cli/cli_common.hpp"
 #include "services/cli/cmd_montecarlo.hpp"
 #include "services/cli/cmd_tle.hpp"
+#include "services/cli/earth_orientation_option.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{"dragfleet: drag-only fleet control, flight-dynamics tools"};
@@ -28,7 +29,10 @@ int main(int argc, char** argv) {
   dragfleet::cli::register_maneuver(app);
   dragfleet::cli::register_upload(app);
   dragfleet::cli::register_tle(app);
+  dragfleet::cli::register_frames(app);
   try {
+    // Before any command builds a model: every gravity field and atmosphere takes this Earth orientation.
+    dragfleet::cli::install_standard_earth_orientation();
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
     return app.exit(e);

@@ -60,6 +60,7 @@ DaemonConfig load_config_file(const std::string& path) {
       {"database", {"path"}},
       {"jobs", {"workers"}},
       {"ingest", {"min_altitude_km", "max_radius_km", "max_future_s"}},
+      {"earth_orientation", {"eop_file"}},
       {"scheduler", {"enabled", "poll_s"}},
       {"logging", {"level", "format"}},
       {"runners", {"test_doubles"}},
@@ -90,6 +91,7 @@ DaemonConfig load_config_file(const std::string& path) {
   c.ingest.min_altitude_m = 1000.0 * get<double>(ingest, "ingest", "min_altitude_km", path, c.ingest.min_altitude_m / 1000.0);
   c.ingest.max_radius_m = 1000.0 * get<double>(ingest, "ingest", "max_radius_km", path, c.ingest.max_radius_m / 1000.0);
   c.ingest.max_future_s = get<double>(ingest, "ingest", "max_future_s", path, c.ingest.max_future_s);
+  c.eop_file = get<std::string>(section("earth_orientation"), "earth_orientation", "eop_file", path, c.eop_file);
   c.scheduler_enabled = get<bool>(section("scheduler"), "scheduler", "enabled", path, c.scheduler_enabled);
   c.scheduler_poll_s = get<double>(section("scheduler"), "scheduler", "poll_s", path, c.scheduler_poll_s);
   c.log_level = get<std::string>(section("logging"), "logging", "level", path, c.log_level);

@@ -26,6 +26,8 @@ struct DaemonConfig {
   std::size_t workers = 1;
   // [ingest]
   ingest::StateLimits ingest;
+  // [earth_orientation]
+  std::string eop_file;  //!< IERS finals2000A file; empty = the bundled data/iers/finals.all.iau2000.txt
   // [scheduler]
   bool scheduler_enabled = true;
   double scheduler_poll_s = 30.0;

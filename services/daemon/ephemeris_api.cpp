@@ -241,6 +241,7 @@ HttpResponse post_ephemerides(ServiceContext& ctx, RequestContext& rc) {
                                  static_cast<std::int64_t>(batch.rejections.size()));
     json body = {{"upload_id", stored_something ? json(upload_id) : json(nullptr)},
                  {"format", batch.format},
+                 {"earth_orientation", batch.earth_orientation},
                  {"accepted", counts.accepted},
                  {"duplicate", counts.duplicate},
                  {"rejected", batch.rejections.size()},
@@ -281,11 +282,9 @@ void register_ephemeris_routes(Router& router, ServiceContext& ctx) {
         from = std::max(from, after == std::numeric_limits<std::int64_t>::max() ? after : after + 1);
       }
       auto states = storage::StateVectorRepository(db).list(s.id, from, to, page.limit + 1);
-      const std::size_t fetched = states.size();
-      states.resize(std::min(fetched, static_cast<std::size_t>(page.limit)));
       json out = {{"satellite", s.name}, {"fleet", f.name}, {"states", json::array()}};
+      out["next_cursor"] = finish_page(states, "states", page, [](const auto& v) { return v.epoch_tai_ns; });
       for (const auto& v : states) out["states"].push_back(state_vector_json(v));
-      out["next_cursor"] = next_cursor("states", page, fetched, states.empty() ? 0 : states.back().epoch_tai_ns);
       return json_response(200, out);
     });
   }, Cost::kHeavy);

@@ -16,7 +16,9 @@
 
 #include "services/daemon/auth.hpp"
 #include "services/daemon/clock.hpp"
+#include "astro/frames/earth_orientation.hpp"
 #include "services/daemon/config.hpp"
+#include "services/daemon/earth_orientation_file.hpp"
 #include "services/daemon/http_server.hpp"
 #include "services/daemon/logging.hpp"
 #include "services/daemon/runner_wiring.hpp"
@@ -73,11 +75,13 @@ int serve(const RunArgs& args) {
   if (!args.port_file.empty()) config.port_file = args.port_file;
   validate(config);
   configure_logging(config.log_level, config.log_format);
+  install_earth_orientation(config.eop_file);  // before any model is built (runners, ingest)
   // Request bodies of megabytes are parsed into DOMs and freed at every ingest request: keep glibc from handing
   // that memory back to the kernel (and faulting it in again) each time.
   mallopt(M_MMAP_THRESHOLD, 64 * 1024 * 1024);
   mallopt(M_TRIM_THRESHOLD, 256 * 1024 * 1024);
-  spdlog::info("dragfleetd starting: database {}", config.db_path);
+  spdlog::info("dragfleetd starting: database {}, Earth orientation {}", config.db_path,
+               astro::EarthOrientation::standard()->description());
   migrate_database(config.db_path);
   auto pool = std::make_shared<storage::ConnectionPool>(config.db_path,
                                                         config.io_threads + config.read_workers + config.workers + 3);

@@ -1,4 +1,5 @@
 // Liveness, Prometheus metrics, the OpenAPI document.
+#include "astro/frames/earth_orientation.hpp"
 #include "services/daemon/api_error.hpp"
 #include "services/daemon/api_routes.hpp"
 #include "services/daemon/openapi_document.hpp"
@@ -7,6 +8,22 @@
 namespace dragfleet::service {
 
 using nlohmann::json;
+
+namespace {
+/// The Earth orientation in force: theory, EOP file and its span (operators replace the file before it ends).
+json earth_orientation_json() {
+  const auto earth = astro::EarthOrientation::standard();
+  json j = {{"model", earth->description()}};
+  if (const astro::EopTable* t = earth->table()) {
+    j["eop_file"] = t->source_name();
+    j["first_epoch"] = t->first_epoch().to_iso8601_utc(0);
+    j["last_epoch"] = t->last_epoch().to_iso8601_utc(0);
+    const auto predicted = t->first_predicted_epoch();
+    j["predicted_from"] = predicted ? json(predicted->to_iso8601_utc(0)) : json(nullptr);
+  }
+  return j;
+}
+}  // namespace
 
 void register_system_routes(Router& router, ServiceContext& ctx) {
   router.add("GET", "/healthz", Access::kPublic, [&ctx](RequestContext&) {
@@ -22,7 +39,8 @@ void register_system_routes(Router& router, ServiceContext& ctx) {
                                  {"uptime_s", uptime},
                                  {"runners", runners},
                                  {"test_double_runners", ctx.config.test_double_runners},
-                                 {"job_queue_depth", ctx.jobs.depth()}});
+                                 {"job_queue_depth", ctx.jobs.depth()},
+                                 {"earth_orientation", earth_orientation_json()}});
     } catch (const std::exception& e) {
       return error_response(503, "database_unavailable", std::string("database check failed: ") + e.what());
     }

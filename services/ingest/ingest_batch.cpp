@@ -1,7 +1,9 @@
 #include "services/ingest/ingest_batch.hpp"
 
 #include <map>
+#include <memory>
 
+#include "astro/core/errors.hpp"
 #include "services/ingest/reference_frame.hpp"
 
 namespace dragfleet::ingest {
@@ -20,8 +22,10 @@ std::string line_ref(int line) { return "line " + std::to_string(line); }
 }  // namespace
 
 IngestBatch batch_from_oem(const OemMessage& message, const StateLimits& limits, const astro::Epoch& now) {
+  const std::shared_ptr<const astro::EarthOrientation> earth = astro::EarthOrientation::standard();
   IngestBatch batch;
   batch.format = "oem";
+  batch.earth_orientation = earth->description();
   batch.originator = message.header.originator;
   for (const OemSegment& seg : message.segments) {
     const OemMetadata& m = seg.metadata;
@@ -33,9 +37,9 @@ IngestBatch batch_from_oem(const OemMessage& message, const StateLimits& limits,
     if (upper(m.center_name) != "EARTH") {
       segment_reason = "CENTER_NAME '" + m.center_name + "' is not supported: only Earth-centred ephemerides";
     }
-    const std::optional<FrameKind> kind = classify_frame(frame);
+    const std::optional<astro::Frame> kind = classify_frame(frame);
     if (!segment_reason && !kind) {
-      segment_reason = "REF_FRAME '" + m.ref_frame + "' is not supported (EME2000, GCRF, ICRF, ITRF)";
+      segment_reason = "REF_FRAME '" + m.ref_frame + "' is not supported (" + accepted_frames() + ")";
     }
     for (const OemState& st : seg.states) {
       const std::string where = line_ref(st.line);
@@ -43,7 +47,13 @@ IngestBatch batch_from_oem(const OemMessage& message, const StateLimits& limits,
         batch.rejections.push_back({where, m.object_name, *segment_reason});
         continue;
       }
-      const EciState eci = to_eci(*kind, st.epoch, st.r_m, st.v_m_s);
+      EciState eci;
+      try {
+        eci = to_eci(*kind, st.epoch, st.r_m, st.v_m_s, *earth);
+      } catch (const DataUnavailable& e) {
+        batch.rejections.push_back({where, m.object_name, e.what()});
+        continue;
+      }
       if (auto reason = implausible_state(eci.r_eci_m, eci.v_eci_m_s, limits)) {
         batch.rejections.push_back({where, m.object_name, *reason});
         continue;
@@ -62,9 +72,21 @@ IngestBatch batch_from_oem(const OemMessage& message, const StateLimits& limits,
       in.object_id = m.object_id;
       in.epoch = cov.epoch;
       in.frame = upper(cov.frame.value_or(m.ref_frame));
+      astro::Mat6 c_si = cov.covariance_si;
+      // A covariance in a frame of the state chain is stored rotated to GCRF, like the states; one in a local
+      // orbital frame (RTN, ...) is kept as given with its frame name.
+      if (const auto cov_frame = classify_frame(in.frame)) {
+        try {
+          c_si = covariance_to_eci(*cov_frame, cov.epoch, c_si, *earth);
+          in.frame = "GCRF";
+        } catch (const DataUnavailable& e) {
+          batch.rejections.push_back({line_ref(cov.line), m.object_name, e.what()});
+          continue;
+        }
+      }
       std::size_t k = 0;
       for (int r = 0; r < 6; ++r) {
-        for (int c = 0; c <= r; ++c) in.lower_si[k++] = cov.covariance_si(r, c);
+        for (int c = 0; c <= r; ++c) in.lower_si[k++] = c_si(r, c);
       }
       in.where = line_ref(cov.line);
       in.segment = index;
@@ -75,8 +97,10 @@ IngestBatch batch_from_oem(const OemMessage& message, const StateLimits& limits,
 }
 
 IngestBatch batch_from_json(const StateVectorDocument& doc, const StateLimits& limits, const astro::Epoch& now) {
+  const std::shared_ptr<const astro::EarthOrientation> earth = astro::EarthOrientation::standard();
   IngestBatch batch;
   batch.format = "json";
+  batch.earth_orientation = earth->description();
   batch.fleet = doc.fleet;
   std::map<std::string, std::size_t> segment_of;          // one summary per satellite named
   std::map<std::string, const JsonStateVector*> previous;  // per satellite: epochs must increase
@@ -85,10 +109,10 @@ IngestBatch batch_from_json(const StateVectorDocument& doc, const StateLimits& l
     auto [it, fresh] = segment_of.try_emplace(key, batch.segments.size());
     if (fresh) batch.segments.push_back({s.satellite, "", "EARTH", s.frame, doc.time_system, 0, 0, s.pointer});
     ++batch.segments[it->second].states;
-    const std::optional<FrameKind> kind = classify_frame(s.frame);
+    const std::optional<astro::Frame> kind = classify_frame(s.frame);
     if (!kind) {
       batch.rejections.push_back(
-          {s.pointer, s.satellite, "frame '" + s.frame + "' is not supported (EME2000, GCRF, ICRF, ITRF)"});
+          {s.pointer, s.satellite, "frame '" + s.frame + "' is not supported (" + accepted_frames() + ")"});
       continue;
     }
     if (auto prev = previous.find(key); prev != previous.end() && !(prev->second->epoch < s.epoch)) {
@@ -98,7 +122,13 @@ IngestBatch batch_from_json(const StateVectorDocument& doc, const StateLimits& l
       continue;
     }
     previous[key] = &s;
-    const EciState eci = to_eci(*kind, s.epoch, s.r_m, s.v_m_s);
+    EciState eci;
+    try {
+      eci = to_eci(*kind, s.epoch, s.r_m, s.v_m_s, *earth);
+    } catch (const DataUnavailable& e) {
+      batch.rejections.push_back({s.pointer, s.satellite, e.what()});
+      continue;
+    }
     if (auto reason = implausible_state(eci.r_eci_m, eci.v_eci_m_s, limits)) {
       batch.rejections.push_back({s.pointer, s.satellite, *reason});
       continue;

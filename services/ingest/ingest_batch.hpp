@@ -1,6 +1,6 @@
 #pragma once
-// From a parsed OEM message or JSON state-vector document to the batch the service stores: every state in ECI and
-// SI, with where it came from ("line 24" or "/states/3"), and the states refused with the reason (non-Earth
+// From a parsed OEM message or JSON state-vector document to the batch the service stores: every state in GCRF and
+// SI (rotated with astro::EarthOrientation::standard()), with where it came from ("line 24" or "/states/3"), and the states refused with the reason (non-Earth
 // centre, unsupported frame, sub-surface or escape-speed values, epoch beyond the future limit, out of order).
 // Which satellite an object is, is for the caller to resolve (it needs the database).
 #include <array>
@@ -59,6 +59,7 @@ struct IngestBatch {
   std::string format;  //!< oem | json
   std::optional<std::string> originator;
   std::optional<std::string> fleet;
+  std::string earth_orientation;  //!< the theory and EOP file the states were rotated with (EarthOrientation::description)
   std::vector<SegmentSummary> segments;
   std::vector<IncomingVector> vectors;
   std::vector<IncomingCovariance> covariances;

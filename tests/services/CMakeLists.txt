@@ -105,3 +105,12 @@ dragfleet_test(test_services_soak
   LABELS soak)
 add_dependencies(test_services_soak dragfleetd)
 target_compile_definitions(test_services_soak PRIVATE DRAGFLEETD_PATH="$<TARGET_FILE:dragfleetd>")
+
+# dragfleet frames (the real CLI binary; issue 22).
+dragfleet_test(test_cli_frames
+  SOURCES test_cli_frames.cpp
+  LINKS nlohmann_json::nlohmann_json
+  LABELS integration)
+add_dependencies(test_cli_frames dragfleet)
+target_compile_definitions(test_cli_frames PRIVATE DRAGFLEET_CLI_PATH="$<TARGET_FILE:dragfleet>"
+                                                  DRAGFLEETD_PATH="$<TARGET_FILE:dragfleetd>")

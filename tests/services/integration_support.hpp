@@ -11,6 +11,9 @@
 #include <string>
 #include <thread>
 
+#include <fstream>
+#include <memory>
+
 #include "astro/frames/frames.hpp"
 #include "astro/time/epoch.hpp"
 #include "services/client/http_client.hpp"
@@ -25,6 +28,19 @@ inline json body_json(const client::HttpResult& r) {
   } catch (const std::exception&) {
     return json{{"unparsed", r.body}};
   }
+}
+
+/// The Earth orientation dragfleetd runs with by default (the bundled IERS finals file), for generating states in
+/// Earth-fixed frames the way an operator's ground system would.
+inline const astro::EarthOrientation& daemon_earth_orientation() {
+  static const std::shared_ptr<const astro::EarthOrientation> model = [] {
+    std::ifstream in(std::string(DRAGFLEET_DATA_DIR) + "/iers/finals.all.iau2000.txt", std::ios::binary);
+    std::stringstream ss;
+    ss << in.rdbuf();
+    return std::make_shared<const astro::EarthOrientation>(std::make_shared<const astro::EopTable>(
+        astro::EopTable::parse_iers_finals(ss.str(), "finals.all.iau2000.txt")));
+  }();
+  return *model;
 }
 
 /// Polls GET /api/v1/jobs/{id} until the job has finished (or `timeout_s` passed).
@@ -132,8 +148,8 @@ inline std::string leo_oem(const astro::Epoch& t0, int n) {
       if (std::string(obj.frame) == "ITRF") {
         const astro::Vec3 r_m = r * 1000.0;
         const astro::Vec3 v_m = v * 1000.0;
-        r = astro::eci_to_ecef_position(r_m, t) / 1000.0;
-        v = astro::eci_to_ecef_velocity(r_m, v_m, t) / 1000.0;
+        r = astro::eci_to_ecef_position(r_m, t, daemon_earth_orientation()) / 1000.0;
+        v = astro::eci_to_ecef_velocity(r_m, v_m, t, daemon_earth_orientation()) / 1000.0;
       }
       o << t.to_iso8601_utc(3).substr(0, 23) << ' ' << fmt(r.x()) << ' ' << fmt(r.y()) << ' ' << fmt(r.z()) << ' '
         << fmt(v.x()) << ' ' << fmt(v.y()) << ' ' << fmt(v.z()) << '\n';

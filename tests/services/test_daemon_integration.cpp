@@ -13,6 +13,7 @@
 #include <thread>
 
 #include "daemon_process.hpp"
+#include "astro/frames/frame.hpp"
 #include "integration_support.hpp"
 #include "storage/database.hpp"
 
@@ -307,6 +308,56 @@ TEST(DaemonIntegration, FleetOdCycleCommandsAckManeuverAndRestart) {
 }
 
 // Each bad input gets its 4xx and leaves the database exactly as it was (checksum of every row of every table).
+// Issue 22: the same states posted in GCRF and in ITRF (generated with the EOP file the daemon runs with, as a
+// ground system would) are stored within 1 cm of each other, and the answer names the EOP file.
+TEST(DaemonIntegration, StatesPostedInGcrfAndInItrfAreStoredAlike) {
+  Daemon d;
+  HttpClient op = d.op();
+  const astro::Epoch now = utc_now();
+  post_json(op, "/api/v1/fleets", {{"name", "frames"}, {"method", "phasing"}}, 201);
+  put_json(op, "/api/v1/fleets/frames/satellites/g", kSatellite, 201);
+  put_json(op, "/api/v1/fleets/frames/satellites/i", kSatellite, 201);
+  const astro::EarthOrientation& earth = daemon_earth_orientation();
+  json gcrf = {{"fleet", "frames"}, {"frame", "GCRF"}, {"states", json::array()}};
+  json itrf = {{"fleet", "frames"}, {"frame", "ITRF2014"}, {"states", json::array()}};
+  for (int k = 0; k < 5; ++k) {
+    const astro::Epoch t = now - 7200.0 + 600.0 * k;
+    astro::Vec3 r_km, v_km_s;
+    CircularOrbit{0.3, now}.state_at(t, r_km, v_km_s);
+    const astro::Vec3 r = r_km * 1000.0, v = v_km_s * 1000.0;
+    const astro::StateTransform to_itrf = astro::frame_transform(astro::Frame::kGcrf, astro::Frame::kItrf, t, earth);
+    const astro::Vec3 ri = to_itrf.position(r), vi = to_itrf.velocity(r, v);
+    gcrf["states"].push_back({{"satellite", "g"}, {"epoch", t.to_iso8601_utc(3)}, {"r_m", {r.x(), r.y(), r.z()}},
+                              {"v_m_s", {v.x(), v.y(), v.z()}}});
+    itrf["states"].push_back({{"satellite", "i"}, {"epoch", t.to_iso8601_utc(3)}, {"r_m", {ri.x(), ri.y(), ri.z()}},
+                              {"v_m_s", {vi.x(), vi.y(), vi.z()}}});
+  }
+  const HttpResult rg = op.request("POST", "/api/v1/ephemerides", gcrf.dump());
+  const HttpResult ri = op.request("POST", "/api/v1/ephemerides", itrf.dump());
+  ASSERT_EQ(rg.status, 201) << rg.body;
+  ASSERT_EQ(ri.status, 201) << ri.body;
+  EXPECT_NE(body_json(ri)["earth_orientation"].get<std::string>().find("finals.all.iau2000.txt"), std::string::npos)
+      << ri.body;
+  const json health = body_json(op.get("/healthz"));
+  EXPECT_EQ(health["earth_orientation"]["eop_file"], "finals.all.iau2000.txt") << health.dump();
+  const json sg = body_json(op.get("/api/v1/fleets/frames/satellites/g/states"));
+  const json si = body_json(op.get("/api/v1/fleets/frames/satellites/i/states"));
+  ASSERT_EQ(sg["states"].size(), 5u);
+  ASSERT_EQ(si["states"].size(), 5u);
+  double worst_r = 0.0, worst_v = 0.0;
+  for (std::size_t k = 0; k < 5; ++k) {
+    for (int c = 0; c < 3; ++c) {
+      worst_r = std::max(worst_r, std::abs(sg["states"][k]["r_eci_m"][c].get<double>() -
+                                           si["states"][k]["r_eci_m"][c].get<double>()));
+      worst_v = std::max(worst_v, std::abs(sg["states"][k]["v_eci_m_s"][c].get<double>() -
+                                           si["states"][k]["v_eci_m_s"][c].get<double>()));
+    }
+  }
+  EXPECT_LT(worst_r, 0.01);
+  EXPECT_LT(worst_v, 1e-5);
+  EXPECT_EQ(si["states"][0]["source_frame"], "ITRF2014");
+}
+
 TEST(DaemonIntegration, BadInputTableLeavesTheDatabaseUnchanged) {
   Daemon d;
   HttpClient op = d.op();
@@ -399,7 +450,7 @@ TEST(DaemonIntegration, BadInputTableLeavesTheDatabaseUnchanged) {
       {"object name that is not UTF-8", &op, "POST", "/api/v1/ephemerides",
        oem_with("OBJECT_NAME = SAT-B", "OBJECT_NAME = SAT-\xff\xfe"), "text/plain", 422, "rejected_states"},
       {"one bad segment refuses the whole OEM", &op, "POST", "/api/v1/ephemerides",
-       oem_with("REF_FRAME = ITRF", "REF_FRAME = TEME"), "text/plain", 422, "rejected_states"},
+       oem_with("REF_FRAME = ITRF", "REF_FRAME = RTN"), "text/plain", 422, "rejected_states"},
       {"same epoch, different values", &op, "POST", "/api/v1/ephemerides",
        [&] {
          // The stored first state of SAT-A, moved by 1 km.

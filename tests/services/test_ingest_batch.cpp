@@ -69,11 +69,12 @@ TEST(IngestBatch, ItrfIsRotatedToEci) {
   ASSERT_EQ(batch.vectors.size(), 1u);
   const auto& v = batch.vectors[0];
   EXPECT_NEAR(v.r_eci_m.norm(), std::sqrt(4000.0 * 4000 + 3000 * 3000 + 4500 * 4500) * 1000.0, 1e-6);
-  EXPECT_NEAR(v.r_eci_m.z(), 4500e3, 1e-6);
-  EXPECT_NEAR(v.v_eci_m_s.norm(), astro::constants::kEarthRotationRate * 5000e3, 1e-9);
-  EXPECT_NEAR(v.v_eci_m_s.z(), 0.0, 1e-12);
+  // The pole of date is within 0.4 deg of the GCRF z axis (precession since J2000).
+  EXPECT_NEAR(v.r_eci_m.z(), 4500e3, 0.007 * 6726e3);
+  EXPECT_NEAR(v.v_eci_m_s.norm(), 7.292115146706979e-5 * 5000e3, 1e-3);
+  EXPECT_NEAR(v.v_eci_m_s.z(), 0.0, 0.007 * 365.0);
   // And it is the inverse of astro::eci_to_ecef_position (independent direction of the same transform).
-  const astro::Vec3 back = astro::eci_to_ecef_position(v.r_eci_m, v.epoch);
+  const astro::Vec3 back = astro::eci_to_ecef_position(v.r_eci_m, v.epoch, *astro::EarthOrientation::standard());
   EXPECT_NEAR((back - astro::Vec3(4000e3, 3000e3, 4500e3)).norm(), 0.0, 1e-6);
   EXPECT_EQ(v.source_frame, "ITRF");
 }
@@ -86,7 +87,8 @@ TEST(IngestBatch, ImplausibleStatesAreRefusedWithTheReason) {
   EXPECT_NE(reason("GCRF", "2024-03-01T00:00:00 6000 0 0 0 7.6 0").find("minimum altitude"), std::string::npos);
   EXPECT_NE(reason("GCRF", "2024-03-01T00:00:00 6878137 0 0 0 7.6 0").find("not an Earth orbit"), std::string::npos);
   EXPECT_NE(reason("GCRF", "2024-03-01T00:00:00 6878 0 0 0 7600 0").find("escape speed"), std::string::npos);
-  EXPECT_NE(reason("TEME", "2024-03-01T00:00:00 6878 0 0 0 7.6 0").find("REF_FRAME"), std::string::npos);
+  EXPECT_NE(reason("RTN", "2024-03-01T00:00:00 6878 0 0 0 7.6 0").find("REF_FRAME"), std::string::npos);
+  EXPECT_EQ(reason("TEME", "2024-03-01T00:00:00 6878 0 0 0 7.6 0"), "(accepted)");
   EXPECT_EQ(reason("EME2000", "2024-03-01T00:00:00 6878 0 0 0 7.6 0"), "(accepted)");
 }
 
@@ -144,14 +146,16 @@ TEST(IngestBatch, JsonEpochsMustIncreasePerSatellite) {
 }
 
 TEST(IngestBatch, FrameNames) {
+  using astro::Frame;
   using ingest::classify_frame;
-  using ingest::FrameKind;
-  EXPECT_EQ(classify_frame("EME2000"), FrameKind::kInertial);
-  EXPECT_EQ(classify_frame("GCRF"), FrameKind::kInertial);
-  EXPECT_EQ(classify_frame("ICRF"), FrameKind::kInertial);
-  EXPECT_EQ(classify_frame("ITRF2014"), FrameKind::kEarthFixed);
-  EXPECT_EQ(classify_frame("ITRF-93"), FrameKind::kEarthFixed);
-  EXPECT_FALSE(classify_frame("TEME").has_value());
+  EXPECT_EQ(classify_frame("EME2000"), Frame::kEme2000);
+  EXPECT_EQ(classify_frame("GCRF"), Frame::kGcrf);
+  EXPECT_EQ(classify_frame("ICRF"), Frame::kGcrf);
+  EXPECT_EQ(classify_frame("ITRF2014"), Frame::kItrf);
+  EXPECT_EQ(classify_frame("ITRF-93"), Frame::kItrf);
+  EXPECT_EQ(classify_frame("TEME"), Frame::kTeme);
+  EXPECT_EQ(classify_frame("TOD"), Frame::kTod);
+  EXPECT_FALSE(classify_frame("RTN").has_value());
   EXPECT_FALSE(classify_frame("ITRF20XX").has_value());
 }
 

@@ -192,14 +192,16 @@ TEST(AnalyticDensityFit, SingleBandCircularOrbitFindsTheScaleHeight) {
   // Circular orbit 310 km above the equator radius, i = 98 deg: geodetic altitude 310..331 km, all in the
   // 300 km band (H = 53.628 km). Eq. 28 with D = -H reproduces the band up to its first-order ellipsoid radius,
   // so the fit finds D = -H to better than 0.1 % and no bulge. Measured: relative RMS 2.15e-4 (the second-order
-  // ellipsoid term, a f^2 ~ 70 m of altitude at most), D = -53605 m.
+  // ellipsoid term, a f^2 ~ 70 m of altitude at most), D = -53605 m. Eq. 28 takes the orbit's inclination on the
+  // GCRF equator; the atmosphere's ellipsoid is on the true equator of date (ITRF), ~1.6e-3 rad away at this epoch:
+  // up to 21 km x 1.6e-3 = 34 m of altitude, relative RMS measured 4.9e-4.
   Keplerian chief = traub_chief();
   chief.a_m = constants::kWgs84A + 310e3;
   chief.e = 0.0;
   const AnalyticDensityFit fit = fit_analytic_density(sample_density_along_orbit(ExponentialAtmosphere(), chief, 180));
   EXPECT_NEAR(fit.coefficients.D_m / -53.628e3, 1.0, 1e-3);
   EXPECT_LT(fit.coefficients.B, 1e-3);
-  EXPECT_LT(fit.relative_rms, 2.5e-4);
+  EXPECT_LT(fit.relative_rms, 6.0e-4);
 }
 
 TEST(SampleDensityAlongOrbit, EquallySpacedOverOnePeriod) {

@@ -14,6 +14,7 @@
 #include "astro/atmosphere/exponential_atmosphere.hpp"
 #include "astro/core/constants.hpp"
 #include "astro/core/errors.hpp"
+#include "astro/frames/frames.hpp"
 
 using dragfleet::InvalidArgument;
 using dragfleet::astro::Epoch;
@@ -104,11 +105,13 @@ TEST(ExponentialAtmosphere, UsesGeodeticAltitude) {
   const double b = constants::kWgs84A * (1.0 - constants::kWgs84F);
   const double expected = 3.725e-12 * std::exp(-20.0 / 58.515);
   const ExponentialAtmosphere atm;
-  EXPECT_NEAR(atm.density(t, Vec3(constants::kWgs84A + 420e3, 0.0, 0.0)) / expected, 1.0, 1e-8);
-  EXPECT_NEAR(atm.density(t, Vec3(0.0, 0.0, b + 420e3)) / expected, 1.0, 1e-8);
-  EXPECT_NEAR(atm.density(t, Vec3(0.0, 0.0, -(b + 420e3))) / expected, 1.0, 1e-8);
+  // The points are placed in the Earth-fixed frame (the pole is the ITRF z axis) and handed over in ECI.
+  const auto eci = [&](const Vec3& r_ecef) { return ecef_to_eci_position(r_ecef, t, atm.earth_orientation()); };
+  EXPECT_NEAR(atm.density(t, eci(Vec3(constants::kWgs84A + 420e3, 0.0, 0.0))) / expected, 1.0, 1e-8);
+  EXPECT_NEAR(atm.density(t, eci(Vec3(0.0, 0.0, b + 420e3))) / expected, 1.0, 1e-8);
+  EXPECT_NEAR(atm.density(t, eci(Vec3(0.0, 0.0, -(b + 420e3)))) / expected, 1.0, 1e-8);
   // A spherical altitude would put the polar point 21.385 km lower: 44 % denser.
-  const auto s = atm.sample(t, Vec3(0.0, constants::kWgs84A + 420e3, 0.0));
+  const auto s = atm.sample(t, eci(Vec3(0.0, constants::kWgs84A + 420e3, 0.0)));
   EXPECT_NEAR(s.density_kg_m3 / expected, 1.0, 1e-8);
   EXPECT_FALSE(s.temperature_K.has_value());
 }

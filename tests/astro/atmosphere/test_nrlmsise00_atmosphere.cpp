@@ -49,7 +49,7 @@ Vec3 eci_position(double lat_deg, double lon_deg, double alt_km) {
   g.latitude_rad = lat_deg * constants::kDegToRad;
   g.longitude_rad = lon_deg * constants::kDegToRad;
   g.altitude_m = alt_km * 1000.0;
-  return ecef_to_eci_position(geodetic_to_ecef(g), kEpoch);
+  return ecef_to_eci_position(geodetic_to_ecef(g), kEpoch, *EarthOrientation::standard());
 }
 
 Nrlmsise00Input expected_input(double lat_deg, double lon_deg, double alt_km, const SpaceWeatherIndices& sw,

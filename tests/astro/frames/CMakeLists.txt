@@ -1,1 +1,1 @@
-dragfleet_test(test_astro_frames SOURCES test_frames.cpp LINKS dragfleet_astro_frames)
+dragfleet_test(test_astro_frames SOURCES test_frames.cpp test_earth_orientation.cpp test_cip_series.cpp LINKS dragfleet_astro_frames)

@@ -38,15 +38,20 @@ TEST(Frames, GeodeticRoundTrip) {
 
 TEST(Frames, EciEcefRoundTripAndCorotation) {
   const Epoch e = Epoch::from_utc(2016, 10, 22, 3, 0, 0);
+  const EarthOrientation& earth = *EarthOrientation::without_eop();
   const Vec3 r(6678137.0, 1000.0, -2000.0), v(10.0, 7000.0, 2500.0);
-  EXPECT_LT((ecef_to_eci_position(eci_to_ecef_position(r, e), e) - r).norm(), 1e-8);
-  EXPECT_LT((ecef_to_eci_velocity(eci_to_ecef_position(r, e), eci_to_ecef_velocity(r, v, e), e) - v).norm(), 1e-10);
-  // A point fixed on the Earth has zero ECEF velocity: v_eci = omega x r.
-  const Vec3 v_fixed = Vec3(0, 0, constants::kEarthRotationRate).cross(r);
-  EXPECT_LT(eci_to_ecef_velocity(r, v_fixed, e).norm(), 1e-10);
-  EXPECT_LT(velocity_relative_to_atmosphere_eci(r, v_fixed).norm(), 1e-10);
-  // The ECEF x axis points to Greenwich: at GMST = theta, ECI (cos theta, sin theta, 0) maps to ECEF x.
-  const Mat3 m = dcm_ecef_eci(e);
+  EXPECT_LT((ecef_to_eci_position(eci_to_ecef_position(r, e, earth), e, earth) - r).norm(), 1e-8);
+  EXPECT_LT((ecef_to_eci_velocity(eci_to_ecef_position(r, e, earth), eci_to_ecef_velocity(r, v, e, earth), e, earth) -
+             v).norm(),
+            1e-10);
+  // A point fixed on the Earth has zero ECEF velocity, and moves at omega x r in ECI (omega along the true pole,
+  // within 0.4 deg of the GCRF z axis: the co-rotating atmosphere's simplification).
+  const Vec3 r_ecef = eci_to_ecef_position(r, e, earth);
+  const Vec3 v_fixed = ecef_to_eci_velocity(r_ecef, Vec3::Zero(), e, earth);
+  EXPECT_LT(eci_to_ecef_velocity(r, v_fixed, e, earth).norm(), 1e-10);
+  EXPECT_NEAR(v_fixed.norm(), constants::kEarthRotationRate * r.head<2>().norm(), 3.0);
+  EXPECT_LT(velocity_relative_to_atmosphere_eci(r, v_fixed).norm(), 3.0);
+  const Mat3 m = dcm_ecef_eci(e, earth);
   EXPECT_NEAR((m * m.transpose() - Mat3::Identity()).norm(), 0.0, 1e-15);
   EXPECT_NEAR(m.determinant(), 1.0, 1e-15);
 }

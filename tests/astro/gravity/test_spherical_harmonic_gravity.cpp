@@ -77,8 +77,11 @@ TEST(SphericalHarmonicGravity, ZonalTruncationsEqualZonalGravity) {
     for (const Vec3& r : kPositions) {
       const Vec3 expected = zonal.acceleration_eci(epoch, r);
       EXPECT_LT(relative_error(sh.acceleration_ecef(r), expected), 1e-12) << "n = " << n << " at " << r.transpose();
-      // A zonal field is symmetric about the pole: the Earth-fixed evaluation must not depend on the epoch.
-      EXPECT_LT(relative_error(sh.acceleration_eci(epoch, r), expected), 1e-12) << "n = " << n;
+      // A zonal field is symmetric about the true pole (the ITRF z axis, 0.1 deg from GCRF's in 2024): in ECI it
+      // is the zonal formula evaluated in the Earth-fixed axes, whatever the Earth's rotation angle.
+      const Mat3 dcm = dcm_ecef_eci(epoch, sh.earth_orientation());
+      EXPECT_LT(relative_error(sh.acceleration_eci(epoch, dcm.transpose() * r), dcm.transpose() * expected), 1e-12)
+          << "n = " << n;
     }
     // The non-central part alone, so that the comparison is not dominated by GM/r^2.
     const Vec3 r = kPositions[2];
@@ -149,10 +152,10 @@ TEST(SphericalHarmonicGravity, TesseralTermsChangeTheAcceleration) {
 }
 
 TEST(SphericalHarmonicGravity, EarthFixedEvaluationRotatesWithTheEarth) {
-  // a_eci(epoch, r_eci) = R^T a_ecef(R r_eci) with R = dcm_ecef_eci(epoch) (astro/frames/frames.hpp).
+  // a_eci(epoch, r_eci) = R^T a_ecef(R r_eci) with R the model's ITRF <- GCRF rotation (astro/frames).
   const SphericalHarmonicGravity sh(egm96(), 10, 10);
   const Epoch epoch = Epoch::from_utc(2024, 3, 20, 6, 30, 0);
-  const Mat3 dcm = dcm_ecef_eci(epoch);
+  const Mat3 dcm = dcm_ecef_eci(epoch, sh.earth_orientation());
   const Vec3 r_eci = kPositions[3];
   const Vec3 expected = dcm.transpose() * sh.acceleration_ecef(dcm * r_eci);
   EXPECT_LT(relative_error(sh.acceleration_eci(epoch, r_eci), expected), 1e-15);

@@ -1,3 +1,3 @@
 dragfleet_test(test_astro_propagation
-  SOURCES test_force_model.cpp test_propagator.cpp test_j2_secular_rates.cpp
+  SOURCES test_force_model.cpp test_propagator.cpp test_j2_secular_rates.cpp test_gravity_in_itrf.cpp
   LINKS dragfleet_astro_propagation dragfleet_astro_elements)

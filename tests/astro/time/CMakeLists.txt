@@ -1,1 +1,1 @@
-dragfleet_test(test_astro_time SOURCES test_epoch.cpp test_earth_rotation.cpp LINKS dragfleet_astro_time)
+dragfleet_test(test_astro_time SOURCES test_epoch.cpp test_earth_rotation.cpp test_earth_orientation_parameters.cpp LINKS dragfleet_astro_time)
