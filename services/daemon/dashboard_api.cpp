@@ -289,8 +289,7 @@ HttpResponse list_maneuvers(ServiceContext& ctx, RequestContext& rc) {
     }
     std::sort(all.begin(), all.end(), [](const auto& a, const auto& b) { return a.first.id > b.first.id; });
     if (static_cast<std::int64_t>(all.size()) > limit) all.resize(static_cast<std::size_t>(limit));
-    const std::size_t fetched = all.size();
-    all.resize(std::min(fetched, static_cast<std::size_t>(page.limit)));
+    const json next = finish_page(all, "maneuvers", page, [](const auto& m) { return m.first.id; });
     storage::JobRepository jobs(db);
     auto name_of = [&](std::int64_t id) {
       const auto s = fleets.find_satellite_by_id(id);
@@ -316,7 +315,7 @@ HttpResponse list_maneuvers(ServiceContext& ctx, RequestContext& rc) {
     }
     return json_response(
         200, {{"maneuvers", list},
-              {"next_cursor", next_cursor("maneuvers", page, fetched, all.empty() ? 0 : all.back().first.id)}});
+              {"next_cursor", next}});
   });
 }
 

@@ -1,6 +1,4 @@
 // Jobs: status, progress and result; cancel.
-#include <algorithm>
-
 #include "services/daemon/api_error.hpp"
 #include "services/daemon/api_json.hpp"
 #include "services/daemon/api_routes.hpp"
@@ -36,10 +34,8 @@ void register_job_routes(Router& router, ServiceContext& ctx) {
     return read_snapshot(ctx, [&](storage::Database& db) {
       json out = {{"jobs", json::array()}, {"queue_depth", ctx.jobs.depth()}, {"running", ctx.jobs.running()}};
       auto jobs = storage::JobRepository(db).list(status, page.limit + 1, page.after);
-      const std::size_t fetched = jobs.size();
-      jobs.resize(std::min(fetched, static_cast<std::size_t>(page.limit)));
+      out["next_cursor"] = finish_page(jobs, "jobs", page, [](const auto& j) { return j.id; });
       for (const auto& j : jobs) out["jobs"].push_back(job_json(j));
-      out["next_cursor"] = next_cursor("jobs", page, fetched, jobs.empty() ? 0 : jobs.back().id);
       return json_response(200, out);
     });
   }, Cost::kHeavy);

@@ -7,6 +7,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -29,5 +30,14 @@ std::string encode_cursor(std::string_view list, std::int64_t key);
 /// The page's `next_cursor`: null when `fetched` (the repository was asked for limit + 1 rows) shows no more rows.
 nlohmann::json next_cursor(std::string_view list, const PageRequest& page, std::size_t fetched,
                            std::int64_t last_key_served);
+
+/// Ends a page read with limit + 1 rows: drops the extra row and returns the page's `next_cursor`, made from
+/// key_of(last row served).
+template <class Row, class KeyOf>
+nlohmann::json finish_page(std::vector<Row>& rows, std::string_view list, const PageRequest& page, KeyOf key_of) {
+  const std::size_t fetched = rows.size();
+  if (fetched > static_cast<std::size_t>(page.limit)) rows.resize(static_cast<std::size_t>(page.limit));
+  return next_cursor(list, page, fetched, rows.empty() ? 0 : key_of(rows.back()));
+}
 
 }  // namespace dragfleet::service

@@ -255,16 +255,14 @@ HttpResponse list_plans(ServiceContext& ctx, ResponseCache& cache, RequestContex
                             (page.after ? std::to_string(*page.after) : std::string());
     if (auto hit = cache.find(key, stamp)) return *hit;
     auto list = plans.list_plans(f.id, page.limit + 1, page.after);
-    const std::size_t fetched = list.size();
-    list.resize(std::min(fetched, static_cast<std::size_t>(page.limit)));
     json out = {{"fleet", f.name}, {"plans", json::array()}};
+    out["next_cursor"] = finish_page(list, "plans", page, [](const auto& p) { return p.version; });
     for (const auto& p : list) {
       json summary = plan_summary_json(p, plans.command_count(p.id));
       const json inputs = stored_json(p.inputs_json);
       summary["od"] = inputs.value("od", json::array());
       out["plans"].push_back(summary);
     }
-    out["next_cursor"] = next_cursor("plans", page, fetched, list.empty() ? 0 : list.back().version);
     HttpResponse r = json_response(200, out);
     cache.store(key, stamp, r);
     return r;
@@ -322,11 +320,9 @@ void register_plan_routes(Router& router, ServiceContext& ctx) {
     return read_snapshot(ctx, [&](storage::Database& db) {
       const auto f = fleet_or_404(db, rc.param("fleet"));
       auto runs = storage::PlanRepository(db).list_cycle_runs(f.id, page.limit + 1, page.after);
-      const std::size_t fetched = runs.size();
-      runs.resize(std::min(fetched, static_cast<std::size_t>(page.limit)));
       json out = {{"fleet", f.name}, {"cycles", json::array()}};
+      out["next_cursor"] = finish_page(runs, "cycles", page, [](const auto& r) { return r.id; });
       for (const auto& r : runs) out["cycles"].push_back(cycle_run_json(r));
-      out["next_cursor"] = next_cursor("cycles", page, fetched, runs.empty() ? 0 : runs.back().id);
       return json_response(200, out);
     });
   }, Cost::kHeavy);
