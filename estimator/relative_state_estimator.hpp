@@ -34,8 +34,9 @@ struct SatelliteRelativeState {
   double residual_rms_rad = 0.0;     //!< RMS of theta_osc about the fitted line (short-period motion + noise)
   double mean_radius_m = 0.0;        //!< average |r| over the fit span (~ mean semi-major axis for e << 1)
   /// Averaged mean semi-major axis at the cycle epoch: a line fitted to the Brouwer mean a of the samples over the
-  /// fit span. The average removes what first-order theory leaves in a single state's mean a (tens of metres with
-  /// a 10x10 field and J2^2 terms).
+  /// fit span, each from the energy integral under EGM96's zonal field J2..J8
+  /// (astro/elements/energy_mean_semi_major_axis.hpp: no zonal short-period term left). The line averages what the
+  /// tesseral harmonics of the fit's field leave in a single state's mean a.
   double mean_a_m = 0.0;
   double mean_a_rate_m_s = 0.0;      //!< the fitted slope (decay in the fit's force model)
   astro::Epoch od_epoch;             //!< epoch of the OD state used
