@@ -34,11 +34,16 @@ const char* theory_name(EarthOrientationTheory t) {
   return t == EarthOrientationTheory::kIers2010Cio ? "IERS 2010 CIO (IAU 2006/2000A)" : "IAU-76/FK5";
 }
 
+std::uint64_t next_model_id() {
+  static std::atomic<std::uint64_t> counter{0};
+  return ++counter;
+}
+
 }  // namespace
 
 EarthOrientation::EarthOrientation(std::shared_ptr<const EopTable> table, EopFallback fallback,
                                    EarthOrientationTheory theory)
-    : table_(std::move(table)), fallback_(fallback), theory_(theory) {}
+    : table_(std::move(table)), id_(next_model_id()), fallback_(fallback), theory_(theory) {}
 
 EarthOrientation EarthOrientation::with_constant_values(const EarthOrientationValues& values,
                                                         EarthOrientationTheory theory) {
@@ -133,10 +138,19 @@ StateTransform EarthOrientation::itrf_to_gcrf(const Epoch& epoch) const {
 }
 
 Mat3 EarthOrientation::dcm_itrf_gcrf(const Epoch& epoch) const {
+  // The gravity field and the atmosphere ask for the same epoch in each right-hand side evaluation: the last
+  // answer of this thread is kept (keyed by the model's id, so that a new model at the same address never hits).
+  thread_local std::uint64_t memo_id = 0;
+  thread_local Epoch memo_epoch;
+  thread_local Mat3 memo_dcm;
+  if (memo_id == id_ && memo_epoch == epoch) return memo_dcm;
   const EarthOrientationValues v = values_at(epoch);
   const Mat3 m = celestial_to_intermediate(epoch, v) * rot3(-rotation_angle(epoch, v)) *
                  polar_motion(v, epoch.julian_centuries_tt());
-  return m.transpose();
+  memo_id = id_;
+  memo_epoch = epoch;
+  memo_dcm = m.transpose();
+  return memo_dcm;
 }
 
 StateTransform EarthOrientation::teme_to_itrf(const Epoch& epoch) const {

@@ -16,6 +16,7 @@
 // edges (dragfleetd from its config, the CLI from --eop) install the process's standard model once at start-up
 // (install_standard); until then standard() is the IERS 2010 theory without EOP (zero polar motion and UT1-UTC:
 // ~10 m of polar motion and up to 0.9 s of Earth rotation neglected).
+#include <cstdint>
 #include <memory>
 #include <optional>
 #include <string>
@@ -84,6 +85,7 @@ class EarthOrientation {
 
   std::shared_ptr<const EopTable> table_;
   std::optional<EarthOrientationValues> constant_;
+  std::uint64_t id_;  //!< unique per model: the per-thread memo of dcm_itrf_gcrf is keyed by it, not by address
   EopFallback fallback_;
   EarthOrientationTheory theory_;
 };

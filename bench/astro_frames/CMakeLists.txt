@@ -1,0 +1,2 @@
+dragfleet_bench(bench_astro_frames SOURCES bench_earth_orientation.cpp LINKS dragfleet_astro_frames)
+target_compile_definitions(bench_astro_frames PRIVATE DRAGFLEET_DATA_DIR="${DRAGFLEET_DATA_DIR}")
