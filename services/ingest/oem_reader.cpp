@@ -174,7 +174,7 @@ class Parser {
  public:
   explicit Parser(std::string_view text) {
     // A UTF-8 byte-order mark (EF BB BF) before the first line is an encoding signature, not content (Unicode
-    // 15.0 Sec. 23.8); editors on Windows write one. KVN is ASCII (502.0-B-3 Sec. 7.1), so only the mark is dropped.
+    // 15.0 Sec. 23.8); editors on Windows write one. KVN is ASCII text, so the mark is dropped and nothing else.
     constexpr std::string_view kUtf8Bom = "\xEF\xBB\xBF";
     if (text.substr(0, kUtf8Bom.size()) == kUtf8Bom) text.remove_prefix(kUtf8Bom.size());
     // Line ends: LF, CR LF and a lone CR (files from classic Mac OS tools and some exporters) each end one line.
