@@ -12,3 +12,5 @@ dragfleet_library(dragfleet_controller
 # The LQR rendezvous cycle of Mazal et al. (the daemon's lqr runner and the sim/lqr closed loop), its carried state
 # as JSON, and its options codec.
 target_sources(dragfleet_controller PRIVATE lqr_cycle.cpp lqr_cycle_state.cpp lqr_options_codec.cpp)
+# Close-approach screening between fleet members (pure: trajectories in, approaches out).
+target_sources(dragfleet_controller PRIVATE close_approach_screen.cpp)

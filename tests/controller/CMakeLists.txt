@@ -7,3 +7,5 @@ dragfleet_test(test_controller
 dragfleet_test(test_controller_lqr
   SOURCES test_lqr_cycle.cpp test_lqr_cycle_state.cpp test_lqr_options_codec.cpp
   LINKS dragfleet_controller)
+# Close-approach screening against closed forms and brute force on exact two-body positions.
+dragfleet_test(test_controller_close_approach SOURCES test_close_approach_screen.cpp LINKS dragfleet_controller)
