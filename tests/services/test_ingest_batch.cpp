@@ -160,3 +160,29 @@ TEST(IngestBatch, FrameNames) {
 }
 
 }  // namespace
+
+namespace {
+
+// Issue 22: a covariance in an Earth-fixed frame is stored rotated to GCRF like its states (C' = J C J^T with the
+// state transform's Jacobian): the position block's trace is invariant, the velocity block picks up omega x r terms,
+// and the stored frame says GCRF. One in a local orbital frame (RTN) is kept as given.
+TEST(IngestBatch, CovariancesAreRotatedWithTheirStates) {
+  const auto with_cov = [](const std::string& cov_frame) {
+    return oem("ITRF", "EARTH", "2024-03-01T00:00:00 4000 3000 4500 -5 4 1") +
+           "COVARIANCE_START\nEPOCH = 2024-03-01T00:00:00\nCOV_REF_FRAME = " + cov_frame +
+           "\n1.0e-2\n0 4.0e-2\n0 0 9.0e-2\n0 0 0 1.0e-6\n0 0 0 0 1.0e-6\n0 0 0 0 0 1.0e-6\nCOVARIANCE_STOP\n";
+  };
+  const auto batch = batch_from_oem(parse_oem(with_cov("ITRF")), {}, kNow);
+  ASSERT_EQ(batch.covariances.size(), 1u) << (batch.rejections.empty() ? "" : batch.rejections[0].reason);
+  const auto& c = batch.covariances[0];
+  EXPECT_EQ(c.frame, "GCRF");
+  // lower triangle row-major: (0,0)=0, (1,1)=2, (2,2)=5 [m^2]; the file is in km^2.
+  EXPECT_NEAR(c.lower_si[0] + c.lower_si[2] + c.lower_si[5], (1.0e-2 + 4.0e-2 + 9.0e-2) * 1e6, 1e-6);
+  EXPECT_GT(std::abs(c.lower_si[1]), 1.0);  // the rotation mixes x and y (they differ in variance)
+  const auto rtn = batch_from_oem(parse_oem(with_cov("RTN")), {}, kNow);
+  ASSERT_EQ(rtn.covariances.size(), 1u);
+  EXPECT_EQ(rtn.covariances[0].frame, "RTN");
+  EXPECT_DOUBLE_EQ(rtn.covariances[0].lower_si[0], 1.0e-2 * 1e6);
+}
+
+}  // namespace
