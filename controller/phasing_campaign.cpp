@@ -125,7 +125,8 @@ std::vector<PhasingSatelliteConfig> PhasingCampaign::ballistics() const {
   return out;
 }
 
-estimator::FleetBallisticOptions PhasingCampaign::ballistic_options(double mean_a_m) const {
+estimator::FleetBallisticOptions PhasingCampaign::ballistic_options(
+    double mean_a_m, const std::vector<estimator::SatelliteRelativeState>& sources) const {
   estimator::FleetBallisticOptions b;
   std::tie(b.nominal_bc_low_kg_m2, b.nominal_bc_high_kg_m2) = fleet_prior(fleet_);
   b.window_arcs = options_.bc_window_arcs;
@@ -135,6 +136,13 @@ estimator::FleetBallisticOptions PhasingCampaign::ballistic_options(double mean_
   b.arc_sigma_m = std::hypot(2.0 * options_.od_position_sigma_m,
                              2.0 * v * mean_a_m * mean_a_m * options_.od_velocity_sigma_m_s / kMu, 10.0);
   b.pooled_relative_sigma = options_.bc_prior_relative_sigma;
+  // A satellite whose OD is noisier than the fleet's GPS (a TLE) weighs its records by its own sigma of a.
+  const double p = options_.od_position_sigma_m;
+  const estimator::OdNoiseModel gps{p, p, p, options_.od_velocity_sigma_m_s, 0.0};
+  for (const auto& s : sources) {
+    const estimator::OdNoiseModel m = options_.controller.od_noise_of(s.id, s.od_source);
+    if (m != gps) b.arc_sigma_by_satellite_m[s.id] = std::hypot(estimator::semi_major_axis_sigma_m(m, mean_a_m), 10.0);
+  }
   b.weighted_pooling = options_.bc_weighted_pooling;
   return b;
 }
@@ -171,7 +179,8 @@ PhasingCyclePlan PhasingCampaign::run_cycle(const astro::Epoch& epoch, const std
 // fit over the window updates the BCs the next cycle plans with.
 void PhasingCampaign::update_ballistics(const PhasingCyclePlan& plan) {
   const double q_prev = state_.plan_in_force ? state_.plan_q_ref_pa : 0.0;
-  estimator::FleetBallisticEstimator estimator(ballistic_options(plan.estimate.reference_mean_radius_m),
+  estimator::FleetBallisticEstimator estimator(ballistic_options(plan.estimate.reference_mean_radius_m,
+                                                                 plan.estimate.satellites),
                                                state_.bc_histories);
   for (const auto& est : plan.estimate.satellites) {
     double g_total = -1.0, high_fraction = 0.0;

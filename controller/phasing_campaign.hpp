@@ -103,7 +103,8 @@ class PhasingCampaign {
 
  private:
   void update_ballistics(const PhasingCyclePlan& plan);
-  estimator::FleetBallisticOptions ballistic_options(double mean_a_m) const;
+  estimator::FleetBallisticOptions ballistic_options(
+      double mean_a_m, const std::vector<estimator::SatelliteRelativeState>& sources) const;
 
   std::vector<PhasingSatelliteConfig> fleet_;  // priors
   PhasingCampaignOptions options_;

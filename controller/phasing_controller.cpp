@@ -35,8 +35,18 @@ const char* to_string(PlanningMethod method) {
   return "unknown";
 }
 
+estimator::OdNoiseModel PhasingControllerOptions::od_noise_of(const std::string& id,
+                                                              estimator::OdSource source) const {
+  if (const auto it = od_noise.by_satellite.find(id); it != od_noise.by_satellite.end()) return it->second;
+  if (const auto it = od_noise.by_source.find(source); it != od_noise.by_source.end()) return it->second;
+  const double p = state_filter.od_position_sigma_m;
+  return estimator::default_od_noise(source, {p, p, p, state_filter.od_velocity_sigma_m_s, 0.0});
+}
+
 void PhasingControllerOptions::validate() const {
   fit.validate();
+  for (const auto& [source, m] : od_noise.by_source) m.validate();
+  for (const auto& [id, m] : od_noise.by_satellite) m.validate();
   if (!(step_s > 0.0)) throw InvalidArgument("controller: step_s must be > 0");
   if (horizon_steps < 2) throw InvalidArgument("controller: horizon_steps must be >= 2");
   if (!(max_od_age_s > 0.0)) throw InvalidArgument("controller: max_od_age_s must be > 0");
@@ -324,10 +334,14 @@ void PhasingController::filter_pairs(Cycle& c) const {
   const PhasingCyclePlan* previous = c.same_reference ? c.previous : nullptr;
   const double elapsed_s = previous ? c.epoch - previous->epoch : 0.0;
   const auto k = static_cast<std::size_t>(std::max(0.0, std::round(elapsed_s / (previous ? previous->step_s : 1.0))));
+  estimator::OdNoiseModel reference_noise;
+  for (const auto& s : c.plan.estimate.satellites) {
+    if (s.id == c.plan.reference_id) reference_noise = options_.od_noise_of(s.id, s.od_source);
+  }
   for (auto& s : c.plan.estimate.satellites) {
     if (s.id == c.plan.reference_id) continue;
     const estimator::PairMeasurement z = estimator::measurement_from_od_noise(
-        s.theta_rad, s.theta_dot_rad_s, sf.od_position_sigma_m, sf.od_velocity_sigma_m_s, c.reference_mean.a_m);
+        s.theta_rad, s.theta_dot_rad_s, options_.od_noise_of(s.id, s.od_source), reference_noise, c.reference_mean.a_m);
     estimator::PairEstimate e = estimator::initial_estimate(z);
     const SatelliteCommandPlan* p = previous ? previous->find(s.id) : nullptr;
     if (p && p->filtered && k < p->predicted_theta_rad.size() && k < p->predicted_theta_dot_rad_s.size() &&

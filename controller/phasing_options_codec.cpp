@@ -72,6 +72,55 @@ void read_state_filter(JsonObjectReader& r, PhasingCampaignOptions& o) {
   o.od_velocity_sigma_m_s = r.number("od_velocity_sigma_m_s", o.od_velocity_sigma_m_s, 0.0, 10.0);
 }
 
+const nlohmann::json& object_member(JsonObjectReader& r, const char* k, const nlohmann::json& member) {
+  if (!member.is_object()) r.fail(k, "must be an object");
+  return member;
+}
+
+estimator::OdNoiseModel read_noise_model(JsonObjectReader& parent, const char* k, const nlohmann::json& member,
+                                         const estimator::OdNoiseModel& base) {
+  JsonObjectReader r(object_member(parent, k, member), parent.key(k), parent.source());
+  estimator::OdNoiseModel m = base;
+  m.radial_m = r.number("radial_m", m.radial_m, 0.0, 1e6, true);
+  m.along_track_m = r.number("along_track_m", m.along_track_m, 0.0, 1e6, true);
+  m.cross_track_m = r.number("cross_track_m", m.cross_track_m, 0.0, 1e6, true);
+  m.velocity_m_s = r.number("velocity_m_s", m.velocity_m_s, 0.0, 1e3);
+  m.semi_major_axis_m = r.number("semi_major_axis_m", m.semi_major_axis_m, 0.0, 1e6);
+  r.finish();
+  return m;
+}
+
+/// "od_noise": {"tle": {...}, "oem": {...}, "oem_covariance": {...}, "gps": {...}, "satellites": {"id": {...}}},
+/// each model's members overriding the source's default (estimator/od_noise_model.hpp).
+void read_od_noise(JsonObjectReader& top, PhasingCampaignOptions& o) {
+  const nlohmann::json* j = top.object("od_noise");
+  if (!j) return;
+  JsonObjectReader r(object_member(top, "od_noise", *j), top.key("od_noise"), top.source());
+  auto& noise = o.controller.od_noise;
+  const double p = o.od_position_sigma_m;
+  const estimator::OdNoiseModel gps{p, p, p, o.od_velocity_sigma_m_s, 0.0};
+  for (const auto s : {estimator::OdSource::kGps, estimator::OdSource::kOem, estimator::OdSource::kOemCovariance,
+                       estimator::OdSource::kTle}) {
+    const char* name = estimator::to_string(s);
+    if (const nlohmann::json* m = r.object(name)) {
+      noise.by_source[s] = read_noise_model(r, name, *m, estimator::default_od_noise(s, gps));
+    }
+  }
+  if (const nlohmann::json* sats = r.object("satellites")) {
+    JsonObjectReader sr(object_member(r, "satellites", *sats), r.key("satellites"), r.source());
+    for (const auto& [id, m] : sats->items()) noise.by_satellite[id] = read_noise_model(sr, id.c_str(), m, gps);
+  }
+  r.finish();
+}
+
+nlohmann::json noise_model_json(const estimator::OdNoiseModel& m) {
+  return {{"radial_m", m.radial_m},
+          {"along_track_m", m.along_track_m},
+          {"cross_track_m", m.cross_track_m},
+          {"velocity_m_s", m.velocity_m_s},
+          {"semi_major_axis_m", m.semi_major_axis_m}};
+}
+
 }  // namespace
 
 PhasingCampaignOptions read_phasing_options(JsonObjectReader& r, const PhasingCampaignOptions& defaults) {
@@ -105,6 +154,7 @@ PhasingCampaignOptions read_phasing_options(JsonObjectReader& r, const PhasingCa
       static_cast<int>(r.integer("partial_duty_pulses_per_orbit", c.partial_duty_pulses_per_orbit, 1, 64));
   read_state_filter(r, o);
   read_ballistics(r, o);
+  read_od_noise(r, o);
   try {
     o.finalise();
   } catch (const OptionsError&) {
@@ -154,6 +204,12 @@ json encode_phasing_options(const PhasingCampaignOptions& o) {
       {"bc_weighted_pooling", o.bc_weighted_pooling},
       {"bc_prior_relative_sigma", o.bc_prior_relative_sigma},
   };
+  if (!c.od_noise.by_source.empty() || !c.od_noise.by_satellite.empty()) {
+    nlohmann::json noise = nlohmann::json::object();
+    for (const auto& [source, m] : c.od_noise.by_source) noise[estimator::to_string(source)] = noise_model_json(m);
+    for (const auto& [id, m] : c.od_noise.by_satellite) noise["satellites"][id] = noise_model_json(m);
+    j["od_noise"] = noise;
+  }
   if (c.method == PlanningMethod::kSwitchingFeedback) {
     j["reference_duty"] = c.commands.feedback.reference_duty;
     j["feedback_curve_factor"] = c.commands.feedback.curve_factor;

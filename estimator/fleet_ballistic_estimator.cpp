@@ -85,6 +85,12 @@ std::vector<BallisticUpdate> FleetBallisticEstimator::estimate(double day_g_kg_m
   // is off by default: on flock2p it phased later (day 539 against 490).
   const estimator::BallisticCoefficientPrior nominal{options_.nominal_bc_low_kg_m2, options_.nominal_bc_high_kg_m2,
                                                      0.5, options_.arc_sigma_m};
+  auto own_sigma = [&](estimator::BallisticCoefficientPrior p, const std::string& id) {
+    if (const auto it = options_.arc_sigma_by_satellite_m.find(id); it != options_.arc_sigma_by_satellite_m.end()) {
+      p.arc_sigma_m = it->second;
+    }
+    return p;
+  };
   double sum_xl = 0.0, sum_xh = 0.0, w_l = 0.0, w_h = 0.0;
   int n_l = 0, n_h = 0;
   auto weight = [&](double bc, double sigma_bc) {
@@ -94,7 +100,7 @@ std::vector<BallisticUpdate> FleetBallisticEstimator::estimate(double day_g_kg_m
   };
   for (const auto& [id, history] : windows) {
     try {
-      const auto bc = estimator::estimate_ballistic_coefficients(history, nominal);
+      const auto bc = estimator::estimate_ballistic_coefficients(history, own_sigma(nominal, id));
       if (history.back().cumulative.low_kg_m > 2.0 * day_g_kg_m) {
         const double w = weight(bc.bc_low_kg_m2, bc.bc_low_sigma_kg_m2);
         sum_xl += w / bc.bc_low_kg_m2, w_l += w, ++n_l;
@@ -117,7 +123,7 @@ std::vector<BallisticUpdate> FleetBallisticEstimator::estimate(double day_g_kg_m
   std::vector<BallisticUpdate> out;
   for (const auto& [id, history] : windows) {
     try {
-      const auto bc = estimator::estimate_ballistic_coefficients(history, fleet_prior);
+      const auto bc = estimator::estimate_ballistic_coefficients(history, own_sigma(fleet_prior, id));
       if (bc.bc_low_kg_m2 > bc.bc_high_kg_m2) out.push_back({id, bc.bc_low_kg_m2, bc.bc_high_kg_m2});
     } catch (const dragfleet::Error&) {
       // Data that imply a non-physical BC: no update.

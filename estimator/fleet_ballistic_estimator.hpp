@@ -18,6 +18,9 @@ struct FleetBallisticOptions {
   double nominal_bc_high_kg_m2 = 0.0;
   std::size_t window_arcs = 30;        //!< the batch window: the last N arcs (cycles) of each satellite
   double arc_sigma_m = 10.0;           //!< [m] 1-sigma of one cycle's mean a
+  /// ... of the satellites whose OD is noisier or better than the fleet's default (a TLE-only satellite in a GPS
+  /// fleet: estimator/od_noise_model.hpp); their fits weigh their own records accordingly against the prior.
+  std::map<std::string, double> arc_sigma_by_satellite_m;
   double pooled_relative_sigma = 0.1;  //!< 1-sigma (relative, on 1/BC) of the fleet-pooled prior
   /// false: plain mean of 1/BC over the satellites that flew the mode for two days' worth of drag; true: mean
   /// weighted by each fit's inverse variance in 1/BC.

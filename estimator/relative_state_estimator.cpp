@@ -91,6 +91,7 @@ RelativeStateEstimate estimate_relative_state(const std::vector<SatelliteOd>& fl
     s.mean_a_rate_m_s = a_fit.slope;
     s.id = fleet[i].id;
     s.od_epoch = fleet[i].state.epoch;
+    s.od_source = fleet[i].source;
     s.mean_radius_m = mean_radius[i];
     s.samples = static_cast<int>(epochs.size());
     if (i != ref) {

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "astro/elements/orbit_state.hpp"
+#include "estimator/od_noise_model.hpp"
 #include "estimator/trajectory_source.hpp"
 
 namespace dragfleet::estimator {
@@ -15,6 +16,7 @@ namespace dragfleet::estimator {
 struct SatelliteOd {
   std::string id;
   astro::CartesianState state;  //!< latest accepted OD state (ECI)
+  OdSource source = OdSource::kGps;  //!< where it came from: its noise model (estimator/od_noise_model.hpp)
 };
 
 struct RelativeStateOptions {
@@ -40,6 +42,7 @@ struct SatelliteRelativeState {
   double mean_a_m = 0.0;
   double mean_a_rate_m_s = 0.0;      //!< the fitted slope (decay in the fit's force model)
   astro::Epoch od_epoch;             //!< epoch of the OD state used
+  OdSource od_source = OdSource::kGps;  //!< ... and its source
   int samples = 0;
 };
 

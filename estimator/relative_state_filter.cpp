@@ -94,4 +94,20 @@ PairMeasurement measurement_from_od_noise(double theta_rad, double theta_dot_rad
   return {theta_rad, theta_dot_rad_s, std::sqrt(2.0) * sr / a_m, std::sqrt(2.0) * 3.0 * sv / a_m};
 }
 
+PairMeasurement measurement_from_od_noise(double theta_rad, double theta_dot_rad_s, const OdNoiseModel& satellite,
+                                          const OdNoiseModel& reference, double a_m) {
+  if (satellite == reference && satellite.semi_major_axis_m == 0.0) {
+    return measurement_from_od_noise(theta_rad, theta_dot_rad_s, satellite.along_track_m, satellite.velocity_m_s, a_m);
+  }
+  if (!(a_m > 0.0)) throw InvalidArgument("relative-state filter: a must be > 0");
+  satellite.validate();
+  reference.validate();
+  const double n = std::sqrt(astro::constants::kMuEarth / (a_m * a_m * a_m));
+  auto rate_sigma = [&](const OdNoiseModel& m) {
+    return m.semi_major_axis_m > 0.0 ? 1.5 * n * m.semi_major_axis_m / a_m : 3.0 * std::max(m.velocity_m_s, 1e-6) / a_m;
+  };
+  return {theta_rad, theta_dot_rad_s, std::hypot(satellite.along_track_m, reference.along_track_m) / a_m,
+          std::hypot(rate_sigma(satellite), rate_sigma(reference))};
+}
+
 }  // namespace dragfleet::estimator

@@ -16,6 +16,8 @@
 //   (white relative acceleration of 1 sigma q_a: unmodelled differential decay, density fluctuations).
 // Measurement: z = (theta, theta_dot) of the OD fit, R = diag(sigma_theta^2, sigma_theta_dot^2); the theta innovation
 // is taken modulo 2 pi (nearest turn).
+#include "estimator/od_noise_model.hpp"
+
 namespace dragfleet::estimator {
 
 struct PairEstimate {
@@ -52,5 +54,13 @@ PairEstimate filter_pair(const PairEstimate& previous, const PairProcessModel& m
 /// [m/s]) at semi-major axis a [m]: sigma_theta = sqrt(2) sigma_r / a, sigma_theta_dot = sqrt(2) 3 sigma_v / a.
 PairMeasurement measurement_from_od_noise(double theta_rad, double theta_dot_rad_s, double sigma_position_m,
                                           double sigma_velocity_m_s, double a_m);
+
+/// Measurement sigmas of a pair whose two satellites have their own OD noise (a GPS satellite against a TLE
+/// reference, ...): sigma_theta^2 = (sigma_T,i^2 + sigma_T,ref^2) / a^2 from the along-track sigmas;
+/// sigma_theta_dot_i = 3 sigma_v / a per satellite, or 1.5 n sigma_a / a when its model gives sigma_a (a TLE: the
+/// mean motion error, Kepler's third law), combined in quadrature. Two equal models without sigma_a give exactly
+/// the per-axis form above.
+PairMeasurement measurement_from_od_noise(double theta_rad, double theta_dot_rad_s, const OdNoiseModel& satellite,
+                                          const OdNoiseModel& reference, double a_m);
 
 }  // namespace dragfleet::estimator

@@ -165,7 +165,11 @@ std::vector<estimator::SatelliteOd> observe(const std::vector<TruthSatellite>& t
   std::vector<estimator::SatelliteOd> od;
   for (const auto& t : truth) {
     if (t.commission_day > day + 1e-9) continue;
-    od.push_back({t.id, noisy_od(t.state, scenario.od_position_sigma_m, scenario.od_velocity_sigma_m_s, rng)});
+    if (scenario.od_is_tle(t.id)) {
+      od.push_back({t.id, tle_like_od(t.state, scenario.od_tle_error, rng), estimator::OdSource::kTle});
+    } else {
+      od.push_back({t.id, noisy_od(t.state, scenario.od_position_sigma_m, scenario.od_velocity_sigma_m_s, rng)});
+    }
   }
   return od;
 }

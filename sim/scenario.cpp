@@ -1,5 +1,6 @@
 #include "sim/scenario.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <nlohmann/json.hpp>
 #include <set>
@@ -49,6 +50,10 @@ std::string exponential_truth_spec(const Scenario& s) {
 
 std::string truth_atmosphere_spec(const Scenario& s) {
   return s.truth_atmosphere == "exponential" ? exponential_truth_spec(s) : s.truth_atmosphere;
+}
+
+bool Scenario::od_is_tle(const std::string& id) const {
+  return od_all_tle || std::find(od_tle_satellites.begin(), od_tle_satellites.end(), id) != od_tle_satellites.end();
 }
 
 void Scenario::validate() const {
@@ -158,6 +163,24 @@ void read_od(ObjectReader& top, Scenario& s) {
     ObjectReader r(*o, "od", source);
     s.od_position_sigma_m = r.number("position_sigma_m", s.od_position_sigma_m, 0.0, 1e4);
     s.od_velocity_sigma_m_s = r.number("velocity_sigma_m_s", s.od_velocity_sigma_m_s, 0.0, 10.0);
+    s.od_all_tle = r.string("source", "gps", {"gps", "tle"}) == "tle";
+    if (const json* list = r.object("tle_satellites")) {
+      if (!list->is_array()) r.fail("tle_satellites", "must be an array of satellite ids (\"sat-1\", ...)");
+      for (const auto& id : *list) {
+        if (!id.is_string()) r.fail("tle_satellites", "must be an array of satellite ids (\"sat-1\", ...)");
+        s.od_tle_satellites.push_back(id.get<std::string>());
+      }
+    }
+    if (const json* e = r.object("tle_error")) {
+      if (!e->is_object()) r.fail("tle_error", "must be an object");
+      ObjectReader er(*e, "od.tle_error", source);
+      auto& t = s.od_tle_error;
+      t.radial_m = er.number("radial_m", t.radial_m, 0.0, 1e5);
+      t.along_track_m = er.number("along_track_m", t.along_track_m, 0.0, 1e5);
+      t.cross_track_m = er.number("cross_track_m", t.cross_track_m, 0.0, 1e5);
+      t.semi_major_axis_m = er.number("semi_major_axis_m", t.semi_major_axis_m, 0.0, 1e4);
+      er.finish();
+    }
     r.finish();
   }
 }

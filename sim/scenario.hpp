@@ -76,6 +76,13 @@ struct Scenario {
   // OD products.
   double od_position_sigma_m = 10.0;
   double od_velocity_sigma_m_s = 0.01;
+  /// Satellites whose OD is a public element set's SGP4 state instead (TLE-like errors, sim/truth_model.hpp):
+  /// "od.source": "tle" makes it every satellite, "od.tle_satellites" lists some; the controller is told the
+  /// source and weighs it with its TLE noise model (estimator/od_noise_model.hpp).
+  bool od_all_tle = false;
+  std::vector<std::string> od_tle_satellites;
+  TleLikeError od_tle_error;
+  bool od_is_tle(const std::string& id) const;
 
   // Controller: the cycle, the slot plan, and the campaign's options (controller/phasing_options_codec.hpp reads
   // the rest of the "controller" block; its OD sigmas default to the "od" block's, its atmosphere to the truth's

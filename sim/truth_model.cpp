@@ -77,4 +77,31 @@ astro::CartesianState noisy_od(const astro::CartesianState& truth, double positi
   return od;
 }
 
+void TleLikeError::validate() const {
+  for (double x : {radial_m, along_track_m, cross_track_m, semi_major_axis_m}) {
+    if (!(x >= 0.0 && x < 1e6)) throw InvalidArgument("TLE-like OD error sigmas must be in [0, 1e6) m");
+  }
+}
+
+astro::CartesianState tle_like_od(const astro::CartesianState& truth, const TleLikeError& error,
+                                  std::mt19937_64& rng) {
+  error.validate();
+  std::normal_distribution<double> n01(0.0, 1.0);
+  const double da = error.semi_major_axis_m * n01(rng);
+  const double c1 = error.radial_m * n01(rng), c2 = error.radial_m * n01(rng);
+  const double y0 = error.along_track_m * n01(rng);
+  const double d1 = error.cross_track_m * n01(rng), d2 = error.cross_track_m * n01(rng);
+  const astro::Vec3 radial = truth.r_eci_m.normalized();
+  const astro::Vec3 normal = truth.r_eci_m.cross(truth.v_eci_m_s).normalized();
+  const astro::Vec3 along = normal.cross(radial);
+  const double r = truth.r_eci_m.norm();
+  const double n = std::sqrt(astro::constants::kMuEarth / (r * r * r));
+  const double x = da + c1, y = y0 - 2.0 * c2, z = d1;
+  const double xd = -n * c2, yd = -1.5 * n * da - 2.0 * n * c1, zd = -n * d2;
+  astro::CartesianState od = truth;
+  od.r_eci_m += x * radial + y * along + z * normal;
+  od.v_eci_m_s += (xd - n * y) * radial + (yd + n * x) * along + zd * normal;
+  return od;
+}
+
 }  // namespace dragfleet::sim

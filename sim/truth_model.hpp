@@ -45,4 +45,22 @@ class FluctuatingAtmosphere final : public astro::Atmosphere {
 astro::CartesianState noisy_od(const astro::CartesianState& truth, double position_sigma_m, double velocity_sigma_m_s,
                                std::mt19937_64& rng);
 
+/// The error of a state SGP4 gives from a public element set near its epoch (estimator/od_noise_model.hpp cites
+/// the figures): an orbit's error, not white noise per axis. In Hill's frame of the true orbit (x radial, y along,
+/// z cross), with independent draws: the semi-major-axis error da, the radial oscillation c1 = A cos(alpha),
+/// c2 = A sin(alpha) ~ N(0, radial_m) (an eccentricity error), the along-track offset y0 ~ N(0, along_track_m) (a
+/// phase error), the cross-track oscillation d1, d2 ~ N(0, cross_track_m) (inclination/node):
+///   x = da + c1, y = y0 - 2 c2, z = d1;  x' = -n c2, y' = -1.5 n da - 2 n c1, z' = -n d2 (Clohessy-Wiltshire),
+/// inertial velocity error = rotating one + (n N) x (x R + y T), so the state's semi-major axis is off by da alone
+/// (2 x + 2 dv_T / n = da) however large the along-track error.
+struct TleLikeError {
+  double radial_m = 200.0;
+  double along_track_m = 1000.0;
+  double cross_track_m = 200.0;
+  double semi_major_axis_m = 30.0;
+  void validate() const;
+};
+
+astro::CartesianState tle_like_od(const astro::CartesianState& truth, const TleLikeError& error, std::mt19937_64& rng);
+
 }  // namespace dragfleet::sim

@@ -17,10 +17,7 @@
 #include "services/cli/cli_common.hpp"
 #include "services/ingest/omm_reader.hpp"
 
-#if __has_include("astro/frames/frame.hpp")
 #include "astro/frames/frame.hpp"
-#define DRAGFLEET_TLE_HAS_GCRF 1
-#endif
 
 namespace dragfleet::cli {
 
@@ -103,14 +100,12 @@ nlohmann::json state_json(const sgp4::TemeState& s, bool gcrf) {
     return j;
   }
   astro::Vec3 r = s.r_teme_m, v = s.v_teme_m_s;
-#ifdef DRAGFLEET_TLE_HAS_GCRF
   if (gcrf) {
     const astro::StateTransform t = astro::frame_transform(astro::Frame::kTeme, astro::Frame::kGcrf, s.epoch,
                                                            *astro::EarthOrientation::standard());
     v = t.velocity(r, v);
     r = t.position(r);
   }
-#endif
   j["r_m"] = to_json(r);
   j["v_m_s"] = to_json(v);
   return j;
@@ -119,12 +114,7 @@ nlohmann::json state_json(const sgp4::TemeState& s, bool gcrf) {
 void run_propagate(const TleArgs& args) {
   bool gcrf = false;
   if (args.frame == "gcrf") {
-#ifdef DRAGFLEET_TLE_HAS_GCRF
     gcrf = true;
-#else
-    throw UsageError("--frame gcrf: not yet available (the TEME -> GCRF transformation of astro/frames is not built "
-                     "in this version); use --frame teme");
-#endif
   } else if (args.frame != "teme") {
     throw UsageError("--frame: expected teme or gcrf, got '" + args.frame + "'");
   }

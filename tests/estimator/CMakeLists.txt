@@ -3,3 +3,6 @@ dragfleet_test(test_estimator
           test_ballistic_coefficient_estimator.cpp test_control_authority.cpp test_relative_state_filter.cpp
           test_fleet_ballistic_estimator.cpp
   LINKS dragfleet_estimator)
+dragfleet_test(test_estimator_mean_a
+  SOURCES test_relative_state_mean_a.cpp
+  LINKS dragfleet_estimator dragfleet_astro_propagation)

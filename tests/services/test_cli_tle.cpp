@@ -93,9 +93,6 @@ TEST_F(CliTle, GcrfIsARotationOfTeme) {
   const auto teme = tle("--tle-file " + file + " --minutes 60");
   const auto gcrf = tle("--tle-file " + file + " --minutes 60 --frame gcrf");
   ASSERT_EQ(teme.first, 0) << teme.second;
-  if (gcrf.first == 2 && gcrf.second.find("not yet available") != std::string::npos) {
-    GTEST_SKIP() << "this build has no TEME -> GCRF transformation";
-  }
   ASSERT_EQ(gcrf.first, 0) << gcrf.second;
   const auto rt = nlohmann::json::parse(teme.second)["element_sets"][0]["states"][0]["r_m"];
   const auto rg = nlohmann::json::parse(gcrf.second)["element_sets"][0]["states"][0];
