@@ -7,6 +7,10 @@ dragfleet_test(test_sim_closed_loop
   SOURCES test_smoke_closed_loop.cpp
   LINKS dragfleet_sim
   LABELS integration)
+dragfleet_test(test_sim_tle_closed_loop
+  SOURCES test_tle_closed_loop.cpp
+  LINKS dragfleet_sim
+  LABELS integration)
 dragfleet_test(test_sim_scenarios
   SOURCES test_full_scenarios.cpp
   LINKS dragfleet_sim
