@@ -38,6 +38,8 @@ class Service {
 
   /// Starts the job workers (recovering the jobs of a previous run) and, if configured, the scheduler.
   void start();
+  /// Stops the scheduler and the job workers, and the heavy-request pool for good (after it has answered what it
+  /// held: call it while the HTTP server's completions can still be posted, i.e. before the server is destroyed).
   void stop();
 
   Metrics& metrics() { return metrics_; }
