@@ -6,6 +6,7 @@
 #include "astro/core/constants.hpp"
 #include "astro/core/errors.hpp"
 #include "astro/elements/energy_mean_semi_major_axis.hpp"
+#include "astro/frames/earth_orientation.hpp"
 #include "estimator/linear_fit.hpp"
 #include "estimator/relative_angle.hpp"
 
@@ -46,6 +47,11 @@ RelativeStateEstimate estimate_relative_state(const std::vector<SatelliteOd>& fl
     throw Error("trajectory source returned " + std::to_string(tracks.size()) + " tracks for " +
                 std::to_string(fleet.size()) + " satellites");
   }
+  // GCRF -> CIRS at each sample epoch, with the Earth orientation the gravity models were built with.
+  const std::shared_ptr<const astro::EarthOrientation> earth = astro::EarthOrientation::standard();
+  std::vector<astro::Mat3> to_cirs;
+  to_cirs.reserve(epochs.size());
+  for (const auto& e : epochs) to_cirs.push_back(earth->dcm_cirs_gcrf(e));
   std::vector<double> mean_radius;
   for (std::size_t i = 0; i < fleet.size(); ++i) {
     if (tracks[i].size() != epochs.size()) {
@@ -81,9 +87,14 @@ RelativeStateEstimate estimate_relative_state(const std::vector<SatelliteOd>& fl
     // where the first-order map leaves 97 m), then a line over the span (averages what the tesseral harmonics
     // leave; a plain average of osculating a over a non-integer number of orbits would alias the 10 km
     // short-period term into tens of metres).
+    // The zonal theory is written about the Earth's pole: each state is first turned into CIRS (z = the CIP; in
+    // GCRF the pole is ~0.1 deg off z, which would leave a once-per-orbit ~30 m term in mean a).
     std::vector<double> a_mean(epochs.size());
     for (std::size_t k = 0; k < epochs.size(); ++k) {
-      a_mean[k] = astro::energy_mean_semi_major_axis(tracks[i][k], astro::kEgm96ZonalJ2ToJ8,
+      astro::CartesianState in_cirs = tracks[i][k];
+      in_cirs.r_eci_m = to_cirs[k] * tracks[i][k].r_eci_m;
+      in_cirs.v_eci_m_s = to_cirs[k] * tracks[i][k].v_eci_m_s;
+      a_mean[k] = astro::energy_mean_semi_major_axis(in_cirs, astro::kEgm96ZonalJ2ToJ8,
                                                      astro::constants::kEarthRadiusEgm96);
     }
     const LineFit a_fit = fit_line(t, a_mean, 0.0);

@@ -153,6 +153,10 @@ Mat3 EarthOrientation::dcm_itrf_gcrf(const Epoch& epoch) const {
   return memo_dcm;
 }
 
+Mat3 EarthOrientation::dcm_cirs_gcrf(const Epoch& epoch) const {
+  return celestial_to_intermediate(epoch, values_at(epoch)).transpose();
+}
+
 StateTransform EarthOrientation::teme_to_itrf(const Epoch& epoch) const {
   const EarthOrientationValues v = values_at(epoch);
   const double gmst = gmst_iau82(ut1_days_since_j2000(epoch, v.ut1_minus_utc_s));

@@ -69,6 +69,12 @@ class EarthOrientation {
   /// xi0 = -16.617 mas, eta0 = -6.8192 mas, dalpha0 = -14.6 mas.
   static StateTransform eme2000_to_gcrf();
 
+  /// r_CIRS = dcm * r_GCRF: the celestial intermediate frame of date (TOD for the FK5 theory), inertial to ~1e-11
+  /// rad/s, whose z axis is the Earth's rotation pole (the CIP; ITRF's z within the ~0.3" of polar motion). Zonal
+  /// theories of the Earth's field (Brouwer mean elements, the energy-integral mean a) are written in it: in GCRF
+  /// the pole is ~0.1 deg off z (precession since J2000), a once-per-orbit ~30 m term in mean a at 400 km.
+  Mat3 dcm_cirs_gcrf(const Epoch& epoch) const;
+
   /// Earth rotation rate [rad/s] at the epoch, LOD included.
   double rotation_rate(const Epoch& epoch) const;
 

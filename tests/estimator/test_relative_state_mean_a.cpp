@@ -1,5 +1,5 @@
 // The relative-state estimator's averaged mean a on a numerically propagated track under EGM96's zonal field
-// J2..J8 (astro/propagation, RKF7(8) at 1e-13; no drag). Reference: under an axisymmetric field the mean
+// J2..J8 evaluated in ITRF (astro/propagation, RKF7(8) at 1e-13; no drag). Reference: under an axisymmetric field the mean
 // semi-major axis is constant (Brouwer 1959), so the fitted mean a must not depend on where along the track the
 // fit starts, and its fitted rate must vanish. The span is deliberately short and not a whole number of orbits
 // (3 h, about two revolutions), where a per-sample mean a with short-period terms left in it (the first-order
@@ -14,7 +14,8 @@
 #include "astro/core/constants.hpp"
 #include "astro/core/errors.hpp"
 #include "astro/elements/brouwer_lyddane.hpp"
-#include "astro/gravity/zonal_gravity.hpp"
+#include "astro/gravity/egm96.hpp"
+#include "astro/gravity/spherical_harmonic_gravity.hpp"
 #include "astro/propagation/propagator.hpp"
 #include "estimator/relative_state_estimator.hpp"
 
@@ -38,7 +39,9 @@ class ZonalSource : public TrajectorySource {
   }
 
  private:
-  astro::ForceModel force_{std::make_shared<astro::ZonalGravity>(8)};
+  // EGM96's zonal terms evaluated in ITRF (axisymmetric about the Earth's pole, as the estimator's mean a assumes);
+  // the ZonalGravity model is symmetric about the GCRF z axis instead, 0.1 deg away.
+  astro::ForceModel force_{std::make_shared<astro::SphericalHarmonicGravity>(astro::egm96(), 8, 0)};
 };
 
 }  // namespace
