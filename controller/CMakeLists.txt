@@ -13,4 +13,4 @@ dragfleet_library(dragfleet_controller
 # as JSON, and its options codec.
 target_sources(dragfleet_controller PRIVATE lqr_cycle.cpp lqr_cycle_state.cpp lqr_options_codec.cpp)
 # Close-approach screening between fleet members (pure: trajectories in, approaches out).
-target_sources(dragfleet_controller PRIVATE close_approach_screen.cpp)
+target_sources(dragfleet_controller PRIVATE close_approach_screen.cpp plan_screening.cpp)

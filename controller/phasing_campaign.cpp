@@ -50,6 +50,7 @@ void PhasingCampaignOptions::finalise() {
     throw InvalidArgument("campaign: slot and rate tolerances must be > 0");
   }
   if (bc_window_arcs < 2) throw InvalidArgument("campaign: bc_window_days must be >= 2");
+  close_approach.validate();
   if (!(bc_prior_relative_sigma > 0.0 && bc_prior_relative_sigma < 10.0)) {
     throw InvalidArgument("campaign: bc_prior_relative_sigma must be in (0, 10)");
   }
@@ -166,6 +167,7 @@ PhasingCyclePlan PhasingCampaign::run_cycle(const astro::Epoch& epoch, const std
       state_.commanded_until[s.id] = until;
     }
   }
+  if (options_.close_approach.span_s > 0.0) screen(plan, od);
   if (!state_.full_fleet_epoch && od.size() == fleet_.size()) state_.full_fleet_epoch = epoch;
   state_.plan_in_force = memory_of(plan);
   state_.plan_q_ref_pa = plan.authority.q_ref_pa.empty() ? 0.0 : plan.authority.q_ref_pa.front();
@@ -207,6 +209,19 @@ void PhasingCampaign::update_ballistics(const PhasingCyclePlan& plan) {
   // The commanded windows are needed from each satellite's last record on.
   for (auto& [id, schedule] : state_.commanded) {
     if (const auto last = estimator.last_record(id)) schedule = windows_between(schedule, *last, std::nullopt);
+  }
+}
+
+// Close approaches between the satellites of the new plan (issue 24), screened with the BCs it was planned with. A
+// screening that cannot be done (a propagation that re-enters) is said in the message; the plan stands.
+void PhasingCampaign::screen(PhasingCyclePlan& plan, const std::vector<estimator::SatelliteOd>& od) const {
+  try {
+    plan.close_approaches = screen_plan(plan, od, controller_.satellites(), controller_.gravity(),
+                                        controller_.atmosphere(), options_.close_approach);
+    const std::string warning = close_approach_warning(plan.close_approaches);
+    if (!warning.empty()) plan.message += "; warning: " + warning;
+  } catch (const Error& e) {
+    plan.message += std::string("; close-approach screening failed: ") + e.what();
   }
 }
 

@@ -20,6 +20,7 @@
 #include "astro/atmosphere/atmosphere.hpp"
 #include "controller/high_drag_schedule.hpp"
 #include "controller/phasing_controller.hpp"
+#include "controller/plan_screening.hpp"
 #include "estimator/fleet_ballistic_estimator.hpp"
 
 namespace dragfleet::controller {
@@ -44,6 +45,8 @@ struct PhasingCampaignOptions {
   /// into one cycle's mean a, the BC estimator's arc sigma.
   double od_position_sigma_m = 10.0;
   double od_velocity_sigma_m_s = 0.01;
+  /// Close-approach screening of every new plan (controller/plan_screening.hpp): threshold, span, sampling.
+  PlanScreeningOptions close_approach;
   /// Sets the derived fields of `controller` (station-keeping box = half the tolerances, the filter's OD sigmas)
   /// and validates everything; throws InvalidArgument naming the option.
   void finalise();
@@ -103,6 +106,7 @@ class PhasingCampaign {
 
  private:
   void update_ballistics(const PhasingCyclePlan& plan);
+  void screen(PhasingCyclePlan& plan, const std::vector<estimator::SatelliteOd>& od) const;
   estimator::FleetBallisticOptions ballistic_options(
       double mean_a_m, const std::vector<estimator::SatelliteRelativeState>& sources) const;
 

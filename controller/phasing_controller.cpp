@@ -177,6 +177,27 @@ std::optional<command_gen::CommandSchedule> shifted_commands(const PhasingCycleP
   return out;
 }
 
+/// avoid_crossings (PhasingControllerOptions): with every slot on one side of the reference (a line of slots ahead,
+/// or behind), the first reference is the satellite the others drift away from towards that side - the highest
+/// mean orbit (the slowest) for slots ahead, the lowest for slots behind - so that no satellite has to pass it on
+/// the way to its slot. The estimator's default (nullopt) when the slots lie on both sides.
+std::optional<std::string> crossing_free_reference(const std::vector<estimator::SatelliteOd>& od,
+                                                   const std::vector<double>& slots_rad) {
+  const bool ahead = std::all_of(slots_rad.begin(), slots_rad.end(),
+                                 [](double x) { return estimator::wrap_to_pi(x) > 0.0; });
+  const bool behind = std::all_of(slots_rad.begin(), slots_rad.end(),
+                                  [](double x) { return estimator::wrap_to_pi(x) < 0.0; });
+  if ((!ahead && !behind) || od.empty()) return std::nullopt;
+  auto mean_a = [](const estimator::SatelliteOd& s) { return astro::cartesian_to_mean_keplerian(s.state).a_m; };
+  const auto pick = ahead ? std::max_element(od.begin(), od.end(), [&](const auto& x, const auto& y) {
+    return mean_a(x) < mean_a(y);
+  })
+                          : std::min_element(od.begin(), od.end(), [&](const auto& x, const auto& y) {
+                              return mean_a(x) < mean_a(y);
+                            });
+  return pick->id;
+}
+
 HighDragSchedule to_schedule(const std::vector<command_gen::HighDragWindow>& windows, const astro::Epoch& epoch,
                              double orbit_period_s) {
   std::vector<DragWindow> out;
@@ -303,6 +324,8 @@ void PhasingController::estimate_state(Cycle& c) const {
   if (previous && previous->status == CycleStatus::kPlanned &&
       std::any_of(c.od.begin(), c.od.end(), [&](const auto& s) { return s.id == previous->reference_id; })) {
     fit.reference_id = previous->reference_id;
+  } else if (options_.avoid_crossings && !previous && !fit.reference_id) {
+    fit.reference_id = crossing_free_reference(c.od, slots_rad_);
   }
   c.plan.estimate = estimator::estimate_relative_state(c.od, c.epoch, source, fit);
   c.plan.reference_id = c.plan.estimate.reference_id;

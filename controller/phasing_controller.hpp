@@ -18,6 +18,7 @@
 #include "estimator/control_authority.hpp"
 #include "estimator/relative_state_estimator.hpp"
 #include "estimator/relative_state_filter.hpp"
+#include "controller/close_approach_screen.hpp"
 #include "controller/high_drag_schedule.hpp"
 
 namespace dragfleet::controller {
@@ -121,6 +122,10 @@ struct PhasingControllerOptions {
   /// PhasingCyclePlan::nominal_lower_bound_s; off: that field is NaN and the cycle does one allocation (the
   /// simulator needs the bound only until the fleet is complete: flock3p's 88 x 88 matrices, twice a day).
   bool nominal_bound = true;
+  /// Avoid close approaches between fleet members by crossing (issue 24): with every slot on one side of the
+  /// reference, the first cycle's reference is the satellite the others drift away from towards that side (the
+  /// highest orbit for slots ahead), so that none has to pass it at the small radial separation of an arriving pair.
+  bool avoid_crossings = false;
   /// step/horizon are overwritten from the fields above, and the method flags (switching_feedback,
   /// fractional_duty) from `method`.
   command_gen::CommandGenOptions commands;
@@ -175,6 +180,9 @@ struct PhasingCyclePlan {
   /// The ballistic coefficients in force after this cycle (the campaign's estimates, or the priors), per satellite
   /// of the fleet: what the next cycle will plan with.
   std::vector<PhasingSatelliteConfig> ballistics;
+  /// The screening of the plan's predicted trajectories for close approaches between its satellites
+  /// (controller/plan_screening.hpp; empty when screening is off). Its warning is in `message`.
+  CloseApproachScreen close_approaches;
   const SatelliteCommandPlan* find(const std::string& id) const;
 };
 
@@ -192,6 +200,8 @@ class PhasingController {
   const std::vector<PhasingSatelliteConfig>& satellites() const { return satellites_; }
   const std::vector<double>& slots_rad() const { return slots_rad_; }
   const PhasingControllerOptions& options() const { return options_; }
+  const std::shared_ptr<const astro::GravityModel>& gravity() const { return gravity_; }
+  const std::shared_ptr<const astro::Atmosphere>& atmosphere() const { return atmosphere_; }
 
   /// One cycle at `epoch` from the latest OD of the satellites under control (a subset of the configured ones:
   /// satellites not yet commissioned are simply absent). The reference is the previous plan's, or the lowest

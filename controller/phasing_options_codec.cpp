@@ -113,6 +113,14 @@ void read_od_noise(JsonObjectReader& top, PhasingCampaignOptions& o) {
   r.finish();
 }
 
+/// Close-approach screening of every plan (controller/plan_screening.hpp); span 0 turns it off.
+void read_close_approach(JsonObjectReader& r, PhasingCampaignOptions& o) {
+  auto& ca = o.close_approach;
+  ca.approach.threshold_m = r.number("close_approach_threshold_m", ca.approach.threshold_m, 1.0, 1e6);
+  ca.span_s = r.number("close_approach_span_days", ca.span_s / kDay, 0.0, 30.0) * kDay;
+  ca.sample_step_s = r.number("close_approach_sample_step_s", ca.sample_step_s, 10.0, 900.0);
+}
+
 nlohmann::json noise_model_json(const estimator::OdNoiseModel& m) {
   return {{"radial_m", m.radial_m},
           {"along_track_m", m.along_track_m},
@@ -140,6 +148,7 @@ PhasingCampaignOptions read_phasing_options(JsonObjectReader& r, const PhasingCa
   read_planner(r, o);
   c.authority_margin = r.number("authority_margin", c.authority_margin, 0.0, 0.8);
   c.keep_target_turn = r.boolean("keep_target_turn", c.keep_target_turn);
+  c.avoid_crossings = r.boolean("avoid_crossings", c.avoid_crossings);
   c.model_low_drag_differential = r.boolean("low_drag_differential", c.model_low_drag_differential);
   c.allocation.reference_time_weight = r.number("reference_time_weight", c.allocation.reference_time_weight, 0.0, 1e6);
   auto& h = c.allocation.hysteresis;
@@ -155,6 +164,7 @@ PhasingCampaignOptions read_phasing_options(JsonObjectReader& r, const PhasingCa
   read_state_filter(r, o);
   read_ballistics(r, o);
   read_od_noise(r, o);
+  read_close_approach(r, o);
   try {
     o.finalise();
   } catch (const OptionsError&) {
@@ -187,6 +197,7 @@ json encode_phasing_options(const PhasingCampaignOptions& o) {
       {"planner", to_string(c.method)},
       {"authority_margin", c.authority_margin},
       {"keep_target_turn", c.keep_target_turn},
+      {"avoid_crossings", c.avoid_crossings},
       {"low_drag_differential", c.model_low_drag_differential},
       {"reference_time_weight", c.allocation.reference_time_weight},
       {"reallocation_min_gain_fraction", c.allocation.hysteresis.min_relative_improvement},
@@ -203,6 +214,9 @@ json encode_phasing_options(const PhasingCampaignOptions& o) {
       {"bc_window_days", o.bc_window_arcs},
       {"bc_weighted_pooling", o.bc_weighted_pooling},
       {"bc_prior_relative_sigma", o.bc_prior_relative_sigma},
+      {"close_approach_threshold_m", o.close_approach.approach.threshold_m},
+      {"close_approach_span_days", o.close_approach.span_s / kDay},
+      {"close_approach_sample_step_s", o.close_approach.sample_step_s},
   };
   if (!c.od_noise.by_source.empty() || !c.od_noise.by_satellite.empty()) {
     nlohmann::json noise = nlohmann::json::object();

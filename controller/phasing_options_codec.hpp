@@ -15,7 +15,8 @@
 //   reallocation_min_gain_fraction, reallocation_min_gain_days, station_keeping_duty, station_keeping_segment_days,
 //   partial_duty_pulses_per_orbit, state_filter, state_filter_authority_uncertainty,
 //   state_filter_accel_sigma_fraction, od_position_sigma_m, od_velocity_sigma_m_s,
-//   bc_estimation, bc_window_days, bc_weighted_pooling, bc_prior_relative_sigma.
+//   bc_estimation, bc_window_days, bc_weighted_pooling, bc_prior_relative_sigma,
+//   avoid_crossings, close_approach_threshold_m (1000), close_approach_span_days (2; 0 = no screening), close_approach_sample_step_s.
 #include <string_view>
 
 #include <nlohmann/json.hpp>

@@ -9,6 +9,7 @@
 #include <limits>
 #include <map>
 #include <mutex>
+#include <set>
 #include <thread>
 
 #include "allocator/slot_vector.hpp"
@@ -425,6 +426,41 @@ double oracle_lower_bound_s(const Scenario& scenario, const std::vector<TruthSat
                                                           : std::numeric_limits<double>::quiet_NaN();
 }
 
+/// The truth's close approaches (issue 24): each cycle's tracks screened; a pair's encounter that continues one of
+/// the previous cycle (closer than the merge gap to it) is not counted again, nor are the approaches of a pair
+/// that has not yet been farther apart than the threshold at the start of a cycle (the deployment cluster, which
+/// begins at zero distance: not a crossing).
+struct TruthApproaches {
+  std::map<std::pair<std::string, std::string>, astro::Epoch> last;
+  std::set<std::pair<std::string, std::string>> separated;
+  int encounters = 0;
+  double min_separation_m = std::numeric_limits<double>::infinity();
+};
+
+void screen_truth(const std::vector<TruthSatellite>& truth, const std::vector<std::vector<astro::CartesianState>>& tracks,
+                  const controller::CloseApproachOptions& options, TruthApproaches& seen) {
+  // A re-entered satellite's track is padded with its last state (fly_cycle): the run ends with this cycle.
+  if (std::any_of(truth.begin(), truth.end(), [](const TruthSatellite& t) { return t.reentered; })) return;
+  std::vector<controller::SampledTrajectory> trajectories;
+  for (std::size_t i = 0; i < truth.size(); ++i) trajectories.push_back({truth[i].id, tracks[i]});
+  const controller::CloseApproachScreen screen = controller::screen_close_approaches(trajectories, options);
+  for (std::size_t i = 0; i < truth.size(); ++i) {
+    for (std::size_t j = i + 1; j < truth.size(); ++j) {
+      if ((tracks[j].front().r_eci_m - tracks[i].front().r_eci_m).norm() > options.threshold_m) {
+        seen.separated.insert({truth[i].id, truth[j].id});
+      }
+    }
+  }
+  for (const auto& c : screen.approaches) {
+    const auto key = std::make_pair(c.first_id, c.second_id);
+    if (!seen.separated.count(key)) continue;
+    seen.min_separation_m = std::min(seen.min_separation_m, c.distance_m);
+    const auto it = seen.last.find(key);
+    if (it == seen.last.end() || c.epoch - it->second > options.merge_gap_s) ++seen.encounters;
+    seen.last[key] = c.epoch;
+  }
+}
+
 /// The satellites that re-entered in the cycle just flown, into the summary; true if any did.
 bool record_reentries(const std::vector<TruthSatellite>& truth, const Scenario& scenario, SimulationSummary& summary) {
   bool any = false;
@@ -477,6 +513,7 @@ SimulationResult run_phasing_simulation(const Scenario& scenario, std::shared_pt
   in_force.ballistics = fleet;
   std::vector<std::vector<bool>> phased_flags;
   double cpu_sum = 0.0;
+  TruthApproaches approaches;
   bool lower_bound_set = false;
   const double cycle_s = scenario.cycle_days * kSecondsPerDay;
   const int n_cycles = static_cast<int>(std::ceil(n_days / scenario.cycle_days - 1e-9));
@@ -498,13 +535,18 @@ SimulationResult run_phasing_simulation(const Scenario& scenario, std::shared_pt
     } else {
       ++summary.cycles_failed;
     }
+    if (rec.message.find("close approaches:") != std::string::npos) ++summary.cycles_warning_close_approach;
     result.cycles.push_back(std::move(rec));
     const auto tracks = fly_cycle(truth, sky, scenario, t_c, cycle_s);
+    screen_truth(truth, tracks, scenario.campaign.close_approach.approach, approaches);
     phased_flags.push_back(record_day(truth, tracks, in_force, scenario, t_c, day, cycle_s, result.daily));
     if (progress) progress(static_cast<int>(std::min<double>(n_days, (c + 1) * scenario.cycle_days)), n_days);
     if (record_reentries(truth, scenario, summary)) break;  // the run ends with the day of the re-entry
   }
   summary.controller_cpu_s_mean = summary.cycles > 0 ? cpu_sum / summary.cycles : 0.0;
+  summary.close_approach_threshold_m = scenario.campaign.close_approach.approach.threshold_m;
+  summary.close_approaches = approaches.encounters;
+  summary.min_separation_m = approaches.min_separation_m;
   summarise(phased_flags, truth, scenario, result);
   return result;
 }

@@ -83,6 +83,14 @@ struct SimulationSummary {
   double controller_cpu_s_max = 0.0;
   double controller_cpu_s_mean = 0.0;
   int cycles = 0, cycles_refused = 0, cycles_failed = 0;
+  /// Close approaches of the truth below the campaign's screening threshold (controller/close_approach_screen.hpp
+  /// on each day's 900 s truth samples; a pair's approaches less than the merge gap apart are one encounter; a
+  /// pair counts from the first cycle it starts farther apart than the threshold, so the deployment cluster does
+  /// not), the closest such approach over the run (infinity: none), and the cycles whose plan warned of one ahead.
+  double close_approach_threshold_m = 0.0;
+  int close_approaches = 0;
+  double min_separation_m = 0.0;
+  int cycles_warning_close_approach = 0;
   int satellites = 0;
   int days = 0;  //!< days simulated: the distinct days of daily.csv
   unsigned long long seed = 0;

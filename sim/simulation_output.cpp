@@ -46,6 +46,9 @@ nlohmann::json summary_json(const SimulationSummary& s) {
           {"altitude_loss_km", {{"max", s.altitude_loss_km_max}, {"mean", s.altitude_loss_km_mean}}},
           {"controller_cpu_s_per_cycle", {{"max", s.controller_cpu_s_max}, {"mean", s.controller_cpu_s_mean}}},
           {"cycles", {{"total", s.cycles}, {"refused", s.cycles_refused}, {"failed", s.cycles_failed}}},
+          {"close_approaches", {{"threshold_m", s.close_approach_threshold_m}, {"truth_encounters", s.close_approaches},
+                                {"min_separation_m", finite_or_null(s.min_separation_m)},
+                                {"cycles_warning", s.cycles_warning_close_approach}}},
           {"satellites", s.satellites},
           {"days", s.days},
           {"seed", s.seed}};

@@ -4,6 +4,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <set>
 
 #include "astro/core/constants.hpp"
@@ -297,6 +298,11 @@ JobOutcome CycleExecutor::run(const storage::JobRecord& job, JobControl& control
   ctx_.metrics.observe_cycle(fleet_name, status, duration_s);
   for (const auto& f : in.flags) ctx_.metrics.observe_cycle_exclusion(fleet_name, f.value("flag", ""));
   if (status == "succeeded") ctx_.metrics.set_last_successful_cycle(fleet_name, unix_time_of(ctx_.clock.now()));
+  if (const auto ca = outcome.details.find("close_approaches"); status == "succeeded" && ca != outcome.details.end()) {
+    const json& m = ca->value("min_separation_m", json(nullptr));
+    ctx_.metrics.set_close_approaches(fleet_name, static_cast<std::int64_t>(ca->value("approaches", json::array()).size()),
+                                      m.is_number() ? m.get<double>() : std::numeric_limits<double>::infinity());
+  }
   spdlog::info("cycle of fleet {} at {}: {} ({:.3f} s){}", fleet_name, cycle_epoch.to_iso8601_utc(3), status,
                duration_s, message.empty() ? "" : ": " + message);
 

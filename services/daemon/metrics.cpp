@@ -1,5 +1,6 @@
 #include "services/daemon/metrics.hpp"
 
+#include <cmath>
 #include <cstdio>
 #include <sstream>
 
@@ -83,6 +84,11 @@ void Metrics::set_last_successful_cycle(const std::string& fleet, double unix_ti
   last_success_[fleet] = unix_time_s;
 }
 
+void Metrics::set_close_approaches(const std::string& fleet, std::int64_t below_threshold, double min_separation_m) {
+  std::lock_guard lock(mutex_);
+  close_approaches_[fleet] = {below_threshold, min_separation_m};
+}
+
 void Metrics::set_jobs(std::int64_t queued, std::int64_t running) {
   std::lock_guard lock(mutex_);
   queued_ = queued;
@@ -136,6 +142,17 @@ std::string Metrics::render() const {
          "# TYPE dragfleet_last_successful_cycle_timestamp_seconds gauge\n";
   for (const auto& [fleet, t] : last_success_) {
     out << "dragfleet_last_successful_cycle_timestamp_seconds{fleet=\"" << label(fleet) << "\"} " << number(t)
+        << '\n';
+  }
+  out << "# HELP dragfleet_plan_close_approaches Close approaches below the screening threshold in the latest plan.\n"
+         "# TYPE dragfleet_plan_close_approaches gauge\n";
+  for (const auto& [fleet, c] : close_approaches_) {
+    out << "dragfleet_plan_close_approaches{fleet=\"" << label(fleet) << "\"} " << c.first << '\n';
+  }
+  out << "# HELP dragfleet_plan_min_separation_meters Closest distance of two satellites over the latest plan's screening.\n"
+         "# TYPE dragfleet_plan_min_separation_meters gauge\n";
+  for (const auto& [fleet, c] : close_approaches_) {
+    out << "dragfleet_plan_min_separation_meters{fleet=\"" << label(fleet) << "\"} " << (std::isfinite(c.second) ? number(c.second) : "+Inf")
         << '\n';
   }
   out << "# HELP dragfleet_jobs_finished_total Jobs finished, by kind and status.\n"

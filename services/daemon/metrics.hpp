@@ -22,6 +22,8 @@ class Metrics {
   void observe_cycle_exclusion(const std::string& fleet, const std::string& flag);
   /// Unix time [s] of the fleet's last successful cycle.
   void set_last_successful_cycle(const std::string& fleet, double unix_time_s);
+  /// The fleet's latest plan: its close approaches below the screening threshold and its closest pair distance [m].
+  void set_close_approaches(const std::string& fleet, std::int64_t below_threshold, double min_separation_m);
   void set_jobs(std::int64_t queued, std::int64_t running);
   void observe_job(const std::string& kind, const std::string& status);
   std::string render() const;
@@ -47,6 +49,7 @@ class Metrics {
   std::map<std::pair<std::string, std::string>, std::uint64_t> exclusions_;  //!< (fleet, flag)
   std::map<std::string, Histogram<kCycleBuckets.size()>> cycle_duration_;
   std::map<std::string, double> last_success_;
+  std::map<std::string, std::pair<std::int64_t, double>> close_approaches_;  //!< fleet -> (count, min distance)
   std::map<std::pair<std::string, std::string>, std::uint64_t> jobs_finished_;
   std::int64_t queued_ = 0;
   std::int64_t running_ = 0;

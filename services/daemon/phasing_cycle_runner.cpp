@@ -1,6 +1,7 @@
 #include "services/daemon/phasing_cycle_runner.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 #include <optional>
 #include <random>
@@ -122,6 +123,35 @@ nlohmann::json ballistics_json(const controller::PhasingCyclePlan& plan,
   return bc;
 }
 
+/// The plan's close-approach screening (controller/plan_screening.hpp): the encounters below the threshold and the
+/// closest approach of every pair over the span screened.
+nlohmann::json close_approaches_json(const controller::CloseApproachScreen& screen) {
+  nlohmann::json approaches = nlohmann::json::array();
+  for (const auto& c : screen.approaches) {
+    approaches.push_back({{"satellites", {c.first_id, c.second_id}},
+                          {"epoch", c.epoch.to_iso8601_utc(3)},
+                          {"distance_m", c.distance_m},
+                          {"radial_m", c.radial_m},
+                          {"along_track_m", c.along_track_m},
+                          {"cross_track_m", c.cross_track_m},
+                          {"relative_speed_m_s", c.relative_speed_m_s},
+                          {"passes", c.passes}});
+  }
+  nlohmann::json pairs = nlohmann::json::array();
+  double closest = std::numeric_limits<double>::infinity();
+  for (const auto& m : screen.pair_minima) {
+    pairs.push_back({{"satellites", {m.first_id, m.second_id}}, {"epoch", m.epoch.to_iso8601_utc(3)},
+                     {"distance_m", m.distance_m}});
+    closest = std::min(closest, m.distance_m);
+  }
+  return {{"threshold_m", screen.threshold_m},
+          {"from", screen.from.to_iso8601_utc(3)},
+          {"to", screen.to.to_iso8601_utc(3)},
+          {"min_separation_m", std::isfinite(closest) ? nlohmann::json(closest) : nlohmann::json(nullptr)},
+          {"approaches", approaches},
+          {"pair_minima", pairs}};
+}
+
 }  // namespace
 
 PhasingCycleRunner::PhasingCycleRunner(std::string space_weather_file) : space_weather_(std::move(space_weather_file)) {}
@@ -183,6 +213,12 @@ CycleOutcome PhasingCycleRunner::run(const FleetCycleRequest& request, JobContro
                                         ? nlohmann::json(plan.nominal_lower_bound_s / kDay)
                                         : nlohmann::json(nullptr);
   out.details["planner"] = controller::to_string(options.controller.method);
+  if (options.close_approach.span_s > 0.0 && !plan.close_approaches.pair_minima.empty()) {
+    out.details["close_approaches"] = close_approaches_json(plan.close_approaches);
+    if (!plan.close_approaches.approaches.empty()) {
+      out.details["warnings"] = {controller::close_approach_warning(plan.close_approaches)};
+    }
+  }
   out.campaign_state = controller::campaign_state_to_json(campaign.state());
   return out;
 }

@@ -13,6 +13,7 @@
 #include "services/daemon/cycle_executor.hpp"
 #include "services/daemon/json_io.hpp"
 #include "services/daemon/page_cursor.hpp"
+#include "services/daemon/plan_page.hpp"
 #include "services/daemon/response_cache.hpp"
 #include "storage/epoch_codec.hpp"
 
@@ -243,30 +244,14 @@ HttpResponse plan_detail(ServiceContext& ctx, ResponseCache& cache, RequestConte
 /// Items per page of the list routes at most (a page is one read transaction: its work stays bounded).
 constexpr std::int64_t kMaxPage = 1000;
 
-/// GET plans: summaries (with the OD each plan used), newest first, a page at a time. A page holds stored plans
-/// only (immutable once written), so it is rendered once until the fleet's next plan.
+/// GET plans: summaries (with the OD each plan used), newest first, a page at a time (services/daemon/plan_page.hpp).
 HttpResponse list_plans(ServiceContext& ctx, ResponseCache& cache, RequestContext& rc) {
-  const PageRequest page = page_request(rc, "plans", 50, kMaxPage);
-  return read_snapshot(ctx, [&](storage::Database& db) {
-    const auto f = fleet_or_404(db, rc.param("fleet"));
-    storage::PlanRepository plans(db);
-    const auto stamp = static_cast<std::uint64_t>(plans.latest_plan_id(f.id));
-    const std::string key = std::to_string(f.id) + '\x1f' + std::to_string(page.limit) + '\x1f' +
-                            (page.after ? std::to_string(*page.after) : std::string());
-    if (auto hit = cache.find(key, stamp)) return *hit;
-    auto list = plans.list_plans(f.id, page.limit + 1, page.after);
-    json out = {{"fleet", f.name}, {"plans", json::array()}};
-    out["next_cursor"] = finish_page(list, "plans", page, [](const auto& p) { return p.version; });
-    for (const auto& p : list) {
-      json summary = plan_summary_json(p, plans.command_count(p.id));
-      const json inputs = stored_json(p.inputs_json);
-      summary["od"] = inputs.value("od", json::array());
-      out["plans"].push_back(summary);
-    }
-    HttpResponse r = json_response(200, out);
-    cache.store(key, stamp, r);
-    return r;
-  });
+  return cached_plan_page(ctx, cache, rc, "plans", 50,
+                          [](storage::PlanRepository& plans, const storage::PlanRecord& p, json& items) {
+                            json summary = plan_summary_json(p, plans.command_count(p.id));
+                            summary["od"] = stored_json(p.inputs_json).value("od", json::array());
+                            items.push_back(summary);
+                          });
 }
 
 HttpResponse post_phasing_preview(ServiceContext& ctx, CycleExecutor& cycles, RequestContext& rc) {

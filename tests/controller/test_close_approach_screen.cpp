@@ -14,6 +14,8 @@
 #include "astro/core/errors.hpp"
 #include "astro/time/epoch.hpp"
 #include "controller/close_approach_screen.hpp"
+#include "controller/model_factory.hpp"
+#include "controller/plan_screening.hpp"
 
 namespace dragfleet::controller {
 namespace {
@@ -112,6 +114,33 @@ TEST(CloseApproachScreen, RefusesMismatchedSamplingAndBadOptions) {
   CloseApproachOptions o;
   o.threshold_m = -1.0;
   EXPECT_THROW(screen_close_approaches({}, o), InvalidArgument);
+}
+
+// The plan's screening end to end (propagation from OD with the controller's models, then the screen): with point
+// gravity and a vanishing density the satellites fly two-body circles, so the coplanar closed form holds.
+TEST(PlanScreening, PropagatedPlanFindsTheClosedFormCrossing) {
+  const double t_star = 0.8 * 86400.0 + 17.0;
+  Circle low{kA1, 0.0, 0.0}, high{kA1 + 300.0, 0.0, 0.0};
+  high.u0_rad = (low.n() - high.n()) * t_star;
+  PhasingCyclePlan plan;
+  plan.epoch = kT0 + 3600.0;  // the OD is an hour old
+  plan.status = CycleStatus::kPlanned;
+  plan.satellites.resize(2);
+  plan.satellites[0].id = "low";
+  plan.satellites[1].id = "high";
+  const std::vector<estimator::SatelliteOd> od = {{"low", low.at(kT0, 0.0)}, {"high", high.at(kT0, 0.0)}};
+  const std::vector<PhasingSatelliteConfig> bcs = {{"low", 100.0, 20.0}, {"high", 100.0, 20.0}};
+  PlanScreeningOptions o;
+  const CloseApproachScreen screen =
+      screen_plan(plan, od, bcs, make_gravity("point"), make_atmosphere("exponential:1e-12", nullptr), o);
+  EXPECT_EQ(screen.from, plan.epoch);
+  EXPECT_NEAR(screen.to - plan.epoch, o.span_s, 1e-6);
+  ASSERT_EQ(screen.approaches.size(), 1u);
+  EXPECT_NEAR(screen.approaches.front().epoch - kT0, t_star, 1.0);
+  EXPECT_NEAR(screen.approaches.front().distance_m, 300.0, 1.0);
+  EXPECT_NE(close_approach_warning(screen).find("low/high 300 m"), std::string::npos) << close_approach_warning(screen);
+  o.sample_step_s = 5.0;
+  EXPECT_THROW(o.validate(), InvalidArgument);
 }
 
 }  // namespace

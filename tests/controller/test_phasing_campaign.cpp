@@ -179,7 +179,9 @@ json non_default_settings() {
           {"partial_duty_pulses_per_orbit", 4}, {"state_filter", true}, {"state_filter_authority_uncertainty", 0.5},
           {"state_filter_accel_sigma_fraction", 0.25}, {"od_position_sigma_m", 20.0},
           {"od_velocity_sigma_m_s", 0.02}, {"bc_estimation", false}, {"bc_window_days", 90},
-          {"bc_weighted_pooling", true}, {"bc_prior_relative_sigma", 0.25}};
+          {"bc_weighted_pooling", true}, {"bc_prior_relative_sigma", 0.25}, {"close_approach_threshold_m", 500.0},
+          {"avoid_crossings", true},
+          {"close_approach_span_days", 1.5}, {"close_approach_sample_step_s", 120.0}};
 }
 
 TEST(PhasingOptionsCodec, SettingsToOptionsToSettingsIsTheIdentityForEveryKey) {

@@ -35,6 +35,25 @@ service::FleetCycleRequest deployed_fleet() {
 }
 }  // namespace
 
+// Issue 24: the three satellites an hour after deployment are metres apart: the plan is stored with a warning and
+// the pairs, epochs and distances (outputs.details.close_approaches, details.warnings).
+TEST(PhasingCycleRunner, APlanOfSatellitesStillTogetherWarnsOfTheirCloseApproaches) {
+  service::PhasingCycleRunner runner(std::string(DRAGFLEET_DATA_DIR) + "/spaceweather/SpaceWeather-All-v1.2.txt");
+  service::NullJobControl control;
+  const service::CycleOutcome out = runner.run(deployed_fleet(), control);
+  ASSERT_EQ(out.status, service::CycleStatus::kSucceeded) << out.message;
+  const auto& ca = out.details["close_approaches"];
+  EXPECT_EQ(ca["threshold_m"], 1000.0);
+  EXPECT_EQ(ca["pair_minima"].size(), 3u);
+  ASSERT_EQ(ca["approaches"].size(), 3u);
+  for (const auto& a : ca["approaches"]) {
+    EXPECT_LT(a["distance_m"].get<double>(), 1000.0);
+    EXPECT_EQ(a["satellites"].size(), 2u);
+  }
+  ASSERT_EQ(out.details["warnings"].size(), 1u);
+  EXPECT_NE(out.message.find("close approaches: 3 below 1000 m"), std::string::npos) << out.message;
+}
+
 TEST(PhasingCycleRunner, PlansRealWindowsFromOd) {
   service::PhasingCycleRunner runner(std::string(DRAGFLEET_DATA_DIR) + "/spaceweather/SpaceWeather-All-v1.2.txt");
   service::NullJobControl control;
