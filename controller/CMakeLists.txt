@@ -14,3 +14,5 @@ dragfleet_library(dragfleet_controller
 target_sources(dragfleet_controller PRIVATE lqr_cycle.cpp lqr_cycle_state.cpp lqr_options_codec.cpp)
 # Close-approach screening between fleet members (pure: trajectories in, approaches out).
 target_sources(dragfleet_controller PRIVATE close_approach_screen.cpp plan_screening.cpp)
+# Ground-station contacts (pure: a trajectory and stations in, rise/set out).
+target_sources(dragfleet_controller PRIVATE contact_predictor.cpp)

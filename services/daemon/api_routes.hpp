@@ -15,6 +15,7 @@ void register_maneuver_routes(Router& router, ServiceContext& ctx);   // 3D mane
 void register_job_routes(Router& router, ServiceContext& ctx);        // job status, cancel
 void register_dashboard_routes(Router& router, ServiceContext& ctx);  // the web dashboard and its read-only views
 void register_close_approach_routes(Router& router, ServiceContext& ctx);  // plans' close-approach screening
+void register_contact_routes(Router& router, ServiceContext& ctx);  // ground-station contacts
 
 /// An integer query parameter in [1, max] (`fallback` when absent); 422 naming the parameter otherwise.
 std::int64_t integer_query(const RequestContext& rc, const char* name, std::int64_t fallback, std::int64_t max);

@@ -61,6 +61,7 @@ DaemonConfig load_config_file(const std::string& path) {
       {"jobs", {"workers"}},
       {"ingest", {"min_altitude_km", "max_radius_km", "max_future_s"}},
       {"earth_orientation", {"eop_file"}},
+      {"ground_stations", {"file", "min_elevation_deg"}},
       {"scheduler", {"enabled", "poll_s"}},
       {"logging", {"level", "format"}},
       {"runners", {"test_doubles"}},
@@ -92,6 +93,9 @@ DaemonConfig load_config_file(const std::string& path) {
   c.ingest.max_radius_m = 1000.0 * get<double>(ingest, "ingest", "max_radius_km", path, c.ingest.max_radius_m / 1000.0);
   c.ingest.max_future_s = get<double>(ingest, "ingest", "max_future_s", path, c.ingest.max_future_s);
   c.eop_file = get<std::string>(section("earth_orientation"), "earth_orientation", "eop_file", path, c.eop_file);
+  c.ground_stations_file = get<std::string>(section("ground_stations"), "ground_stations", "file", path, c.ground_stations_file);
+  c.ground_station_min_elevation_deg = get<double>(section("ground_stations"), "ground_stations", "min_elevation_deg",
+                                                   path, c.ground_station_min_elevation_deg);
   c.scheduler_enabled = get<bool>(section("scheduler"), "scheduler", "enabled", path, c.scheduler_enabled);
   c.scheduler_poll_s = get<double>(section("scheduler"), "scheduler", "poll_s", path, c.scheduler_poll_s);
   c.log_level = get<std::string>(section("logging"), "logging", "level", path, c.log_level);
@@ -137,6 +141,9 @@ void validate(const DaemonConfig& c) {
   if (kLevels.count(c.log_level) == 0) throw ConfigError("logging.level '" + c.log_level + "' is not one of trace, debug, info, warn, error");
   if (c.log_format != "text" && c.log_format != "json") throw ConfigError("logging.format must be text or json");
   if (c.db_path.empty()) throw ConfigError("database.path must not be empty");
+  if (!(c.ground_station_min_elevation_deg >= 0.0 && c.ground_station_min_elevation_deg < 90.0)) {
+    throw ConfigError("ground_stations.min_elevation_deg must be in [0, 90)");
+  }
 }
 
 }  // namespace dragfleet::service

@@ -28,6 +28,9 @@ struct DaemonConfig {
   ingest::StateLimits ingest;
   // [earth_orientation]
   std::string eop_file;  //!< IERS finals2000A file; empty = the bundled data/iers/finals.all.iau2000.txt
+  // [ground_stations]
+  std::string ground_stations_file;  //!< GeoJSON of the network; empty = the bundled data/groundstations/ksat.json
+  double ground_station_min_elevation_deg = 5.0;  //!< the elevation mask of every station
   // [scheduler]
   bool scheduler_enabled = true;
   double scheduler_poll_s = 30.0;

@@ -241,6 +241,7 @@ HttpResponse post_ephemerides(ServiceContext& ctx, RequestContext& rc) {
                                  static_cast<std::int64_t>(batch.rejections.size()));
     json body = {{"upload_id", stored_something ? json(upload_id) : json(nullptr)},
                  {"format", batch.format},
+                 {"earth_orientation", batch.earth_orientation},
                  {"accepted", counts.accepted},
                  {"duplicate", counts.duplicate},
                  {"rejected", batch.rejections.size()},

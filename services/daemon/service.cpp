@@ -90,6 +90,7 @@ Service::Service(DaemonConfig config, std::shared_ptr<storage::ConnectionPool> p
   register_job_routes(router_, ctx_);
   register_dashboard_routes(router_, ctx_);
   register_close_approach_routes(router_, ctx_);
+  register_contact_routes(router_, ctx_);
   // The last successful cycle per fleet survives restarts in the metrics.
   read_snapshot(ctx_, [&](storage::Database& db) {
     storage::PlanRepository plans(db);

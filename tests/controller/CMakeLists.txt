@@ -9,3 +9,5 @@ dragfleet_test(test_controller_lqr
   LINKS dragfleet_controller)
 # Close-approach screening against closed forms and brute force on exact two-body positions.
 dragfleet_test(test_controller_close_approach SOURCES test_close_approach_screen.cpp LINKS dragfleet_controller)
+# Contacts against a closed form and against elevation every second of a propagated orbit.
+dragfleet_test(test_controller_contacts SOURCES test_contact_predictor.cpp LINKS dragfleet_controller)

@@ -12,6 +12,10 @@ dragfleet_test(test_services_daemon
 dragfleet_test(test_services_dashboard
   SOURCES test_dashboard_api.cpp
   LINKS dragfleet_service dragfleet_web_assets)
+# The operations routes of issue 24: contacts and close approaches.
+dragfleet_test(test_services_operations
+  SOURCES test_contact_api.cpp
+  LINKS dragfleet_service)
 dragfleet_test(test_services_phasing_runner
   SOURCES test_phasing_cycle_runner.cpp
   LINKS dragfleet_service dragfleet_sim)
