@@ -136,7 +136,6 @@ estimator::FleetBallisticOptions PhasingCampaign::ballistic_options(
   const double v = std::sqrt(kMu / mean_a_m);
   b.arc_sigma_m = std::hypot(2.0 * options_.od_position_sigma_m,
                              2.0 * v * mean_a_m * mean_a_m * options_.od_velocity_sigma_m_s / kMu, 10.0);
-  b.pooled_relative_sigma = options_.bc_prior_relative_sigma;
   // A satellite whose OD is noisier than the fleet's GPS (a TLE) weighs its records by its own sigma of a.
   const double p = options_.od_position_sigma_m;
   const estimator::OdNoiseModel gps{p, p, p, options_.od_velocity_sigma_m_s, 0.0};
@@ -144,6 +143,7 @@ estimator::FleetBallisticOptions PhasingCampaign::ballistic_options(
     const estimator::OdNoiseModel m = options_.controller.od_noise_of(s.id, s.od_source);
     if (m != gps) b.arc_sigma_by_satellite_m[s.id] = std::hypot(estimator::semi_major_axis_sigma_m(m, mean_a_m), 10.0);
   }
+  b.pooled_relative_sigma = options_.bc_prior_relative_sigma;
   b.weighted_pooling = options_.bc_weighted_pooling;
   return b;
 }

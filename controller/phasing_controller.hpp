@@ -79,7 +79,6 @@ struct PhasingControllerOptions {
     double authority_uncertainty = 0.3;     //!< 1-sigma relative error of the modelled authority
     double accel_sigma_fraction = 0.05;     //!< unmodelled relative acceleration, as a fraction of the authority
   } state_filter;
-  /// How the satellites fly a partial duty d: high drag for d of every 1/pulses of an orbit (controller::HighDragSchedule's
   /// OD noise by source and per satellite (estimator/od_noise_model.hpp, defaults documented there): the pair
   /// filter's measurement model and the BC estimator's weights, so that a fleet may mix GPS and TLE satellites.
   /// GPS is state_filter's od_position_sigma_m / od_velocity_sigma_m_s; a source or satellite listed here
@@ -90,6 +89,7 @@ struct PhasingControllerOptions {
   } od_noise;
   /// The noise model of satellite `id`'s OD from `source`: its own entry, else its source's, else the default.
   estimator::OdNoiseModel od_noise_of(const std::string& id, estimator::OdSource source) const;
+  /// How the satellites fly a partial duty d: high drag for d of every 1/pulses of an orbit (controller::HighDragSchedule's
   /// duty period = orbit period / pulses). One pulse per orbit puts all of it at one orbital phase, where the density
   /// differs from the orbit mean (a circular orbit's geodetic altitude, hence its density, varies twice per orbit:
   /// ~30 % at 475 km); four pulses sample the orbit every 90 deg and cancel that second harmonic (sin-105: inside
