@@ -95,6 +95,17 @@ void Metrics::set_jobs(std::int64_t queued, std::int64_t running) {
   running_ = running;
 }
 
+void Metrics::set_read_queue(std::int64_t depth, std::int64_t limit) {
+  std::lock_guard lock(mutex_);
+  read_depth_ = depth;
+  read_limit_ = limit;
+}
+
+void Metrics::add_overloaded(const std::string& reason) {
+  std::lock_guard lock(mutex_);
+  ++overloaded_[reason];
+}
+
 void Metrics::observe_job(const std::string& kind, const std::string& status) {
   std::lock_guard lock(mutex_);
   ++jobs_finished_[{kind, status}];
@@ -166,7 +177,18 @@ std::string Metrics::render() const {
       << "dragfleet_job_queue_depth " << queued_ << '\n'
       << "# HELP dragfleet_jobs_running Jobs on a worker now.\n"
          "# TYPE dragfleet_jobs_running gauge\n"
-      << "dragfleet_jobs_running " << running_ << '\n';
+      << "dragfleet_jobs_running " << running_ << '\n'
+      << "# HELP dragfleet_read_queue_depth Heavy requests waiting for a worker of the read pool.\n"
+         "# TYPE dragfleet_read_queue_depth gauge\n"
+      << "dragfleet_read_queue_depth " << read_depth_ << '\n'
+      << "# HELP dragfleet_read_queue_limit The read pool's queue bound ([server] read_queue_limit).\n"
+         "# TYPE dragfleet_read_queue_limit gauge\n"
+      << "dragfleet_read_queue_limit " << read_limit_ << '\n'
+      << "# HELP dragfleet_read_overloaded_total Heavy requests answered 503 overloaded, by reason.\n"
+         "# TYPE dragfleet_read_overloaded_total counter\n";
+  for (const auto& [reason, n] : overloaded_) {
+    out << "dragfleet_read_overloaded_total{reason=\"" << label(reason) << "\"} " << n << '\n';
+  }
   return out.str();
 }
 

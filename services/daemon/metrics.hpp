@@ -2,7 +2,8 @@
 // Prometheus metrics of the daemon, rendered in the text exposition format 0.0.4
 // (https://prometheus.io/docs/instrumenting/exposition_formats/): requests by route, method and status, request
 // latency histogram by route, OD ingest counts, cycle durations and outcomes per fleet, the satellites left out of
-// cycles (by fleet and flag), the time of the last successful cycle per fleet, and the job queue depth.
+// cycles (by fleet and flag), the time of the last successful cycle per fleet, the job queue depth, and the heavy-request
+// pool's queue depth, bound and 503 refusals.
 // Thread-safe.
 #include <array>
 #include <cstdint>
@@ -25,6 +26,10 @@ class Metrics {
   /// The fleet's latest plan: its close approaches below the screening threshold and its closest pair distance [m].
   void set_close_approaches(const std::string& fleet, std::int64_t below_threshold, double min_separation_m);
   void set_jobs(std::int64_t queued, std::int64_t running);
+  /// The heavy-request pool (read_pool.hpp): requests waiting now and the queue's bound.
+  void set_read_queue(std::int64_t depth, std::int64_t limit);
+  /// A heavy request answered 503 overloaded: reason "queue_full" (refused at once) or "waited_too_long".
+  void add_overloaded(const std::string& reason);
   void observe_job(const std::string& kind, const std::string& status);
   std::string render() const;
 
@@ -52,6 +57,9 @@ class Metrics {
   std::map<std::string, std::pair<std::int64_t, double>> close_approaches_;  //!< fleet -> (count, min distance)
   std::map<std::pair<std::string, std::string>, std::uint64_t> jobs_finished_;
   std::int64_t queued_ = 0;
+  std::int64_t read_depth_ = 0;
+  std::int64_t read_limit_ = 0;
+  std::map<std::string, std::uint64_t> overloaded_;  //!< reason -> count
   std::int64_t running_ = 0;
 };
 

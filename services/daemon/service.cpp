@@ -129,12 +129,14 @@ void Service::handle_async(HttpRequest request, std::function<void(HttpResponse)
   const std::string method = request.method;
   const auto queued_at = std::chrono::steady_clock::now();
   auto task = [this, request = std::move(request), done, queued_at, pattern = route->pattern]() mutable {
+    metrics_.set_read_queue(static_cast<std::int64_t>(reads_.depth()), static_cast<std::int64_t>(reads_.queue_limit()));
     HttpResponse response;
     if (std::chrono::steady_clock::now() - queued_at > kMaxQueueWait) {
       // The pool fell this far behind (the machine is loaded): the client is told to come back instead of
       // being served after its patience, or its timeout, ran out.
       response = overloaded();
       metrics_.observe_request(pattern, request.method, response.status, 0.0);
+      metrics_.add_overloaded("waited_too_long");
     } else {
       try {
         response = handle(request);
@@ -144,9 +146,13 @@ void Service::handle_async(HttpRequest request, std::function<void(HttpResponse)
     }
     done(std::move(response));
   };
-  if (reads_.try_submit(std::move(task))) return;
+  if (reads_.try_submit(std::move(task))) {
+    metrics_.set_read_queue(static_cast<std::int64_t>(reads_.depth()), static_cast<std::int64_t>(reads_.queue_limit()));
+    return;
+  }
   HttpResponse busy = overloaded();
   metrics_.observe_request(route->pattern, method, busy.status, 0.0);
+  metrics_.add_overloaded("queue_full");
   done(std::move(busy));
 }
 

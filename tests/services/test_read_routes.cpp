@@ -175,6 +175,13 @@ TEST_F(ReadRoutesTest, HeavyRoutesRunOnTheWorkersAndAFullQueueAnswers503WithRetr
   std::lock_guard lock(mutex);
   EXPECT_EQ(statuses.size(), capacity + 3);
   EXPECT_EQ(std::count(statuses.begin(), statuses.end(), 200), static_cast<long>(capacity + 3 - refused_at_once));
+  // /metrics counts the refusals and shows the queue's bound.
+  const std::string metrics = service_->metrics().render();
+  EXPECT_NE(metrics.find("dragfleet_read_overloaded_total{reason=\"queue_full\"} " + std::to_string(refused_at_once)),
+            std::string::npos)
+      << metrics;
+  EXPECT_NE(metrics.find("dragfleet_read_queue_limit " + std::to_string(defaults.read_queue_limit)), std::string::npos);
+  EXPECT_NE(metrics.find("dragfleet_read_queue_depth "), std::string::npos);
 }
 
 TEST_F(ReadRoutesTest, TheOpenApiDocumentSaysWhichRoutesRunOnTheWorkers) {
