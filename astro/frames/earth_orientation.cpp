@@ -88,9 +88,7 @@ std::string EarthOrientation::description() const {
          table_->last_epoch().to_iso8601_utc(0) + ")";
 }
 
-double EarthOrientation::rotation_rate(const Epoch& epoch) const {
-  return kNominalRotationRate * (1.0 - values_at(epoch).lod_s / constants::kSecondsPerDay);
-}
+double EarthOrientation::rotation_rate(const Epoch& epoch) const { return rotation_rate_of(values_at(epoch)); }
 
 Mat3 EarthOrientation::polar_motion(const EarthOrientationValues& v, double t_tt) const {
   // IERS 2010 Eq. 5.3 and 5.13; the FK5 reduction has no TIO locator (Vallado Eq. 3-77).
@@ -113,28 +111,35 @@ Mat3 EarthOrientation::celestial_to_intermediate(const Epoch& epoch, const Earth
   return m * rot3(cip.s_rad);
 }
 
-double EarthOrientation::rotation_angle(const Epoch& epoch, const EarthOrientationValues& v) const {
+Mat3 EarthOrientation::celestial_to_terrestrial_intermediate(const Epoch& epoch,
+                                                              const EarthOrientationValues& v) const {
   const double du = ut1_days_since_j2000(epoch, v.ut1_minus_utc_s);
-  if (theory_ == EarthOrientationTheory::kIers2010Cio) return earth_rotation_angle(du);
-  // GAST = GMST82 + equation of the equinoxes with the kinematic terms (in force since 1997-02-27).
-  const NutationIau1980 n = nutation_iau1980(epoch.julian_centuries_tt(), v.dpsi_rad, v.deps_rad);
-  return gmst_iau82(du) + equation_of_equinoxes(n, true);
+  if (theory_ == EarthOrientationTheory::kIers2010Cio) {
+    return celestial_to_intermediate(epoch, v) * rot3(-earth_rotation_angle(du));
+  }
+  // P N R3(-GAST), GAST = GMST82 + equation of the equinoxes with the kinematic terms (in force since 1997-02-27);
+  // the nutation is evaluated once for both.
+  const double t = epoch.julian_centuries_tt();
+  const NutationIau1980 n = nutation_iau1980(t, v.dpsi_rad, v.deps_rad);
+  return precession_iau76(t) * nutation_matrix(n.mean_obliquity_rad, n.dpsi_rad, n.deps_rad) *
+         rot3(-(gmst_iau82(du) + equation_of_equinoxes(n, true)));
 }
 
-StateTransform EarthOrientation::tirs_to_gcrf(const Epoch& epoch) const {
-  const EarthOrientationValues v = values_at(epoch);
-  const Mat3 qr = celestial_to_intermediate(epoch, v) * rot3(-rotation_angle(epoch, v));
-  const double omega = kNominalRotationRate * (1.0 - v.lod_s / constants::kSecondsPerDay);
-  // r_GCRS = Q R r_T, v_GCRS = Q R (v_T + omega x r_T).
-  return {qr, qr * skew(Vec3(0.0, 0.0, omega))};
+double EarthOrientation::rotation_rate_of(const EarthOrientationValues& v) {
+  return kNominalRotationRate * (1.0 - v.lod_s / constants::kSecondsPerDay);
 }
+
+StateTransform EarthOrientation::tirs_to_gcrf(const Epoch& epoch, const EarthOrientationValues& v) const {
+  const Mat3 qr = celestial_to_terrestrial_intermediate(epoch, v);
+  // r_GCRS = Q R r_T, v_GCRS = Q R (v_T + omega x r_T).
+  return {qr, qr * skew(Vec3(0.0, 0.0, rotation_rate_of(v)))};
+}
+
+StateTransform EarthOrientation::tirs_to_gcrf(const Epoch& epoch) const { return tirs_to_gcrf(epoch, values_at(epoch)); }
 
 StateTransform EarthOrientation::itrf_to_gcrf(const Epoch& epoch) const {
   const EarthOrientationValues v = values_at(epoch);
-  const Mat3 w = polar_motion(v, epoch.julian_centuries_tt());
-  const Mat3 qr = celestial_to_intermediate(epoch, v) * rot3(-rotation_angle(epoch, v));
-  const double omega = kNominalRotationRate * (1.0 - v.lod_s / constants::kSecondsPerDay);
-  return {qr * w, qr * skew(Vec3(0.0, 0.0, omega)) * w};
+  return tirs_to_gcrf(epoch, v).after(StateTransform::fixed(polar_motion(v, epoch.julian_centuries_tt())));
 }
 
 Mat3 EarthOrientation::dcm_itrf_gcrf(const Epoch& epoch) const {
@@ -145,8 +150,7 @@ Mat3 EarthOrientation::dcm_itrf_gcrf(const Epoch& epoch) const {
   thread_local Mat3 memo_dcm;
   if (memo_id == id_ && memo_epoch == epoch) return memo_dcm;
   const EarthOrientationValues v = values_at(epoch);
-  const Mat3 m = celestial_to_intermediate(epoch, v) * rot3(-rotation_angle(epoch, v)) *
-                 polar_motion(v, epoch.julian_centuries_tt());
+  const Mat3 m = celestial_to_terrestrial_intermediate(epoch, v) * polar_motion(v, epoch.julian_centuries_tt());
   memo_id = id_;
   memo_epoch = epoch;
   memo_dcm = m.transpose();
@@ -160,7 +164,7 @@ Mat3 EarthOrientation::dcm_cirs_gcrf(const Epoch& epoch) const {
 StateTransform EarthOrientation::teme_to_itrf(const Epoch& epoch) const {
   const EarthOrientationValues v = values_at(epoch);
   const double gmst = gmst_iau82(ut1_days_since_j2000(epoch, v.ut1_minus_utc_s));
-  const double omega = kNominalRotationRate * (1.0 - v.lod_s / constants::kSecondsPerDay);
+  const double omega = rotation_rate_of(v);
   const Mat3 r = rot3(gmst);
   // r_PEF = R3(gmst) r_TEME, v_PEF = R3(gmst) v_TEME - omega x r_PEF; r_ITRF = W0^T r_PEF (no s').
   const StateTransform teme_to_pef{r, -skew(Vec3(0.0, 0.0, omega)) * r};

@@ -87,7 +87,10 @@ class EarthOrientation {
  private:
   Mat3 polar_motion(const EarthOrientationValues& v, double t_tt) const;  //!< W: r_TIRS = W r_ITRF
   Mat3 celestial_to_intermediate(const Epoch& epoch, const EarthOrientationValues& v) const;  //!< Q (or P N)
-  double rotation_angle(const Epoch& epoch, const EarthOrientationValues& v) const;  //!< ERA or GAST
+  /// Q R3(-ERA), or P N R3(-GAST) for FK5: r_GCRF = this * r_TIRS.
+  Mat3 celestial_to_terrestrial_intermediate(const Epoch& epoch, const EarthOrientationValues& v) const;
+  StateTransform tirs_to_gcrf(const Epoch& epoch, const EarthOrientationValues& v) const;
+  static double rotation_rate_of(const EarthOrientationValues& v);  //!< [rad/s] with the values' LOD
 
   std::shared_ptr<const EopTable> table_;
   std::optional<EarthOrientationValues> constant_;
