@@ -9,7 +9,7 @@ constexpr std::string_view kFleetColumns =
     "updated_at";
 constexpr std::string_view kSatelliteColumns =
     "id, fleet_id, name, mass_kg, bc_low_kg_m2, bc_high_kg_m2, shape, attitude_modes, oem_object_id, "
-    "oem_object_name, enabled, created_at, updated_at";
+    "oem_object_name, enabled, created_at, updated_at, norad_id";
 constexpr std::string_view kSlotColumns = "id, fleet_id, version, kind, spacing_deg, angles_deg, created_at";
 
 FleetRecord read_fleet(const Statement& s) {
@@ -42,6 +42,7 @@ SatelliteRecord read_satellite(const Statement& s) {
   r.enabled = s.column_int64(10) != 0;
   r.created_at = s.column_text(11);
   r.updated_at = s.column_text(12);
+  r.norad_id = s.column_optional_int64(13);
   return r;
 }
 
@@ -121,20 +122,20 @@ bool FleetRepository::upsert_satellite(SatelliteRecord& r) {
     r.created_at = existing->created_at;
     Statement s = db_.prepare(
         "UPDATE satellites SET mass_kg = ?2, bc_low_kg_m2 = ?3, bc_high_kg_m2 = ?4, shape = ?5, attitude_modes = ?6, "
-        "oem_object_id = ?7, oem_object_name = ?8, enabled = ?9, updated_at = ?10 WHERE id = ?1");
+        "oem_object_id = ?7, oem_object_name = ?8, enabled = ?9, updated_at = ?10, norad_id = ?11 WHERE id = ?1");
     s.bind(1, r.id).bind(2, r.mass_kg).bind(3, r.bc_low_kg_m2).bind(4, r.bc_high_kg_m2).bind(5, r.shape_json);
     s.bind(6, r.attitude_modes_json).bind(7, r.oem_object_id).bind(8, r.oem_object_name);
-    s.bind(9, r.enabled ? 1 : 0).bind(10, r.updated_at);
+    s.bind(9, r.enabled ? 1 : 0).bind(10, r.updated_at).bind(11, r.norad_id);
     s.run();
     return false;
   }
   Statement s = db_.prepare(
       "INSERT INTO satellites (fleet_id, name, mass_kg, bc_low_kg_m2, bc_high_kg_m2, shape, attitude_modes, "
-      "oem_object_id, oem_object_name, enabled, created_at, updated_at) "
-      "VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10, ?11, ?12)");
+      "oem_object_id, oem_object_name, enabled, created_at, updated_at, norad_id) "
+      "VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10, ?11, ?12, ?13)");
   s.bind(1, r.fleet_id).bind(2, r.name).bind(3, r.mass_kg).bind(4, r.bc_low_kg_m2).bind(5, r.bc_high_kg_m2);
   s.bind(6, r.shape_json).bind(7, r.attitude_modes_json).bind(8, r.oem_object_id).bind(9, r.oem_object_name);
-  s.bind(10, r.enabled ? 1 : 0).bind(11, r.created_at).bind(12, r.updated_at);
+  s.bind(10, r.enabled ? 1 : 0).bind(11, r.created_at).bind(12, r.updated_at).bind(13, r.norad_id);
   s.run();
   r.id = db_.last_insert_rowid();
   return true;
@@ -171,6 +172,14 @@ std::optional<SatelliteRecord> FleetRepository::find_satellite_by_oem_object_nam
   Statement s =
       db_.prepare("SELECT " + std::string(kSatelliteColumns) + " FROM satellites WHERE oem_object_name = ?1");
   s.bind(1, object_name);
+  return read_one<SatelliteRecord>(s, read_satellite);
+}
+
+std::optional<SatelliteRecord> FleetRepository::find_satellite_by_norad_id(std::int64_t fleet_id,
+                                                                          std::int64_t norad_id) {
+  Statement s = db_.prepare("SELECT " + std::string(kSatelliteColumns) +
+                            " FROM satellites WHERE fleet_id = ?1 AND norad_id = ?2");
+  s.bind(1, fleet_id).bind(2, norad_id);
   return read_one<SatelliteRecord>(s, read_satellite);
 }
 

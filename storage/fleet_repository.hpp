@@ -34,6 +34,7 @@ struct SatelliteRecord {
   std::string attitude_modes_json = "[]";
   std::optional<std::string> oem_object_id;    //!< OEM OBJECT_ID mapped to this satellite
   std::optional<std::string> oem_object_name;  //!< OEM OBJECT_NAME mapped to this satellite
+  std::optional<std::int64_t> norad_id;        //!< NORAD catalogue number (1 .. 339999), unique in the fleet
   bool enabled = true;
   std::string created_at;
   std::string updated_at;
@@ -68,6 +69,7 @@ class FleetRepository {
   std::vector<SatelliteRecord> list_satellites(std::int64_t fleet_id);
   std::optional<SatelliteRecord> find_satellite_by_oem_object_id(std::string_view object_id);
   std::optional<SatelliteRecord> find_satellite_by_oem_object_name(std::string_view object_name);
+  std::optional<SatelliteRecord> find_satellite_by_norad_id(std::int64_t fleet_id, std::int64_t norad_id);
   /// Satellites of any fleet with this name.
   std::vector<SatelliteRecord> find_satellites_named(std::string_view name);
 

@@ -1,5 +1,6 @@
 #include "storage/migrations.hpp"
 
+#include <optional>
 #include <string>
 
 #include "storage/transaction.hpp"
@@ -192,6 +193,82 @@ constexpr std::string_view kSchemaV2 = R"SQL(
 ALTER TABLE plans ADD COLUMN campaign_state TEXT;
 )SQL";
 
+// Version 3: element sets (TLE, CCSDS OMM) and where each OD state came from (issue 23).
+//  - ephemeris_uploads.format also takes the element-set forms. SQLite cannot change a CHECK in place, so the table
+//    is rebuilt (SQLite's "making other kinds of table schema changes", sqlite.org/lang_altertable.html Sec. 7):
+//    created anew, copied with its ids, the old one dropped and the new one renamed, with foreign-key enforcement
+//    off for the migration (Migration::rebuilds_tables) and PRAGMA foreign_key_check before the commit. The
+//    references of state_vectors and covariances name the table, so they point at the new one after the rename;
+//    the table has no index of its own.
+//  - state_vectors.od_source: gps | oem | oem_covariance | tle (estimator/od_noise_model.hpp), the noise model the
+//    controller weighs the state with. Existing rows: 'oem' (or 'oem_covariance' with a covariance at the same
+//    epoch) for states of OEM uploads, 'gps' for JSON state vectors - what the ingest marks them with from now on.
+//  - satellites.norad_id: the NORAD catalogue number (Alpha-5 range 1 .. 339999), unique within a fleet; element
+//    sets find their satellite by it.
+//  - element_sets: each accepted element set with its text as received, its mean elements (JSON, SI and printed
+//    units) and the upload whose states it produced.
+constexpr std::string_view kSchemaV3 = R"SQL(
+CREATE TABLE ephemeris_uploads_v3 (
+  id           INTEGER PRIMARY KEY,
+  received_at  TEXT NOT NULL,
+  format       TEXT NOT NULL CHECK (format IN ('oem', 'json', 'tle', 'omm_kvn', 'omm_xml', 'omm_json')),
+  originator   TEXT,
+  body_sha256  TEXT NOT NULL,
+  accepted     INTEGER NOT NULL,
+  duplicate    INTEGER NOT NULL,
+  rejected     INTEGER NOT NULL
+);
+INSERT INTO ephemeris_uploads_v3 (id, received_at, format, originator, body_sha256, accepted, duplicate, rejected)
+  SELECT id, received_at, format, originator, body_sha256, accepted, duplicate, rejected FROM ephemeris_uploads;
+DROP TABLE ephemeris_uploads;
+ALTER TABLE ephemeris_uploads_v3 RENAME TO ephemeris_uploads;
+
+ALTER TABLE state_vectors ADD COLUMN od_source TEXT NOT NULL DEFAULT 'gps'
+  CHECK (od_source IN ('gps', 'oem', 'oem_covariance', 'tle'));
+UPDATE state_vectors SET od_source = 'oem'
+  WHERE upload_id IN (SELECT id FROM ephemeris_uploads WHERE format = 'oem');
+UPDATE state_vectors SET od_source = 'oem_covariance'
+  WHERE od_source = 'oem' AND EXISTS (SELECT 1 FROM covariances c WHERE c.satellite_id = state_vectors.satellite_id
+                                                                   AND c.epoch_tai_ns = state_vectors.epoch_tai_ns);
+
+ALTER TABLE satellites ADD COLUMN norad_id INTEGER CHECK (norad_id IS NULL OR norad_id BETWEEN 1 AND 339999);
+CREATE UNIQUE INDEX satellites_by_norad_id ON satellites(fleet_id, norad_id) WHERE norad_id IS NOT NULL;
+
+CREATE TABLE element_sets (
+  id             INTEGER PRIMARY KEY,
+  fleet_id       INTEGER NOT NULL REFERENCES fleets(id),
+  satellite_id   INTEGER NOT NULL REFERENCES satellites(id),
+  norad_id       INTEGER NOT NULL CHECK (norad_id BETWEEN 0 AND 339999),
+  epoch_tai_ns   INTEGER NOT NULL,
+  epoch_utc      TEXT NOT NULL,
+  format         TEXT NOT NULL CHECK (format IN ('tle', 'omm_kvn', 'omm_xml', 'omm_json')),
+  raw_text       TEXT NOT NULL,
+  mean_elements  TEXT NOT NULL,
+  received_at    TEXT NOT NULL,
+  upload_id      INTEGER NOT NULL REFERENCES ephemeris_uploads(id),
+  UNIQUE (satellite_id, epoch_tai_ns)
+);
+CREATE INDEX element_sets_by_fleet ON element_sets(fleet_id, epoch_tai_ns);
+)SQL";
+
+/// Foreign-key enforcement off for the life of this object (a table rebuild); PRAGMA foreign_keys is a no-op
+/// inside a transaction, so this is taken before the migration's transaction starts.
+class ForeignKeysOff {
+ public:
+  explicit ForeignKeysOff(Database& db) : db_(db) { db_.execute("PRAGMA foreign_keys=OFF"); }
+  ~ForeignKeysOff() {
+    try {
+      db_.execute("PRAGMA foreign_keys=ON");
+    } catch (...) {  // NOLINT(bugprone-empty-catch): a destructor must not throw; the connection stays usable
+    }
+  }
+  ForeignKeysOff(const ForeignKeysOff&) = delete;
+  ForeignKeysOff& operator=(const ForeignKeysOff&) = delete;
+
+ private:
+  Database& db_;
+};
+
 bool has_version_table(Database& db) {
   Statement s = db.prepare("SELECT 1 FROM sqlite_master WHERE type = 'table' AND name = 'schema_version'");
   return s.step();
@@ -204,6 +281,10 @@ const std::vector<Migration>& migrations() {
       {1, "initial schema: fleets, satellites, slot plans, OD state vectors, plans, commands, jobs, tokens",
        kSchemaV1},
       {2, "plans.campaign_state: the controller's campaign state stored with each cycle plan", kSchemaV2},
+      {3,
+       "element sets: element_sets, satellites.norad_id, state_vectors.od_source, ephemeris_uploads.format "
+       "widened to tle/omm (table rebuilt)",
+       kSchemaV3, true},
   };
   return kAll;
 }
@@ -231,10 +312,21 @@ int migrate(Database& db, std::string_view applied_at_utc) {
   }
   for (const Migration& m : migrations()) {
     if (m.version <= version) continue;
+    std::optional<ForeignKeysOff> keys_off;
+    if (m.rebuilds_tables) keys_off.emplace(db);
     Transaction tx(db);
     // Re-read inside the write lock: another process may have migrated meanwhile.
     if (current_schema_version(db) >= m.version) continue;
     db.execute(m.sql);
+    if (m.rebuilds_tables) {
+      Statement check = db.prepare("PRAGMA foreign_key_check");
+      if (check.step()) {
+        throw StorageError("migration " + std::to_string(m.version) + " left a dangling reference in table '" +
+                               check.column_text(0) + "' (row " + std::to_string(check.column_int64(1)) +
+                               "): rolled back",
+                           0);
+      }
+    }
     Statement s = db.prepare("INSERT INTO schema_version (version, description, applied_at) VALUES (?1, ?2, ?3)");
     s.bind(1, m.version).bind(2, m.description).bind(3, applied_at_utc);
     s.run();

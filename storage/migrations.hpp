@@ -13,6 +13,9 @@ struct Migration {
   int version;
   std::string_view description;
   std::string_view sql;
+  /// The migration rebuilds a table (create new, copy, drop, rename): migrate() runs it with foreign-key
+  /// enforcement off and checks every reference (PRAGMA foreign_key_check) before committing.
+  bool rebuilds_tables = false;
 };
 
 /// All migrations, ascending versions starting at 1.

@@ -7,7 +7,8 @@ namespace dragfleet::storage {
 namespace {
 
 constexpr std::string_view kColumns =
-    "id, satellite_id, epoch_tai_ns, epoch_utc, rx_m, ry_m, rz_m, vx_m_s, vy_m_s, vz_m_s, source_frame, upload_id";
+    "id, satellite_id, epoch_tai_ns, epoch_utc, rx_m, ry_m, rz_m, vx_m_s, vy_m_s, vz_m_s, source_frame, upload_id, "
+    "od_source";
 
 StateVectorRecord read_vector(const Statement& s) {
   StateVectorRecord r;
@@ -19,6 +20,7 @@ StateVectorRecord read_vector(const Statement& s) {
   r.v_eci_m_s = astro::Vec3(s.column_double(7), s.column_double(8), s.column_double(9));
   r.source_frame = s.column_text(10);
   r.upload_id = s.column_int64(11);
+  r.od_source = s.column_text(12);
   return r;
 }
 
@@ -55,14 +57,14 @@ std::vector<InsertOutcome> StateVectorRepository::insert(std::vector<StateVector
   // comparing with the stored values. One prepared statement for the whole batch.
   Statement ins = db_.prepare(
       "INSERT INTO state_vectors (satellite_id, epoch_tai_ns, epoch_utc, rx_m, ry_m, rz_m, vx_m_s, vy_m_s, vz_m_s, "
-      "source_frame, upload_id) VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10, ?11) "
+      "source_frame, upload_id, od_source) VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10, ?11, ?12) "
       "ON CONFLICT (satellite_id, epoch_tai_ns) DO NOTHING");
   for (StateVectorRecord& r : records) {
     ins.reset();
     ins.bind(1, r.satellite_id).bind(2, r.epoch_tai_ns).bind(3, r.epoch_utc);
     ins.bind(4, r.r_eci_m.x()).bind(5, r.r_eci_m.y()).bind(6, r.r_eci_m.z());
     ins.bind(7, r.v_eci_m_s.x()).bind(8, r.v_eci_m_s.y()).bind(9, r.v_eci_m_s.z());
-    ins.bind(10, r.source_frame).bind(11, r.upload_id);
+    ins.bind(10, r.source_frame).bind(11, r.upload_id).bind(12, r.od_source);
     ins.run();
     if (db_.changes() == 1) {
       r.id = db_.last_insert_rowid();

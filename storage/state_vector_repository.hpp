@@ -15,7 +15,7 @@ namespace dragfleet::storage {
 struct UploadRecord {
   std::int64_t id = 0;
   std::string received_at;
-  std::string format;  //!< oem | json
+  std::string format;  //!< oem | json | tle | omm_kvn | omm_xml | omm_json
   std::optional<std::string> originator;
   std::string body_sha256;
   std::int64_t accepted = 0;
@@ -32,6 +32,9 @@ struct StateVectorRecord {
   astro::Vec3 v_eci_m_s = astro::Vec3::Zero();
   std::string source_frame;  //!< frame the vector arrived in (EME2000, GCRF, ITRF, ...); stored values are ECI
   std::int64_t upload_id = 0;
+  /// gps | oem | oem_covariance | tle: where the state came from, hence the noise model the controller weighs it
+  /// with (estimator/od_noise_model.hpp). Not part of the duplicate test: the values are.
+  std::string od_source = "gps";
 };
 
 struct CovarianceRecord {

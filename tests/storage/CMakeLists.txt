@@ -1,1 +1,2 @@
 dragfleet_test(test_storage SOURCES test_storage.cpp LINKS dragfleet_storage)
+dragfleet_test(test_storage_migrations SOURCES test_storage_migrations.cpp LINKS dragfleet_storage)
