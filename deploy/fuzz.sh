@@ -12,7 +12,7 @@ seconds="${1:-600}"
 src_dir="$(cd "$(dirname "$0")/.." && pwd)"
 build_dir="${2:-$src_dir/build-fuzz}"
 jobs="${DRAGFLEET_FUZZ_JOBS:-2}"
-all_targets="oem_reader state_vector_reader strict_json scenario options_codec http_target service_handle"
+all_targets="oem_reader state_vector_reader strict_json scenario options_codec http_target service_handle tle_reader omm_reader"
 targets="${DRAGFLEET_FUZZ_TARGETS:-$all_targets}"
 
 command -v clang++ >/dev/null || { echo "fuzz.sh: clang++ not found (libFuzzer needs clang)" >&2; exit 2; }
@@ -68,7 +68,7 @@ if [ "${DRAGFLEET_FUZZ_COVERAGE:-0}" = 1 ] && command -v llvm-cov >/dev/null && 
     llvm-profdata merge -sparse "$run_dir/$t/cov.profraw" -o "$run_dir/$t/cov.profdata"
     echo "--- line coverage, fuzz_$t ---"
     llvm-cov report "$bin" -instr-profile="$run_dir/$t/cov.profdata" \
-      -ignore-filename-regex='/usr/|tests/fuzz/' | tail -n +1 | grep -E '^Filename|ingest/|strict_json|oem_reader|state_vector_reader|scenario|_codec|daemon/(http_message|router|service)|^TOTAL' || true
+      -ignore-filename-regex='/usr/|tests/fuzz/' | tail -n +1 | grep -E '^Filename|ingest/|strict_json|oem_reader|state_vector_reader|scenario|_codec|daemon/(http_message|router|service)|sgp4/|^TOTAL' || true
   done
 fi
 

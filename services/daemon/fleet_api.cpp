@@ -4,9 +4,11 @@
 #include "controller/lqr_options_codec.hpp"
 #include "controller/phasing_options_codec.hpp"
 #include "services/daemon/api_error.hpp"
+#include "astro/sgp4/tle.hpp"
 #include "services/daemon/api_json.hpp"
 #include "services/daemon/api_routes.hpp"
 #include "services/daemon/json_io.hpp"
+#include "services/daemon/page_cursor.hpp"
 #include "storage/state_vector_repository.hpp"
 
 namespace dragfleet::service {
@@ -164,10 +166,32 @@ HttpResponse patch_fleet(ServiceContext& ctx, RequestContext& rc) {
   });
 }
 
+/// The NORAD catalogue number: an integer in 1 .. 339999 (the Alpha-5 range: "A0001" = 100001, ..., "Z9999" =
+/// 339999) or that text (five digits, or Alpha-5); null or absent = none.
+std::optional<std::int64_t> norad_id_field(const json& body) {
+  if (!body.contains("norad_id") || body.at("norad_id").is_null()) return std::nullopt;
+  const json& v = body.at("norad_id");
+  std::int64_t id = 0;
+  if (v.is_number_integer()) {
+    id = v.is_number_unsigned() && v.get<std::uint64_t>() > 339999 ? 340000 : v.get<std::int64_t>();
+  } else if (v.is_string()) {
+    try {
+      id = astro::sgp4::parse_alpha5(v.get<std::string>());
+    } catch (const ParseError&) {
+      throw_unprocessable("/norad_id", "norad_id '" + v.get<std::string>() +
+                                            "' is not a catalogue number (digits or Alpha-5, e.g. 25544, A0001)");
+    }
+  } else {
+    throw_unprocessable("/norad_id", "norad_id must be an integer (or its Alpha-5 text)");
+  }
+  if (id < 1 || id > 339999) throw_unprocessable("/norad_id", "norad_id must be within 1 .. 339999 (Alpha-5 range)");
+  return id;
+}
+
 HttpResponse put_satellite(ServiceContext& ctx, RequestContext& rc) {
   const json body = parse_json_object_body(rc.request);
   reject_unknown_keys(body, {"mass_kg", "bc_low_kg_m2", "bc_high_kg_m2", "shape", "attitude_modes", "oem_object_id",
-                             "oem_object_name", "enabled"},
+                             "oem_object_name", "enabled", "norad_id"},
                       "");
   const std::string name = rc.param("sat");
   require_name(name, "satellite");
@@ -198,6 +222,7 @@ HttpResponse put_satellite(ServiceContext& ctx, RequestContext& rc) {
   s.oem_object_id = optional_string(body, "oem_object_id", "");
   s.oem_object_name = optional_string(body, "oem_object_name", "");
   s.enabled = optional_bool(body, "enabled", "").value_or(true);
+  s.norad_id = norad_id_field(body);
   s.created_at = s.updated_at = ctx.clock.now_iso();
   return write_transaction(ctx, [&](storage::Database& db) {
     const storage::FleetRecord f = fleet_or_404(db, rc.param("fleet"));
@@ -216,6 +241,13 @@ HttpResponse put_satellite(ServiceContext& ctx, RequestContext& rc) {
       const auto other = repo.find_satellite_by_oem_object_name(*s.oem_object_name);
       if (other && !(other->fleet_id == f.id && other->name == s.name)) {
         throw_conflict("OEM OBJECT_NAME '" + *s.oem_object_name + "' is already mapped to another satellite");
+      }
+    }
+    if (s.norad_id) {
+      const auto other = repo.find_satellite_by_norad_id(f.id, *s.norad_id);
+      if (other && other->name != s.name) {
+        throw_conflict("norad_id " + std::to_string(*s.norad_id) + " is already satellite '" + other->name +
+                       "' of fleet '" + f.name + "'");
       }
     }
     s.fleet_id = f.id;
@@ -282,10 +314,15 @@ HttpResponse put_slots(ServiceContext& ctx, RequestContext& rc) {
 }  // namespace
 
 void register_fleet_routes(Router& router, ServiceContext& ctx) {
-  router.add("GET", "/api/v1/fleets", Access::kRead, [&ctx](RequestContext&) {
+  // Both lists are in name order, paginated like the others (limit, cursor / next_cursor); the default page
+  // holds every fleet and every satellite of any fleet this service is sized for.
+  router.add("GET", "/api/v1/fleets", Access::kRead, [&ctx](RequestContext& rc) {
+    const PageRequest page = page_request(rc, "fleets", 500, 1000);
     return read_snapshot(ctx, [&](storage::Database& db) {
+      auto fleets = storage::FleetRepository(db).list_fleets();
       json out = {{"fleets", json::array()}};
-      for (const auto& f : storage::FleetRepository(db).list_fleets()) out["fleets"].push_back(fleet_json(f));
+      out["next_cursor"] = page_of_list(fleets, "fleets", page, [](const auto& f) { return f.id; });
+      for (const auto& f : fleets) out["fleets"].push_back(fleet_json(f));
       return json_response(200, out);
     });
   });
@@ -298,10 +335,13 @@ void register_fleet_routes(Router& router, ServiceContext& ctx) {
   router.add("PATCH", "/api/v1/fleets/{fleet}", Access::kOperate,
              [&ctx](RequestContext& rc) { return patch_fleet(ctx, rc); });
   router.add("GET", "/api/v1/fleets/{fleet}/satellites", Access::kRead, [&ctx](RequestContext& rc) {
+    const PageRequest page = page_request(rc, "satellites", 1000, 1000);
     return read_snapshot(ctx, [&](storage::Database& db) {
       const auto f = fleet_or_404(db, rc.param("fleet"));
+      auto sats = storage::FleetRepository(db).list_satellites(f.id);
       json out = {{"satellites", json::array()}};
-      for (const auto& s : storage::FleetRepository(db).list_satellites(f.id)) out["satellites"].push_back(satellite_json(s));
+      out["next_cursor"] = page_of_list(sats, "satellites", page, [](const auto& s) { return s.id; });
+      for (const auto& s : sats) out["satellites"].push_back(satellite_json(s));
       return json_response(200, out);
     });
   });

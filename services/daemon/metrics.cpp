@@ -101,6 +101,11 @@ void Metrics::set_read_queue(std::int64_t depth, std::int64_t limit) {
   read_limit_ = limit;
 }
 
+Metrics::ReadQueueFigures Metrics::read_queue() const {
+  std::lock_guard lock(mutex_);
+  return {read_depth_, read_limit_, overloaded_};
+}
+
 void Metrics::add_overloaded(const std::string& reason) {
   std::lock_guard lock(mutex_);
   ++overloaded_[reason];

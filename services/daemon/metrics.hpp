@@ -30,6 +30,13 @@ class Metrics {
   void set_read_queue(std::int64_t depth, std::int64_t limit);
   /// A heavy request answered 503 overloaded: reason "queue_full" (refused at once) or "waited_too_long".
   void add_overloaded(const std::string& reason);
+  struct ReadQueueFigures {
+    std::int64_t depth = 0;                         //!< as of the last submission or start of a heavy request
+    std::int64_t limit = 0;
+    std::map<std::string, std::uint64_t> overloaded;  //!< reason -> 503 answers so far
+  };
+  /// What /healthz shows of the heavy-request pool.
+  ReadQueueFigures read_queue() const;
   void observe_job(const std::string& kind, const std::string& status);
   std::string render() const;
 

@@ -47,14 +47,16 @@ std::optional<std::string> from_base64url(std::string_view in) {
   return out;
 }
 
-[[noreturn]] void invalid_cursor(std::string_view list) {
+[[noreturn]] void invalid_cursor(std::string_view list) { refuse_cursor(list); }
+
+}  // namespace
+
+void refuse_cursor(std::string_view list) {
   throw ApiError(400, "invalid_cursor",
                  "cursor is not one this server gave for the " + std::string(list) +
                      " list: pass the next_cursor of the previous page unchanged, or no cursor for the first page",
                  {{"parameter", "cursor"}});
 }
-
-}  // namespace
 
 PageRequest page_request(const RequestContext& rc, std::string_view list, std::int64_t default_limit,
                          std::int64_t max_limit) {

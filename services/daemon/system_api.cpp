@@ -33,6 +33,11 @@ void register_system_routes(Router& router, ServiceContext& ctx) {
     for (const auto& [what, name] : ctx.runners.wired()) runners[what] = name;
     try {
       const int version = read_snapshot(ctx, [](storage::Database& db) { return storage::current_schema_version(db); });
+      const auto reads = ctx.metrics.read_queue();
+      json read_pool = {{"workers", ctx.config.read_workers},
+                        {"queue_limit", ctx.config.read_queue_limit},
+                        {"queue_depth", reads.depth},
+                        {"overloaded_total", reads.overloaded}};
       return json_response(200, {{"status", "ok"},
                                  {"database", "ok"},
                                  {"schema_version", version},
@@ -40,6 +45,7 @@ void register_system_routes(Router& router, ServiceContext& ctx) {
                                  {"runners", runners},
                                  {"test_double_runners", ctx.config.test_double_runners},
                                  {"job_queue_depth", ctx.jobs.depth()},
+                                 {"read_pool", read_pool},
                                  {"earth_orientation", earth_orientation_json()}});
     } catch (const std::exception& e) {
       return error_response(503, "database_unavailable", std::string("database check failed: ") + e.what());

@@ -9,7 +9,7 @@
 #    opt-in: without DRAGFLEET_FUZZ_SMOKE=1 in the environment it reports "skipped" at once.
 #    Run: DRAGFLEET_FUZZ_SMOKE=1 ctest --test-dir build -L fuzz --output-on-failure
 set(DRAGFLEET_FUZZ_TARGETS oem_reader state_vector_reader strict_json scenario options_codec http_target
-    service_handle)
+    service_handle tle_reader omm_reader)
 set(DRAGFLEET_FUZZ_TARGETS ${DRAGFLEET_FUZZ_TARGETS} PARENT_SCOPE)
 
 if(DRAGFLEET_FUZZ)
@@ -21,6 +21,8 @@ if(DRAGFLEET_FUZZ)
   set(links_options_codec dragfleet_controller dragfleet_ingest)
   set(links_http_target dragfleet_service)
   set(links_service_handle dragfleet_service dragfleet_storage)
+  set(links_tle_reader dragfleet_astro_sgp4)
+  set(links_omm_reader dragfleet_ingest)
   add_custom_target(fuzz_targets)
   foreach(t ${DRAGFLEET_FUZZ_TARGETS})
     add_executable(fuzz_${t} fuzz_${t}.cpp)

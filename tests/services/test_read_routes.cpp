@@ -182,6 +182,18 @@ TEST_F(ReadRoutesTest, HeavyRoutesRunOnTheWorkersAndAFullQueueAnswers503WithRetr
       << metrics;
   EXPECT_NE(metrics.find("dragfleet_read_queue_limit " + std::to_string(defaults.read_queue_limit)), std::string::npos);
   EXPECT_NE(metrics.find("dragfleet_read_queue_depth "), std::string::npos);
+  // /healthz shows the pool too (answered on the calling thread: it is a light route).
+  const json health = json::parse(service_->handle([] {
+                                             HttpRequest h;
+                                             h.method = "GET";
+                                             h.target = "/healthz";
+                                             return h;
+                                           }())
+                                      .body);
+  EXPECT_EQ(health["read_pool"]["workers"], defaults.read_workers);
+  EXPECT_EQ(health["read_pool"]["queue_limit"], defaults.read_queue_limit);
+  EXPECT_EQ(health["read_pool"]["queue_depth"], 0);
+  EXPECT_EQ(health["read_pool"]["overloaded_total"]["queue_full"], refused_at_once);
 }
 
 TEST_F(ReadRoutesTest, TheOpenApiDocumentSaysWhichRoutesRunOnTheWorkers) {
@@ -262,6 +274,36 @@ TEST_F(ReadRoutesTest, ListRoutesPageWithLimitAndCursor) {
   const json second = call_json(
       "GET", "/api/v1/fleets/f/plans?limit=2&cursor=" + first["next_cursor"].get<std::string>(), json(), 200);
   EXPECT_EQ(second["plans"][0]["version"], 3);
+}
+
+TEST_F(ReadRoutesTest, FleetAndSatelliteListsPageInNameOrder) {
+  make_service();
+  for (const char* name : {"delta", "alpha", "echo", "charlie", "bravo"}) {
+    call_json("POST", "/api/v1/fleets", {{"name", name}, {"method", "phasing"}}, 201);
+  }
+  for (const char* s : {"s4", "s1", "s5", "s3", "s2"}) {
+    call_json("PUT", std::string("/api/v1/fleets/alpha/satellites/") + s,
+              {{"mass_kg", 5.0}, {"bc_low_kg_m2", 50.0}, {"bc_high_kg_m2", 15.0}}, 201);
+  }
+  int pages = 0;
+  EXPECT_EQ(all_pages("/api/v1/fleets", "fleets", "name", 2, &pages),
+            (std::vector<json>{"alpha", "bravo", "charlie", "delta", "echo"}));
+  EXPECT_EQ(pages, 3);
+  EXPECT_EQ(all_pages("/api/v1/fleets/alpha/satellites", "satellites", "name", 2, &pages),
+            (std::vector<json>{"s1", "s2", "s3", "s4", "s5"}));
+  EXPECT_EQ(pages, 3);
+  // Without limit, one page holds them all and ends the list (what the dashboard and older clients read).
+  const json whole = call_json("GET", "/api/v1/fleets/alpha/satellites", json(), 200);
+  EXPECT_EQ(whole["satellites"].size(), 5u);
+  EXPECT_TRUE(whole["next_cursor"].is_null());
+  // A cursor of another list, or naming no row of this one, is the client's mistake.
+  for (const std::string& c : {encode_cursor("plans", 1), encode_cursor("fleets", 999), encode_cursor("satellites", 1)}) {
+    const json e = call_json("GET", "/api/v1/fleets?cursor=" + c, json(), 400);
+    EXPECT_EQ(e["error"]["code"], "invalid_cursor") << c;
+  }
+  const json e = call_json("GET", "/api/v1/fleets/alpha/satellites?cursor=" + encode_cursor("satellites", 999), json(), 400);
+  EXPECT_EQ(e["error"]["code"], "invalid_cursor");
+  EXPECT_EQ(call_json("GET", "/api/v1/fleets?limit=1001", json(), 422)["error"]["details"]["field"], "limit");
 }
 
 TEST_F(ReadRoutesTest, BadLimitsAndCursorsAreTheClientsMistake) {
