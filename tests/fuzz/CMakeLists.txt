@@ -39,6 +39,33 @@ if(DRAGFLEET_FUZZ)
     set_tests_properties(fuzz_short_${t} PROPERTIES LABELS fuzz TIMEOUT 300 RUN_SERIAL TRUE)
   endforeach()
 else()
+  # Every target's entry point, renamed, in one executable that replays the checked-in corpora (one ctest each,
+  # in the default run): fuzz_corpus_replay.cpp.in.
+  find_package(nlohmann_json REQUIRED)
+  set(declarations "")
+  set(entries "")
+  set(replay_sources ${CMAKE_CURRENT_BINARY_DIR}/fuzz_corpus_replay.cpp)
+  foreach(t ${DRAGFLEET_FUZZ_TARGETS})
+    string(APPEND declarations "extern \"C\" int dragfleet_fuzz_entry_${t}(const std::uint8_t*, std::size_t);\n")
+    string(APPEND entries "    {\"${t}\", &dragfleet_fuzz_entry_${t}},\n")
+    list(APPEND replay_sources fuzz_${t}.cpp)
+    set_source_files_properties(fuzz_${t}.cpp PROPERTIES
+                                COMPILE_DEFINITIONS "LLVMFuzzerTestOneInput=dragfleet_fuzz_entry_${t}")
+  endforeach()
+  set(DECLARATIONS "${declarations}")
+  set(ENTRIES "${entries}")
+  configure_file(fuzz_corpus_replay.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/fuzz_corpus_replay.cpp @ONLY)
+  add_executable(fuzz_corpus_replay ${replay_sources})
+  target_include_directories(fuzz_corpus_replay PRIVATE ${PROJECT_SOURCE_DIR})
+  target_link_libraries(fuzz_corpus_replay PRIVATE dragfleet_service dragfleet_storage dragfleet_sim
+                        dragfleet_controller dragfleet_ingest dragfleet_astro_sgp4 nlohmann_json::nlohmann_json)
+  target_compile_definitions(fuzz_corpus_replay PRIVATE DRAGFLEET_DATA_DIR="${DRAGFLEET_DATA_DIR}")
+  dragfleet_target_options(fuzz_corpus_replay)
+  foreach(t ${DRAGFLEET_FUZZ_TARGETS})
+    add_test(NAME fuzz_corpus_${t} COMMAND fuzz_corpus_replay ${t} ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${t})
+    set_tests_properties(fuzz_corpus_${t} PROPERTIES TIMEOUT 300)
+  endforeach()
+
   find_program(DRAGFLEET_CLANGXX clang++)
   if(DRAGFLEET_CLANGXX)
     add_test(NAME fuzz_smoke COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_smoke.sh ${PROJECT_SOURCE_DIR}/deploy/fuzz.sh
