@@ -12,6 +12,7 @@ using nlohmann::json;
 namespace {
 json optional_json(const std::optional<std::string>& v) { return v ? json(*v) : json(nullptr); }
 json optional_json(const std::optional<double>& v) { return v ? json(*v) : json(nullptr); }
+json optional_json(const std::optional<std::int64_t>& v) { return v ? json(*v) : json(nullptr); }
 }  // namespace
 
 std::string iso_of_tai_ns(std::int64_t tai_ns, int decimals) {
@@ -50,6 +51,7 @@ json satellite_json(const storage::SatelliteRecord& s) {
           {"attitude_modes", stored_json(s.attitude_modes_json)},
           {"oem_object_id", optional_json(s.oem_object_id)},
           {"oem_object_name", optional_json(s.oem_object_name)},
+          {"norad_id", optional_json(s.norad_id)},
           {"enabled", s.enabled},
           {"created_at", s.created_at},
           {"updated_at", s.updated_at}};
@@ -68,6 +70,7 @@ json state_vector_json(const storage::StateVectorRecord& v) {
           {"epoch", iso_of_tai_ns(v.epoch_tai_ns, 6)},
           {"r_eci_m", {v.r_eci_m.x(), v.r_eci_m.y(), v.r_eci_m.z()}},
           {"v_eci_m_s", {v.v_eci_m_s.x(), v.v_eci_m_s.y(), v.v_eci_m_s.z()}},
+          {"od_source", v.od_source},
           {"source_frame", v.source_frame},
           {"upload_id", v.upload_id}};
 }

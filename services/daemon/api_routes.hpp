@@ -10,6 +10,7 @@ namespace dragfleet::service {
 void register_system_routes(Router& router, ServiceContext& ctx);     // healthz, metrics, openapi
 void register_fleet_routes(Router& router, ServiceContext& ctx);      // fleets, satellites, slot plans
 void register_ephemeris_routes(Router& router, ServiceContext& ctx);  // OD ingest, stored states
+void register_element_set_routes(Router& router, ServiceContext& ctx);  // TLE / OMM ingest (SGP4 states)
 void register_plan_routes(Router& router, ServiceContext& ctx);       // cycles, plans, commands, acks, predictions
 void register_maneuver_routes(Router& router, ServiceContext& ctx);   // 3D maneuvers
 void register_job_routes(Router& router, ServiceContext& ctx);        // job status, cancel

@@ -59,7 +59,7 @@ DaemonConfig load_config_file(const std::string& path) {
                   "read_queue_limit"}},
       {"database", {"path"}},
       {"jobs", {"workers"}},
-      {"ingest", {"min_altitude_km", "max_radius_km", "max_future_s"}},
+      {"ingest", {"min_altitude_km", "max_radius_km", "max_future_s", "max_element_set_age_days"}},
       {"earth_orientation", {"eop_file"}},
       {"ground_stations", {"file", "min_elevation_deg"}},
       {"scheduler", {"enabled", "poll_s"}},
@@ -92,6 +92,8 @@ DaemonConfig load_config_file(const std::string& path) {
   c.ingest.min_altitude_m = 1000.0 * get<double>(ingest, "ingest", "min_altitude_km", path, c.ingest.min_altitude_m / 1000.0);
   c.ingest.max_radius_m = 1000.0 * get<double>(ingest, "ingest", "max_radius_km", path, c.ingest.max_radius_m / 1000.0);
   c.ingest.max_future_s = get<double>(ingest, "ingest", "max_future_s", path, c.ingest.max_future_s);
+  c.ingest.max_element_set_age_s = 86400.0 * get<double>(ingest, "ingest", "max_element_set_age_days", path,
+                                                         c.ingest.max_element_set_age_s / 86400.0);
   c.eop_file = get<std::string>(section("earth_orientation"), "earth_orientation", "eop_file", path, c.eop_file);
   c.ground_stations_file = get<std::string>(section("ground_stations"), "ground_stations", "file", path, c.ground_stations_file);
   c.ground_station_min_elevation_deg = get<double>(section("ground_stations"), "ground_stations", "min_elevation_deg",
@@ -137,6 +139,9 @@ void validate(const DaemonConfig& c) {
   if (!(c.ingest.min_altitude_m >= 0.0)) throw ConfigError("ingest.min_altitude_km must not be negative");
   if (!(c.ingest.max_radius_m > c.ingest.min_altitude_m)) throw ConfigError("ingest.max_radius_km is too small");
   if (!(c.ingest.max_future_s >= 0.0)) throw ConfigError("ingest.max_future_s must not be negative");
+  if (!(c.ingest.max_element_set_age_s > 0.0)) {
+    throw ConfigError("ingest.max_element_set_age_days must be positive");
+  }
   static const std::set<std::string> kLevels = {"trace", "debug", "info", "warn", "error"};
   if (kLevels.count(c.log_level) == 0) throw ConfigError("logging.level '" + c.log_level + "' is not one of trace, debug, info, warn, error");
   if (c.log_format != "text" && c.log_format != "json") throw ConfigError("logging.format must be text or json");

@@ -8,6 +8,7 @@
 #include <set>
 
 #include "astro/core/constants.hpp"
+#include "estimator/od_noise_model.hpp"
 #include "services/daemon/api_error.hpp"
 #include "services/daemon/api_json.hpp"
 #include "services/daemon/json_io.hpp"
@@ -143,6 +144,9 @@ CycleInputs gather_cycle_inputs(storage::Database& db, const storage::FleetRecor
     sod.state.epoch = od_epoch;
     sod.state.r_eci_m = od->r_eci_m;
     sod.state.v_eci_m_s = od->v_eci_m_s;
+    // Where the state came from picks its noise model in the controller (estimator/od_noise_model.hpp), as the
+    // simulator's OD does; the column's CHECK keeps it to the four names.
+    sod.source = estimator::od_source_from_string(od->od_source).value_or(estimator::OdSource::kGps);
     r.od.push_back(sod);
     in.od_vector_ids.push_back(od->id);
   }
@@ -331,6 +335,7 @@ JobOutcome CycleExecutor::run(const storage::JobRecord& job, JobControl& control
                       {"state_vector_id", in.od_vector_ids[k]},
                       {"epoch", s.epoch.to_iso8601_utc(6)},
                       {"age_s", cycle_epoch - s.epoch},
+                      {"od_source", estimator::to_string(in.request.od[k].source)},
                       {"r_eci_m", vec_json(s.r_eci_m)},
                       {"v_eci_m_s", vec_json(s.v_eci_m_s)}});
       }

@@ -154,6 +154,7 @@ HttpResponse post_ephemerides(ServiceContext& ctx, RequestContext& rc) {
       rec.r_eci_m = v.r_eci_m;
       rec.v_eci_m_s = v.v_eci_m_s;
       rec.source_frame = v.source_frame;
+      rec.od_source = v.od_source;
       records.push_back(rec);
       sources.push_back(&v);
     }

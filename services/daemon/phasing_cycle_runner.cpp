@@ -89,7 +89,8 @@ nlohmann::json relative_state_json(const controller::PhasingCyclePlan& plan) {
                    {"theta_dot_sigma_deg_per_day", s.theta_dot_sigma_rad_s / kDeg * kDay},
                    {"residual_rms_deg", s.residual_rms_rad / kDeg},
                    {"mean_a_m", s.mean_a_m},
-                   {"od_epoch", s.od_epoch.to_iso8601_utc(3)}});
+                   {"od_epoch", s.od_epoch.to_iso8601_utc(3)},
+                   {"od_source", estimator::to_string(s.od_source)}});
   }
   return {{"epoch", plan.estimate.epoch.to_iso8601_utc(3)}, {"reference", plan.reference_id}, {"satellites", rel}};
 }

@@ -85,6 +85,7 @@ Service::Service(DaemonConfig config, std::shared_ptr<storage::ConnectionPool> p
   register_system_routes(router_, ctx_);
   register_fleet_routes(router_, ctx_);
   register_ephemeris_routes(router_, ctx_);
+  register_element_set_routes(router_, ctx_);
   register_plan_routes(router_, ctx_);
   register_maneuver_routes(router_, ctx_);
   register_job_routes(router_, ctx_);

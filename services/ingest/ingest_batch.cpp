@@ -1,5 +1,6 @@
 #include "services/ingest/ingest_batch.hpp"
 
+#include <algorithm>
 #include <map>
 #include <memory>
 
@@ -63,7 +64,7 @@ IngestBatch batch_from_oem(const OemMessage& message, const StateLimits& limits,
         continue;
       }
       batch.vectors.push_back({m.object_name, m.object_id, std::nullopt, st.epoch, eci.r_eci_m, eci.v_eci_m_s,
-                               frame, where, index});
+                               frame, where, index, "oem"});
     }
     if (segment_reason) continue;
     for (const OemCovariance& cov : seg.covariances) {
@@ -91,6 +92,15 @@ IngestBatch batch_from_oem(const OemMessage& message, const StateLimits& limits,
       in.where = line_ref(cov.line);
       in.segment = index;
       batch.covariances.push_back(in);
+    }
+  }
+  std::map<std::size_t, std::vector<astro::Epoch>> covariance_epochs;
+  for (const IncomingCovariance& c : batch.covariances) covariance_epochs[c.segment].push_back(c.epoch);
+  for (auto& [segment, epochs] : covariance_epochs) std::sort(epochs.begin(), epochs.end());
+  for (IncomingVector& v : batch.vectors) {
+    const auto it = covariance_epochs.find(v.segment);
+    if (it != covariance_epochs.end() && std::binary_search(it->second.begin(), it->second.end(), v.epoch)) {
+      v.od_source = "oem_covariance";
     }
   }
   return batch;
@@ -138,7 +148,7 @@ IngestBatch batch_from_json(const StateVectorDocument& doc, const StateLimits& l
       continue;
     }
     batch.vectors.push_back({s.satellite, "", s.fleet ? s.fleet : doc.fleet, s.epoch, eci.r_eci_m, eci.v_eci_m_s,
-                             s.frame, s.pointer, it->second});
+                             s.frame, s.pointer, it->second, s.od_source});
   }
   return batch;
 }

@@ -26,6 +26,9 @@ struct IncomingVector {
   std::string source_frame;
   std::string where;
   std::size_t segment = 0;  //!< index into IngestBatch::segments
+  /// gps | oem | oem_covariance | tle (estimator/od_noise_model.hpp): JSON states say it (default gps), OEM states
+  /// are oem, or oem_covariance when their segment has a covariance at the same epoch.
+  std::string od_source = "gps";
 };
 
 struct IncomingCovariance {

@@ -16,6 +16,9 @@ struct StateLimits {
   double min_altitude_m = 100e3;    //!< [m] |r| - R_E or perigee r_p - R_E below this: sub-surface, re-entering
   double max_radius_m = 100000e3;   //!< [m] beyond this the value is not an Earth orbit (km/m mix-up)
   double max_future_s = 10 * 86400.0;  //!< [s] epochs later than now + this are refused
+  /// [s] element sets (TLE, OMM) with an epoch earlier than now - this are refused: useless as OD, and where a
+  /// two-digit TLE year of the wrong century lands
+  double max_element_set_age_s = 366 * 86400.0;
 };
 
 /// ECI state in SI. The speed checks are the osculating orbit's: a state at or above escape speed sqrt(2 mu / r)

@@ -47,12 +47,12 @@ struct RawVec {
 };
 
 struct RawState {
-  std::optional<std::string> satellite, fleet, epoch, frame;
+  std::optional<std::string> satellite, fleet, epoch, frame, od_source;
   RawVec r_km, v_km_s, r_m, v_m_s;
 };
 
 struct RawDocument {
-  std::optional<std::string> fleet, frame, time_system;
+  std::optional<std::string> fleet, frame, time_system, od_source;
   bool has_states = false;
   std::vector<RawState> states;
 };
@@ -70,8 +70,11 @@ class Reader final : public nlohmann::json_sax<json> {
     switch (where_) {
       case Where::kTop:
         if (top_key_ == "states") fail("/states", "states must be an array");
-        assign_string(top_key_ == "fleet" ? doc.fleet : top_key_ == "frame" ? doc.frame : doc.time_system, v,
-                      "/" + top_key_);
+        assign_string(top_key_ == "fleet"       ? doc.fleet
+                      : top_key_ == "frame"     ? doc.frame
+                      : top_key_ == "od_source" ? doc.od_source
+                                                : doc.time_system,
+                      v, "/" + top_key_);
         return true;
       case Where::kState: {
         RawState& st = doc.states.back();
@@ -79,6 +82,7 @@ class Reader final : public nlohmann::json_sax<json> {
         std::optional<std::string>& field = state_key_ == "satellite" ? st.satellite
                                             : state_key_ == "fleet"   ? st.fleet
                                             : state_key_ == "epoch"   ? st.epoch
+                                            : state_key_ == "od_source" ? st.od_source
                                                                       : st.frame;
         assign_string(field, v, state_pointer() + "/" + state_key_);
         return true;
@@ -114,11 +118,11 @@ class Reader final : public nlohmann::json_sax<json> {
   }
   bool key(string_t& k) override {
     if (where_ == Where::kTop) {
-      static const std::set<std::string> kDocKeys = {"fleet", "frame", "time_system", "states"};
+      static const std::set<std::string> kDocKeys = {"fleet", "frame", "time_system", "od_source", "states"};
       if (kDocKeys.count(k) == 0) fail("/" + k, "unknown key '" + k + "'");
       top_key_ = k;
     } else {
-      static const std::set<std::string> kStateKeys = {"satellite", "fleet", "epoch", "frame",
+      static const std::set<std::string> kStateKeys = {"satellite", "fleet", "epoch", "frame", "od_source",
                                                        "r_km",      "v_km_s", "r_m",  "v_m_s"};
       if (kStateKeys.count(k) == 0) {
         fail(state_pointer() + "/" + k, "unknown key '" + k + "' (positions are r_km or r_m, velocities v_km_s or v_m_s)");
@@ -263,6 +267,13 @@ StateVectorDocument parse_state_vectors_json(std::string_view text) {
     if (!s.epoch) fail(pointer + "/epoch", "missing key 'epoch'");
     v.satellite = std::move(*s.satellite);
     v.fleet = std::move(s.fleet);
+    if (s.od_source || raw.od_source) {
+      v.od_source = s.od_source ? *s.od_source : *raw.od_source;
+      if (v.od_source != "gps" && v.od_source != "tle") {
+        fail(s.od_source ? pointer + "/od_source" : "/od_source",
+             "od_source '" + v.od_source + "' is not one of gps, tle");
+      }
+    }
     try {
       v.epoch = astro::Epoch::parse_iso8601(*s.epoch, scale);
     } catch (const dragfleet::Error& e) {

@@ -5,6 +5,9 @@
 //   {"fleet": "demo",                 optional: resolve satellite names in this fleet
 //    "frame": "GCRF",                 default frame of the states (EME2000, GCRF, ICRF, ITRF...)
 //    "time_system": "UTC",            UTC (default), TAI, GPS or TT
+//    "od_source": "gps",              optional: gps (default) or tle - where the states come from, hence the
+//                                     noise model the controller weighs them with (estimator/od_noise_model.hpp);
+//                                     a state may carry its own
 //    "states": [{"satellite": "sat-01", "epoch": "2024-03-01T00:00:00.000Z",
 //                "r_km": [x, y, z], "v_km_s": [vx, vy, vz]},      or "r_m"/"v_m_s" in metres
 //               ...]}
@@ -45,6 +48,7 @@ struct JsonStateVector {
   astro::Vec3 r_m = astro::Vec3::Zero();    //!< [m] in `frame`
   astro::Vec3 v_m_s = astro::Vec3::Zero();  //!< [m/s]
   std::string pointer;                      //!< "/states/k"
+  std::string od_source = "gps";            //!< gps | tle
 };
 
 struct StateVectorDocument {

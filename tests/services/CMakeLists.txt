@@ -1,7 +1,7 @@
 # tests/services: the OD readers, the service handlers in process, and integration tests that start the real
 # dragfleetd binary on an ephemeral loopback port with a temporary database (label "integration").
 dragfleet_test(test_services_ingest
-  SOURCES test_oem_reader.cpp test_state_vector_reader.cpp test_ingest_batch.cpp
+  SOURCES test_oem_reader.cpp test_state_vector_reader.cpp test_ingest_batch.cpp test_element_set_batch.cpp
   LINKS dragfleet_ingest dragfleet_astro_frames)
 dragfleet_test(test_services_ingest_oem_text
   SOURCES test_oem_reader_real_files.cpp
@@ -118,3 +118,13 @@ dragfleet_test(test_cli_frames
 add_dependencies(test_cli_frames dragfleet)
 target_compile_definitions(test_cli_frames PRIVATE DRAGFLEET_CLI_PATH="$<TARGET_FILE:dragfleet>"
                                                   DRAGFLEETD_PATH="$<TARGET_FILE:dragfleetd>")
+
+# POST /api/v1/fleets/{fleet}/element-sets in process (TLE / OMM -> SGP4 states), against the real CLI's
+# `tle propagate --frame gcrf` (needs the dragfleet binary; daemon_process.hpp's run_with_status, no daemon started).
+dragfleet_test(test_services_element_sets
+  SOURCES test_element_set_api.cpp
+  LINKS dragfleet_service dragfleet_controller
+  LABELS integration)
+add_dependencies(test_services_element_sets dragfleet)
+target_compile_definitions(test_services_element_sets PRIVATE DRAGFLEET_CLI_PATH="$<TARGET_FILE:dragfleet>"
+                                                              DRAGFLEETD_PATH="$<TARGET_FILE:dragfleetd>")

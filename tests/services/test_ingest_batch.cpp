@@ -186,3 +186,38 @@ TEST(IngestBatch, CovariancesAreRotatedWithTheirStates) {
 }
 
 }  // namespace
+
+namespace {
+
+// Issue 23: every state says where it came from (state_vectors.od_source, the controller's noise model): JSON
+// states are gps unless the document or the state says tle; OEM states are oem, or oem_covariance when their
+// segment has a covariance at the same epoch.
+TEST(IngestBatch, EachStateCarriesItsOdSource) {
+  const auto doc = parse_state_vectors_json(R"({"frame":"GCRF","od_source":"tle","states":[
+      {"satellite":"a","epoch":"2024-02-29T00:00:00Z","r_km":[6878,0,0],"v_km_s":[0,7.6,0]},
+      {"satellite":"b","epoch":"2024-02-29T00:00:00Z","r_km":[6878,0,0],"v_km_s":[0,7.6,0],"od_source":"gps"}]})");
+  const auto batch = batch_from_json(doc, {}, kNow);
+  ASSERT_EQ(batch.vectors.size(), 2u);
+  EXPECT_EQ(batch.vectors[0].od_source, "tle");
+  EXPECT_EQ(batch.vectors[1].od_source, "gps");
+  const auto plain = batch_from_json(parse_state_vectors_json(R"({"frame":"GCRF","states":[
+      {"satellite":"a","epoch":"2024-02-29T00:00:00Z","r_km":[6878,0,0],"v_km_s":[0,7.6,0]}]})"), {}, kNow);
+  EXPECT_EQ(plain.vectors.at(0).od_source, "gps");
+  try {
+    parse_state_vectors_json(R"({"frame":"GCRF","states":[{"satellite":"a","epoch":"2024-02-29T00:00:00Z",
+        "r_km":[6878,0,0],"v_km_s":[0,7.6,0],"od_source":"sp3"}]})");
+    ADD_FAILURE() << "od_source sp3 accepted";
+  } catch (const ingest::StateVectorFormatError& e) {
+    EXPECT_EQ(e.pointer(), "/states/0/od_source");
+  }
+  const std::string two = oem("GCRF", "EARTH", "2024-02-29T23:59:00 6878 0 0 0 7.6 0\n"
+                                               "2024-03-01T00:00:00 6878 0 0 0 7.6 0") +
+                          "COVARIANCE_START\nEPOCH = 2024-03-01T00:00:00\n1\n0 1\n0 0 1\n0 0 0 1\n0 0 0 0 1\n"
+                          "0 0 0 0 0 1\nCOVARIANCE_STOP\n";
+  const auto from_oem = batch_from_oem(parse_oem(two), {}, kNow);
+  ASSERT_EQ(from_oem.vectors.size(), 2u);
+  EXPECT_EQ(from_oem.vectors[0].od_source, "oem");
+  EXPECT_EQ(from_oem.vectors[1].od_source, "oem_covariance");
+}
+
+}  // namespace
