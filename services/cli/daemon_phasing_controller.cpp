@@ -102,13 +102,16 @@ controller::PhasingCyclePlan DaemonPhasingController::run_cycle(const astro::Epo
   plan.epoch = epoch;
   plan.step_s = step_s_;
   const std::string base = "/api/v1/fleets/" + url_encode(fleet_);
-  // 1. OD, as the OD system delivers it.
+  // 1. OD, as the OD system delivers it, with its source (gps, or tle for TLE-like states).
   json states = json::array();
   for (const auto& s : od) {
     states.push_back({{"satellite", s.id},
                       {"epoch", s.state.epoch.to_iso8601_utc(9)},
                       {"r_m", {s.state.r_eci_m.x(), s.state.r_eci_m.y(), s.state.r_eci_m.z()}},
-                      {"v_m_s", {s.state.v_eci_m_s.x(), s.state.v_eci_m_s.y(), s.state.v_eci_m_s.z()}}});
+                      {"v_m_s", {s.state.v_eci_m_s.x(), s.state.v_eci_m_s.y(), s.state.v_eci_m_s.z()}},
+                      // The simulator's TLE-like OD is marked tle, so the daemon's cycle weighs it with the TLE
+                      // noise model as the in-process campaign does.
+                      {"od_source", estimator::to_string(s.source)}});
   }
   expect_success(client_.post_json("/api/v1/ephemerides",
                                    json{{"fleet", fleet_}, {"frame", "GCRF"}, {"time_system", "UTC"}, {"states", states}}

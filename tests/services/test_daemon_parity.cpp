@@ -106,6 +106,17 @@ void expect_parity(const std::string& scenario, int kill_every, int expected_res
   EXPECT_EQ(last[0]["prior_bc_high_kg_m2"], s.bc_high_kg_m2);
   const nlohmann::json authority = nlohmann::json::parse(api.get("/api/v1/fleets/parity/control-authority").body);
   EXPECT_EQ(authority["bc_estimates"], last) << authority.dump().substr(0, 300);
+  // Every stored state says where it came from, and each cycle's plan says which source it read.
+  const nlohmann::json plan = nlohmann::json::parse(api.get("/api/v1/fleets/parity/plans/1").body);
+  const nlohmann::json& relative = plan["outputs"]["details"]["relative_state"]["satellites"];
+  ASSERT_FALSE(relative.empty()) << plan.dump().substr(0, 300);
+  const std::string sat = relative[0]["satellite"].get<std::string>();
+  const std::string expected_source = s.od_is_tle(sat) ? "tle" : "gps";
+  EXPECT_EQ(relative[0]["od_source"], expected_source);
+  const nlohmann::json states =
+      nlohmann::json::parse(api.get("/api/v1/fleets/parity/satellites/" + sat + "/states?limit=1000").body);
+  ASSERT_FALSE(states["states"].empty()) << states.dump().substr(0, 300);
+  for (const auto& v : states["states"]) EXPECT_EQ(v["od_source"], expected_source);
   ::testing::Test::RecordProperty("phasing_time_days", std::to_string(through.summary.phasing_time_days));
   ::testing::Test::RecordProperty("max_overshoot_deg", std::to_string(through.summary.max_overshoot_deg));
 }
@@ -113,6 +124,10 @@ void expect_parity(const std::string& scenario, int kill_every, int expected_res
 TEST(DaemonParity, SmokeThroughTheDaemonIsTheInProcessRun) { expect_parity("smoke", 0, 0); }
 
 TEST(DaemonParity, BcLessonThroughTheDaemonIsTheInProcessRun) { expect_parity("bc-lesson", 0, 0); }
+
+// Issue 23: smoke-tle's TLE-like OD posted marked tle (od_source), stored so, and read back by each cycle as TLE
+// states, so the daemon's controller weighs them with the TLE noise model exactly as the in-process campaign does.
+TEST(DaemonParity, SmokeTleThroughTheDaemonIsTheInProcessRun) { expect_parity("smoke-tle", 0, 0); }
 
 TEST(DaemonParity, BcLessonWithTheDaemonKilledEverySevenCyclesEndsAsWithoutKills) {
   expect_parity("bc-lesson", 7, 8);  // 60 cycles: kills before cycles 7, 14, ..., 56
