@@ -13,6 +13,7 @@
 #include <optional>
 
 #include "astro/frames/earth_orientation.hpp"
+#include "controller/json_reader.hpp"
 #include "controller/phasing_options_codec.hpp"
 #include "estimator/od_noise_model.hpp"
 #include "services/daemon/api_error.hpp"
@@ -85,9 +86,13 @@ json noise_json(const estimator::OdNoiseModel& m) {
 /// methods do not weigh OD, they get the default.
 estimator::OdNoiseModel tle_noise_of(const storage::FleetRecord& fleet, const std::string& satellite) {
   if (fleet.method == "phasing") {
-    const controller::PhasingCampaignOptions o =
-        controller::decode_phasing_options(stored_json(fleet.settings_json), "fleet settings");
-    return o.controller.od_noise_of(satellite, estimator::OdSource::kTle);
+    try {
+      const controller::PhasingCampaignOptions o =
+          controller::decode_phasing_options(stored_json(fleet.settings_json), "fleet settings");
+      return o.controller.od_noise_of(satellite, estimator::OdSource::kTle);
+    } catch (const controller::OptionsError&) {
+      // Settings an older version stored and this one refuses: the cycle will say so; the answer gives the default.
+    }
   }
   return estimator::default_od_noise(estimator::OdSource::kTle, estimator::OdNoiseModel{});
 }
