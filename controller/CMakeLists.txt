@@ -15,4 +15,6 @@ target_sources(dragfleet_controller PRIVATE lqr_cycle.cpp lqr_cycle_state.cpp lq
 # Close-approach screening between fleet members (pure: trajectories in, approaches out).
 target_sources(dragfleet_controller PRIVATE close_approach_screen.cpp plan_screening.cpp)
 # Ground-station contacts (pure: a trajectory and stations in, rise/set out).
-target_sources(dragfleet_controller PRIVATE contact_predictor.cpp)
+target_sources(dragfleet_controller PRIVATE contact_predictor.cpp ground_station_network.cpp)
+# Uplink at contacts: the contact each satellite's new commands go up at, and what it flies until then.
+target_sources(dragfleet_controller PRIVATE uplink_plan.cpp)

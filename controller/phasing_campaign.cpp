@@ -51,6 +51,7 @@ void PhasingCampaignOptions::finalise() {
   }
   if (bc_window_arcs < 2) throw InvalidArgument("campaign: bc_window_days must be >= 2");
   close_approach.validate();
+  uplink.validate();
   if (!(bc_prior_relative_sigma > 0.0 && bc_prior_relative_sigma < 10.0)) {
     throw InvalidArgument("campaign: bc_prior_relative_sigma must be in (0, 10)");
   }
@@ -116,7 +117,11 @@ PhasingCampaign::PhasingCampaign(std::vector<PhasingSatelliteConfig> fleet, std:
       options_(finalised(std::move(options))),
       state_(std::move(state)),
       // Validates the fleet (at least two satellites, BC_L > BC_H > 0), the slots and the atmosphere.
-      controller_(ballistics(), std::move(slots_rad), std::move(atmosphere), options_.controller) {}
+      controller_(ballistics(), std::move(slots_rad), std::move(atmosphere), options_.controller) {
+  if (options_.uplink.enabled && options_.uplink.stations.empty()) {
+    throw InvalidArgument("campaign: uplink_at_contacts needs the deployment's ground stations, none given");
+  }
+}
 
 std::vector<PhasingSatelliteConfig> PhasingCampaign::ballistics() const {
   std::vector<PhasingSatelliteConfig> out = fleet_;
@@ -158,15 +163,9 @@ PhasingCyclePlan PhasingCampaign::run_cycle(const astro::Epoch& epoch, const std
     plan.ballistics = ballistics();
     return plan;
   }
-  if (options_.bc_estimation) {
-    update_ballistics(plan);
-    const astro::Epoch until = epoch + kCommandMemoryS;
-    for (const auto& s : plan.satellites) {
-      HighDragSchedule& commanded = state_.commanded[s.id];
-      commanded = windows_between(commanded.replaced_from(epoch, s.schedule), std::nullopt, until);
-      state_.commanded_until[s.id] = until;
-    }
-  }
+  if (options_.uplink.enabled) apply_uplink(plan, od);
+  if (options_.bc_estimation) update_ballistics(plan);
+  record_commanded(plan);
   if (options_.close_approach.span_s > 0.0) screen(plan, od);
   if (!state_.full_fleet_epoch && od.size() == fleet_.size()) state_.full_fleet_epoch = epoch;
   state_.plan_in_force = memory_of(plan);
@@ -209,6 +208,59 @@ void PhasingCampaign::update_ballistics(const PhasingCyclePlan& plan) {
   // The commanded windows are needed from each satellite's last record on.
   for (auto& [id, schedule] : state_.commanded) {
     if (const auto last = estimator.last_record(id)) schedule = windows_between(schedule, *last, std::nullopt);
+  }
+}
+
+// What each satellite was commanded (flies), from the plan's epoch on: the BC estimator's high-drag share of the
+// next arcs and, with uplink at contacts, the on-board commands the next plan flies until its own uplink. Without
+// BC estimation the past is not needed (kept from the epoch on).
+void PhasingCampaign::record_commanded(const PhasingCyclePlan& plan) {
+  if (!options_.bc_estimation && !options_.uplink.enabled) return;
+  const astro::Epoch until = plan.epoch + kCommandMemoryS;
+  const std::optional<astro::Epoch> after =
+      options_.bc_estimation ? std::nullopt : std::optional<astro::Epoch>(plan.epoch);
+  for (const auto& s : plan.satellites) {
+    HighDragSchedule& commanded = state_.commanded[s.id];
+    commanded = windows_between(commanded.replaced_from(plan.epoch, s.schedule), after, until);
+    state_.commanded_until[s.id] = until;
+  }
+}
+
+// Uplink at contacts (issue 24): each satellite's contacts over the search span, from its OD propagated flying the
+// new plan (the drag mode changes the pass times by well under a second over a day), the first contact the upload
+// fits in after the commands are ready, and what the satellite flies: the on-board commands until the upload
+// ends, the plan's from then on. A satellite no contact reaches keeps its on-board commands (said in the message);
+// a search that cannot be done (a propagation that re-enters) keeps them for the whole fleet.
+void PhasingCampaign::apply_uplink(PhasingCyclePlan& plan, const std::vector<estimator::SatelliteOd>& od) const {
+  const UplinkOptions& u = options_.uplink;
+  std::vector<SampledTrajectory> tracks;
+  try {
+    tracks = predict_plan_trajectories(plan, od, controller_.satellites(), controller_.gravity(),
+                                       controller_.atmosphere(), u.search_span_s, u.sample_step_s);
+  } catch (const Error& e) {
+    plan.message += std::string("; uplink: contact search failed (") + e.what() + "), on-board commands kept";
+  }
+  const auto earth = astro::EarthOrientation::standard();
+  const astro::Epoch ready = plan.epoch + u.latency_s;
+  std::vector<std::string> missed;
+  for (auto& sp : plan.satellites) {
+    const auto track = std::find_if(tracks.begin(), tracks.end(), [&](const auto& t) { return t.id == sp.id; });
+    if (track != tracks.end()) sp.uplink = choose_uplink(predict_contacts(*track, u.stations, *earth), ready, u.uplink_duration_s);
+    const auto on_board = state_.commanded.find(sp.id);
+    const HighDragSchedule none({}, sp.schedule.duty_period_s());
+    const HighDragSchedule flown =
+        flown_after_uplink(on_board == state_.commanded.end() ? none : on_board->second, sp.schedule, sp.uplink);
+    // The plan's commands start at its epoch, like those of a plan without uplink (the command store serves a plan's
+    // commands from its epoch on): an on-board window running at the epoch is listed from there.
+    sp.schedule = none.replaced_from(plan.epoch, flown);
+    sp.uplink_missed = !sp.uplink.has_value();
+    if (sp.uplink_missed) missed.push_back(sp.id);
+  }
+  if (!missed.empty() && !tracks.empty()) {
+    std::string list;
+    for (const auto& id : missed) list += (list.empty() ? "" : ", ") + id;
+    plan.message += "; uplink: no usable contact within " + std::to_string(std::lround(u.search_span_s / 3600.0)) +
+                    " h for " + list + " (on-board commands kept)";
   }
 }
 

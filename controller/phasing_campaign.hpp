@@ -21,6 +21,7 @@
 #include "controller/high_drag_schedule.hpp"
 #include "controller/phasing_controller.hpp"
 #include "controller/plan_screening.hpp"
+#include "controller/uplink_plan.hpp"
 #include "estimator/fleet_ballistic_estimator.hpp"
 
 namespace dragfleet::controller {
@@ -47,6 +48,9 @@ struct PhasingCampaignOptions {
   double od_velocity_sigma_m_s = 0.01;
   /// Close-approach screening of every new plan (controller/plan_screening.hpp): threshold, span, sampling.
   PlanScreeningOptions close_approach;
+  /// Uplink at ground-station contacts (controller/uplink_plan.hpp); off by default. Stations come from the
+  /// deployment (daemon) or the scenario (simulator).
+  UplinkOptions uplink;
   /// Sets the derived fields of `controller` (station-keeping box = half the tolerances, the filter's OD sigmas)
   /// and validates everything; throws InvalidArgument naming the option.
   void finalise();
@@ -106,6 +110,8 @@ class PhasingCampaign {
 
  private:
   void update_ballistics(const PhasingCyclePlan& plan);
+  void apply_uplink(PhasingCyclePlan& plan, const std::vector<estimator::SatelliteOd>& od) const;
+  void record_commanded(const PhasingCyclePlan& plan);
   void screen(PhasingCyclePlan& plan, const std::vector<estimator::SatelliteOd>& od) const;
   estimator::FleetBallisticOptions ballistic_options(
       double mean_a_m, const std::vector<estimator::SatelliteRelativeState>& sources) const;

@@ -20,6 +20,7 @@
 #include "estimator/relative_state_filter.hpp"
 #include "controller/close_approach_screen.hpp"
 #include "controller/high_drag_schedule.hpp"
+#include "controller/uplink_plan.hpp"
 
 namespace dragfleet::controller {
 
@@ -158,6 +159,11 @@ struct SatelliteCommandPlan {
   std::vector<double> drift_theta_ddot_rad_s2;  //!< model_low_drag_differential: the pair's modelled drift per step
   std::optional<estimator::PairEstimate> filtered;  //!< state_filter: the filtered state and its covariance
   int turn_releases = 0;  //!< release_unreachable_turn: how often this satellite's turn has been given up so far
+  /// Uplink at contacts (PhasingCampaignOptions::uplink, controller/uplink_plan.hpp): the contact the new commands
+  /// go up at; `schedule` is then what the satellite flies - the on-board commands until uplink->effective, the
+  /// plan's from then on. Absent with uplink_missed when no contact was usable: `schedule` is the on-board one.
+  std::optional<Uplink> uplink;
+  bool uplink_missed = false;
 };
 
 struct PhasingCyclePlan {

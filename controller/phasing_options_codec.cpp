@@ -121,6 +121,16 @@ void read_close_approach(JsonObjectReader& r, PhasingCampaignOptions& o) {
   ca.sample_step_s = r.number("close_approach_sample_step_s", ca.sample_step_s, 10.0, 900.0);
 }
 
+/// Uplink at contacts (controller/uplink_plan.hpp); the stations are the deployment's, not the fleet's.
+void read_uplink(JsonObjectReader& r, PhasingCampaignOptions& o) {
+  auto& u = o.uplink;
+  u.enabled = r.boolean("uplink_at_contacts", u.enabled);
+  u.latency_s = r.number("uplink_latency_min", u.latency_s / 60.0, 0.0, 7.0 * 1440.0) * 60.0;
+  u.uplink_duration_s = r.number("uplink_duration_s", u.uplink_duration_s, 0.0, 3600.0);
+  u.search_span_s = r.number("uplink_search_hours", u.search_span_s / 3600.0, 1.0, 168.0) * 3600.0;
+  u.sample_step_s = r.number("uplink_sample_step_s", u.sample_step_s, 10.0, 300.0);
+}
+
 nlohmann::json noise_model_json(const estimator::OdNoiseModel& m) {
   return {{"radial_m", m.radial_m},
           {"along_track_m", m.along_track_m},
@@ -165,6 +175,7 @@ PhasingCampaignOptions read_phasing_options(JsonObjectReader& r, const PhasingCa
   read_ballistics(r, o);
   read_od_noise(r, o);
   read_close_approach(r, o);
+  read_uplink(r, o);
   try {
     o.finalise();
   } catch (const OptionsError&) {
@@ -217,6 +228,11 @@ json encode_phasing_options(const PhasingCampaignOptions& o) {
       {"close_approach_threshold_m", o.close_approach.approach.threshold_m},
       {"close_approach_span_days", o.close_approach.span_s / kDay},
       {"close_approach_sample_step_s", o.close_approach.sample_step_s},
+      {"uplink_at_contacts", o.uplink.enabled},
+      {"uplink_latency_min", o.uplink.latency_s / 60.0},
+      {"uplink_duration_s", o.uplink.uplink_duration_s},
+      {"uplink_search_hours", o.uplink.search_span_s / 3600.0},
+      {"uplink_sample_step_s", o.uplink.sample_step_s},
   };
   if (!c.od_noise.by_source.empty() || !c.od_noise.by_satellite.empty()) {
     nlohmann::json noise = nlohmann::json::object();

@@ -20,23 +20,23 @@ void PlanScreeningOptions::validate() const {
   }
 }
 
-CloseApproachScreen screen_plan(const PhasingCyclePlan& plan, const std::vector<estimator::SatelliteOd>& od,
-                                const std::vector<PhasingSatelliteConfig>& ballistics,
-                                std::shared_ptr<const astro::GravityModel> gravity,
-                                std::shared_ptr<const astro::Atmosphere> atmosphere,
-                                const PlanScreeningOptions& options) {
-  options.validate();
+std::vector<SampledTrajectory> predict_plan_trajectories(const PhasingCyclePlan& plan,
+                                                         const std::vector<estimator::SatelliteOd>& od,
+                                                         const std::vector<PhasingSatelliteConfig>& ballistics,
+                                                         std::shared_ptr<const astro::GravityModel> gravity,
+                                                         std::shared_ptr<const astro::Atmosphere> atmosphere,
+                                                         double span_s, double step_s) {
   std::vector<astro::Epoch> epochs;
-  const auto n = static_cast<std::size_t>(std::ceil(options.span_s / options.sample_step_s - 1e-9));
-  for (std::size_t k = 0; k <= n; ++k) {
-    epochs.push_back(plan.epoch + std::min(options.span_s, static_cast<double>(k) * options.sample_step_s));
-  }
+  const auto n = static_cast<std::size_t>(std::ceil(span_s / step_s - 1e-9));
+  for (std::size_t k = 0; k <= n; ++k) epochs.push_back(plan.epoch + std::min(span_s, static_cast<double>(k) * step_s));
   NumericalTrajectorySource source(fit_propagator_options());
   std::vector<estimator::TrajectorySource::Request> requests;
   for (const auto& sp : plan.satellites) {
     const auto s = std::find_if(od.begin(), od.end(), [&](const auto& x) { return x.id == sp.id; });
     const auto b = std::find_if(ballistics.begin(), ballistics.end(), [&](const auto& x) { return x.id == sp.id; });
-    if (s == od.end() || b == ballistics.end()) throw InvalidArgument("screen_plan: no OD or BCs for '" + sp.id + "'");
+    if (s == od.end() || b == ballistics.end()) {
+      throw InvalidArgument("plan trajectories: no OD or BCs for '" + sp.id + "'");
+    }
     const astro::ModeBallisticCoefficients bc{b->bc_low_kg_m2, b->bc_high_kg_m2,
                                               2.0 / (1.0 / b->bc_low_kg_m2 + 1.0 / b->bc_high_kg_m2)};
     auto force = std::make_shared<astro::ForceModel>(gravity);
@@ -49,7 +49,19 @@ CloseApproachScreen screen_plan(const PhasingCyclePlan& plan, const std::vector<
   const auto tracks = source.propagate_many(requests, epochs);
   std::vector<SampledTrajectory> trajectories;
   for (std::size_t i = 0; i < requests.size(); ++i) trajectories.push_back({requests[i].satellite_id, tracks[i]});
-  return screen_close_approaches(trajectories, options.approach);
+  return trajectories;
+}
+
+CloseApproachScreen screen_plan(const PhasingCyclePlan& plan, const std::vector<estimator::SatelliteOd>& od,
+                                const std::vector<PhasingSatelliteConfig>& ballistics,
+                                std::shared_ptr<const astro::GravityModel> gravity,
+                                std::shared_ptr<const astro::Atmosphere> atmosphere,
+                                const PlanScreeningOptions& options) {
+  options.validate();
+  return screen_close_approaches(predict_plan_trajectories(plan, od, ballistics, std::move(gravity),
+                                                           std::move(atmosphere), options.span_s,
+                                                           options.sample_step_s),
+                                 options.approach);
 }
 
 std::string close_approach_warning(const CloseApproachScreen& screen) {

@@ -25,6 +25,16 @@ struct PlanScreeningOptions {
   void validate() const;           //!< throws InvalidArgument naming the option
 };
 
+/// Every satellite of `plan` propagated from its OD flying its schedule, sampled every `step_s` over
+/// [plan.epoch, plan.epoch + span_s] (the last sample at the span's end). Throws NumericalError when a
+/// propagation stops (re-entry), InvalidArgument for a satellite without OD or BCs.
+std::vector<SampledTrajectory> predict_plan_trajectories(const PhasingCyclePlan& plan,
+                                                         const std::vector<estimator::SatelliteOd>& od,
+                                                         const std::vector<PhasingSatelliteConfig>& ballistics,
+                                                         std::shared_ptr<const astro::GravityModel> gravity,
+                                                         std::shared_ptr<const astro::Atmosphere> atmosphere,
+                                                         double span_s, double step_s);
+
 /// Screens `plan` (planned) from the OD it was made from; `ballistics` are the BCs the plan was made with.
 /// Throws NumericalError when a propagation stops (re-entry).
 CloseApproachScreen screen_plan(const PhasingCyclePlan& plan, const std::vector<estimator::SatelliteOd>& od,

@@ -10,3 +10,5 @@ dragfleet_library(dragfleet_sim
                dragfleet_astro_atmosphere dragfleet_astro_spaceweather dragfleet_astro_elements dragfleet_estimator
                dragfleet_allocator dragfleet_command_gen nlohmann_json::nlohmann_json
   PRIVATE_LINKS dragfleet_astro_aero Threads::Threads)
+# The bundled ground-station networks (data/groundstations/) a scenario's ground_stations block names.
+target_compile_definitions(dragfleet_sim PRIVATE DRAGFLEET_DATA_DIR="${DRAGFLEET_DATA_DIR}")

@@ -237,13 +237,22 @@ CycleRecord run_controller_cycle(PhasingCampaignLink& link, bool in_process, con
   if (next.status != controller::CycleStatus::kPlanned) return rec;
   rec.predicted_phasing_days = next.fleet_phasing_time_s / kSecondsPerDay;
   rec.lower_bound_days = next.nominal_lower_bound_s / kSecondsPerDay;
-  // Commands take effect as uploaded, from the cycle epoch on.
+  // Commands take effect as uploaded: from the cycle epoch on, or with uplink at contacts from the end of the
+  // upload in the contact the controller chose (before it the satellite flies what it had on board; a satellite no
+  // contact reached keeps all of it).
   for (auto& t : truth) {
     if (const controller::SatelliteCommandPlan* sp = next.find(t.id)) {
-      t.schedule = std::make_shared<controller::HighDragSchedule>(t.schedule->replaced_from(t_c, sp->schedule));
-      for (const auto& w : sp->schedule.windows()) {
-        if (w.start < t_c + cycle_s) {
-          rec.windows.emplace_back(t.id, controller::DragWindow{w.start, std::min(w.end, t_c + cycle_s), w.duty});
+      if (sp->uplink_missed) {
+        ++rec.uplinks_missed;
+        continue;
+      }
+      const astro::Epoch from = sp->uplink ? sp->uplink->effective : t_c;
+      if (sp->uplink) rec.uplink_delays_s.push_back(from - t_c);
+      t.schedule = std::make_shared<controller::HighDragSchedule>(t.schedule->replaced_from(from, sp->schedule));
+      for (const auto& w : sp->schedule.windows()) {  // what this cycle's upload sent for the coming cycle
+        if (w.end > from && w.start < t_c + cycle_s) {
+          rec.windows.emplace_back(t.id,
+                                   controller::DragWindow{std::max(w.start, from), std::min(w.end, t_c + cycle_s), w.duty});
         }
       }
     }
@@ -483,6 +492,9 @@ bool record_reentries(const std::vector<TruthSatellite>& truth, const Scenario& 
 controller::PhasingCampaignOptions scenario_campaign_options(const Scenario& scenario, unsigned long long seed) {
   controller::PhasingCampaignOptions o = scenario.campaign;
   o.seed = seed;
+  if (o.uplink.enabled && o.uplink.stations.empty()) {
+    o.uplink.stations = scenario_ground_stations(scenario, std::string(DRAGFLEET_DATA_DIR) + "/groundstations");
+  }
   return o;
 }
 
@@ -512,7 +524,7 @@ SimulationResult run_phasing_simulation(const Scenario& scenario, std::shared_pt
   PlanInForce in_force;
   in_force.ballistics = fleet;
   std::vector<std::vector<bool>> phased_flags;
-  double cpu_sum = 0.0;
+  double cpu_sum = 0.0, uplink_delay_sum_s = 0.0;
   TruthApproaches approaches;
   bool lower_bound_set = false;
   const double cycle_s = scenario.cycle_days * kSecondsPerDay;
@@ -536,6 +548,12 @@ SimulationResult run_phasing_simulation(const Scenario& scenario, std::shared_pt
       ++summary.cycles_failed;
     }
     if (rec.message.find("close approaches:") != std::string::npos) ++summary.cycles_warning_close_approach;
+    for (const double d : rec.uplink_delays_s) {
+      uplink_delay_sum_s += d;
+      summary.uplink_delay_h_max = std::max(summary.uplink_delay_h_max, d / 3600.0);
+    }
+    summary.uplinks += static_cast<int>(rec.uplink_delays_s.size());
+    summary.uplinks_missed += rec.uplinks_missed;
     result.cycles.push_back(std::move(rec));
     const auto tracks = fly_cycle(truth, sky, scenario, t_c, cycle_s);
     screen_truth(truth, tracks, scenario.campaign.close_approach.approach, approaches);
@@ -544,6 +562,8 @@ SimulationResult run_phasing_simulation(const Scenario& scenario, std::shared_pt
     if (record_reentries(truth, scenario, summary)) break;  // the run ends with the day of the re-entry
   }
   summary.controller_cpu_s_mean = summary.cycles > 0 ? cpu_sum / summary.cycles : 0.0;
+  summary.uplink_at_contacts = scenario.campaign.uplink.enabled;
+  summary.uplink_delay_h_mean = summary.uplinks > 0 ? uplink_delay_sum_s / 3600.0 / summary.uplinks : 0.0;
   summary.close_approach_threshold_m = scenario.campaign.close_approach.approach.threshold_m;
   summary.close_approaches = approaches.encounters;
   summary.min_separation_m = approaches.min_separation_m;

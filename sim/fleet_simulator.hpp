@@ -43,6 +43,10 @@ struct CycleRecord {
   std::uint64_t seed = 0;
   std::vector<controller::PhasingSatelliteConfig> ballistics;  //!< the BCs in force after the cycle
   std::vector<std::pair<std::string, controller::DragWindow>> windows;  //!< windows issued for the coming cycle
+  /// Uplink at contacts: per satellite uplinked, the delay [s] from the cycle epoch until its commands act, and
+  /// the satellites no contact reached (they kept their on-board commands).
+  std::vector<double> uplink_delays_s;
+  int uplinks_missed = 0;
 };
 
 /// A satellite whose truth came down to the propagator's minimum altitude (80 km): the run ends that day.
@@ -91,6 +95,12 @@ struct SimulationSummary {
   int close_approaches = 0;
   double min_separation_m = 0.0;
   int cycles_warning_close_approach = 0;
+  /// Uplink at contacts (controller.uplink_at_contacts): plans' satellite uplinks, the delay from the cycle epoch
+  /// until the new commands act (mean, max), and the satellite-cycles no contact reached.
+  bool uplink_at_contacts = false;
+  int uplinks = 0;
+  double uplink_delay_h_mean = 0.0, uplink_delay_h_max = 0.0;
+  int uplinks_missed = 0;
   int satellites = 0;
   int days = 0;  //!< days simulated: the distinct days of daily.csv
   unsigned long long seed = 0;

@@ -2,12 +2,17 @@
 
 #include <algorithm>
 #include <cmath>
-#include <nlohmann/json.hpp>
+#include <fstream>
 #include <set>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
 
 #include "astro/atmosphere/exponential_atmosphere.hpp"
 #include "astro/core/constants.hpp"
+#include "astro/core/errors.hpp"
 #include "astro/frames/frames.hpp"
+#include "controller/ground_station_network.hpp"
 #include "controller/model_factory.hpp"
 #include "controller/phasing_options_codec.hpp"
 
@@ -185,6 +190,24 @@ void read_od(ObjectReader& top, Scenario& s) {
   }
 }
 
+/// "ground_stations": the deployment's network for uplink at contacts.
+void read_ground_stations(ObjectReader& top, Scenario& s) {
+  const json* o = top.object("ground_stations");
+  if (!o) return;
+  ObjectReader r(*o, "ground_stations", top.source());
+  s.ground_station_network = r.string("network", s.ground_station_network, {"ksat", "ssc", "aws"});
+  if (const json* list = r.object("stations")) {
+    if (!list->is_array() || list->empty()) r.fail("stations", "must be a non-empty array of station names");
+    for (const auto& n : *list) {
+      if (!n.is_string()) r.fail("stations", "must be a non-empty array of station names");
+      s.ground_station_names.push_back(n.get<std::string>());
+    }
+  }
+  s.ground_station_min_elevation_deg =
+      r.number("min_elevation_deg", s.ground_station_min_elevation_deg, 0.0, 45.0);
+  r.finish();
+}
+
 /// "controller": the cycle, the slot plan and the campaign's options (controller/phasing_options_codec.hpp).
 void read_controller(ObjectReader& top, Scenario& s) {
   const std::string_view source = top.source();
@@ -219,6 +242,24 @@ void read_controller(ObjectReader& top, Scenario& s) {
 
 }  // namespace
 
+std::vector<controller::GroundStation> scenario_ground_stations(const Scenario& scenario,
+                                                                const std::string& groundstations_dir) {
+  const std::string path = groundstations_dir + "/" + scenario.ground_station_network + ".json";
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw ScenarioError(scenario.name + ": 'ground_stations.network': cannot read '" + path + "'");
+  std::stringstream text;
+  text << in.rdbuf();
+  try {
+    auto network = controller::parse_ground_station_network(
+        text.str(), path, scenario.ground_station_min_elevation_deg * astro::constants::kDegToRad);
+    if (scenario.ground_station_names.empty()) return network;
+    return controller::select_ground_stations(network, scenario.ground_station_names,
+                                              scenario.name + ": 'ground_stations.stations'");
+  } catch (const InvalidArgument& e) {
+    throw ScenarioError(e.what());
+  }
+}
+
 Scenario parse_scenario(std::string_view json_text, std::string_view source) {
   json doc;
   try {
@@ -247,6 +288,7 @@ Scenario parse_scenario(std::string_view json_text, std::string_view source) {
   read_deployment(top, s);
   read_truth(top, s);
   read_od(top, s);  // before the controller block, whose OD noise model defaults to it
+  read_ground_stations(top, s);
   read_controller(top, s);
 
   top.finish();

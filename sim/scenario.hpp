@@ -84,6 +84,13 @@ struct Scenario {
   TleLikeError od_tle_error;
   bool od_is_tle(const std::string& id) const;
 
+  // The deployment's ground stations ("ground_stations": {"network", "stations", "min_elevation_deg"}), used when
+  // the controller uplinks at contacts (controller.uplink_at_contacts): a bundled network of
+  // data/groundstations/ by name, optionally only some of its stations (a sparse network).
+  std::string ground_station_network = "ksat";
+  std::vector<std::string> ground_station_names;  //!< empty: every station of the network
+  double ground_station_min_elevation_deg = 5.0;
+
   // Controller: the cycle, the slot plan, and the campaign's options (controller/phasing_options_codec.hpp reads
   // the rest of the "controller" block; its OD sigmas default to the "od" block's, its atmosphere to the truth's
   // base model when that is the exponential one).
@@ -96,6 +103,11 @@ struct Scenario {
 
 /// The truth's base density model as a controller/model_factory.hpp spec ("nrlmsise00", "exponential:S").
 std::string truth_atmosphere_spec(const Scenario& scenario);
+
+/// The scenario's ground stations, read from `groundstations_dir`/<network>.json (data/groundstations/ by default);
+/// ScenarioError for an unknown network or station.
+std::vector<controller::GroundStation> scenario_ground_stations(const Scenario& scenario,
+                                                                const std::string& groundstations_dir);
 
 /// Parses a scenario document. `source` names it in error messages (file name or scenario name).
 Scenario parse_scenario(std::string_view json_text, std::string_view source);

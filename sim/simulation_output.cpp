@@ -49,6 +49,10 @@ nlohmann::json summary_json(const SimulationSummary& s) {
           {"close_approaches", {{"threshold_m", s.close_approach_threshold_m}, {"truth_encounters", s.close_approaches},
                                 {"min_separation_m", finite_or_null(s.min_separation_m)},
                                 {"cycles_warning", s.cycles_warning_close_approach}}},
+          {"uplink", {{"at_contacts", s.uplink_at_contacts},
+                      {"uplinks", s.uplinks},
+                      {"delay_h", {{"mean", s.uplink_delay_h_mean}, {"max", s.uplink_delay_h_max}}},
+                      {"missed", s.uplinks_missed}}},
           {"satellites", s.satellites},
           {"days", s.days},
           {"seed", s.seed}};

@@ -2,6 +2,12 @@
 // hours, writes one file per satellite of the fleet (also for a satellite with no window: it then stays in low
 // drag), fsyncs and renames each into place, and only then acknowledges the commands it wrote, per plan and
 // satellite. Run from a systemd timer (README: deploy/dragfleet-upload.timer).
+//
+// A fleet that uplinks at contacts (settings uplink_at_contacts; GET .../uplink of the plan in force): each file
+// names the contact to send at (station, rise, set) and carries under "commands" only what starts at or after the
+// end of that upload ("effective"; a window running then is sent from it, marked clipped_at_uplink); the windows
+// before it are on board from an earlier upload and listed under "on_board". A satellite no contact reached gets a
+// file with no commands to send ("uplink": {"missed": true}): it keeps what it has.
 #include <fcntl.h>
 #include <unistd.h>
 
@@ -70,6 +76,36 @@ void write_durably(const fs::path& path, const std::string& text) {
   }
 }
 
+/// The file's halves for one satellite under uplink at contacts: what goes up at the contact, what is on board.
+struct UplinkSplit {
+  json send = json::array();
+  json on_board = json::array();
+};
+
+UplinkSplit split_at_uplink(const json& commands, const json& uplink) {
+  UplinkSplit out;
+  if (uplink.value("missed", false)) {
+    out.on_board = commands;
+    return out;
+  }
+  const astro::Epoch effective = astro::Epoch::parse_iso8601(uplink.at("effective").get<std::string>());
+  for (const auto& c : commands) {
+    const astro::Epoch start = astro::Epoch::parse_iso8601(c.at("start").get<std::string>());
+    const astro::Epoch end = astro::Epoch::parse_iso8601(c.at("end").get<std::string>());
+    if (end <= effective) {
+      out.on_board.push_back(c);
+    } else if (start < effective) {
+      json clipped = c;
+      clipped["start"] = effective.to_iso8601_utc(3);
+      clipped["clipped_at_uplink"] = true;
+      out.send.push_back(clipped);
+    } else {
+      out.send.push_back(c);
+    }
+  }
+  return out;
+}
+
 void run(const UploadArgs& a) {
   if (a.format != "json" && a.format != "csv") throw UsageError("option --format: json or csv");
   if (!(a.horizon_h > 0.0 && a.horizon_h <= 24.0 * 31.0)) throw UsageError("option --horizon-h: (0, 744] hours");
@@ -85,6 +121,12 @@ void run(const UploadArgs& a) {
   const json schedule = expect_success(
       d.get(fleet_path + "/commands?from=" + url_encode(from.to_iso8601_utc(3)) + "&to=" + url_encode(to.to_iso8601_utc(3))),
       "upload: commands");
+  // Uplink at contacts: the plan in force says per satellite at which contact its commands go up.
+  json uplinks = json::object();
+  if (fleet.value("settings", json::object()).value("uplink_at_contacts", false)) {
+    const auto r = d.get(fleet_path + "/uplink");
+    if (r.status == 200) uplinks = json::parse(r.body).at("uplink").value("satellites", json::object());
+  }
   std::map<std::string, json> by_satellite;
   for (const auto& s : fleet["satellites"]) {
     if (s.value("enabled", true)) by_satellite[s["name"].get<std::string>()] = json::array();
@@ -95,18 +137,24 @@ void run(const UploadArgs& a) {
   for (const auto& [satellite, commands] : by_satellite) {
     const fs::path file = out_dir / (a.fleet + "_" + satellite + "_" + compact_stamp(from) + "." + a.format);
     std::string text;
+    const json* uplink = uplinks.contains(satellite) ? &uplinks.at(satellite) : nullptr;
+    const UplinkSplit split = uplink ? split_at_uplink(commands, *uplink) : UplinkSplit{commands, json::array()};
     if (a.format == "json") {
-      text = json{{"fleet", a.fleet},
+      json doc = {{"fleet", a.fleet},
                   {"satellite", satellite},
                   {"generated_at", from.to_iso8601_utc(3)},
                   {"from", from.to_iso8601_utc(3)},
                   {"to", to.to_iso8601_utc(3)},
                   {"default_mode", "low_drag"},
-                  {"commands", commands}}
-                 .dump(2) + "\n";
+                  {"commands", split.send}};
+      if (uplink) {
+        doc["uplink"] = *uplink;
+        doc["on_board"] = split.on_board;
+      }
+      text = doc.dump(2) + "\n";
     } else {
       text = "satellite,plan_version,command_id,kind,start_utc,end_utc\n";
-      for (const auto& c : commands) {
+      for (const auto& c : split.send) {
         text += satellite + "," + std::to_string(c["plan_version"].get<std::int64_t>()) + "," +
                 std::to_string(c["id"].get<std::int64_t>()) + "," + c["kind"].get<std::string>() + "," +
                 c["start"].get<std::string>() + "," + c["end"].get<std::string>() + "\n";
@@ -115,7 +163,7 @@ void run(const UploadArgs& a) {
     write_durably(file, text);
     // Acknowledge only after the file is on disk, per plan version, what was not acknowledged before.
     std::map<std::int64_t, std::vector<std::int64_t>> pending;
-    for (const auto& c : commands) {
+    for (const auto& c : split.send) {
       if (c["acknowledged_at"].is_null()) pending[c["plan_version"].get<std::int64_t>()].push_back(c["id"].get<std::int64_t>());
     }
     if (!a.no_ack) {
@@ -128,7 +176,9 @@ void run(const UploadArgs& a) {
         acknowledged += ack["acknowledged"].get<std::int64_t>();
       }
     }
-    files.push_back({{"satellite", satellite}, {"file", file.string()}, {"commands", commands.size()}});
+    json entry = {{"satellite", satellite}, {"file", file.string()}, {"commands", split.send.size()}};
+    if (uplink) entry["uplink"] = *uplink;
+    files.push_back(entry);
   }
   print_json({{"fleet", a.fleet},
               {"from", from.to_iso8601_utc(3)},

@@ -157,6 +157,19 @@ controller::PhasingCyclePlan DaemonPhasingController::run_cycle(const astro::Epo
     sp.slot_rad = number_or(p, "slot_deg", 0.0) / kRadToDeg;
     sp.phasing_time_s = number_or(p, "phasing_time_s", INFINITY);
     sp.schedule = download_commands(sp.id, epoch);
+    // Uplink at contacts: the contact the daemon chose, so the truth flies the commands from the same instant.
+    const json uplinks = details.contains("uplink") ? details.at("uplink").value("satellites", json::object()) : json::object();
+    if (uplinks.contains(sp.id)) {
+      const json& u = uplinks.at(sp.id);
+      sp.uplink_missed = u.value("missed", false);
+      if (!sp.uplink_missed) {
+        const json& e = u.at("effective_tai");
+        sp.uplink = controller::Uplink{u.at("station").get<std::string>(),
+                                       astro::Epoch::parse_iso8601(u.at("rise").get<std::string>()),
+                                       astro::Epoch::parse_iso8601(u.at("set").get<std::string>()),
+                                       astro::Epoch::from_tai_parts(e.at(0).get<std::int64_t>(), e.at(1).get<double>())};
+      }
+    }
     plan.satellites.push_back(std::move(sp));
   }
   return plan;

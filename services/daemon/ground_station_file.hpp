@@ -10,7 +10,7 @@
 
 namespace dragfleet::service {
 
-/// Parses the GeoJSON text; throws ConfigError naming `source` and the feature.
+/// Parses the GeoJSON text (controller/ground_station_network.hpp); throws ConfigError naming `source` and the feature.
 std::vector<controller::GroundStation> parse_ground_stations(const std::string& geojson, const std::string& source,
                                                              double min_elevation_rad);
 /// Reads `path` (empty: the bundled data/groundstations/ksat.json); throws ConfigError.

@@ -153,9 +153,29 @@ nlohmann::json close_approaches_json(const controller::CloseApproachScreen& scre
           {"pair_minima", pairs}};
 }
 
+/// Per satellite, the contact its new commands go up at (controller/uplink_plan.hpp), or that none was usable.
+nlohmann::json uplink_json(const controller::PhasingCyclePlan& plan) {
+  nlohmann::json sats = nlohmann::json::object();
+  for (const auto& sp : plan.satellites) {
+    if (!sp.uplink) {
+      sats[sp.id] = {{"missed", true}};
+      continue;
+    }
+    sats[sp.id] = {{"missed", false},
+                   {"station", sp.uplink->station},
+                   {"rise", sp.uplink->rise.to_iso8601_utc(3)},
+                   {"set", sp.uplink->set.to_iso8601_utc(3)},
+                   {"effective", sp.uplink->effective.to_iso8601_utc(3)},
+                   // exact (whole TAI seconds since J2000 TAI, fraction): what a client flying the plan needs
+                   {"effective_tai", {sp.uplink->effective.tai_whole_seconds(), sp.uplink->effective.tai_fraction_seconds()}}};
+  }
+  return {{"cycle_epoch", plan.epoch.to_iso8601_utc(3)}, {"satellites", sats}};
+}
+
 }  // namespace
 
-PhasingCycleRunner::PhasingCycleRunner(std::string space_weather_file) : space_weather_(std::move(space_weather_file)) {}
+PhasingCycleRunner::PhasingCycleRunner(std::string space_weather_file, std::vector<controller::GroundStation> stations)
+    : space_weather_(std::move(space_weather_file)), stations_(std::move(stations)) {}
 
 CycleOutcome PhasingCycleRunner::run(const FleetCycleRequest& request, JobControl& control) {
   CycleOutcome out;
@@ -171,6 +191,13 @@ CycleOutcome PhasingCycleRunner::run(const FleetCycleRequest& request, JobContro
   // version accepted and this one refuses fails the cycle with the key's path.
   controller::PhasingCampaignOptions options = controller::decode_phasing_options(request.settings, "fleet settings");
   if (request.reference_satellite) options.controller.fit.reference_id = *request.reference_satellite;
+  if (options.uplink.enabled) {
+    if (stations_.empty()) {
+      out.message = "uplink_at_contacts needs the deployment's ground stations ([ground_stations]); none are loaded";
+      return out;
+    }
+    options.uplink.stations = stations_;
+  }
   // The campaign continues from the state stored with the plan in force. A document this version cannot read (a
   // newer or damaged one) must not stop the fleet for good: the campaign starts afresh and the plan says so.
   controller::PhasingCampaignState state;
@@ -214,6 +241,7 @@ CycleOutcome PhasingCycleRunner::run(const FleetCycleRequest& request, JobContro
                                         ? nlohmann::json(plan.nominal_lower_bound_s / kDay)
                                         : nlohmann::json(nullptr);
   out.details["planner"] = controller::to_string(options.controller.method);
+  if (options.uplink.enabled) out.details["uplink"] = uplink_json(plan);
   if (options.close_approach.span_s > 0.0 && !plan.close_approaches.pair_minima.empty()) {
     out.details["close_approaches"] = close_approaches_json(plan.close_approaches);
     if (!plan.close_approaches.approaches.empty()) {

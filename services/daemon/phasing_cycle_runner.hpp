@@ -7,8 +7,13 @@
 // priors. Each cycle continues the campaign from the state stored with the plan in force (its plan, slot
 // assignment and kept turns, filter memory, BC estimator window) and returns the new state, which the service
 // stores with the new plan in one transaction; the BCs the campaign estimates are served with each plan
-// ("bc_estimates": value in force, source estimated | prior, and the prior).
+// ("bc_estimates": value in force, source estimated | prior, and the prior). With uplink at contacts each
+// satellite's commands are what it flies - on board until its upload ends, the new plan's after - and the contact
+// is served with the plan ("uplink": station, rise, set, effective; or missed).
 #include <string>
+#include <vector>
+
+#include "controller/contact_predictor.hpp"
 
 #include "services/daemon/cycle_runner.hpp"
 #include "services/daemon/space_weather_file.hpp"
@@ -18,12 +23,15 @@ namespace dragfleet::service {
 class PhasingCycleRunner final : public CycleRunner {
  public:
   /// The space-weather file is read on the first cycle (a missing file fails that cycle, not the daemon).
-  explicit PhasingCycleRunner(std::string space_weather_file);
+  /// `stations`: the deployment's network ([ground_stations]), used by fleets whose settings uplink at contacts
+  /// (uplink_at_contacts; controller/uplink_plan.hpp); a cycle of such a fleet with no stations fails.
+  explicit PhasingCycleRunner(std::string space_weather_file, std::vector<controller::GroundStation> stations = {});
   std::string name() const override { return "phasing-controller"; }
   CycleOutcome run(const FleetCycleRequest& request, JobControl& control) override;
 
  private:
   SpaceWeatherFile space_weather_;
+  std::vector<controller::GroundStation> stations_;
 };
 
 }  // namespace dragfleet::service

@@ -2,7 +2,9 @@
 
 #include <spdlog/spdlog.h>
 
+#include "astro/core/constants.hpp"
 #include "services/daemon/formation_maneuver_runner.hpp"
+#include "services/daemon/ground_station_file.hpp"
 #include "services/daemon/lqr_cycle_runner.hpp"
 #include "services/daemon/phasing_cycle_runner.hpp"
 #include "services/daemon/test_double_runners.hpp"
@@ -13,7 +15,11 @@ RunnerRegistry wire_runners(const DaemonConfig& config) {
   RunnerRegistry registry;
   // Real runners: the Planet phasing cycle, the Mazal LQR pitch cycle and the Traub 3D maneuver planner.
   const std::string space_weather = std::string(DRAGFLEET_DATA_DIR) + "/spaceweather/SpaceWeather-All-v1.2.txt";
-  registry.set_cycle_runner("phasing", std::make_shared<PhasingCycleRunner>(space_weather));
+  // The deployment's network, for fleets that uplink at contacts (the contacts route reads the same file).
+  registry.set_cycle_runner("phasing", std::make_shared<PhasingCycleRunner>(
+                                           space_weather, load_ground_stations(config.ground_stations_file,
+                                                                               config.ground_station_min_elevation_deg *
+                                                                                   astro::constants::kDegToRad)));
   registry.set_cycle_runner("lqr", std::make_shared<LqrCycleRunner>(space_weather));
   registry.set_maneuver_runner(std::make_shared<FormationManeuverRunner>());
   if (config.test_double_runners) {

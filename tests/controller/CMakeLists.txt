@@ -11,3 +11,5 @@ dragfleet_test(test_controller_lqr
 dragfleet_test(test_controller_close_approach SOURCES test_close_approach_screen.cpp LINKS dragfleet_controller)
 # Contacts against a closed form and against elevation every second of a propagated orbit.
 dragfleet_test(test_controller_contacts SOURCES test_contact_predictor.cpp LINKS dragfleet_controller)
+# Uplink at contacts: the contact chosen, the flown schedule, the property over random plans; the network reader.
+dragfleet_test(test_controller_uplink SOURCES test_uplink_plan.cpp LINKS dragfleet_controller)

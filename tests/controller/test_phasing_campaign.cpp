@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <map>
 #include <memory>
 
 #include "allocator/slot_vector.hpp"
@@ -133,6 +134,51 @@ TEST(PhasingCampaign, AStateRestoredFromJsonAfterEveryCyclePlansBitForBitAsTheCa
   for (const auto& [id, h] : straight.state().bc_histories) EXPECT_LE(h.epochs.size(), 31u) << id;
 }
 
+TEST(PhasingCampaign, WithUplinkAtContactsEachSatelliteFliesItsOnBoardCommandsUntilItsUploadEnds) {
+  const std::vector<double> slots = allocator::fixed_spacing_slots(3, 15.0 * kDeg);
+  MiniFleet fleet;
+  PhasingCampaignOptions o = mini_options();
+  o.uplink.enabled = true;
+  o.uplink.latency_s = 1800.0;
+  o.uplink.uplink_duration_s = 120.0;
+  GroundStation svalbard{"Svalbard", 78.23 * kDeg, 15.4 * kDeg, 500.0, 5.0 * kDeg};
+  EXPECT_THROW(PhasingCampaign(fleet.priors, slots, fleet.atmosphere, o), InvalidArgument);  // no stations
+  o.uplink.stations = {svalbard};
+  PhasingCampaign campaign(fleet.priors, slots, fleet.atmosphere, o);
+  std::map<std::string, HighDragSchedule> on_board;
+  for (int day = 0; day < 3; ++day) {
+    const astro::Epoch t = kEpoch + day * kDay;
+    const PhasingCyclePlan plan = campaign.run_cycle(t, fleet.od());
+    ASSERT_EQ(plan.status, CycleStatus::kPlanned) << plan.message;
+    for (const auto& sp : plan.satellites) {
+      ASSERT_TRUE(sp.uplink.has_value()) << sp.id << " day " << day << ": " << plan.message;  // Svalbard sees a 97 deg orbit every revolution
+      EXPECT_EQ(sp.uplink->station, "Svalbard");
+      EXPECT_GE(sp.uplink->effective - t, 1800.0 + 120.0 - 1e-6);
+      EXPECT_LE(sp.uplink->effective - t, 1800.0 + 120.0 + 2.0 * 5700.0);  // within two revolutions of ready
+      // Before the upload ends: what the previous cycle left on board (nothing on day 0).
+      for (double x = 0.0; x < sp.uplink->effective - t; x += 60.0) {
+        const bool before = on_board.count(sp.id) ? on_board[sp.id].high_drag_at(t + x) : false;
+        EXPECT_EQ(sp.schedule.high_drag_at(t + x), before) << sp.id << " day " << day << " +" << x << " s";
+      }
+      on_board[sp.id] = sp.schedule;
+    }
+    fleet.fly(plan, t);
+  }
+  // A network that cannot reach the fleet within the search span: the on-board commands stay, the plan says so.
+  o.uplink.stations = {GroundStation{"Equator", 0.0, 0.0, 0.0, 80.0 * kDeg}};
+  o.uplink.search_span_s = 3600.0;
+  PhasingCampaign blind(fleet.priors, slots, fleet.atmosphere, o, campaign.state());
+  const PhasingCyclePlan plan = blind.run_cycle(kEpoch + 3 * kDay, fleet.od());
+  ASSERT_EQ(plan.status, CycleStatus::kPlanned) << plan.message;
+  EXPECT_NE(plan.message.find("uplink: no usable contact"), std::string::npos) << plan.message;
+  for (const auto& sp : plan.satellites) {
+    EXPECT_TRUE(sp.uplink_missed);
+    for (double x = 0.0; x < 2.0 * kDay; x += 600.0) {
+      EXPECT_EQ(sp.schedule.high_drag_at(kEpoch + 3 * kDay + x), on_board[sp.id].high_drag_at(kEpoch + 3 * kDay + x));
+    }
+  }
+}
+
 TEST(PhasingCampaign, ACycleThatPlansNothingLeavesTheStateAsItWas) {
   MiniFleet fleet;
   PhasingCampaign campaign(fleet.priors, allocator::fixed_spacing_slots(3, 15.0 * kDeg), fleet.atmosphere,
@@ -181,7 +227,9 @@ json non_default_settings() {
           {"od_velocity_sigma_m_s", 0.02}, {"bc_estimation", false}, {"bc_window_days", 90},
           {"bc_weighted_pooling", true}, {"bc_prior_relative_sigma", 0.25}, {"close_approach_threshold_m", 500.0},
           {"avoid_crossings", true},
-          {"close_approach_span_days", 1.5}, {"close_approach_sample_step_s", 120.0}};
+          {"close_approach_span_days", 1.5}, {"close_approach_sample_step_s", 120.0},
+          {"uplink_at_contacts", true}, {"uplink_latency_min", 30.0}, {"uplink_duration_s", 120.0},
+          {"uplink_search_hours", 36.0}, {"uplink_sample_step_s", 30.0}};
 }
 
 TEST(PhasingOptionsCodec, SettingsToOptionsToSettingsIsTheIdentityForEveryKey) {

@@ -117,6 +117,16 @@ void expect_parity(const std::string& scenario, int kill_every, int expected_res
       nlohmann::json::parse(api.get("/api/v1/fleets/parity/satellites/" + sat + "/states?limit=1000").body);
   ASSERT_FALSE(states["states"].empty()) << states.dump().substr(0, 300);
   for (const auto& v : states["states"]) EXPECT_EQ(v["od_source"], expected_source);
+  // Uplink at contacts: satellites uplinked at contacts every cycle, and the plan in force says where.
+  EXPECT_EQ(through.summary.uplink_at_contacts, s.campaign.uplink.enabled);
+  if (s.campaign.uplink.enabled) {
+    EXPECT_GE(through.summary.uplinks, static_cast<int>(in_process.cycles.size()));
+    const nlohmann::json uplink = nlohmann::json::parse(api.get("/api/v1/fleets/parity/uplink").body);
+    ASSERT_EQ(uplink["uplink"]["satellites"].size(), static_cast<std::size_t>(s.satellites)) << uplink.dump();
+    for (const auto& [id, u] : uplink["uplink"]["satellites"].items()) {
+      if (!u["missed"].get<bool>()) EXPECT_FALSE(u["station"].get<std::string>().empty()) << id;
+    }
+  }
   ::testing::Test::RecordProperty("phasing_time_days", std::to_string(through.summary.phasing_time_days));
   ::testing::Test::RecordProperty("max_overshoot_deg", std::to_string(through.summary.max_overshoot_deg));
 }
@@ -128,6 +138,11 @@ TEST(DaemonParity, BcLessonThroughTheDaemonIsTheInProcessRun) { expect_parity("b
 // Issue 23: smoke-tle's TLE-like OD posted marked tle (od_source), stored so, and read back by each cycle as TLE
 // states, so the daemon's controller weighs them with the TLE noise model exactly as the in-process campaign does.
 TEST(DaemonParity, SmokeTleThroughTheDaemonIsTheInProcessRun) { expect_parity("smoke-tle", 0, 0); }
+
+// Issue 24: uplink at contacts (the daemon's [ground_stations] network, the bundled KSAT at 5 deg, is the
+// scenario's): the daemon's campaign chooses the same contact for every satellite and cycle, so the truth flies
+// the same on-board-then-new schedules; the plan in force serves its uplinks.
+TEST(DaemonParity, SmokeUplinkThroughTheDaemonIsTheInProcessRun) { expect_parity("smoke-uplink", 0, 0); }
 
 TEST(DaemonParity, BcLessonWithTheDaemonKilledEverySevenCyclesEndsAsWithoutKills) {
   expect_parity("bc-lesson", 7, 8);  // 60 cycles: kills before cycles 7, 14, ..., 56

@@ -7,6 +7,7 @@
 #include <random>
 #include <sstream>
 
+#include "astro/core/constants.hpp"
 #include "services/daemon/phasing_cycle_runner.hpp"
 #include "sim/fleet_simulator.hpp"
 
@@ -160,4 +161,36 @@ TEST(PhasingCycleRunner, AnUnreadableCampaignStateStartsAFreshCampaignAndSaysSo)
   EXPECT_EQ(out.details["continued_campaign"], false);
   EXPECT_TRUE(out.details.contains("campaign_state_reset"));
   EXPECT_NE(out.message.find("new campaign"), std::string::npos) << out.message;
+}
+
+// Issue 24: a fleet whose settings uplink at contacts gets, per satellite, the contact its commands go up at
+// (details.uplink: station, rise, set, effective on a whole second after the cycle epoch), and its stored commands
+// are what it flies: nothing before its upload ends (no commands were on board). Without the deployment's stations
+// the cycle fails with a message.
+TEST(PhasingCycleRunner, UplinkAtContactsServesEachSatellitesContactAndFliesNothingBeforeIt) {
+  const std::string sw = std::string(DRAGFLEET_DATA_DIR) + "/spaceweather/SpaceWeather-All-v1.2.txt";
+  service::FleetCycleRequest req = deployed_fleet();
+  req.settings["uplink_at_contacts"] = true;
+  req.settings["uplink_latency_min"] = 20.0;
+  service::NullJobControl control;
+  const service::CycleOutcome refused = service::PhasingCycleRunner(sw).run(req, control);
+  EXPECT_EQ(refused.status, service::CycleStatus::kFailed);
+  EXPECT_NE(refused.message.find("ground stations"), std::string::npos) << refused.message;
+  const controller::GroundStation svalbard{"Svalbard", 78.23 * astro::constants::kDegToRad,
+                                           15.41 * astro::constants::kDegToRad, 0.0, 5.0 * astro::constants::kDegToRad};
+  const service::CycleOutcome out = service::PhasingCycleRunner(sw, {svalbard}).run(req, control);
+  ASSERT_EQ(out.status, service::CycleStatus::kSucceeded) << out.message;
+  const auto& sats = out.details.at("uplink").at("satellites");
+  ASSERT_EQ(sats.size(), req.od.size());
+  for (const auto& cmds : out.commands) {
+    const auto& u = sats.at(cmds.satellite);
+    ASSERT_FALSE(u.at("missed").get<bool>()) << cmds.satellite;
+    EXPECT_EQ(u.at("station"), "Svalbard");
+    const astro::Epoch effective = astro::Epoch::from_tai_parts(u.at("effective_tai").at(0).get<std::int64_t>(),
+                                                                u.at("effective_tai").at(1).get<double>());
+    EXPECT_EQ(effective.tai_fraction_seconds(), 0.0);
+    EXPECT_GE(effective - req.cycle_epoch, 20.0 * 60.0 + 60.0);
+    EXPECT_LE(effective, astro::Epoch::parse_iso8601(u.at("set").get<std::string>()));
+    for (const auto& w : cmds.windows) EXPECT_GE(w.start, effective) << cmds.satellite;
+  }
 }
