@@ -1,4 +1,4 @@
-foreach(area core time frames elements gravity propagation relative spaceweather atmosphere aero forces)
+foreach(area core time frames ephemeris elements gravity propagation relative spaceweather atmosphere aero forces)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)
     add_subdirectory(${area})
   endif()

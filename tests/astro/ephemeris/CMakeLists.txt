@@ -1,0 +1,1 @@
+dragfleet_test(test_astro_ephemeris SOURCES test_sun_position.cpp test_eclipse.cpp LINKS dragfleet_astro_ephemeris)
