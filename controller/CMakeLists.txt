@@ -18,3 +18,6 @@ target_sources(dragfleet_controller PRIVATE close_approach_screen.cpp plan_scree
 target_sources(dragfleet_controller PRIVATE contact_predictor.cpp ground_station_network.cpp)
 # Uplink at contacts: the contact each satellite's new commands go up at, and what it flies until then.
 target_sources(dragfleet_controller PRIVATE uplink_plan.cpp)
+# Drag-mode blackouts: rules (eclipse, sunlight, near contacts) and operator windows cut out of the flown schedule.
+target_sources(dragfleet_controller PRIVATE blackout.cpp)
+target_link_libraries(dragfleet_controller PUBLIC dragfleet_astro_ephemeris)

@@ -13,3 +13,6 @@ dragfleet_test(test_controller_close_approach SOURCES test_close_approach_screen
 dragfleet_test(test_controller_contacts SOURCES test_contact_predictor.cpp LINKS dragfleet_controller)
 # Uplink at contacts: the contact chosen, the flown schedule, the property over random plans; the network reader.
 dragfleet_test(test_controller_uplink SOURCES test_uplink_plan.cpp LINKS dragfleet_controller)
+# Blackouts: shadow entry/exit against the beta-0 closed form and the exact orbit, the rules, the property over
+# random plans.
+dragfleet_test(test_controller_blackout SOURCES test_blackout.cpp LINKS dragfleet_controller)
