@@ -52,6 +52,7 @@ void PhasingCampaignOptions::finalise() {
   if (bc_window_arcs < 2) throw InvalidArgument("campaign: bc_window_days must be >= 2");
   close_approach.validate();
   uplink.validate();
+  blackouts.validate();
   if (!(bc_prior_relative_sigma > 0.0 && bc_prior_relative_sigma < 10.0)) {
     throw InvalidArgument("campaign: bc_prior_relative_sigma must be in (0, 10)");
   }
@@ -121,6 +122,9 @@ PhasingCampaign::PhasingCampaign(std::vector<PhasingSatelliteConfig> fleet, std:
   if (options_.uplink.enabled && options_.uplink.stations.empty()) {
     throw InvalidArgument("campaign: uplink_at_contacts needs the deployment's ground stations, none given");
   }
+  if (options_.blackouts.near_contact_s > 0.0 && options_.uplink.stations.empty()) {
+    throw InvalidArgument("campaign: no_high_drag_near_contact_min needs the deployment's ground stations, none given");
+  }
 }
 
 std::vector<PhasingSatelliteConfig> PhasingCampaign::ballistics() const {
@@ -163,7 +167,10 @@ PhasingCyclePlan PhasingCampaign::run_cycle(const astro::Epoch& epoch, const std
     plan.ballistics = ballistics();
     return plan;
   }
-  if (options_.uplink.enabled) apply_uplink(plan, od);
+  std::string track_error;
+  const std::vector<SampledTrajectory> tracks = predict_tracks(plan, od, track_error);
+  if (options_.uplink.enabled) apply_uplink(plan, tracks, track_error);
+  if (options_.blackouts.any()) apply_blackouts(plan, tracks, track_error);
   if (options_.bc_estimation) update_ballistics(plan);
   record_commanded(plan);
   if (options_.close_approach.span_s > 0.0) screen(plan, od);
@@ -226,19 +233,41 @@ void PhasingCampaign::record_commanded(const PhasingCyclePlan& plan) {
   }
 }
 
-// Uplink at contacts (issue 24): each satellite's contacts over the search span, from its OD propagated flying the
-// new plan (the drag mode changes the pass times by well under a second over a day), the first contact the upload
-// fits in after the commands are ready, and what the satellite flies: the on-board commands until the upload
-// ends, the plan's from then on. A satellite no contact reaches keeps its on-board commands (said in the message);
-// a search that cannot be done (a propagation that re-enters) keeps them for the whole fleet.
-void PhasingCampaign::apply_uplink(PhasingCyclePlan& plan, const std::vector<estimator::SatelliteOd>& od) const {
+// One prediction serves the uplink and the blackouts: each satellite's OD propagated flying the new plan (the drag
+// mode changes pass and shadow times by well under a second over a day), over the longer of the two spans, sampled
+// at the uplink's step when it is on (so that an uplink without blackouts sees what it saw alone).
+std::vector<SampledTrajectory> PhasingCampaign::predict_tracks(const PhasingCyclePlan& plan,
+                                                               const std::vector<estimator::SatelliteOd>& od,
+                                                               std::string& error) const {
   const UplinkOptions& u = options_.uplink;
-  std::vector<SampledTrajectory> tracks;
+  const BlackoutOptions& b = options_.blackouts;
+  if (!u.enabled && !b.needs_trajectories()) return {};
+  double span_s = u.enabled ? u.search_span_s : b.span_s;
+  if (u.enabled && b.needs_trajectories()) span_s = std::max(span_s, b.span_s);
+  const double step_s = u.enabled ? u.sample_step_s : b.sample_step_s;
   try {
-    tracks = predict_plan_trajectories(plan, od, controller_.satellites(), controller_.gravity(),
-                                       controller_.atmosphere(), u.search_span_s, u.sample_step_s);
+    return predict_plan_trajectories(plan, od, controller_.satellites(), controller_.gravity(),
+                                     controller_.atmosphere(), span_s, step_s);
   } catch (const Error& e) {
-    plan.message += std::string("; uplink: contact search failed (") + e.what() + "), on-board commands kept";
+    error = e.what();
+    return {};
+  }
+}
+
+// Uplink at contacts (issue 24): each satellite's contacts over the search span, the first contact the upload fits
+// in after the commands are ready, and what it flies: the on-board commands until the upload ends, the plan's from
+// then on. A satellite no contact reaches keeps its on-board commands (said in the message); a search that cannot
+// be done (a propagation that re-enters) keeps them for the whole fleet.
+void PhasingCampaign::apply_uplink(PhasingCyclePlan& plan, const std::vector<SampledTrajectory>& all_tracks,
+                                   const std::string& track_error) const {
+  const UplinkOptions& u = options_.uplink;
+  if (!track_error.empty()) {
+    plan.message += std::string("; uplink: contact search failed (") + track_error + "), on-board commands kept";
+  }
+  // The contact search looks no further than its own span (the blackouts' may be longer).
+  std::vector<SampledTrajectory> tracks = all_tracks;
+  for (auto& t : tracks) {
+    std::erase_if(t.states, [&](const astro::CartesianState& s) { return s.epoch - plan.epoch > u.search_span_s + 1e-6; });
   }
   const auto earth = astro::EarthOrientation::standard();
   const astro::Epoch ready = plan.epoch + u.latency_s;
@@ -262,6 +291,39 @@ void PhasingCampaign::apply_uplink(PhasingCyclePlan& plan, const std::vector<est
     plan.message += "; uplink: no usable contact within " + std::to_string(std::lround(u.search_span_s / 3600.0)) +
                     " h for " + list + " (on-board commands kept)";
   }
+}
+
+// Blackouts (issue 24): each satellite's blackouts from the plan's epoch on - the rules on its predicted
+// trajectory (shadow, contacts with the deployment's stations), the operator's windows - cut out of what it flies
+// (after the uplink: the on-board part as well). A prediction that failed leaves a satellite under a rule in low
+// drag (said in the message). The open-ended blackouts ("unpredicted", "prediction_failed") are recorded up to the
+// end of the plan's horizon.
+void PhasingCampaign::apply_blackouts(PhasingCyclePlan& plan, const std::vector<SampledTrajectory>& tracks,
+                                      const std::string& track_error) const {
+  const BlackoutOptions& b = options_.blackouts;
+  const auto earth = astro::EarthOrientation::standard();
+  const astro::Epoch horizon_end = plan.epoch + plan.step_s * options_.controller.horizon_steps;
+  std::size_t count = 0;
+  for (auto& sp : plan.satellites) {
+    const auto track = std::find_if(tracks.begin(), tracks.end(), [&](const auto& t) { return t.id == sp.id; });
+    const SampledTrajectory* trajectory = track == tracks.end() ? nullptr : &*track;
+    std::vector<Contact> contacts;
+    if (trajectory && b.near_contact_s > 0.0) contacts = predict_contacts(*trajectory, options_.uplink.stations, *earth);
+    std::vector<Blackout> blackouts = satellite_blackouts(sp.id, plan.epoch, trajectory, contacts, b, *earth);
+    std::erase_if(blackouts, [&](const Blackout& x) { return !(plan.epoch < x.end); });
+    astro::Epoch last = horizon_end;
+    if (!sp.schedule.windows().empty()) last = std::max(last, sp.schedule.windows().back().end);
+    for (auto& x : blackouts) {
+      if (x.reason == "unpredicted" || x.reason == "prediction_failed") x.end = std::max(x.start, std::min(x.end, last));
+    }
+    sp.schedule = without_blackouts(sp.schedule, blackouts);
+    count += blackouts.size();
+    sp.blackouts = std::move(blackouts);
+  }
+  if (b.needs_trajectories() && !track_error.empty()) {
+    plan.message += "; blackouts: trajectory prediction failed (" + track_error + "), no high drag under the rules";
+  }
+  plan.message += "; blackouts: " + std::to_string(count) + " intervals";
 }
 
 // Close approaches between the satellites of the new plan (issue 24), screened with the BCs it was planned with. A

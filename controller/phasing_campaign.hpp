@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "astro/atmosphere/atmosphere.hpp"
+#include "controller/blackout.hpp"
 #include "controller/high_drag_schedule.hpp"
 #include "controller/phasing_controller.hpp"
 #include "controller/plan_screening.hpp"
@@ -51,6 +52,9 @@ struct PhasingCampaignOptions {
   /// Uplink at ground-station contacts (controller/uplink_plan.hpp); off by default. Stations come from the
   /// deployment (daemon) or the scenario (simulator).
   UplinkOptions uplink;
+  /// Drag-mode blackouts (controller/blackout.hpp), applied to what each satellite flies after the uplink; none by
+  /// default. The near-contact rule uses the uplink option's stations.
+  BlackoutOptions blackouts;
   /// Sets the derived fields of `controller` (station-keeping box = half the tolerances, the filter's OD sigmas)
   /// and validates everything; throws InvalidArgument naming the option.
   void finalise();
@@ -110,7 +114,15 @@ class PhasingCampaign {
 
  private:
   void update_ballistics(const PhasingCyclePlan& plan);
-  void apply_uplink(PhasingCyclePlan& plan, const std::vector<estimator::SatelliteOd>& od) const;
+  /// Each satellite's trajectory flying the new plan, for the uplink's contact search and the blackout rules (empty
+  /// when neither needs them); `error` says why a prediction failed.
+  std::vector<SampledTrajectory> predict_tracks(const PhasingCyclePlan& plan,
+                                                const std::vector<estimator::SatelliteOd>& od,
+                                                std::string& error) const;
+  void apply_uplink(PhasingCyclePlan& plan, const std::vector<SampledTrajectory>& tracks,
+                    const std::string& track_error) const;
+  void apply_blackouts(PhasingCyclePlan& plan, const std::vector<SampledTrajectory>& tracks,
+                       const std::string& track_error) const;
   void record_commanded(const PhasingCyclePlan& plan);
   void screen(PhasingCyclePlan& plan, const std::vector<estimator::SatelliteOd>& od) const;
   estimator::FleetBallisticOptions ballistic_options(

@@ -20,6 +20,7 @@
 #include "estimator/relative_state_filter.hpp"
 #include "controller/close_approach_screen.hpp"
 #include "controller/high_drag_schedule.hpp"
+#include "controller/blackout.hpp"
 #include "controller/uplink_plan.hpp"
 
 namespace dragfleet::controller {
@@ -164,6 +165,9 @@ struct SatelliteCommandPlan {
   /// plan's from then on. Absent with uplink_missed when no contact was usable: `schedule` is the on-board one.
   std::optional<Uplink> uplink;
   bool uplink_missed = false;
+  /// Blackouts (PhasingCampaignOptions::blackouts, controller/blackout.hpp): the intervals, from the cycle epoch
+  /// on, in which this satellite flies no high drag; `schedule` has none inside them.
+  std::vector<Blackout> blackouts;
 };
 
 struct PhasingCyclePlan {

@@ -17,6 +17,10 @@
 //   state_filter_accel_sigma_fraction, od_position_sigma_m, od_velocity_sigma_m_s,
 //   bc_estimation, bc_window_days, bc_weighted_pooling, bc_prior_relative_sigma,
 //   avoid_crossings, close_approach_threshold_m (1000), close_approach_span_days (2; 0 = no screening), close_approach_sample_step_s.
+//   uplink_at_contacts, uplink_latency_min, uplink_duration_s, uplink_search_hours, uplink_sample_step_s,
+//   blackout_rules (["no_high_drag_in_eclipse" | "no_high_drag_in_sunlight"], default none),
+//   no_high_drag_near_contact_min (0 = off; the uplink's stations), blackout_windows ([{satellite, start, end}],
+//   ISO-8601 UTC), blackout_span_hours (48), blackout_sample_step_s (60) (controller/blackout.hpp).
 #include <string_view>
 
 #include <nlohmann/json.hpp>

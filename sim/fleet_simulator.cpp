@@ -492,7 +492,7 @@ bool record_reentries(const std::vector<TruthSatellite>& truth, const Scenario& 
 controller::PhasingCampaignOptions scenario_campaign_options(const Scenario& scenario, unsigned long long seed) {
   controller::PhasingCampaignOptions o = scenario.campaign;
   o.seed = seed;
-  if (o.uplink.enabled && o.uplink.stations.empty()) {
+  if ((o.uplink.enabled || o.blackouts.near_contact_s > 0.0) && o.uplink.stations.empty()) {
     o.uplink.stations = scenario_ground_stations(scenario, std::string(DRAGFLEET_DATA_DIR) + "/groundstations");
   }
   return o;

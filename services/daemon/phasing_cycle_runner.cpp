@@ -172,6 +172,29 @@ nlohmann::json uplink_json(const controller::PhasingCyclePlan& plan) {
   return {{"cycle_epoch", plan.epoch.to_iso8601_utc(3)}, {"satellites", sats}};
 }
 
+/// Per satellite, its blackouts from the cycle epoch on (controller/blackout.hpp): no high drag in [start, end).
+nlohmann::json blackouts_json(const controller::PhasingCyclePlan& plan, const controller::BlackoutOptions& options) {
+  nlohmann::json rules = nlohmann::json::array();
+  for (const auto r : options.rules) rules.push_back(controller::to_string(r));
+  nlohmann::json sats = nlohmann::json::object();
+  for (const auto& sp : plan.satellites) {
+    nlohmann::json list = nlohmann::json::array();
+    for (const auto& b : sp.blackouts) {
+      list.push_back({{"start", b.start.to_iso8601_utc(3)},
+                      {"end", b.end.to_iso8601_utc(3)},
+                      {"reason", b.reason},
+                      {"duration_s", b.end - b.start}});
+    }
+    sats[sp.id] = list;
+  }
+  return {{"cycle_epoch", plan.epoch.to_iso8601_utc(3)},
+          {"drag_mode", "low"},
+          {"rules", rules},
+          {"near_contact_min", options.near_contact_s / 60.0},
+          {"span_hours", options.span_s / 3600.0},
+          {"satellites", sats}};
+}
+
 }  // namespace
 
 PhasingCycleRunner::PhasingCycleRunner(std::string space_weather_file, std::vector<controller::GroundStation> stations)
@@ -191,9 +214,10 @@ CycleOutcome PhasingCycleRunner::run(const FleetCycleRequest& request, JobContro
   // version accepted and this one refuses fails the cycle with the key's path.
   controller::PhasingCampaignOptions options = controller::decode_phasing_options(request.settings, "fleet settings");
   if (request.reference_satellite) options.controller.fit.reference_id = *request.reference_satellite;
-  if (options.uplink.enabled) {
+  if (options.uplink.enabled || options.blackouts.near_contact_s > 0.0) {
     if (stations_.empty()) {
-      out.message = "uplink_at_contacts needs the deployment's ground stations ([ground_stations]); none are loaded";
+      out.message = std::string(options.uplink.enabled ? "uplink_at_contacts" : "no_high_drag_near_contact_min") +
+                    " needs the deployment's ground stations ([ground_stations]); none are loaded";
       return out;
     }
     options.uplink.stations = stations_;
@@ -242,6 +266,7 @@ CycleOutcome PhasingCycleRunner::run(const FleetCycleRequest& request, JobContro
                                         : nlohmann::json(nullptr);
   out.details["planner"] = controller::to_string(options.controller.method);
   if (options.uplink.enabled) out.details["uplink"] = uplink_json(plan);
+  if (options.blackouts.any()) out.details["blackouts"] = blackouts_json(plan, options.blackouts);
   if (options.close_approach.span_s > 0.0 && !plan.close_approaches.pair_minima.empty()) {
     out.details["close_approaches"] = close_approaches_json(plan.close_approaches);
     if (!plan.close_approaches.approaches.empty()) {

@@ -326,7 +326,8 @@ void register_plan_routes(Router& router, ServiceContext& ctx) {
   for (const auto& [route, key] : {std::pair<const char*, const char*>{"relative-state", "relative_state"},
                                    {"control-authority", "control_authority"},
                                    {"phasing-time", "phasing_time"},
-                                   {"uplink", "uplink"}}) {
+                                   {"uplink", "uplink"},
+                                   {"blackouts", "blackouts"}}) {
     router.add("GET", std::string("/api/v1/fleets/{fleet}/") + route, Access::kRead,
                [&ctx, details_cache, key = std::string(key)](RequestContext& rc) {
                  return plan_detail(ctx, *details_cache, rc, key);

@@ -36,11 +36,12 @@ struct MiniFleet {
   std::vector<std::shared_ptr<HighDragSchedule>> schedules;
   std::shared_ptr<const astro::Atmosphere> atmosphere = make_atmosphere("exponential", nullptr);
 
-  MiniFleet() {
+  explicit MiniFleet(double raan_rad = 0.0) {
     astro::MeanKeplerian m;
     m.epoch = kEpoch;
     m.a_m = astro::constants::kEarthRadius + 380e3;
     m.i_rad = 97.0 * kDeg;
+    m.raan_rad = raan_rad;
     const astro::CartesianState c = astro::mean_to_cartesian(m);
     for (int k = 0; k < 3; ++k) {
       astro::CartesianState s = c;
@@ -179,6 +180,55 @@ TEST(PhasingCampaign, WithUplinkAtContactsEachSatelliteFliesItsOnBoardCommandsUn
   }
 }
 
+TEST(PhasingCampaign, WithBlackoutsTheFlownScheduleIsThePlannedOneMinusTheBlackouts) {
+  // RAAN 93 deg on 2016-06-22: the Sun (RA 90, dec 23.4 deg) lies in the 97-deg orbit plane (beta ~ 0), so the
+  // satellites are in shadow (b + a) / pi = 39.4 % of every orbit at 380 km (asin(R_E / r) = 70.7 deg).
+  const std::vector<double> slots = allocator::fixed_spacing_slots(3, 15.0 * kDeg);
+  MiniFleet fleet(93.0 * kDeg);
+  PhasingCampaignOptions plain = mini_options();
+  PhasingCampaignOptions o = plain;
+  o.blackouts.rules = {BlackoutRule::kNoHighDragInEclipse};
+  o.blackouts.windows = {{"sat-02", kEpoch + 7200.0, kEpoch + 5.0 * 3600.0}};
+  PhasingCampaign without(fleet.priors, slots, fleet.atmosphere, plain);
+  PhasingCampaign with(fleet.priors, slots, fleet.atmosphere, o);
+  const PhasingCyclePlan planned = without.run_cycle(kEpoch, fleet.od());
+  const PhasingCyclePlan flown = with.run_cycle(kEpoch, fleet.od());
+  ASSERT_EQ(flown.status, CycleStatus::kPlanned) << flown.message;
+  ASSERT_EQ(planned.status, CycleStatus::kPlanned) << planned.message;
+  std::size_t high_planned = 0, high_flown = 0;
+  for (const auto& sp : flown.satellites) {
+    const SatelliteCommandPlan* p = planned.find(sp.id);
+    ASSERT_NE(p, nullptr);
+    double eclipse_s = 0.0;
+    for (const auto& b : sp.blackouts) {
+      if (b.reason == "eclipse" && b.start < kEpoch + kDay) eclipse_s += std::min(b.end, kEpoch + kDay) - b.start;
+    }
+    EXPECT_NEAR(eclipse_s / kDay, 0.394, 0.01) << sp.id;
+    EXPECT_EQ(std::count_if(sp.blackouts.begin(), sp.blackouts.end(), [](const auto& b) { return b.reason == "operator"; }),
+              sp.id == "sat-02" ? 1 : 0);
+    for (double x = 0.5; x < 4.0 * kDay; x += 13.0) {
+      const astro::Epoch t = kEpoch + x;
+      const bool blacked = std::any_of(sp.blackouts.begin(), sp.blackouts.end(),
+                                       [&](const auto& b) { return b.start <= t && t < b.end; });
+      if (blacked) {
+        ASSERT_FALSE(sp.schedule.high_drag_at(t)) << sp.id << " +" << x;
+      } else {
+        ASSERT_EQ(sp.schedule.high_drag_at(t), p->schedule.high_drag_at(t)) << sp.id << " +" << x;
+      }
+      if (x > 2.0 * kDay) ASSERT_TRUE(blacked) << sp.id << " +" << x;  // beyond the rules' span: unpredicted
+      high_planned += p->schedule.high_drag_at(t);
+      high_flown += sp.schedule.high_drag_at(t);
+    }
+  }
+  EXPECT_GT(high_planned, 0u);
+  EXPECT_GT(high_flown, 0u);
+  EXPECT_LT(high_flown, high_planned);
+  EXPECT_NE(flown.message.find("blackouts:"), std::string::npos);
+  // The near-contact rule needs the deployment's stations.
+  o.blackouts.near_contact_s = 600.0;
+  EXPECT_THROW(PhasingCampaign(fleet.priors, slots, fleet.atmosphere, o), InvalidArgument);
+}
+
 TEST(PhasingCampaign, ACycleThatPlansNothingLeavesTheStateAsItWas) {
   MiniFleet fleet;
   PhasingCampaign campaign(fleet.priors, allocator::fixed_spacing_slots(3, 15.0 * kDeg), fleet.atmosphere,
@@ -229,7 +279,12 @@ json non_default_settings() {
           {"avoid_crossings", true},
           {"close_approach_span_days", 1.5}, {"close_approach_sample_step_s", 120.0},
           {"uplink_at_contacts", true}, {"uplink_latency_min", 30.0}, {"uplink_duration_s", 120.0},
-          {"uplink_search_hours", 36.0}, {"uplink_sample_step_s", 30.0}};
+          {"uplink_search_hours", 36.0}, {"uplink_sample_step_s", 30.0},
+          {"blackout_rules", {"no_high_drag_in_eclipse", "no_high_drag_in_sunlight"}},
+          {"no_high_drag_near_contact_min", 10.0},
+          {"blackout_windows", {{{"satellite", "sat-02"}, {"start", "2016-06-23T01:00:00.000000Z"},
+                                 {"end", "2016-06-23T02:30:00.500000Z"}}}},
+          {"blackout_span_hours", 36.0}, {"blackout_sample_step_s", 30.0}};
 }
 
 TEST(PhasingOptionsCodec, SettingsToOptionsToSettingsIsTheIdentityForEveryKey) {
@@ -275,6 +330,20 @@ TEST(PhasingOptionsCodec, UnknownMistypedAndMisplacedKeysAreRefusedWithTheirPath
   refused({{"atmosphere", "exponential:-1"}}, "atmosphere");
   refused({{"plan_continuity", true}}, "plan_continuity");  // removed: measured worse
   refused({{"joint_turns", true}}, "joint_turns");
+  refused({{"blackout_rules", {"eclipse_only"}}}, "blackout_rules");
+  refused({{"blackout_rules", "no_high_drag_in_eclipse"}}, "blackout_rules");
+  refused({{"blackout_rules", {"no_high_drag_in_eclipse", "no_high_drag_in_eclipse"}}}, "blackout_rules");
+  refused({{"no_high_drag_near_contact_min", -5}}, "no_high_drag_near_contact_min");
+  refused({{"blackout_windows", {{{"satellite", "sat-01"}, {"start", "2016-06-23T01:00:00Z"}}}}},
+          "blackout_windows[0].end");
+  refused({{"blackout_windows", {{{"satellite", "sat-01"}, {"start", "2016-06-23T01:00:00Z"},
+                                  {"end", "2016-06-23T00:00:00Z"}}}}},
+          "blackout_windows[0].end");
+  refused({{"blackout_windows", {{{"satellite", "sat-01"}, {"start", "yesterday"}, {"end", "2016-06-23T00:00:00Z"}}}}},
+          "blackout_windows[0].start");
+  refused({{"blackout_windows", {{{"satellite", "sat-01"}, {"start", "2016-06-23T01:00:00Z"},
+                                  {"end", "2016-06-23T02:00:00Z"}, {"mode", "low"}}}}},
+          "blackout_windows[0].mode");
 }
 
 }  // namespace

@@ -167,6 +167,46 @@ TEST(PhasingCycleRunner, AnUnreadableCampaignStateStartsAFreshCampaignAndSaysSo)
 // (details.uplink: station, rise, set, effective on a whole second after the cycle epoch), and its stored commands
 // are what it flies: nothing before its upload ends (no commands were on board). Without the deployment's stations
 // the cycle fails with a message.
+// Issue 24: blackouts from the fleet settings (a rule and an operator window) are served per satellite in
+// details.blackouts, and no command window overlaps one of them.
+TEST(PhasingCycleRunner, BlackoutsAreServedAndNoCommandWindowOverlapsOne) {
+  const std::string sw = std::string(DRAGFLEET_DATA_DIR) + "/spaceweather/SpaceWeather-All-v1.2.txt";
+  service::FleetCycleRequest req = deployed_fleet();
+  const std::string first = req.od.front().id;
+  req.settings["blackout_rules"] = {"no_high_drag_in_eclipse"};
+  req.settings["blackout_windows"] = {{{"satellite", first},
+                                       {"start", (req.cycle_epoch + 7200.0).to_iso8601_utc(0)},
+                                       {"end", (req.cycle_epoch + 5.0 * 3600.0).to_iso8601_utc(0)}}};
+  service::NullJobControl control;
+  const service::CycleOutcome out = service::PhasingCycleRunner(sw).run(req, control);
+  ASSERT_EQ(out.status, service::CycleStatus::kSucceeded) << out.message;
+  const auto& b = out.details.at("blackouts");
+  EXPECT_EQ(b.at("rules"), nlohmann::json::array({"no_high_drag_in_eclipse"}));
+  EXPECT_EQ(b.at("drag_mode"), "low");
+  const auto& sats = b.at("satellites");
+  ASSERT_EQ(sats.size(), req.od.size());
+  std::size_t windows = 0;
+  for (const auto& cmds : out.commands) {
+    bool operator_window = false;
+    for (const auto& x : sats.at(cmds.satellite)) {
+      const astro::Epoch start = astro::Epoch::parse_iso8601(x.at("start").get<std::string>());
+      const astro::Epoch end = astro::Epoch::parse_iso8601(x.at("end").get<std::string>());
+      operator_window |= x.at("reason") == "operator";
+      for (const auto& w : cmds.windows) {
+        ++windows;
+        EXPECT_FALSE(w.start < end && start < w.end) << cmds.satellite << " " << x.dump();
+      }
+    }
+    EXPECT_EQ(operator_window, cmds.satellite == first) << cmds.satellite;
+  }
+  EXPECT_GT(windows, 0u);
+  // The near-contact rule needs the deployment's stations.
+  req.settings["no_high_drag_near_contact_min"] = 10.0;
+  const service::CycleOutcome refused = service::PhasingCycleRunner(sw).run(req, control);
+  EXPECT_EQ(refused.status, service::CycleStatus::kFailed);
+  EXPECT_NE(refused.message.find("ground stations"), std::string::npos) << refused.message;
+}
+
 TEST(PhasingCycleRunner, UplinkAtContactsServesEachSatellitesContactAndFliesNothingBeforeIt) {
   const std::string sw = std::string(DRAGFLEET_DATA_DIR) + "/spaceweather/SpaceWeather-All-v1.2.txt";
   service::FleetCycleRequest req = deployed_fleet();
