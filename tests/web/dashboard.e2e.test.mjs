@@ -2,7 +2,8 @@
 // headless Chromium. A demo fleet is built over the API: four satellites with OD from the CLI's propagator (two days
 // at 30 min), a fifth without OD, a real phasing cycle, a stale-OD cycle that is refused; a real 2-orbit maneuver
 // (planner3d) and one that fails. Checked: sign-in with a viewer token, load time, one theta series per satellite
-// and the slot lines, the command timeline against GET /commands, the polar, authority, BC and freshness charts, the
+// and the slot lines, the command timeline against GET /commands, its contact strips against GET /contacts and the
+// operations panel against GET /close-approaches, the polar, authority, BC and freshness charts, the
 // maneuver charts, and the messages for missing data (no OD, job running, job failed, stale OD). Screenshots go to
 // DRAGFLEET_E2E_ARTIFACTS.
 import assert from 'node:assert/strict';
@@ -194,6 +195,35 @@ test('the commands timeline shows exactly the windows of GET /commands', async (
   const expected = windows.map((w) => `${w.satellite} ${Date.parse(w.start)} ${Date.parse(w.end)}`).sort();
   assert.deepEqual(shown, expected);
   await page.locator('[data-panel="commands"]').screenshot({ path: join(env.artifacts, 'commands-timeline.png') });
+});
+
+// Issue 24: the operations overlays. Every contact of GET /contacts over the next two days is a strip on the
+// timeline (same satellite, rise and set), and the operations panel shows the plan in force's close-approach
+// screening as GET /close-approaches gives it (the demo fleet's satellites are 0-4 deg apart: real encounters).
+test('operations: the contacts of GET /contacts on the timeline, the plan screening in the operations panel', async () => {
+  await openFleet('demo');
+  const c = await chart(page, 'commands');
+  const strips = c.series.find((x) => x.id === 'contacts');
+  assert.ok(strips, 'the timeline has a contacts series');
+  const rows = await page.evaluate(() => window.dragfleet.charts.commands.instance.getOption().yAxis[0].data);
+  const shown = strips.data.map(([row, start, end]) => `${rows[row]} ${start} ${end}`).sort();
+  assert.equal(c.meta.contacts, shown.length);
+  // The same request as the page's (its span is in the chart's meta): the same contacts, satellite, rise and set.
+  const contacts = (await expectStatus(api(daemon, daemon.viewer, 'GET', `/api/v1/fleets/demo/contacts?from=${
+    encodeURIComponent(c.meta.contacts_from)}&to=${encodeURIComponent(c.meta.contacts_to)}`), 200)).contacts;
+  assert.ok(shown.length > 4, `contacts on the timeline: ${shown.length}`);
+  assert.deepEqual(shown, contacts.map((k) => `${k.satellite} ${Date.parse(k.rise)} ${Date.parse(k.set)}`).sort());
+  for (const x of shown) assert.ok(rows.includes(x.split(' ')[0]));
+  const screen = (await expectStatus(api(daemon, daemon.viewer, 'GET', '/api/v1/fleets/demo/close-approaches?limit=1'), 200)).plans;
+  const text = await page.textContent('[data-panel="operations"]');
+  if (screen.length) {
+    assert.match(text, new RegExp(`Plan version ${screen[0].plan_version} screened`));
+    const table = await page.$$('[data-panel="operations"] table.approaches tbody tr');
+    assert.equal(table.length, screen[0].approaches.length);
+  } else {
+    assert.match(text, /No close-approach screening/);
+  }
+  await page.locator('[data-panel="operations"]').screenshot({ path: join(env.artifacts, 'operations-panel.png') });
 });
 
 test('a cycle refused for stale OD shows a clear warning', async () => {

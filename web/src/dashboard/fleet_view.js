@@ -1,7 +1,7 @@
 // The fleet view: what a night-shift operator looks at first (did the last cycle run, is every satellite's OD fresh,
 // is the plan in force a real one), then theta against the slots (past and predicted), the command timeline, the
 // control authority and the BC estimates, the cycle history.
-import { authorityPanel, bcPanel, freshnessChart, thetaPanels, timelinePanel } from '../panels/fleet_panels.js';
+import { authorityPanel, bcPanel, freshnessChart, operationsPanel, thetaPanels, timelinePanel } from '../panels/fleet_panels.js';
 import { el, fmt, notice, panel, table } from '../lib/dom.js';
 import { formatDuration, formatUtc, MS_PER_DAY, parseUtc } from '../lib/time.js';
 import { gather, q } from './api.js';
@@ -103,11 +103,19 @@ function thetaData(fleet, hist, predictions, estimates) {
   });
 }
 
+/// GET .../blackouts of the plan in force: {blackouts: {satellites: {id: [{start, end, reason}]}}} -> a flat list.
+function blackoutList(data) {
+  const by = (data.blackouts && data.blackouts.satellites) || {};
+  return Object.entries(by).flatMap(([satellite, list]) => (Array.isArray(list) ? list : []).map((b) => ({
+    satellite, start: parseUtc(b.start), end: parseUtc(b.end), reason: b.reason })));
+}
+
 export async function renderFleet(main, name) {
   const base = `/api/v1/fleets/${q(name)}`;
   const now = Date.now();
   const from = new Date(now - MS_PER_DAY).toISOString();
   const to = new Date(now + commandRangeDays * MS_PER_DAY).toISOString();
+  const contactSpan = { from: new Date(now).toISOString(), to: new Date(now + Math.min(2, commandRangeDays) * MS_PER_DAY).toISOString() };
   const r = await gather({
     fleet: base,
     cycles: `${base}/cycles?limit=20`,
@@ -117,6 +125,11 @@ export async function renderFleet(main, name) {
     authority: `${base}/control-authority`,
     estimates: `${base}/estimate-history`,
     commands: `${base}/commands?from=${q(from)}&to=${q(to)}`,
+    // Contacts over at most the next 2 days (each is a propagation of every satellite's OD on the daemon).
+    contacts: `${base}/contacts?from=${q(contactSpan.from)}&to=${q(contactSpan.to)}`,
+    uplink: `${base}/uplink`,
+    blackouts: `${base}/blackouts`,
+    approaches: `${base}/close-approaches?limit=1`,
     jobs: '/api/v1/jobs?status=running',
   });
   if (!r.fleet.ok) {
@@ -156,15 +169,28 @@ export async function renderFleet(main, name) {
     commandRangeDays = Number(range.value);
     window.dispatchEvent(new HashChangeEvent('hashchange'));
   });
+  const contacts = r.contacts.ok ? r.contacts.data.contacts.map((c) => ({ satellite: c.satellite, station: c.station,
+    start: parseUtc(c.rise), end: parseUtc(c.set), max_elevation_deg: c.max_elevation_deg })) : [];
+  const uplinkSats = r.uplink.ok ? Object.entries(r.uplink.data.uplink.satellites || {}) : [];
+  const uplinks = uplinkSats.filter(([, u]) => !u.missed).map(([satellite, u]) => ({ satellite, station: u.station,
+    rise: parseUtc(u.rise), set: parseUtc(u.set), effective: parseUtc(u.effective) }));
+  const missed = uplinkSats.filter(([, u]) => u.missed).map(([satellite]) => satellite);
+  const blackouts = r.blackouts.ok ? blackoutList(r.blackouts.data) : [];
   const timeline = timelinePanel({
+    contacts, uplinks, blackouts, contactSpan,
     rows: fleet.satellites.map((s) => s.name), windows, from: parseUtc(from), to: parseUtc(to), now,
     emptyText: r.commands.ok ? (fleet.plan_in_force ? `the plan in force has no windows between ${formatUtc(parseUtc(from))} and ${formatUtc(parseUtc(to))}.` : 'no plan yet: run a cycle.') : r.commands.error.message,
-    note: `${formatUtc(parseUtc(from))} to ${formatUtc(parseUtc(to))}; faded bars are not acknowledged by the upload job yet.`,
+    note: `${formatUtc(parseUtc(from))} to ${formatUtc(parseUtc(to))}; faded bars are not acknowledged by the upload job yet; ` +
+      `thin blue strips: ground-station contacts${r.contacts.ok ? ` (next ${Math.min(2, commandRangeDays)} d)` : ` (${r.contacts.error.message})`}; ` +
+      'triangles: the instant the plan in force\'s commands take effect after their uplink; grey boxes: blackouts (no high drag).',
   });
   timeline.querySelector('h2').after(el('label', { class: 'range' }, 'range ', range));
   timeline.dataset.from = from;
   timeline.dataset.to = to;
   panels.push(timeline);
+  const screen = r.approaches.ok && r.approaches.data.plans.length ? r.approaches.data.plans[0] : null;
+  panels.push(operationsPanel({ screen, uplinks, missed,
+    emptyText: r.approaches.ok ? 'no plan of this fleet was screened yet (run a cycle).' : r.approaches.error.message }));
 
   const ca = r.authority.ok ? r.authority.data : null;
   const caStart = ca ? parseUtc(ca.cycle_epoch) : NaN;

@@ -12,6 +12,9 @@ export const STATUS_COLOURS = { good: '#009E73', warn: '#E69F00', bad: '#D55E00'
 /// Commanded modes on the timeline.
 export const MODE_COLOURS = { high_drag: '#D55E00', pitch: '#0072B2', yaw: '#CC79A7' };
 
+/// Operations on the timeline: ground-station contacts, the uplink of the plan in force, drag-mode blackouts.
+export const OPS_COLOURS = { contact: '#0072B2', uplink: '#000000', blackout: 'rgba(60, 60, 60, 0.28)' };
+
 /// The two satellites of a maneuver.
 export const CHIEF_COLOUR = '#0072B2';
 export const DEPUTY_COLOUR = '#D55E00';

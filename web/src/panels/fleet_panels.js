@@ -7,7 +7,8 @@ import { linesOption } from '../charts/lines.js';
 import { polarOption } from '../charts/polar.js';
 import { thetaOption } from '../charts/theta.js';
 import { timelineOption } from '../charts/timeline.js';
-import { el, notice, panel } from '../lib/dom.js';
+import { el, fmt, notice, panel, table } from '../lib/dom.js';
+import { formatUtc, parseUtc } from '../lib/time.js';
 
 function hasData(s) {
   return ['past', 'estimates', 'predicted'].some((k) => s[k] && s[k].length);
@@ -40,16 +41,60 @@ export function thetaPanels({ satellites, markers = [], missingText = '', emptyT
   return [theta, polar];
 }
 
-export function timelinePanel({ rows, windows, from, to, now, emptyText, note }) {
-  const title = 'Commanded modes (high-drag windows; low drag elsewhere)';
+/// windows: the command windows; contacts, uplinks, blackouts: the operations overlays (charts/timeline.js), optional.
+export function timelinePanel({ rows, windows, from, to, now, emptyText, note, contacts = [], uplinks = [], blackouts = [],
+  contactSpan = null }) {
+  const title = 'Commanded modes (high-drag windows; low drag elsewhere), contacts, uplinks and blackouts';
   if (!rows.length) return panel('commands', title, notice('no-data', 'No satellites:', emptyText));
-  if (!windows.length) {
+  const ops = contacts.length + uplinks.length + blackouts.length;
+  if (!windows.length && !ops) {
     return panel('commands', title, notice('no-data', 'No command windows in this range:', emptyText));
   }
   return panel('commands', title, note ? el('p', { class: 'note' }, note) : null,
-    mountChart('commands', timelineOption({ rows, windows, from, to, now }), { height: 70 + 34 * rows.length,
-      meta: { from, to, windows: windows.map((w) => ({ satellite: w.satellite, start: w.start, end: w.end, kind: w.kind })) },
-      label: 'timeline of commanded modes per satellite' }));
+    windows.length ? null : notice('no-data', 'No command windows in this range:', emptyText),
+    mountChart('commands', timelineOption({ rows, windows, from, to, now, contacts, uplinks, blackouts }), { height: 70 + 34 * rows.length,
+      meta: { from, to, windows: windows.map((w) => ({ satellite: w.satellite, start: w.start, end: w.end, kind: w.kind })),
+        contacts: contacts.length, contacts_from: contactSpan && contactSpan.from, contacts_to: contactSpan && contactSpan.to,
+        uplinks: uplinks.map((u) => u.satellite), blackouts: blackouts.length },
+      label: 'timeline of commanded modes, contacts, uplinks and blackouts per satellite' }));
+}
+
+/// The plan in force's close-approach screening (issue 24): approaches [{satellites, epoch, distance_m, radial_m,
+/// along_track_m, cross_track_m}] below threshold_m, the pairs' minima; uplinks [{satellite, station, rise, set,
+/// effective}] or missed; null screen: the plan was not screened.
+export function operationsPanel({ screen, uplinks, missed, emptyText }) {
+  const body = [];
+  if (!screen) {
+    body.push(notice('no-data', 'No close-approach screening:', emptyText));
+  } else {
+    const n = screen.approaches.length;
+    body.push(el('p', { class: 'note' }, `Plan version ${screen.plan_version} screened from ${formatUtc(parseUtc(screen.from))} to ${
+      formatUtc(parseUtc(screen.to))}: ${n} approach(es) below ${fmt(screen.threshold_m, 0, 'm')}; closest pair distance ${
+      fmt(screen.min_separation_m, 0, 'm')}.`));
+    if (n) {
+      body.push(notice('warning', `${n} close approach(es) below ${fmt(screen.threshold_m, 0, 'm')}:`,
+        'check the pairs before the upload (distance with its radial / along-track / cross-track parts).'));
+      body.push(table(['pair', 'time (UTC)', 'distance', 'radial', 'along-track', 'cross-track'],
+        screen.approaches.map((a) => [a.satellites.join(' / '), formatUtc(parseUtc(a.epoch)), fmt(a.distance_m, 0, 'm'),
+          fmt(a.radial_m, 0, 'm'), fmt(a.along_track_m, 0, 'm'), fmt(a.cross_track_m, 0, 'm')]), { class: 'approaches' }));
+    }
+    const closest = [...(screen.pair_minima || [])].sort((a, b) => a.distance_m - b.distance_m).slice(0, 8);
+    if (closest.length) {
+      body.push(el('details', { open: !n }, el('summary', {}, `Closest pairs over the span (${closest.length} of ${screen.pair_minima.length})`),
+        table(['pair', 'time (UTC)', 'distance'], closest.map((m) => [m.satellites.join(' / '), formatUtc(parseUtc(m.epoch)),
+          fmt(m.distance_m, 0, 'm')]), { class: 'pair-minima' })));
+    }
+  }
+  if (uplinks.length || missed.length) {
+    if (missed.length) {
+      body.push(notice('warning', `No uplink contact for ${missed.join(', ')}:`,
+        'the plan in force did not reach them; they fly their on-board commands.'));
+    }
+    body.push(table(['satellite', 'station', 'pass (UTC)', 'new commands in force from (UTC)'],
+      uplinks.map((u) => [u.satellite, u.station, `${formatUtc(u.rise)} - ${formatUtc(u.set)}`, formatUtc(u.effective)]),
+      { class: 'uplinks' }));
+  }
+  return panel('operations', 'Operations: close approaches and uplinks of the plan in force', ...body);
 }
 
 /// series: [{name, index, data: [[t, thetaddot]]}]
