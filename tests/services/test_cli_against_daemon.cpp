@@ -1,6 +1,8 @@
 // The dragfleet CLI's daemon subcommands against the real dragfleetd (both binaries as child processes, loopback,
 // temporary database): post-oem, fleet, commands --csv, and the daily upload job (one file per satellite, then the
-// acknowledgement; a second run acknowledges nothing new). Label "integration".
+// acknowledgement; a second run acknowledges nothing new); with uplink at contacts and an eclipse blackout rule
+// (issue 24), the files hold nothing that starts before each satellite's upload or lies inside a blackout.
+// Label "integration".
 #include <gtest/gtest.h>
 
 #include <ctime>
@@ -90,6 +92,91 @@ TEST(CliAgainstDaemon, PostOemFleetCommandsAndTheUploadJob) {
   EXPECT_EQ(json::parse(out)["acknowledged"], 0);
   std::tie(rc, out) = cli("fleet show demo " + as_op);
   EXPECT_EQ(json::parse(out)["plan_in_force"]["version"], 1);
+}
+
+/// A circular orbit's GCRF state [km, km/s] at argument of latitude u: 400 km, 97 deg, RAAN 90 deg (near the
+/// December solstice its plane holds the Sun: eclipses every revolution).
+std::pair<json, json> circular_state_km(double u_rad) {
+  const double r = 6378.137 + 400.0, v = std::sqrt(398600.4418 / r);
+  const double i = 97.0 * M_PI / 180.0, raan = 90.0 * M_PI / 180.0;
+  const double p[3] = {std::cos(raan), std::sin(raan), 0.0};
+  const double q[3] = {-std::cos(i) * std::sin(raan), std::cos(i) * std::cos(raan), std::sin(i)};
+  json rr = json::array(), vv = json::array();
+  for (int k = 0; k < 3; ++k) {
+    rr.push_back(r * (std::cos(u_rad) * p[k] + std::sin(u_rad) * q[k]));
+    vv.push_back(v * (-std::sin(u_rad) * p[k] + std::cos(u_rad) * q[k]));
+  }
+  return {rr, vv};
+}
+
+// The property the operations issue asks of the upload job, on a real plan: a phasing fleet of three satellites
+// just released (real runner), uplink at the bundled KSAT contacts, no high drag in eclipse, two cycles.
+// Every file names its satellite's contact; no command in it starts before that upload ends, and none overlaps a
+// blackout of the plan (GET /blackouts).
+TEST(CliAgainstDaemon, TheUploadJobSendsNothingBeforeEachUplinkNorInsideABlackout) {
+  TempDir dir;
+  const std::string db = dir.file("d.db");
+  const std::string op = create_token(db, "operator");
+  const std::string uploader = create_token(db, "uploader");
+  DaemonProcess daemon(db, dir.path().string());
+  daemon.start();
+  client::HttpClient api("127.0.0.1", daemon.port(), op, 120.0);
+  const std::string url = "--url http://127.0.0.1:" + std::to_string(daemon.port());
+  const json settings = {{"uplink_at_contacts", true}, {"uplink_latency_min", 10.0},
+                         {"blackout_rules", {"no_high_drag_in_eclipse"}}, {"horizon_days", 60},
+                         {"annealing_iterations", 50000}, {"close_approach_span_days", 0.0}};
+  ASSERT_EQ(api.post_json("/api/v1/fleets", json{{"name", "ops"}, {"method", "phasing"}, {"settings", settings}}.dump()).status, 201);
+  json states = json::array();
+  const astro::Epoch t0 = now_ms() - 1800.0;
+  for (int k = 0; k < 3; ++k) {
+    const std::string sat = "s" + std::to_string(k + 1);
+    ASSERT_EQ(api.request("PUT", "/api/v1/fleets/ops/satellites/" + sat,
+                          json{{"mass_kg", 5.0}, {"bc_low_kg_m2", 90.0}, {"bc_high_kg_m2", 30.0}}.dump()).status, 201);
+    const auto [r, v] = circular_state_km(k * 0.3 * M_PI / 180.0);
+    states.push_back({{"satellite", sat}, {"epoch", t0.to_iso8601_utc(3)}, {"r_km", r}, {"v_km_s", v}});
+  }
+  ASSERT_EQ(api.post_json("/api/v1/ephemerides", json{{"fleet", "ops"}, {"frame", "GCRF"}, {"states", states}}.dump()).status, 201);
+  // Two cycles: the second with 5 h of latency, so that its satellites fly the first plan's commands (on board)
+  // for hours before their own upload.
+  auto [rc, out] = cli("fleet cycle ops --wait " + url + " --token " + op);
+  ASSERT_EQ(rc, 0) << out;
+  json later = settings;
+  later["uplink_latency_min"] = 300.0;
+  ASSERT_EQ(api.request("PATCH", "/api/v1/fleets/ops", json{{"settings", later}}.dump()).status, 200);
+  std::tie(rc, out) = cli("fleet cycle ops --wait " + url + " --token " + op);
+  ASSERT_EQ(rc, 0) << out;
+  const json uplink = body_json(api.get("/api/v1/fleets/ops/uplink"))["uplink"]["satellites"];
+  const json blackouts = body_json(api.get("/api/v1/fleets/ops/blackouts"))["blackouts"]["satellites"];
+  ASSERT_EQ(uplink.size(), 3u) << uplink.dump();
+  const std::string spool = dir.file("uplink");
+  std::tie(rc, out) = cli("upload --fleet ops --out " + spool + " " + url + " --token " + uploader);
+  ASSERT_EQ(rc, 0) << out;
+  std::size_t sent = 0, eclipses = 0, on_board = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(spool)) {
+    std::ifstream in(entry.path());
+    const json doc = json::parse(in);
+    const std::string sat = doc["satellite"];
+    ASSERT_FALSE(doc["uplink"]["missed"].get<bool>()) << sat;
+    EXPECT_FALSE(doc["uplink"]["station"].get<std::string>().empty());
+    const astro::Epoch effective = astro::Epoch::parse_iso8601(doc["uplink"]["effective"].get<std::string>());
+    EXPECT_GE(effective - t0, 1800.0 + 18000.0 + 60.0 - 1.0) << sat;  // after the cycle epoch, latency and upload
+    for (const auto& b : blackouts[sat]) eclipses += b["reason"] == "eclipse";
+    on_board += doc["on_board"].size();
+    for (const auto& c : doc["commands"]) {
+      ++sent;
+      const astro::Epoch start = astro::Epoch::parse_iso8601(c["start"].get<std::string>());
+      const astro::Epoch end = astro::Epoch::parse_iso8601(c["end"].get<std::string>());
+      EXPECT_GE(start, effective) << sat << " " << c.dump();
+      for (const auto& b : blackouts[sat]) {
+        const astro::Epoch bs = astro::Epoch::parse_iso8601(b["start"].get<std::string>());
+        const astro::Epoch be = astro::Epoch::parse_iso8601(b["end"].get<std::string>());
+        EXPECT_FALSE(start < be && bs < end) << sat << " command " << c.dump() << " overlaps blackout " << b.dump();
+      }
+    }
+  }
+  EXPECT_GT(sent, 0u) << "no command was sent: nothing was checked";
+  EXPECT_GT(on_board, 0u) << "no window was on board before an upload: the split was not exercised";
+  EXPECT_GT(eclipses, 3u);  // the plane holds the Sun: every revolution has its eclipse
 }
 
 }  // namespace
