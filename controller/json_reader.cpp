@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 
 namespace dragfleet::controller {
 
@@ -116,6 +117,28 @@ void JsonObjectReader::finish() const {
   for (auto it = obj_.begin(); it != obj_.end(); ++it) {
     if (!used_.count(it.key())) fail_at(key(it.key()), "is not a known key");
   }
+}
+
+double from_settings_unit(double value, SettingsUnit unit) { return value * unit.mul / unit.div; }
+
+double to_settings_unit(double si, SettingsUnit unit) {
+  const double guess = si / unit.mul * unit.div;
+  if (!std::isfinite(guess)) return guess;
+  for (int digits = 1; digits <= 17; ++digits) {
+    char buf[40];
+    std::snprintf(buf, sizeof buf, "%.*g", digits, guess);
+    const double d = std::strtod(buf, nullptr);
+    if (from_settings_unit(d, unit) == si) return d;
+  }
+  // No decimal of the guess maps back: the nearest neighbour that does (the value first read is one).
+  double up = guess, down = guess;
+  for (int k = 0; k < 16; ++k) {
+    up = std::nextafter(up, INFINITY);
+    down = std::nextafter(down, -INFINITY);
+    if (from_settings_unit(up, unit) == si) return up;
+    if (from_settings_unit(down, unit) == si) return down;
+  }
+  return guess;
 }
 
 }  // namespace dragfleet::controller

@@ -10,6 +10,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "astro/core/constants.hpp"
 #include "astro/core/errors.hpp"
 
 namespace dragfleet::controller {
@@ -58,6 +59,25 @@ class JsonObjectReader {
   std::string_view source_;
   std::set<std::string> used_;
 };
+
+/// A quantity kept in SI inside and given in another unit in the settings: si = value * mul / div (days: mul
+/// 86400; deg/day: mul pi/180, div 86400).
+struct SettingsUnit {
+  double mul = 1.0;
+  double div = 1.0;
+};
+inline constexpr SettingsUnit kDays{astro::constants::kSecondsPerDay, 1.0};
+inline constexpr SettingsUnit kMinutes{60.0, 1.0};
+inline constexpr SettingsUnit kHours{3600.0, 1.0};
+inline constexpr SettingsUnit kDegrees{astro::constants::kDegToRad, 1.0};
+inline constexpr SettingsUnit kDegreesPerDay{astro::constants::kDegToRad, astro::constants::kSecondsPerDay};
+
+/// value * mul / div, in that order (what every reader of the settings computes).
+double from_settings_unit(double value, SettingsUnit unit);
+/// The settings' value of an SI quantity: the shortest decimal whose from_settings_unit is exactly `si` (a
+/// neighbour of si * div / mul), so that settings -> options -> settings is a fixed point whatever the rounding of
+/// the factors (5.15 deg/day is written back as 5.15, not 5.1499999999999995).
+double to_settings_unit(double si, SettingsUnit unit);
 
 /// A number as messages print it (10 significant digits).
 std::string format_number(double x);

@@ -11,7 +11,6 @@ using nlohmann::json;
 namespace {
 
 constexpr double kKm = 1e3;                                // [m/km]
-constexpr double kDeg = astro::constants::kDegToRad;       // [rad/deg]
 constexpr double kDay = astro::constants::kSecondsPerDay;  // [s/day]
 
 }  // namespace
@@ -39,13 +38,13 @@ void read_lqr_controller_members(JsonObjectReader& r, LqrCycleOptions& o) {
   if (rho_c) o.densities = command_gen::lqr::NominalDensities{*rho_c, *rho_t};
   // a between 100 km and 2000 km altitude: the LEO range where drag control makes sense.
   if (const auto a0_km = r.optional_number("a0_km", 6478.0, 8378.0)) o.a0_m = *a0_km * kKm;
-  if (const auto i_deg = r.optional_number("inclination_deg", 0.0, 180.0)) o.inclination_rad = *i_deg * kDeg;
+  if (const auto i_deg = r.optional_number("inclination_deg", 0.0, 180.0)) o.inclination_rad = from_settings_unit(*i_deg, kDegrees);
   o.relative_angle = r.string("relative_angle", to_string(o.relative_angle),
                               {"argument_of_latitude", "relative_mean_longitude"}) == "argument_of_latitude"
                          ? LqrRelativeAngle::kArgumentOfLatitude
                          : LqrRelativeAngle::kRelativeMeanLongitude;
   o.step_s = r.number("step_s", o.step_s, 1.0, kDay);
-  if (const auto days = r.optional_number("horizon_days", 0.0, 30.0, true)) o.horizon_s = *days * kDay;
+  if (const auto days = r.optional_number("horizon_days", 0.0, 30.0, true)) o.horizon_s = from_settings_unit(*days, kDays);
   o.settle_radius_normalised = r.number("settle_radius", o.settle_radius_normalised, 0.0, 10.0);
   o.estimate_density = r.boolean("estimate_density", o.estimate_density);
   o.density_estimate_gain = r.number("density_estimate_gain", o.density_estimate_gain, 0.0, 1.0, true);
@@ -59,7 +58,7 @@ json encode_lqr_controller_members(const LqrCycleOptions& o) {
             {"q2", o.weights.q2_tilde},
             {"relative_angle", to_string(o.relative_angle)},
             {"step_s", o.step_s},
-            {"horizon_days", o.horizon_s / kDay},
+            {"horizon_days", to_settings_unit(o.horizon_s, kDays)},
             {"settle_radius", o.settle_radius_normalised},
             {"estimate_density", o.estimate_density},
             {"density_estimate_gain", o.density_estimate_gain}};
@@ -68,14 +67,14 @@ json encode_lqr_controller_members(const LqrCycleOptions& o) {
     j["rho_target_kg_m3"] = o.densities->rho_target_kg_m3;
   }
   if (o.a0_m) j["a0_km"] = *o.a0_m / kKm;
-  if (o.inclination_rad) j["inclination_deg"] = *o.inclination_rad / kDeg;
+  if (o.inclination_rad) j["inclination_deg"] = to_settings_unit(*o.inclination_rad, kDegrees);
   return j;
 }
 
 LqrCycleOptions decode_lqr_options(const json& settings, std::string_view source) {
   JsonObjectReader top(settings, "", source);
   LqrCycleOptions o;
-  if (const auto days = top.optional_number("max_od_age_days", 0.0, 30.0, true)) o.max_od_age_s = *days * kDay;
+  if (const auto days = top.optional_number("max_od_age_days", 0.0, 30.0, true)) o.max_od_age_s = from_settings_unit(*days, kDays);
   if (const json* lqr = top.object("lqr")) {
     JsonObjectReader r(*lqr, top.key("lqr"), source);
     read_lqr_controller_members(r, o);
@@ -93,7 +92,7 @@ LqrCycleOptions decode_lqr_options(const json& settings, std::string_view source
 }
 
 json encode_lqr_options(const LqrCycleOptions& o) {
-  return {{"max_od_age_days", o.max_od_age_s / kDay}, {"lqr", encode_lqr_controller_members(o)}};
+  return {{"max_od_age_days", to_settings_unit(o.max_od_age_s, kDays)}, {"lqr", encode_lqr_controller_members(o)}};
 }
 
 }  // namespace dragfleet::controller

@@ -12,7 +12,6 @@ using nlohmann::json;
 namespace {
 
 constexpr double kDay = astro::constants::kSecondsPerDay;
-constexpr double kDeg = astro::constants::kDegToRad;
 
 PlanningMethod method_of(const std::string& name) {
   if (name == "fractional_duty") return PlanningMethod::kFractionalDuty;
@@ -38,7 +37,7 @@ void read_planner(JsonObjectReader& r, PhasingCampaignOptions& o) {
   c.commands.feedback.reference_duty = r.number("reference_duty", c.commands.feedback.reference_duty, 0.01, 0.9);
   c.commands.feedback.curve_factor = r.number("feedback_curve_factor", c.commands.feedback.curve_factor, 0.1, 1.0);
   c.release_unreachable_turn = r.boolean("release_unreachable_turn", c.release_unreachable_turn);
-  c.turn_release_gain_s = r.number("turn_release_gain_days", c.turn_release_gain_s / kDay, 0.0, 10000.0) * kDay;
+  c.turn_release_gain_s = from_settings_unit(r.number("turn_release_gain_days", to_settings_unit(c.turn_release_gain_s, kDays), 0.0, 10000.0), kDays);
   c.max_turn_releases = static_cast<int>(r.integer("max_turn_releases", c.max_turn_releases, 0, 100));
 }
 
@@ -119,7 +118,7 @@ void read_od_noise(JsonObjectReader& top, PhasingCampaignOptions& o) {
 void read_close_approach(JsonObjectReader& r, PhasingCampaignOptions& o) {
   auto& ca = o.close_approach;
   ca.approach.threshold_m = r.number("close_approach_threshold_m", ca.approach.threshold_m, 1.0, 1e6);
-  ca.span_s = r.number("close_approach_span_days", ca.span_s / kDay, 0.0, 30.0) * kDay;
+  ca.span_s = from_settings_unit(r.number("close_approach_span_days", to_settings_unit(ca.span_s, kDays), 0.0, 30.0), kDays);
   ca.sample_step_s = r.number("close_approach_sample_step_s", ca.sample_step_s, 10.0, 900.0);
 }
 
@@ -127,9 +126,9 @@ void read_close_approach(JsonObjectReader& r, PhasingCampaignOptions& o) {
 void read_uplink(JsonObjectReader& r, PhasingCampaignOptions& o) {
   auto& u = o.uplink;
   u.enabled = r.boolean("uplink_at_contacts", u.enabled);
-  u.latency_s = r.number("uplink_latency_min", u.latency_s / 60.0, 0.0, 7.0 * 1440.0) * 60.0;
+  u.latency_s = from_settings_unit(r.number("uplink_latency_min", to_settings_unit(u.latency_s, kMinutes), 0.0, 7.0 * 1440.0), kMinutes);
   u.uplink_duration_s = r.number("uplink_duration_s", u.uplink_duration_s, 0.0, 3600.0);
-  u.search_span_s = r.number("uplink_search_hours", u.search_span_s / 3600.0, 1.0, 168.0) * 3600.0;
+  u.search_span_s = from_settings_unit(r.number("uplink_search_hours", to_settings_unit(u.search_span_s, kHours), 1.0, 168.0), kHours);
   u.sample_step_s = r.number("uplink_sample_step_s", u.sample_step_s, 10.0, 300.0);
 }
 
@@ -156,8 +155,8 @@ void read_blackouts(JsonObjectReader& r, PhasingCampaignOptions& o) {
       }
     }
   }
-  b.near_contact_s = r.number("no_high_drag_near_contact_min", b.near_contact_s / 60.0, 0.0, 1440.0) * 60.0;
-  b.span_s = r.number("blackout_span_hours", b.span_s / 3600.0, 1.0, 168.0) * 3600.0;
+  b.near_contact_s = from_settings_unit(r.number("no_high_drag_near_contact_min", to_settings_unit(b.near_contact_s, kMinutes), 0.0, 1440.0), kMinutes);
+  b.span_s = from_settings_unit(r.number("blackout_span_hours", to_settings_unit(b.span_s, kHours), 1.0, 168.0), kHours);
   b.sample_step_s = r.number("blackout_sample_step_s", b.sample_step_s, 10.0, 300.0);
   if (const nlohmann::json* windows = r.object("blackout_windows")) {
     if (!windows->is_array()) r.fail("blackout_windows", "must be an array of {satellite, start, end}");
@@ -191,9 +190,9 @@ nlohmann::json blackout_json(const BlackoutOptions& b) {
     windows.push_back({{"satellite", w.satellite}, {"start", w.start.to_iso8601_utc(6)}, {"end", w.end.to_iso8601_utc(6)}});
   }
   return {{"blackout_rules", rules},
-          {"no_high_drag_near_contact_min", b.near_contact_s / 60.0},
+          {"no_high_drag_near_contact_min", to_settings_unit(b.near_contact_s, kMinutes)},
           {"blackout_windows", windows},
-          {"blackout_span_hours", b.span_s / 3600.0},
+          {"blackout_span_hours", to_settings_unit(b.span_s, kHours)},
           {"blackout_sample_step_s", b.sample_step_s}};
 }
 
@@ -216,11 +215,11 @@ PhasingCampaignOptions read_phasing_options(JsonObjectReader& r, const PhasingCa
   c.horizon_steps = static_cast<int>(r.integer("horizon_days", c.horizon_steps, 10, 2000));
   c.commands.annealing.k_max = static_cast<std::uint64_t>(
       r.integer("annealing_iterations", static_cast<long long>(c.commands.annealing.k_max), 0, 100000000));
-  c.max_od_age_s = r.number("max_od_age_days", c.max_od_age_s / kDay, 0.0, 30.0, true) * kDay;
+  c.max_od_age_s = from_settings_unit(r.number("max_od_age_days", to_settings_unit(c.max_od_age_s, kDays), 0.0, 30.0, true), kDays);
   c.fit.sample_step_s = r.number("fit_sample_step_s", c.fit.sample_step_s, 10.0, 3600.0);
-  o.slot_tolerance_rad = r.number("slot_tolerance_deg", o.slot_tolerance_rad / kDeg, 1e-4, 30.0) * kDeg;
+  o.slot_tolerance_rad = from_settings_unit(r.number("slot_tolerance_deg", to_settings_unit(o.slot_tolerance_rad, kDegrees), 1e-4, 30.0), kDegrees);
   o.rate_tolerance_rad_s =
-      r.number("rate_tolerance_deg_per_day", o.rate_tolerance_rad_s / kDeg * kDay, 1e-5, 10.0) * kDeg / kDay;
+      from_settings_unit(r.number("rate_tolerance_deg_per_day", to_settings_unit(o.rate_tolerance_rad_s, kDegreesPerDay), 1e-5, 10.0), kDegreesPerDay);
   read_planner(r, o);
   c.authority_margin = r.number("authority_margin", c.authority_margin, 0.0, 0.8);
   c.keep_target_turn = r.boolean("keep_target_turn", c.keep_target_turn);
@@ -230,7 +229,7 @@ PhasingCampaignOptions read_phasing_options(JsonObjectReader& r, const PhasingCa
   auto& h = c.allocation.hysteresis;
   h.min_relative_improvement = r.number("reallocation_min_gain_fraction", h.min_relative_improvement, 0.0, 10.0);
   h.min_absolute_improvement_s =
-      r.number("reallocation_min_gain_days", h.min_absolute_improvement_s / kDay, 0.0, 10000.0) * kDay;
+      from_settings_unit(r.number("reallocation_min_gain_days", to_settings_unit(h.min_absolute_improvement_s, kDays), 0.0, 10000.0), kDays);
   auto& sk = c.commands.station_keeping;
   sk.duty_cycle = r.number("station_keeping_duty", sk.duty_cycle, 0.0, 1.0);
   sk.segment_steps = static_cast<std::size_t>(
@@ -268,10 +267,10 @@ json encode_phasing_options(const PhasingCampaignOptions& o) {
       {"seed", o.seed},
       {"horizon_days", c.horizon_steps},
       {"annealing_iterations", c.commands.annealing.k_max},
-      {"max_od_age_days", c.max_od_age_s / kDay},
+      {"max_od_age_days", to_settings_unit(c.max_od_age_s, kDays)},
       {"fit_sample_step_s", c.fit.sample_step_s},
-      {"slot_tolerance_deg", o.slot_tolerance_rad / kDeg},
-      {"rate_tolerance_deg_per_day", o.rate_tolerance_rad_s / kDeg * kDay},
+      {"slot_tolerance_deg", to_settings_unit(o.slot_tolerance_rad, kDegrees)},
+      {"rate_tolerance_deg_per_day", to_settings_unit(o.rate_tolerance_rad_s, kDegreesPerDay)},
       {"planner", to_string(c.method)},
       {"authority_margin", c.authority_margin},
       {"keep_target_turn", c.keep_target_turn},
@@ -279,7 +278,7 @@ json encode_phasing_options(const PhasingCampaignOptions& o) {
       {"low_drag_differential", c.model_low_drag_differential},
       {"reference_time_weight", c.allocation.reference_time_weight},
       {"reallocation_min_gain_fraction", c.allocation.hysteresis.min_relative_improvement},
-      {"reallocation_min_gain_days", c.allocation.hysteresis.min_absolute_improvement_s / kDay},
+      {"reallocation_min_gain_days", to_settings_unit(c.allocation.hysteresis.min_absolute_improvement_s, kDays)},
       {"station_keeping_duty", c.commands.station_keeping.duty_cycle},
       {"station_keeping_segment_days", c.commands.station_keeping.segment_steps},
       {"partial_duty_pulses_per_orbit", c.partial_duty_pulses_per_orbit},
@@ -293,12 +292,12 @@ json encode_phasing_options(const PhasingCampaignOptions& o) {
       {"bc_weighted_pooling", o.bc_weighted_pooling},
       {"bc_prior_relative_sigma", o.bc_prior_relative_sigma},
       {"close_approach_threshold_m", o.close_approach.approach.threshold_m},
-      {"close_approach_span_days", o.close_approach.span_s / kDay},
+      {"close_approach_span_days", to_settings_unit(o.close_approach.span_s, kDays)},
       {"close_approach_sample_step_s", o.close_approach.sample_step_s},
       {"uplink_at_contacts", o.uplink.enabled},
-      {"uplink_latency_min", o.uplink.latency_s / 60.0},
+      {"uplink_latency_min", to_settings_unit(o.uplink.latency_s, kMinutes)},
       {"uplink_duration_s", o.uplink.uplink_duration_s},
-      {"uplink_search_hours", o.uplink.search_span_s / 3600.0},
+      {"uplink_search_hours", to_settings_unit(o.uplink.search_span_s, kHours)},
       {"uplink_sample_step_s", o.uplink.sample_step_s},
   };
   j.update(blackout_json(o.blackouts));
@@ -312,7 +311,7 @@ json encode_phasing_options(const PhasingCampaignOptions& o) {
     j["reference_duty"] = c.commands.feedback.reference_duty;
     j["feedback_curve_factor"] = c.commands.feedback.curve_factor;
     j["release_unreachable_turn"] = c.release_unreachable_turn;
-    j["turn_release_gain_days"] = c.turn_release_gain_s / kDay;
+    j["turn_release_gain_days"] = to_settings_unit(c.turn_release_gain_s, kDays);
     j["max_turn_releases"] = c.max_turn_releases;
   } else {
     j["per_pair_arrival"] = c.commands.per_pair_arrival;

@@ -215,7 +215,9 @@ TEST(PhasingCampaign, WithBlackoutsTheFlownScheduleIsThePlannedOneMinusTheBlacko
       } else {
         ASSERT_EQ(sp.schedule.high_drag_at(t), p->schedule.high_drag_at(t)) << sp.id << " +" << x;
       }
-      if (x > 2.0 * kDay) ASSERT_TRUE(blacked) << sp.id << " +" << x;  // beyond the rules' span: unpredicted
+      if (x > 2.0 * kDay) {
+        ASSERT_TRUE(blacked) << sp.id << " +" << x;  // beyond the rules' span: unpredicted
+      }
       high_planned += p->schedule.high_drag_at(t);
       high_flown += sp.schedule.high_drag_at(t);
     }
@@ -307,6 +309,24 @@ TEST(PhasingOptionsCodec, SettingsToOptionsToSettingsIsTheIdentityForEveryKey) {
     one[key] = value;
     if (key == "release_unreachable_turn") continue;  // needs the switching_feedback planner and kept turns
     EXPECT_NE(encode_phasing_options(decode_phasing_options(one)), defaults) << key;
+  }
+}
+
+// Found by fuzz_options_codec (tests/fuzz/corpus/options_codec/regression_rate_tolerance_5_15.json): a value in a
+// scaled unit came back one ulp off (5.15 deg/day -> 5.1499999999999995 -> 5.149999999999999), so stored settings
+// drifted at every round trip. Every scaled key now gives the operator's decimal back, and stays there.
+TEST(PhasingOptionsCodec, ScaledValuesComeBackAsTheOperatorWroteThem) {
+  const json settings = {{"rate_tolerance_deg_per_day", 5.15}, {"slot_tolerance_deg", 0.37}, {"max_od_age_days", 2.7},
+                         {"reallocation_min_gain_days", 13.3}, {"close_approach_span_days", 1.1},
+                         {"uplink_latency_min", 7.7}, {"uplink_search_hours", 30.3}};
+  const json once = encode_phasing_options(decode_phasing_options(settings));
+  for (const auto& [key, value] : settings.items()) EXPECT_EQ(once.at(key), value) << key;
+  EXPECT_EQ(encode_phasing_options(decode_phasing_options(once)), once);
+  for (const double x : {5.15, 0.1, 1.0 / 3.0, 7.123456789012345, 1e-5}) {
+    for (const SettingsUnit u : {kDays, kMinutes, kHours, kDegrees, kDegreesPerDay}) {
+      const double si = from_settings_unit(x, u);
+      EXPECT_EQ(from_settings_unit(to_settings_unit(si, u), u), si) << x;
+    }
   }
 }
 
