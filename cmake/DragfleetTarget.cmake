@@ -27,6 +27,8 @@ function(dragfleet_test name)
   endif()
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE ${ARG_LINKS} GTest::gtest GTest::gtest_main)
+  # Test support headers are included from the source root ("tests/temp_dir.hpp").
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
   target_compile_definitions(${name} PRIVATE DRAGFLEET_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data"
                                              DRAGFLEET_DATA_DIR="${DRAGFLEET_DATA_DIR}"
                                              DRAGFLEET_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -8,12 +8,13 @@
 #include "astro/sgp4/sgp4_propagator.hpp"
 #include "services/ingest/element_set_batch.hpp"
 #include "services/ingest/reference_frame.hpp"
+#include "tests/services/iss_element_set.hpp"
 
 namespace dragfleet::ingest {
 namespace {
 
-const std::string kLine1 = "1 25544U 98067A   08264.51782528 -.00002182  00000-0 -11606-4 0  2927";
-const std::string kLine2 = "2 25544  51.6416 247.4627 0006703 130.5360 325.0288 15.72125391563537";
+const std::string& kLine1 = dragfleet::testing::iss::kLine1;  // tests/services/iss_element_set.hpp
+const std::string& kLine2 = dragfleet::testing::iss::kLine2;
 const astro::Epoch kNow = astro::Epoch::from_utc(2008, 9, 21);
 
 TEST(ElementSetBatch, FormsFollowTheMediaType) {

@@ -15,6 +15,7 @@
 #include "storage/state_vector_repository.hpp"
 #include "storage/token_repository.hpp"
 #include "storage/transaction.hpp"
+#include "tests/temp_dir.hpp"
 
 namespace fs = std::filesystem;
 using namespace dragfleet;
@@ -22,22 +23,7 @@ using namespace dragfleet::storage;
 
 namespace {
 
-class TempDir {
- public:
-  TempDir() {
-    std::random_device rd;
-    path_ = fs::temp_directory_path() / ("dragfleet_storage_" + std::to_string(rd()));
-    fs::create_directories(path_);
-  }
-  ~TempDir() {
-    std::error_code ec;
-    fs::remove_all(path_, ec);
-  }
-  std::string file(const std::string& name) const { return (path_ / name).string(); }
-
- private:
-  fs::path path_;
-};
+using dragfleet::testing::TempDir;
 
 std::int64_t make_fleet(Database& db, const std::string& name) {
   FleetRepository repo(db);

@@ -17,28 +17,14 @@
 #include "storage/migrations.hpp"
 #include "storage/state_vector_repository.hpp"
 #include "storage/transaction.hpp"
+#include "tests/temp_dir.hpp"
 
 namespace fs = std::filesystem;
 using namespace dragfleet::storage;
 
 namespace {
 
-class TempDir {
- public:
-  TempDir() {
-    std::random_device rd;
-    path_ = fs::temp_directory_path() / ("dragfleet_migration_" + std::to_string(rd()));
-    fs::create_directories(path_);
-  }
-  ~TempDir() {
-    std::error_code ec;
-    fs::remove_all(path_, ec);
-  }
-  std::string file(const std::string& name) const { return (path_ / name).string(); }
-
- private:
-  fs::path path_;
-};
+using dragfleet::testing::TempDir;
 
 /// The schema as version 2 of dragfleet left it: migrations 1 and 2 applied, recorded as migrate() records them.
 void migrate_to_v2(Database& db) {
