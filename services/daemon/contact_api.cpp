@@ -14,6 +14,7 @@
 #include "services/daemon/api_json.hpp"
 #include "services/daemon/api_routes.hpp"
 #include "services/daemon/ground_station_file.hpp"
+#include "services/daemon/response_cache.hpp"
 #include "services/daemon/json_io.hpp"
 #include "storage/epoch_codec.hpp"
 #include "storage/state_vector_repository.hpp"
@@ -33,6 +34,9 @@ constexpr const char* kGravity = "egm96:10x10";
 struct ContactRoute {
   std::vector<controller::GroundStation> stations;
   std::shared_ptr<const astro::GravityModel> gravity;
+  /// Answers by request (fleet, from, to, satellite, station), valid while the database is unchanged (the
+  /// generation): a dashboard polling the same span every 30 s gets one propagation, not one per poll.
+  std::shared_ptr<ResponseCache> cache = std::make_shared<ResponseCache>(128, 16u << 20);
 };
 
 json station_json(const controller::GroundStation& g) {
@@ -40,7 +44,21 @@ json station_json(const controller::GroundStation& g) {
           {"altitude_m", g.altitude_m}, {"min_elevation_deg", g.min_elevation_rad * kRadToDeg}};
 }
 
+HttpResponse compute_contacts(ServiceContext& ctx, const ContactRoute& route, RequestContext& rc);
+
 HttpResponse get_contacts(ServiceContext& ctx, const ContactRoute& route, RequestContext& rc) {
+  const std::uint64_t generation = ctx.generation.load();
+  std::string key = rc.param("fleet");
+  for (const char* q : {"from", "to", "satellite", "station"}) key += '\x1f' + rc.query_value(q).value_or("");
+  // Without "from" the span starts now: not a repeatable request.
+  if (!rc.query_value("from")) return compute_contacts(ctx, route, rc);
+  if (auto hit = route.cache->find(key, generation)) return *hit;
+  HttpResponse r = compute_contacts(ctx, route, rc);
+  if (r.status == 200) route.cache->store(key, generation, r);
+  return r;
+}
+
+HttpResponse compute_contacts(ServiceContext& ctx, const ContactRoute& route, RequestContext& rc) {
   const astro::Epoch from =
       rc.query_value("from") ? parse_epoch_field(*rc.query_value("from"), "from") : ctx.clock.now();
   const astro::Epoch to = rc.query_value("to") ? parse_epoch_field(*rc.query_value("to"), "to") : from + 86400.0;

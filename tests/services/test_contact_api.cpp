@@ -58,6 +58,25 @@ TEST_F(OperationsRoutesTest, ContactsOfTheLatestOdOverTheBundledNetwork) {
   for (const auto& c : one["contacts"]) EXPECT_EQ(c["station"], "Svalbard");
 }
 
+// The answer of a repeated request is kept while the database is unchanged (the dashboard polls the same span);
+// new OD makes it computed again.
+TEST_F(OperationsRoutesTest, ContactsAreComputedAgainWhenOdArrives) {
+  const std::string target = "/api/v1/fleets/f/contacts?from=2024-03-01T11:00:00Z&to=2024-03-01T23:00:00Z";
+  const json first = call_json("GET", target, nullptr, 200, viewer_);
+  EXPECT_EQ(call_json("GET", target, nullptr, 200, viewer_), first);
+  ASSERT_EQ(first["skipped"].size(), 1u);  // b has no OD yet
+  const double r = 6878137.0, v = std::sqrt(dragfleet::astro::constants::kMuEarth / r);
+  call_json("POST", "/api/v1/ephemerides",
+            {{"fleet", "f"},
+             {"frame", "GCRF"},
+             {"states", {{{"satellite", "b"}, {"epoch", "2024-03-01T10:40:00.000Z"}, {"r_m", {0.0, r, 0.0}},
+                          {"v_m_s", {0.0, 0.0, v}}}}}},
+            201);
+  const json after = call_json("GET", target, nullptr, 200, viewer_);
+  EXPECT_TRUE(after["skipped"].empty()) << after["skipped"].dump();
+  EXPECT_GT(after["contacts"].size(), first["contacts"].size());
+}
+
 TEST_F(OperationsRoutesTest, ContactsRefuseAClientsMistakeWith4xx) {
   const std::string base = "/api/v1/fleets/f/contacts";
   EXPECT_EQ(call("GET", base + "?from=2024-03-02T00:00:00Z&to=2024-03-01T00:00:00Z", "", viewer_).status, 422);

@@ -115,7 +115,11 @@ export async function renderFleet(main, name) {
   const now = Date.now();
   const from = new Date(now - MS_PER_DAY).toISOString();
   const to = new Date(now + commandRangeDays * MS_PER_DAY).toISOString();
-  const contactSpan = { from: new Date(now).toISOString(), to: new Date(now + Math.min(2, commandRangeDays) * MS_PER_DAY).toISOString() };
+  // The span starts at the last 10-minute mark: the same request for 10 minutes of polls, answered from the
+  // daemon's cache while no OD arrives.
+  const contactFrom = Math.floor(now / 600000) * 600000;
+  const contactSpan = { from: new Date(contactFrom).toISOString(),
+    to: new Date(contactFrom + Math.min(2, commandRangeDays) * MS_PER_DAY).toISOString() };
   const r = await gather({
     fleet: base,
     cycles: `${base}/cycles?limit=20`,
