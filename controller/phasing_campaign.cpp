@@ -295,7 +295,8 @@ void PhasingCampaign::apply_uplink(PhasingCyclePlan& plan, const std::vector<Sam
 
 // Blackouts (issue 24): each satellite's blackouts from the plan's epoch on - the rules on its predicted
 // trajectory (shadow, contacts with the deployment's stations), the operator's windows - cut out of what it flies
-// (after the uplink: the on-board part as well). A prediction that failed leaves a satellite under a rule in low
+// (with uplink at contacts from the upload's effective instant on: the on-board part is what the previous plan
+// sent, its own blackouts already cut out). A prediction that failed leaves a satellite under a rule in low
 // drag (said in the message). The open-ended blackouts ("unpredicted", "prediction_failed") are recorded up to the
 // end of the plan's horizon.
 void PhasingCampaign::apply_blackouts(PhasingCyclePlan& plan, const std::vector<SampledTrajectory>& tracks,
@@ -310,7 +311,13 @@ void PhasingCampaign::apply_blackouts(PhasingCyclePlan& plan, const std::vector<
     std::vector<Contact> contacts;
     if (trajectory && b.near_contact_s > 0.0) contacts = predict_contacts(*trajectory, options_.uplink.stations, *earth);
     std::vector<Blackout> blackouts = satellite_blackouts(sp.id, plan.epoch, trajectory, contacts, b, *earth);
-    std::erase_if(blackouts, [&](const Blackout& x) { return !(plan.epoch < x.end); });
+    // What is on board cannot be changed before the new commands are: with uplink at contacts the blackouts are
+    // applied from the uplink's effective instant (the on-board commands had the previous plan's), and not at all
+    // to a satellite no contact reached.
+    if (options_.uplink.enabled && sp.uplink_missed) blackouts.clear();
+    const astro::Epoch from = options_.uplink.enabled && sp.uplink ? sp.uplink->effective : plan.epoch;
+    std::erase_if(blackouts, [&](const Blackout& x) { return !(from < x.end); });
+    for (auto& x : blackouts) x.start = std::max(x.start, from);
     astro::Epoch last = horizon_end;
     if (!sp.schedule.windows().empty()) last = std::max(last, sp.schedule.windows().back().end);
     for (auto& x : blackouts) {

@@ -231,6 +231,43 @@ TEST(PhasingCampaign, WithBlackoutsTheFlownScheduleIsThePlannedOneMinusTheBlacko
   EXPECT_THROW(PhasingCampaign(fleet.priors, slots, fleet.atmosphere, o), InvalidArgument);
 }
 
+// Uplink and blackouts together: a blackout posted after the previous upload cannot change what is on board, so it
+// applies from the new commands' effective instant on (before it the satellite flies its on-board commands).
+TEST(PhasingCampaign, ABlackoutAppliesFromTheUplinkOnNotToTheCommandsOnBoard) {
+  const std::vector<double> slots = allocator::fixed_spacing_slots(3, 15.0 * kDeg);
+  MiniFleet fleet;
+  PhasingCampaignOptions o = mini_options();
+  o.uplink.enabled = true;
+  o.uplink.stations = {GroundStation{"Svalbard", 78.23 * kDeg, 15.4 * kDeg, 500.0, 5.0 * kDeg}};
+  PhasingCampaign first(fleet.priors, slots, fleet.atmosphere, o);
+  const PhasingCyclePlan day0 = first.run_cycle(kEpoch, fleet.od());
+  ASSERT_EQ(day0.status, CycleStatus::kPlanned) << day0.message;
+  fleet.fly(day0, kEpoch);
+  // Day 1: every satellite blacked out for the whole day.
+  const astro::Epoch t1 = kEpoch + kDay;
+  for (const auto& p : fleet.priors) o.blackouts.windows.push_back({p.id, t1, t1 + kDay});
+  PhasingCampaign second(fleet.priors, slots, fleet.atmosphere, o, first.state());
+  const PhasingCyclePlan day1 = second.run_cycle(t1, fleet.od());
+  ASSERT_EQ(day1.status, CycleStatus::kPlanned) << day1.message;
+  bool on_board_high = false;
+  for (const auto& sp : day1.satellites) {
+    ASSERT_TRUE(sp.uplink.has_value()) << sp.id;
+    const SatelliteCommandPlan* before = day0.find(sp.id);
+    ASSERT_NE(before, nullptr);
+    for (double x = 0.0; x < kDay; x += 30.0) {
+      const astro::Epoch t = t1 + x;
+      if (t < sp.uplink->effective) {
+        EXPECT_EQ(sp.schedule.high_drag_at(t), before->schedule.high_drag_at(t)) << sp.id << " +" << x;
+        on_board_high = on_board_high || before->schedule.high_drag_at(t);
+      } else {
+        EXPECT_FALSE(sp.schedule.high_drag_at(t)) << sp.id << " +" << x << " inside the operator's blackout";
+      }
+    }
+    for (const auto& b : sp.blackouts) EXPECT_GE(b.start, sp.uplink->effective) << sp.id;
+  }
+  EXPECT_TRUE(on_board_high) << "no on-board high drag before an upload: the case was not exercised";
+}
+
 TEST(PhasingCampaign, ACycleThatPlansNothingLeavesTheStateAsItWas) {
   MiniFleet fleet;
   PhasingCampaign campaign(fleet.priors, allocator::fixed_spacing_slots(3, 15.0 * kDeg), fleet.atmosphere,
