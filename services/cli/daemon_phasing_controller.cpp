@@ -150,6 +150,7 @@ controller::PhasingCyclePlan DaemonPhasingController::run_cycle(const astro::Epo
   }
   // 3. Per satellite: the plan's prediction and the commands in force for the horizon, acknowledged once
   //    "uploaded" (here: handed to the truth model).
+  const json uplinks = details.contains("uplink") ? details.at("uplink").value("satellites", json::object()) : json::object();
   for (const auto& p : outputs.at("predictions")) {
     controller::SatelliteCommandPlan sp;
     sp.id = p.at("satellite").get<std::string>();
@@ -158,7 +159,6 @@ controller::PhasingCyclePlan DaemonPhasingController::run_cycle(const astro::Epo
     sp.phasing_time_s = number_or(p, "phasing_time_s", INFINITY);
     sp.schedule = download_commands(sp.id, epoch);
     // Uplink at contacts: the contact the daemon chose, so the truth flies the commands from the same instant.
-    const json uplinks = details.contains("uplink") ? details.at("uplink").value("satellites", json::object()) : json::object();
     if (uplinks.contains(sp.id)) {
       const json& u = uplinks.at(sp.id);
       sp.uplink_missed = u.value("missed", false);
