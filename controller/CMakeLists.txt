@@ -19,5 +19,5 @@ target_sources(dragfleet_controller PRIVATE contact_predictor.cpp ground_station
 # Uplink at contacts: the contact each satellite's new commands go up at, and what it flies until then.
 target_sources(dragfleet_controller PRIVATE uplink_plan.cpp)
 # Drag-mode blackouts: rules (eclipse, sunlight, near contacts) and operator windows cut out of the flown schedule.
-target_sources(dragfleet_controller PRIVATE blackout.cpp)
+target_sources(dragfleet_controller PRIVATE blackout.cpp blackout_options_codec.cpp)
 target_link_libraries(dragfleet_controller PUBLIC dragfleet_astro_ephemeris)

@@ -11,6 +11,7 @@
 #include "astro/propagation/force_model.hpp"
 #include "astro/propagation/propagator.hpp"
 #include "controller/model_factory.hpp"
+#include "controller/numerical_trajectory_source.hpp"
 
 namespace dragfleet::controller {
 
@@ -29,8 +30,14 @@ void require_positive_finite(double x, const char* name) {
   if (!(std::isfinite(x) && x > 0.0)) throw InvalidArgument(std::string("lqr option ") + name + " = " + number(x) + " must be > 0");
 }
 
-/// The OD state at the cycle epoch: as it is when it was taken then, else propagated with J2 alone (no drag: the
-/// controller's drag model is the nominal one of the mean dynamics, and the gap is at most max_od_age_s).
+/// The cycle's orbit model outside the mean dynamics: J2 alone (no drag: the controller's drag model is the nominal
+/// one of the mean dynamics; the OD gap is at most max_od_age_s and the blackout prediction one horizon).
+const std::shared_ptr<const astro::GravityModel>& cycle_gravity() {
+  static const std::shared_ptr<const astro::GravityModel> j2 = make_gravity("j2");
+  return j2;
+}
+
+/// The OD state at the cycle epoch: as it is when it was taken then, else propagated with cycle_gravity().
 astro::PropagationResult to_cycle_epoch(const astro::CartesianState& od, const astro::Epoch& epoch) {
   if (od.epoch == epoch) {
     astro::PropagationResult r;
@@ -38,25 +45,75 @@ astro::PropagationResult to_cycle_epoch(const astro::CartesianState& od, const a
     r.final_state = od;
     return r;
   }
-  static const std::shared_ptr<const astro::GravityModel> j2 = make_gravity("j2");
-  const astro::ForceModel force(j2);
+  const astro::ForceModel force(cycle_gravity());
   const astro::Propagator propagator;
   return propagator.propagate(force, od, epoch);
 }
 
 /// int_0^T u(beta(t)) dt over the held angles of an arc [m^2 s/kg]: angle j is held over [j step, (j+1) step]
-/// (the last hold ends at the horizon). Empty when T lies beyond the arc's schedule.
+/// (the last hold ends at the horizon), or with sample times `t_s` over [t_s[j], t_s[j+1]]. Empty when T lies
+/// beyond the arc's schedule.
 std::optional<double> held_ballistic_integral(const lqr::DragGeometry& nominal, const std::vector<double>& beta_rad,
-                                              double step_s, double horizon_s, double t_end_s) {
+                                              const std::vector<double>& t_s, double step_s, double horizon_s,
+                                              double t_end_s) {
   if (!(t_end_s > 0.0) || t_end_s > horizon_s * (1.0 + 1e-12) || beta_rad.size() < 2) return std::nullopt;
+  if (!t_s.empty() && t_s.size() != beta_rad.size()) return std::nullopt;
   double sum = 0.0;
   for (std::size_t j = 0; j + 1 < beta_rad.size(); ++j) {
-    const double t0 = static_cast<double>(j) * step_s;
+    const double t0 = t_s.empty() ? static_cast<double>(j) * step_s : t_s[j];
     if (t0 >= t_end_s) break;
-    const double t1 = std::min({t0 + step_s, horizon_s, t_end_s});
+    const double t1 = std::min({t_s.empty() ? t0 + step_s : t_s[j + 1], horizon_s, t_end_s});
     sum += nominal.ballistic_coefficient(beta_rad[j]) * (t1 - t0);
   }
   return sum;
+}
+
+/// Each satellite's blackouts intersecting [epoch, epoch + horizon) (lqr_cycle.hpp): the rules on its trajectory
+/// from `state` (at `epoch`), its contacts, the operator's windows; the open-ended ones end at the horizon. A
+/// prediction that fails is said in `error` (satellite_blackouts then gives "prediction_failed").
+void predict_blackouts(const LqrCycleOptions& o, const astro::Epoch& epoch, const astro::CartesianState (&state)[2],
+                       const std::string (&id)[2], std::vector<Blackout> (&out)[2], std::string& error) {
+  const BlackoutOptions& b = o.blackouts;
+  std::vector<SampledTrajectory> tracks;
+  if (b.needs_trajectories()) {
+    const double span_s = std::min(b.span_s, o.horizon_s);
+    std::vector<astro::Epoch> epochs;  // as controller/plan_screening.cpp samples a plan's trajectories
+    const auto n = static_cast<std::size_t>(std::ceil(span_s / b.sample_step_s - 1e-9));
+    for (std::size_t k = 0; k <= n; ++k) epochs.push_back(epoch + std::min(span_s, static_cast<double>(k) * b.sample_step_s));
+    NumericalTrajectorySource source(fit_propagator_options());
+    const auto force = std::make_shared<astro::ForceModel>(cycle_gravity());
+    std::vector<estimator::TrajectorySource::Request> requests;
+    for (int k = 0; k < 2; ++k) {
+      source.set_force_model(id[k], force);
+      requests.push_back({id[k], state[k]});
+    }
+    try {
+      const auto states = source.propagate_many(requests, epochs);
+      for (int k = 0; k < 2; ++k) tracks.push_back({id[k], states[static_cast<std::size_t>(k)]});
+    } catch (const Error& e) {
+      error = e.what();
+      tracks.clear();
+    }
+  }
+  const auto earth = astro::EarthOrientation::standard();
+  const astro::Epoch end = epoch + o.horizon_s;
+  for (int k = 0; k < 2; ++k) {
+    const SampledTrajectory* trajectory = tracks.empty() ? nullptr : &tracks[static_cast<std::size_t>(k)];
+    std::vector<Contact> contacts;
+    if (trajectory && b.near_contact_s > 0.0) contacts = predict_contacts(*trajectory, o.stations, *earth);
+    std::vector<Blackout> list = satellite_blackouts(id[k], epoch, trajectory, contacts, b, *earth);
+    std::erase_if(list, [&](const Blackout& x) { return !(x.start < end) || !(epoch < x.end) || !(x.start < x.end); });
+    for (auto& x : list) {
+      if (x.reason == "unpredicted" || x.reason == "prediction_failed") x.end = std::min(x.end, end);
+    }
+    out[k] = std::move(list);
+  }
+}
+
+std::vector<lqr::PitchBlackout> pitch_blackouts(const std::vector<Blackout>& list, const astro::Epoch& epoch) {
+  std::vector<lqr::PitchBlackout> out;
+  for (const auto& x : list) out.push_back({x.start - epoch, x.end - epoch});
+  return out;
 }
 
 }  // namespace
@@ -120,6 +177,8 @@ void LqrCycleOptions::validate() const {
   if (!(std::isfinite(density_estimate_gain) && density_estimate_gain > 0.0 && density_estimate_gain <= 1.0)) {
     throw InvalidArgument("lqr option density_estimate_gain = " + number(density_estimate_gain) + " must be in (0, 1]");
   }
+  blackouts.validate();
+  for (const auto& s : stations) s.validate();
 }
 
 bool LqrCycleState::operator==(const LqrCycleState& o) const {
@@ -167,10 +226,17 @@ LqrRendezvous::LqrRendezvous(LqrCycleOptions options, double mass_kg, std::share
     throw InvalidArgument("lqr: the options give no nominal densities (rho_chaser_kg_m3, rho_target_kg_m3) and no "
                           "atmosphere model was supplied to average them");
   }
+  if (options_.blackouts.near_contact_s > 0.0 && options_.stations.empty()) {
+    throw InvalidArgument("lqr: no_high_drag_near_contact_min needs the deployment's ground stations, none given");
+  }
 }
 
 LqrCyclePlan LqrRendezvous::run_cycle(const astro::Epoch& epoch, const astro::CartesianState& chaser_od,
-                                      const astro::CartesianState& target_od) {
+                                      const astro::CartesianState& target_od, const LqrPairIds& ids) {
+  if (ids.chaser.empty() || ids.target.empty() || ids.chaser == ids.target) {
+    throw InvalidArgument("lqr: the chaser and target need two distinct ids, got '" + ids.chaser + "' and '" +
+                          ids.target + "'");
+  }
   if (state_.last_cycle_epoch && epoch < *state_.last_cycle_epoch) {
     throw InvalidArgument("lqr: cycle epoch " + epoch.to_iso8601_utc(3) + " is before the last planned cycle (" +
                           state_.last_cycle_epoch->to_iso8601_utc(3) + ")");
@@ -180,6 +246,7 @@ LqrCyclePlan LqrRendezvous::run_cycle(const astro::Epoch& epoch, const astro::Ca
 
   // 1. Both OD states at the cycle epoch, then Brouwer mean elements (Mazal Sec. IV).
   astro::MeanKeplerian mean[2];
+  astro::CartesianState at_epoch[2];
   const astro::CartesianState* od[2] = {&chaser_od, &target_od};
   const char* role[2] = {"chaser", "target"};
   for (int k = 0; k < 2; ++k) {
@@ -200,6 +267,7 @@ LqrCyclePlan LqrRendezvous::run_cycle(const astro::Epoch& epoch, const astro::Ca
       plan.message = std::string("propagating the ") + role[k] + "'s OD to the cycle epoch: " + r.message;
       return plan;
     }
+    at_epoch[k] = r.final_state;
     try {
       mean[k] = astro::cartesian_to_mean_keplerian(r.final_state);
     } catch (const NumericalError& e) {
@@ -224,8 +292,8 @@ LqrCyclePlan LqrRendezvous::run_cycle(const astro::Epoch& epoch, const astro::Ca
     const lqr::DragGeometry nominal = lqr::make_drag_geometry(
         lqr::SatelliteGeometry{options_.s1_m2, options_.s2_m2, mass_kg_}, options_.cd_nominal);
     const double t_s = epoch - arc.epoch;
-    const auto u_c = held_ballistic_integral(nominal, arc.beta_chaser_rad, arc.step_s, arc.horizon_s, t_s);
-    const auto u_t = held_ballistic_integral(nominal, arc.beta_target_rad, arc.step_s, arc.horizon_s, t_s);
+    const auto u_c = held_ballistic_integral(nominal, arc.beta_chaser_rad, arc.t_s, arc.step_s, arc.horizon_s, t_s);
+    const auto u_t = held_ballistic_integral(nominal, arc.beta_target_rad, arc.t_s, arc.step_s, arc.horizon_s, t_s);
     if (u_c && u_t) {
       const double k = 2.0 * std::sqrt(lqr::LqrPlantParameters{}.mu_m3_s2 * a0_m);
       const double rho_c = -(plan.chaser_mean.a_m - arc.a_mean_chaser_m) / (k * *u_c);
@@ -256,18 +324,45 @@ LqrCyclePlan LqrRendezvous::run_cycle(const astro::Epoch& epoch, const astro::Ca
   plan.k2_per_m2 = controller.gain().k2_per_m2();
 
   // 3. The held pitch schedule over the horizon on the controller's own mean model (Eq. 18, exact over each hold).
+  //    Blackouts: the pitch fixed at the minimum-drag attitude inside each, in the prediction as in the commands.
   lqr::PitchScheduleOptions so;
   so.step_s = options_.step_s;
   so.horizon_s = options_.horizon_s;
+  std::string blackout_error;
+  if (options_.blackouts.any()) {
+    const std::string id[2] = {ids.chaser, ids.target};
+    std::vector<Blackout> list[2];
+    predict_blackouts(options_, epoch, at_epoch, id, list, blackout_error);
+    plan.chaser_blackouts = std::move(list[0]);
+    plan.target_blackouts = std::move(list[1]);
+    so.chaser_blackouts = pitch_blackouts(plan.chaser_blackouts, epoch);
+    so.target_blackouts = pitch_blackouts(plan.target_blackouts, epoch);
+  }
   plan.schedule = lqr::plan_pitch_schedule(controller, plan.w, so);
   plan.settling_time_s = lqr::settling_time_s(plan.schedule, options_.settle_radius_normalised);
-  for (const auto& s : plan.schedule.samples) {
-    if (s.saturation != lqr::Saturation::kNone) ++plan.saturated_steps;
+  std::size_t holds = 0;
+  double fixed_s[2] = {0.0, 0.0};
+  for (std::size_t j = 0; j < plan.schedule.samples.size(); ++j) {
+    const auto& s = plan.schedule.samples[j];
+    if (s.hold_start) ++holds;
+    if (s.hold_start && s.saturation != lqr::Saturation::kNone) ++plan.saturated_steps;
+    if (j + 1 < plan.schedule.samples.size()) {
+      const double dt = plan.schedule.samples[j + 1].t_s - s.t_s;
+      if (s.chaser_blackout) fixed_s[0] += dt;
+      if (s.target_blackout) fixed_s[1] += dt;
+    }
   }
   plan.status = LqrCycleStatus::kPlanned;
   plan.message = "pitch schedule over " + number(options_.horizon_s / 3600.0) + " h, " +
-                 std::to_string(plan.saturated_steps) + " of " + std::to_string(plan.schedule.samples.size()) +
-                 " steps saturated";
+                 std::to_string(plan.saturated_steps) + " of " + std::to_string(holds) + " steps saturated";
+  if (options_.blackouts.any()) {
+    plan.message += "; blackouts: " + std::to_string(plan.chaser_blackouts.size()) + " chaser, " +
+                    std::to_string(plan.target_blackouts.size()) + " target intervals (pitch fixed at 90 deg for " +
+                    number(fixed_s[0] / 3600.0) + " h and " + number(fixed_s[1] / 3600.0) + " h)";
+    if (!blackout_error.empty()) {
+      plan.message += "; blackouts: trajectory prediction failed (" + blackout_error + "), pitch fixed under the rules";
+    }
+  }
 
   // The state the next cycle continues from.
   if (!state_.a0_m) {
@@ -284,9 +379,12 @@ LqrCyclePlan LqrRendezvous::run_cycle(const astro::Epoch& epoch, const astro::Ca
     arc.a_mean_target_m = plan.target_mean.a_m;
     arc.step_s = options_.step_s;
     arc.horizon_s = options_.horizon_s;
+    const bool split = std::any_of(plan.schedule.samples.begin(), plan.schedule.samples.end(),
+                                   [](const lqr::PitchScheduleSample& s) { return !s.hold_start; });
     for (const auto& s : plan.schedule.samples) {
       arc.beta_chaser_rad.push_back(s.beta_chaser_rad);
       arc.beta_target_rad.push_back(s.beta_target_rad);
+      if (split) arc.t_s.push_back(s.t_s);
     }
     state_.arc = std::move(arc);
     state_.density_estimate = estimate;

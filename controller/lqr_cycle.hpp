@@ -15,6 +15,18 @@
 // The schedule is flown as it is until the next cycle: a cycle every hold step is the controller sampling the OD
 // at the hold rate; one cycle a day (dragfleetd's ground cycle) flies a day of the mean model's own prediction.
 //
+// Drag-mode blackouts (issue 24, options.blackouts: the rules and operator windows of controller/blackout.hpp, the
+// phasing campaign's): each satellite's blackouts over the horizon come from satellite_blackouts on its predicted
+// trajectory - the cycle-epoch state of step 1 propagated with the same J2 model (no drag: over a one-day horizon
+// the decay the controller cannot model better shifts the orbit along track by (3/4) n (da/dt) t^2, ~2 km at
+// case I's ~30 m/day, i.e. shadow times by ~0.3 s; the blackouts are widened to whole seconds) sampled every
+// blackout_sample_step_s over min(blackout_span_hours, horizon); Sun and shadow of astro/ephemeris, contacts with
+// options.stations. Inside a blackout the satellite's pitch is fixed at its minimum-drag attitude
+// (command_gen::lqr::kBlackoutPitchRad, 90 deg: "no high drag"); the schedule predicts and commands exactly that
+// (command_gen/lqr/pitch_schedule.hpp: holds split at each blackout boundary), so the controller compensates in
+// the holds outside them. A trajectory that cannot be predicted fixes the pitch over the whole horizon
+// ("prediction_failed") for a satellite under a rule; "unpredicted" (beyond the rules' span) likewise.
+//
 // Outcomes are data: stale OD and a failed mean-element conversion are a status with a message; a configuration
 // that cannot make a controller (InvalidArgument) throws.
 #include <cstdint>
@@ -28,6 +40,8 @@
 #include "astro/time/epoch.hpp"
 #include "command_gen/lqr/lqr_controller.hpp"
 #include "command_gen/lqr/pitch_schedule.hpp"
+#include "controller/blackout.hpp"
+#include "controller/contact_predictor.hpp"
 
 namespace dragfleet::controller {
 
@@ -83,6 +97,12 @@ struct LqrCycleOptions {
   /// of decay): cycles a day or more apart. The first cycle uses `densities` (or the NRLMSISE-00 average).
   bool estimate_density = false;
   double density_estimate_gain = 0.5;  //!< (0, 1]: weight of the newest arc's density in the estimate
+  /// Drag-mode blackouts (controller/blackout.hpp; none by default): in each, the satellite's pitch is fixed at its
+  /// minimum-drag attitude. Operator windows name the satellites by the ids run_cycle is given.
+  BlackoutOptions blackouts;
+  /// The deployment's ground stations, for blackouts.near_contact_s (not in the codec: dragfleetd's
+  /// [ground_stations]); LqrRendezvous refuses the near-contact rule without them.
+  std::vector<GroundStation> stations;
 
   /// Ranges and cross-field rules (InvalidArgument naming the option): positive finite geometry, gains, C_D*,
   /// densities, step, horizon; S2 <= S1; a0 above the Earth's radius; inclination in [0, pi].
@@ -107,6 +127,9 @@ struct LqrCycleState {
     double step_s = 0.0;     //!< [s] hold of each angle
     double horizon_s = 0.0;  //!< [s] end of the schedule (the last hold is shortened to it)
     std::vector<double> beta_chaser_rad, beta_target_rad;  //!< held from epoch + j step (j = 0 .. n - 2)
+    /// [s] when the schedule was split at blackout boundaries: the time after `epoch` of each angle, held until
+    /// the next one's (the last ends at the horizon); empty: angle j from j step.
+    std::vector<double> t_s;
     bool operator==(const DecayArc& other) const = default;
   };
   std::optional<DecayArc> arc;
@@ -134,7 +157,16 @@ struct LqrCyclePlan {
   std::optional<command_gen::lqr::NominalDensities> arc_densities;
   command_gen::lqr::PitchSchedule schedule;       //!< samples at 0, step, ..., horizon after `epoch`
   std::optional<double> settling_time_s;          //!< settling_time_s(schedule, settle radius), if inside the horizon
-  std::size_t saturated_steps = 0;
+  std::size_t saturated_steps = 0;                //!< holds whose command saturated
+  /// Each satellite's blackouts intersecting [epoch, epoch + horizon) (options.blackouts; the open-ended ones,
+  /// "unpredicted" and "prediction_failed", end at the horizon). The schedule's pitch is kBlackoutPitchRad inside.
+  std::vector<Blackout> chaser_blackouts, target_blackouts;
+};
+
+/// The satellites' ids, for the operator's blackout windows and the blackouts' records.
+struct LqrPairIds {
+  std::string chaser = "chaser";
+  std::string target = "target";
 };
 
 /// The controller configuration of a cycle: the options' geometry, C_D*, weights, densities; mass; reference.
@@ -148,7 +180,8 @@ double orbit_average_density(const astro::Atmosphere& atmosphere, const astro::M
 class LqrRendezvous {
  public:
   /// `mass_kg`: both satellites' (Mazal Sec. II: one mass). `atmosphere`: the controller's density model, needed
-  /// only when the options give no densities (may be null otherwise). Validates the options (InvalidArgument).
+  /// only when the options give no densities (may be null otherwise). Validates the options (InvalidArgument; also
+  /// the near-contact blackout rule without options.stations).
   LqrRendezvous(LqrCycleOptions options, double mass_kg, std::shared_ptr<const astro::Atmosphere> atmosphere = {},
                 LqrCycleState state = {});
 
@@ -156,7 +189,7 @@ class LqrRendezvous {
   /// updates the state; stale OD or a failure leaves it as it was. Throws InvalidArgument for OD after the epoch,
   /// a cycle before the last planned one, and a configuration the controller refuses.
   LqrCyclePlan run_cycle(const astro::Epoch& epoch, const astro::CartesianState& chaser_od,
-                         const astro::CartesianState& target_od);
+                         const astro::CartesianState& target_od, const LqrPairIds& ids = {});
 
   const LqrCycleState& state() const { return state_; }
   const LqrCycleOptions& options() const { return options_; }

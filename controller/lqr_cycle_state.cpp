@@ -58,6 +58,7 @@ json lqr_state_to_json(const LqrCycleState& s) {
                 {"horizon_s", s.arc->horizon_s},
                 {"beta_chaser_rad", numbers_json(s.arc->beta_chaser_rad)},
                 {"beta_target_rad", numbers_json(s.arc->beta_target_rad)}};
+    if (!s.arc->t_s.empty()) j["arc"]["t_s"] = numbers_json(s.arc->t_s);  // a schedule split at blackouts
   }
   if (s.density_estimate) {
     j["density_estimate"] = {{"rho_chaser_kg_m3", s.density_estimate->rho_chaser_kg_m3},
@@ -92,6 +93,13 @@ LqrCycleState lqr_state_from_json(const json& doc, std::string_view path, std::s
     arc.beta_target_rad = ar.numbers("beta_target_rad");
     if (arc.beta_chaser_rad.size() != arc.beta_target_rad.size()) {
       ar.fail("beta_target_rad", "must have as many angles as beta_chaser_rad");
+    }
+    if (ar.has("t_s")) {
+      arc.t_s = ar.numbers("t_s");
+      if (arc.t_s.size() != arc.beta_chaser_rad.size()) ar.fail("t_s", "must have as many times as beta_chaser_rad");
+      for (std::size_t k = 1; k < arc.t_s.size(); ++k) {
+        if (!(arc.t_s[k] > arc.t_s[k - 1])) ar.fail("t_s", "must increase");
+      }
     }
     ar.finish();
     s.arc = std::move(arc);

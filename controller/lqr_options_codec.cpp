@@ -3,6 +3,7 @@
 #include <string>
 
 #include "astro/core/constants.hpp"
+#include "controller/blackout_options_codec.hpp"
 
 namespace dragfleet::controller {
 
@@ -48,6 +49,7 @@ void read_lqr_controller_members(JsonObjectReader& r, LqrCycleOptions& o) {
   o.settle_radius_normalised = r.number("settle_radius", o.settle_radius_normalised, 0.0, 10.0);
   o.estimate_density = r.boolean("estimate_density", o.estimate_density);
   o.density_estimate_gain = r.number("density_estimate_gain", o.density_estimate_gain, 0.0, 1.0, true);
+  read_blackout_options(r, o.blackouts);  // the phasing codec's keys, the same reader
 }
 
 json encode_lqr_controller_members(const LqrCycleOptions& o) {
@@ -68,6 +70,7 @@ json encode_lqr_controller_members(const LqrCycleOptions& o) {
   }
   if (o.a0_m) j["a0_km"] = *o.a0_m / kKm;
   if (o.inclination_rad) j["inclination_deg"] = to_settings_unit(*o.inclination_rad, kDegrees);
+  j.update(blackout_options_json(o.blackouts));
   return j;
 }
 

@@ -21,6 +21,11 @@
 //     settle_radius    [0, 10]        the prediction's settling radius (normalised [rad, km] norm)
 //     estimate_density true | false   nominal densities from the observed decay since the previous cycle
 //     density_estimate_gain (0, 1]    weight of the newest arc in that estimate
+//     blackout_rules, no_high_drag_near_contact_min, blackout_windows, blackout_span_hours, blackout_sample_step_s
+//                                     drag-mode blackouts, read by the phasing codec's reader
+//                                     (controller/blackout_options_codec.hpp): inside one the satellite's pitch is
+//                                     fixed at its minimum-drag attitude (controller/lqr_cycle.hpp); windows name
+//                                     the fleet's satellites (the simulator's: "chaser", "target")
 //   }
 // Conversions: decode multiplies (km -> m by 1e3, deg -> rad by pi/180, days -> s by 86400) and encode divides by
 // the same constants, so encode(decode(encode(x))) == encode(x) bit for bit, and the options decoded from an

@@ -175,8 +175,32 @@ controller::LqrCyclePlan DaemonLqrController::run_cycle(const astro::Epoch& epoc
     s.nu_desired_per_m = sch.at("nu_desired_per_m").at(j).get<double>();
     s.nu_applied_per_m = sch.at("nu_applied_per_m").at(j).get<double>();
     s.saturation = saturation_of(sch.at("saturation").at(j).get<std::string>());
-    if (s.saturation != lqr::Saturation::kNone) ++plan.saturated_steps;
+    // With blackouts the plan lists every sample's kind: a hold's start, or a blackout boundary inside it.
+    for (const auto& [key, flag] : {std::pair<const char*, bool*>{"hold_start", &s.hold_start},
+                                    {"blackout_chaser", &s.chaser_blackout},
+                                    {"blackout_target", &s.target_blackout}}) {
+      if (sch.contains(key)) {
+        if (!sch.at(key).is_array() || sch.at(key).size() != n || !sch.at(key).at(j).is_boolean()) {
+          return failed(plan, std::string("details.schedule.") + key + " of plan " + std::to_string(version) +
+                                  " is not one boolean per sample");
+        }
+        *flag = sch.at(key).at(j).get<bool>();
+      }
+    }
+    if (s.hold_start && s.saturation != lqr::Saturation::kNone) ++plan.saturated_steps;
     plan.schedule.samples.push_back(s);
+  }
+  // The blackouts the plan reports (what the in-process cycle records in the plan).
+  if (details.contains("blackouts") && details.at("blackouts").contains("satellites")) {
+    const json& sats = details.at("blackouts").at("satellites");
+    for (const auto& [id, list] : {std::pair<const char*, std::vector<controller::Blackout>*>{kChaser, &plan.chaser_blackouts},
+                                   {kTarget, &plan.target_blackouts}}) {
+      if (!sats.contains(id)) continue;
+      for (const auto& b : sats.at(id)) {
+        list->push_back({astro::Epoch::parse_iso8601(b.at("start").get<std::string>()),
+                         astro::Epoch::parse_iso8601(b.at("end").get<std::string>()), b.at("reason").get<std::string>()});
+      }
+    }
   }
   if (outputs.contains("phasing_time_s") && outputs.at("phasing_time_s").is_number()) {
     plan.settling_time_s = outputs.at("phasing_time_s").get<double>();

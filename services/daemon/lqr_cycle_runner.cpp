@@ -36,6 +36,33 @@ controller::LqrCycleState previous_state(const FleetCycleRequest& request) {
   return controller::lqr_state_from_json(*request.campaign_state, "campaign_state", "the plan in force");
 }
 
+/// Per satellite, its blackouts over the horizon (controller/lqr_cycle.hpp): the pitch fixed at the minimum-drag
+/// attitude in [start, end). The phasing runner's document with the LQR's drag mode.
+json blackouts_json(const controller::LqrCyclePlan& plan, const controller::BlackoutOptions& options,
+                    const std::string& chaser, const std::string& target) {
+  json rules = json::array();
+  for (const auto r : options.rules) rules.push_back(controller::to_string(r));
+  json sats = json::object();
+  for (const auto& [id, list] : {std::pair<const std::string&, const std::vector<controller::Blackout>&>{chaser, plan.chaser_blackouts},
+                                 {target, plan.target_blackouts}}) {
+    json items = json::array();
+    for (const auto& b : list) {
+      items.push_back({{"start", b.start.to_iso8601_utc(3)},
+                       {"end", b.end.to_iso8601_utc(3)},
+                       {"reason", b.reason},
+                       {"duration_s", b.end - b.start}});
+    }
+    sats[id] = items;
+  }
+  return {{"cycle_epoch", plan.epoch.to_iso8601_utc(3)},
+          {"drag_mode", "pitch"},
+          {"fixed_pitch_deg", lqr::kBlackoutPitchRad / kDeg},
+          {"rules", rules},
+          {"near_contact_min", options.near_contact_s / 60.0},
+          {"span_hours", options.span_s / 3600.0},
+          {"satellites", sats}};
+}
+
 }  // namespace
 
 CycleOutcome LqrCycleRunner::run(const FleetCycleRequest& request, JobControl& control) {
@@ -49,7 +76,15 @@ CycleOutcome LqrCycleRunner::run(const FleetCycleRequest& request, JobControl& c
       request.reference_satellite && request.satellites[1].id == *request.reference_satellite ? 1 : 0;
   const std::size_t chaser_index = 1 - target_index;
   // The one codec of the lqr settings (strict: OptionsError naming 'lqr.<key>' fails the cycle with that message).
-  const controller::LqrCycleOptions options = controller::decode_lqr_options(request.settings, "fleet settings");
+  controller::LqrCycleOptions options = controller::decode_lqr_options(request.settings, "fleet settings");
+  if (options.blackouts.near_contact_s > 0.0) {
+    if (stations_.empty()) {
+      out.message = "lqr.no_high_drag_near_contact_min needs the deployment's ground stations ([ground_stations]); "
+                    "none are loaded";
+      return out;
+    }
+    options.stations = stations_;
+  }
   const double m_t = request.satellites[target_index].mass_kg, m_c = request.satellites[chaser_index].mass_kg;
   if (!(m_t > 0.0) || std::abs(m_t - m_c) > 1e-9 * m_t) {
     out.message = "the LQR controller assumes one mass for both satellites (Mazal Sec. II): configured " +
@@ -63,8 +98,9 @@ CycleOutcome LqrCycleRunner::run(const FleetCycleRequest& request, JobControl& c
   }
   controller::LqrRendezvous rendezvous(options, m_t, atmosphere, previous_state(request));
   control.report_progress({{"stage", "pitch schedule"}});
-  const controller::LqrCyclePlan plan = rendezvous.run_cycle(request.cycle_epoch, request.od[chaser_index].state,
-                                                             request.od[target_index].state);
+  const controller::LqrCyclePlan plan =
+      rendezvous.run_cycle(request.cycle_epoch, request.od[chaser_index].state, request.od[target_index].state,
+                           {request.satellites[chaser_index].id, request.satellites[target_index].id});
   if (plan.status != controller::LqrCycleStatus::kPlanned) {
     out.message = plan.message;
     return out;
@@ -75,14 +111,22 @@ CycleOutcome LqrCycleRunner::run(const FleetCycleRequest& request, JobControl& c
   // inputs in the details (the simulator's records read them: `simulate --against`).
   json chaser_profile = json::array(), target_profile = json::array();
   json t_s = json::array(), d_theta = json::array(), d_a = json::array(), nu_des = json::array(),
-       nu_app = json::array(), saturation = json::array();
+       nu_app = json::array(), saturation = json::array(), hold_start = json::array(),
+       blackout_c = json::array(), blackout_t = json::array();
   SatellitePrediction pred;
   pred.satellite = request.satellites[chaser_index].id;
   for (const auto& s : schedule.samples) {
     const astro::Epoch t = request.cycle_epoch + s.t_s;
     const std::string iso = t.to_iso8601_utc(3);
-    chaser_profile.push_back({{"t", iso}, {"angle_deg", s.beta_chaser_rad / kDeg}});
-    target_profile.push_back({{"t", iso}, {"angle_deg", s.beta_target_rad / kDeg}});
+    json c = {{"t", iso}, {"angle_deg", s.beta_chaser_rad / kDeg}};
+    json g = {{"t", iso}, {"angle_deg", s.beta_target_rad / kDeg}};
+    if (s.chaser_blackout) c["blackout"] = true;
+    if (s.target_blackout) g["blackout"] = true;
+    chaser_profile.push_back(std::move(c));
+    target_profile.push_back(std::move(g));
+    hold_start.push_back(s.hold_start);
+    blackout_c.push_back(s.chaser_blackout);
+    blackout_t.push_back(s.target_blackout);
     pred.theta.push_back({t, s.state.delta_theta_rad});
     t_s.push_back(s.t_s);
     d_theta.push_back(s.state.delta_theta_rad);
@@ -133,6 +177,13 @@ CycleOutcome LqrCycleRunner::run(const FleetCycleRequest& request, JobControl& c
                              {"nu_desired_per_m", nu_des},
                              {"nu_applied_per_m", nu_app},
                              {"saturation", saturation}};
+  if (options.blackouts.any()) {
+    out.details["schedule"]["hold_start"] = hold_start;
+    out.details["schedule"]["blackout_chaser"] = blackout_c;
+    out.details["schedule"]["blackout_target"] = blackout_t;
+    out.details["blackouts"] = blackouts_json(plan, options.blackouts, request.satellites[chaser_index].id,
+                                              request.satellites[target_index].id);
+  }
   out.campaign_state = controller::lqr_state_to_json(rendezvous.state());
   return out;
 }

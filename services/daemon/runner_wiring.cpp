@@ -16,11 +16,11 @@ RunnerRegistry wire_runners(const DaemonConfig& config) {
   // Real runners: the Planet phasing cycle, the Mazal LQR pitch cycle and the Traub 3D maneuver planner.
   const std::string space_weather = std::string(DRAGFLEET_DATA_DIR) + "/spaceweather/SpaceWeather-All-v1.2.txt";
   // The deployment's network, for fleets that uplink at contacts (the contacts route reads the same file).
-  registry.set_cycle_runner("phasing", std::make_shared<PhasingCycleRunner>(
-                                           space_weather, load_ground_stations(config.ground_stations_file,
-                                                                               config.ground_station_min_elevation_deg *
-                                                                                   astro::constants::kDegToRad)));
-  registry.set_cycle_runner("lqr", std::make_shared<LqrCycleRunner>(space_weather));
+  const auto stations = load_ground_stations(config.ground_stations_file,
+                                             config.ground_station_min_elevation_deg * astro::constants::kDegToRad);
+  registry.set_cycle_runner("phasing", std::make_shared<PhasingCycleRunner>(space_weather, stations));
+  // (the lqr runner's stations: its near-contact blackout rule)
+  registry.set_cycle_runner("lqr", std::make_shared<LqrCycleRunner>(space_weather, stations));
   registry.set_maneuver_runner(std::make_shared<FormationManeuverRunner>());
   if (config.test_double_runners) {
     spdlog::warn("TEST DOUBLE RUNNERS ENABLED: cycles and maneuvers produce fixed patterns, not control solutions "

@@ -104,6 +104,19 @@ void LqrScenario::validate() const {
   } catch (const InvalidArgument& e) {
     fail("controller", std::string("is not a valid LQR configuration: ") + e.what());
   }
+  // Blackouts: the pair is "chaser" and "target" (what `simulate --against` names them in dragfleetd); an LQR case
+  // has no ground stations, so the near-contact rule has nothing to be near.
+  if (controller.options.blackouts.near_contact_s > 0.0) {
+    fail("controller.no_high_drag_near_contact_min",
+         "needs ground stations, which an LQR scenario does not have (use blackout_windows or blackout_rules)");
+  }
+  for (std::size_t k = 0; k < controller.options.blackouts.windows.size(); ++k) {
+    const std::string& id = controller.options.blackouts.windows[k].satellite;
+    if (id != "chaser" && id != "target") {
+      fail("controller.blackout_windows[" + std::to_string(k) + "].satellite",
+           "= '" + id + "' is not one of the pair: 'chaser', 'target'");
+    }
+  }
   // Brouwer's first-order theory (the controller's mean elements) divides by 1 - 5 cos^2 i.
   for (const auto& [key, e] : {std::pair<const char*, const LqrInitialMeanElements*>{"chaser.inclination_deg", &chaser},
                                {"target.inclination_deg", &target}}) {

@@ -18,7 +18,9 @@
 //                  rho_target_kg_m3 (default 1.1e-12 both), a0_km, inclination_deg (default: the target's mean elements
 //                  at the first cycle), relative_angle ("argument_of_latitude" (Eq. 11) | "relative_mean_longitude"),
 //                  step_s (hold of each command), horizon_days, settle_radius, estimate_density,
-//                  density_estimate_gain}
+//                  density_estimate_gain, and the blackouts: blackout_rules, blackout_windows (satellite "chaser" or
+//                  "target"), blackout_span_hours, blackout_sample_step_s (controller/blackout_options_codec.hpp;
+//                  no_high_drag_near_contact_min is refused: a case has no ground stations)}
 //   uncertainty   {rho_error_max_kg_m3, cb_error_max_m2_kg, density_scale_height_km, delta_a_check_km}  (Eq. 36-62)
 //   propagation   {method ("rkf78" | "dp54"), rel_tolerance, abs_tolerance_m, initial_step_s, max_step_s, parallel}
 //   output        {record_interval_s (a multiple of the update interval), final_window_days, checkpoint_days}

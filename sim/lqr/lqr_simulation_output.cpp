@@ -95,6 +95,9 @@ json lqr_summary_json(const LqrSimulationResult& result) {
                 {"a_mean_initial_target_km", s.a_mean_initial_target_km},
                 {"chaser_km", s.final.decay_chaser_km},
                 {"target_km", s.final.decay_target_km}};
+  j["blackouts"] = {{"chaser_hours_fixed_pitch", s.blackout_hours_chaser},
+                    {"target_hours_fixed_pitch", s.blackout_hours_target},
+                    {"intervals_planned", s.blackout_intervals}};
   j["effort"] = {{"controller_updates", s.controller_updates},
                  {"cycles", s.cycles},
                  {"integration_steps", s.steps_accepted},

@@ -202,6 +202,7 @@ LqrSimulationResult run_lqr_simulation(const LqrScenario& sc, const astro::Space
   LqrStepRecord last;
   controller::LqrCyclePlan plan;  // the schedule being flown
   std::int64_t plan_step = 0;     // the hold step at which it was planned
+  std::size_t hold_index = 0;     // the sample of the hold being flown in plan.schedule
 
   for (std::int64_t k = 0; k <= n_updates; ++k) {
     const double t_s = std::min(static_cast<double>(k) * dt_s, span_s);
@@ -234,17 +235,25 @@ LqrSimulationResult run_lqr_simulation(const LqrScenario& sc, const astro::Space
         break;
       }
       ++sum.cycles;
+      sum.blackout_intervals += static_cast<std::int64_t>(plan.chaser_blackouts.size() + plan.target_blackouts.size());
     }
-    // The command held over this step: the schedule's sample j steps after its cycle.
+    // The command held over this step: the schedule's hold j steps after its cycle (its sample with hold_start;
+    // the samples after it without are the blackout boundaries inside the hold).
     const auto j = static_cast<std::size_t>(k - plan_step);
-    if (sum.cycles == 0 || j >= plan.schedule.samples.size() ||
-        std::abs(plan.schedule.samples[j].t_s - static_cast<double>(j) * dt_s) > 1e-6) {
+    const auto& samples = plan.schedule.samples;
+    if (j == 0) hold_index = 0;
+    while (sum.cycles > 0 && hold_index < samples.size() &&
+           (!samples[hold_index].hold_start || samples[hold_index].t_s < static_cast<double>(j) * dt_s - 1e-6)) {
+      ++hold_index;
+    }
+    if (sum.cycles == 0 || hold_index >= samples.size() ||
+        std::abs(samples[hold_index].t_s - static_cast<double>(j) * dt_s) > 1e-6) {
       sum.status = "stopped";
       sum.message = "the schedule of the cycle at day " + std::to_string(plan_step * dt_s / kSecondsPerDay) +
                     " has no command " + std::to_string(j) + " holds of " + std::to_string(dt_s) + " s after it";
       break;
     }
-    const lqr::PitchScheduleSample& cmd = plan.schedule.samples[j];
+    const lqr::PitchScheduleSample& cmd = samples[hold_index];
     const lqr::MeanRelativeState w = controller::lqr_relative_state(mean_c, mean_t, options.relative_angle);  // truth
 
     // What happened (truth), at this step.
@@ -317,38 +326,53 @@ LqrSimulationResult run_lqr_simulation(const LqrScenario& sc, const astro::Space
       sum.days_saturated += (t_next_s - t_s) / kSecondsPerDay;
       sum.last_saturated_day = t_s / kSecondsPerDay;
     }
-    astro::PropagationResult res_c, res_t;
-    if (sc.propagation.parallel) {
-      std::exception_ptr error_t;
-      std::thread worker([&] {
+    // The pieces of the hold as the schedule says they are flown: from each of its samples to the next (a blackout
+    // boundary inside the hold changes one satellite's pitch); one piece without blackouts.
+    const astro::Epoch plan_epoch = sc.epoch + static_cast<double>(plan_step) * dt_s;
+    bool stopped = false;
+    for (std::size_t p = hold_index; !stopped; ++p) {
+      const bool last_piece = p + 1 >= samples.size() || samples[p + 1].hold_start;
+      const astro::Epoch until = last_piece ? next : std::min(next, plan_epoch + samples[p + 1].t_s);
+      const double beta_c = samples[p].beta_chaser_rad, beta_t = samples[p].beta_target_rad;
+      const double piece_s = until - (p == hold_index ? now : plan_epoch + samples[p].t_s);
+      if (samples[p].chaser_blackout) sum.blackout_hours_chaser += piece_s / 3600.0;
+      if (samples[p].target_blackout) sum.blackout_hours_target += piece_s / 3600.0;
+      astro::PropagationResult res_c, res_t;
+      if (sc.propagation.parallel) {
+        std::exception_ptr error_t;
+        std::thread worker([&] {
+          try {
+            res_t = propagate_held(propagator, gravity, drag, target, beta_t, until);
+          } catch (...) {
+            error_t = std::current_exception();
+          }
+        });
+        std::exception_ptr error_c;
         try {
-          res_t = propagate_held(propagator, gravity, drag, target, cmd.beta_target_rad, next);
+          res_c = propagate_held(propagator, gravity, drag, chaser, beta_c, until);
         } catch (...) {
-          error_t = std::current_exception();
+          error_c = std::current_exception();
         }
-      });
-      std::exception_ptr error_c;
-      try {
-        res_c = propagate_held(propagator, gravity, drag, chaser, cmd.beta_chaser_rad, next);
-      } catch (...) {
-        error_c = std::current_exception();
+        worker.join();
+        if (error_c) std::rethrow_exception(error_c);
+        if (error_t) std::rethrow_exception(error_t);
+      } else {
+        res_c = propagate_held(propagator, gravity, drag, chaser, beta_c, until);
+        res_t = propagate_held(propagator, gravity, drag, target, beta_t, until);
       }
-      worker.join();
-      if (error_c) std::rethrow_exception(error_c);
-      if (error_t) std::rethrow_exception(error_t);
-    } else {
-      res_c = propagate_held(propagator, gravity, drag, chaser, cmd.beta_chaser_rad, next);
-      res_t = propagate_held(propagator, gravity, drag, target, cmd.beta_target_rad, next);
+      sum.steps_accepted += res_c.steps_accepted + res_t.steps_accepted;
+      sum.force_evaluations += res_c.rhs_evaluations + res_t.rhs_evaluations;
+      if (!res_c.ok() || !res_t.ok()) {
+        sum.status = "stopped";
+        sum.message = !res_c.ok() ? "chaser: " + res_c.message : "target: " + res_t.message;
+        stopped = true;
+        break;
+      }
+      chaser = res_c.final_state;
+      target = res_t.final_state;
+      if (last_piece || !(until < next)) break;
     }
-    sum.steps_accepted += res_c.steps_accepted + res_t.steps_accepted;
-    sum.force_evaluations += res_c.rhs_evaluations + res_t.rhs_evaluations;
-    if (!res_c.ok() || !res_t.ok()) {
-      sum.status = "stopped";
-      sum.message = !res_c.ok() ? "chaser: " + res_c.message : "target: " + res_t.message;
-      break;
-    }
-    chaser = res_c.final_state;
-    target = res_t.final_state;
+    if (stopped) break;
 
     const int day = static_cast<int>(std::floor(t_next_s / kSecondsPerDay + 1e-9));
     if (progress && day > last_progress_day) {

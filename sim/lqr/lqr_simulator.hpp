@@ -105,6 +105,10 @@ struct LqrSimulationSummary {
   double max_relative_a_offset = 0.0;       //!< max |a_bar - a0| / a0 over both satellites
   // Decay (the final one is in `final`).
   double a_mean_initial_chaser_km = 0.0, a_mean_initial_target_km = 0.0;
+  // Blackouts (controller.blackout_rules, ...): hours each satellite flew at the fixed minimum-drag pitch because
+  // of a blackout, and the blackout intervals the cycles reported (per cycle, those in its horizon).
+  double blackout_hours_chaser = 0.0, blackout_hours_target = 0.0;
+  std::int64_t blackout_intervals = 0;
   // Effort.
   std::int64_t controller_updates = 0;  //!< hold steps flown (each a command)
   std::int64_t cycles = 0;              //!< cycles planned

@@ -6,12 +6,19 @@
 //   * the reference a0 = a_bar_T(t0) is fixed at the first cycle and carried (Mazal Sec. III A), unless given;
 //   * OD older than the cycle is brought to it with J2 alone; stale OD is refused without touching the state;
 //   * the decay estimate inverts Eq. 16 over the angles the previous cycle commanded;
-//   * a rendezvous rebuilt every cycle from its state's JSON plans exactly as one that kept it in memory.
+//   * a rendezvous rebuilt every cycle from its state's JSON plans exactly as one that kept it in memory;
+//   * blackouts (issue 24): the eclipse rule's intervals are the Earth's shadow (conical penumbra of
+//     astro/ephemeris, Montenbruck & Gill 3.4.2) along an independent J2 propagation of each OD at 1e-12, inside
+//     every interval and 2 s outside its ends; the schedule flies 90 deg inside each; operator windows follow the
+//     satellites' ids; the near-contact rule needs stations.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "astro/atmosphere/nrlmsise00_atmosphere.hpp"
+#include "astro/ephemeris/eclipse.hpp"
+#include "astro/ephemeris/sun_position.hpp"
 #include "astro/core/constants.hpp"
 #include "astro/core/errors.hpp"
 #include "astro/elements/brouwer_lyddane.hpp"
@@ -258,6 +265,106 @@ TEST(LqrCycle, WithoutDensitiesTheNrlmsise00OrbitAverageIsTheNominalModel) {
   LqrCycleOptions bad = case_one();
   bad.s2_m2 = 0.07;
   EXPECT_THROW(LqrRendezvous(bad, 5.0), InvalidArgument);
+}
+
+/// [rad] The penumbra margin of the satellite at t, its OD propagated with J2 at tight tolerances (> 0 sunlit).
+double shadow_margin(const astro::CartesianState& od, const astro::Epoch& t) {
+  astro::PropagatorOptions po;
+  po.rel_tolerance = 1e-12;
+  po.abs_tolerance = 1e-6;
+  const astro::ForceModel force(make_gravity("j2"));
+  const auto r = astro::Propagator(po).propagate(force, od, t);
+  EXPECT_TRUE(r.ok()) << r.message;
+  return astro::conical_shadow(r.final_state.r_eci_m,
+                               astro::sun_position_gcrf_m(t, *astro::EarthOrientation::standard()))
+      .penumbra_margin_rad;
+}
+
+TEST(LqrCycle, TheEclipseRuleFixesThePitchInEveryShadowPassOfThePredictedOrbit) {
+  LqrCycleOptions o = case_one();
+  o.blackouts.rules = {BlackoutRule::kNoHighDragInEclipse};
+  LqrRendezvous r(o, 5.0);
+  const astro::CartesianState od[2] = {od_of(false, kT0), od_of(true, kT0)};
+  const LqrCyclePlan plan = r.run_cycle(kT0, od[0], od[1]);
+  ASSERT_EQ(plan.status, LqrCycleStatus::kPlanned) << plan.message;
+  EXPECT_NE(plan.message.find("blackouts: "), std::string::npos) << plan.message;
+  const astro::Epoch end = kT0 + kDay;
+  for (int k = 0; k < 2; ++k) {
+    const std::vector<Blackout>& list = k == 0 ? plan.chaser_blackouts : plan.target_blackouts;
+    // One shadow pass per 93.0-min orbit: 15 or 16 in a day, each ~35 min at this beta angle.
+    EXPECT_GE(list.size(), 15u) << k;
+    EXPECT_LE(list.size(), 16u) << k;
+    for (const Blackout& b : list) {
+      EXPECT_EQ(b.reason, "eclipse");
+      const bool clipped = b.start <= kT0 || b.end >= end;
+      if (!clipped) {
+        EXPECT_GT(b.end - b.start, 30.0 * 60.0);
+        EXPECT_LT(b.end - b.start, 40.0 * 60.0);
+        EXPECT_GT(shadow_margin(od[k], b.start - 2.0), 0.0) << b.start.to_iso8601_utc(3);
+        EXPECT_GT(shadow_margin(od[k], b.end + 2.0), 0.0) << b.end.to_iso8601_utc(3);
+      }
+      for (int q = 1; q < 8; ++q) {
+        const astro::Epoch t = b.start + (b.end - b.start) * q / 8.0;
+        EXPECT_LT(shadow_margin(od[k], t), 0.0) << t.to_iso8601_utc(3);
+      }
+    }
+  }
+  // The schedule flies 90 deg in every piece inside a blackout, the command elsewhere; the blackout boundaries
+  // inside a hold are samples of their own.
+  std::size_t inside = 0, splits = 0;
+  for (std::size_t j = 0; j + 1 < plan.schedule.samples.size(); ++j) {
+    const auto& x = plan.schedule.samples[j];
+    const astro::Epoch mid = kT0 + 0.5 * (x.t_s + plan.schedule.samples[j + 1].t_s);
+    const auto covers = [&](const std::vector<Blackout>& list) {
+      return std::any_of(list.begin(), list.end(), [&](const Blackout& b) { return b.start <= mid && mid < b.end; });
+    };
+    EXPECT_EQ(x.chaser_blackout, covers(plan.chaser_blackouts)) << j;
+    EXPECT_EQ(x.target_blackout, covers(plan.target_blackouts)) << j;
+    if (x.chaser_blackout) EXPECT_EQ(x.beta_chaser_rad, lqr::kBlackoutPitchRad) << j;
+    if (x.target_blackout) EXPECT_EQ(x.beta_target_rad, lqr::kBlackoutPitchRad) << j;
+    inside += x.chaser_blackout;
+    splits += !x.hold_start;
+  }
+  EXPECT_GT(inside, 40u);
+  EXPECT_GT(splits, 40u);
+  // Chaser 20 deg behind (Eq. 41: chaser at psi, target at 90 deg): in its shadow the chaser too is at 90 deg.
+  EXPECT_EQ(plan.saturated_steps, 145u);
+}
+
+TEST(LqrCycle, OperatorWindowsFollowTheSatellitesIdsAndTheArcKeepsTheSplitTimes) {
+  LqrCycleOptions o = case_one();
+  o.estimate_density = true;
+  o.blackouts.windows = {{"sat-b", kT0 + 3630.0, kT0 + 7200.0}, {"sat-c", kT0, kT0 + kDay}};
+  LqrRendezvous r(o, 5.0);
+  const LqrCyclePlan plan = r.run_cycle(kT0, od_of(false, kT0), od_of(true, kT0), {"sat-a", "sat-b"});
+  ASSERT_EQ(plan.status, LqrCycleStatus::kPlanned) << plan.message;
+  EXPECT_TRUE(plan.chaser_blackouts.empty());
+  ASSERT_EQ(plan.target_blackouts.size(), 1u);
+  EXPECT_EQ(plan.target_blackouts[0].reason, "operator");
+  double fixed_s = 0.0;
+  for (std::size_t j = 0; j + 1 < plan.schedule.samples.size(); ++j) {
+    const auto& x = plan.schedule.samples[j];
+    EXPECT_FALSE(x.chaser_blackout);
+    if (x.target_blackout) {
+      EXPECT_EQ(x.beta_target_rad, lqr::kBlackoutPitchRad);
+      fixed_s += plan.schedule.samples[j + 1].t_s - x.t_s;
+    }
+    if (!x.hold_start) EXPECT_EQ(x.t_s, 3630.0);  // the window starts 30 s into the 7th hold
+  }
+  EXPECT_EQ(fixed_s, 3570.0);
+  // The decay arc keeps the split sample times, and the state's JSON keeps them exactly.
+  ASSERT_TRUE(r.state().arc.has_value());
+  EXPECT_EQ(r.state().arc->t_s.size(), plan.schedule.samples.size());
+  EXPECT_EQ(lqr_state_from_json(nlohmann::json::parse(lqr_state_to_json(r.state()).dump())), r.state());
+  EXPECT_THROW(r.run_cycle(kT0 + kDay, od_of(false, kT0 + kDay), od_of(true, kT0 + kDay), {"x", "x"}), InvalidArgument);
+}
+
+TEST(LqrCycle, TheNearContactRuleNeedsGroundStations) {
+  LqrCycleOptions o = case_one();
+  o.blackouts.near_contact_s = 600.0;
+  EXPECT_THROW(LqrRendezvous(o, 5.0), InvalidArgument);
+  o.stations = {GroundStation{"Svalbard", 78.23 * kDegToRad, 15.39 * kDegToRad, 500.0, 5.0 * kDegToRad}};
+  EXPECT_NO_THROW(LqrRendezvous(o, 5.0));
 }
 
 }  // namespace

@@ -1,7 +1,8 @@
 // The LQR options codec (controller/lqr_options_codec.hpp): the one JSON <-> LqrCycleOptions mapping of an lqr
 // fleet's settings, the LQR scenario's controller block and `simulate --against`. Round trip over every key (a
 // non-default value for each), each key changing the encoding, the fixed point of decode(encode(.)), and strict
-// refusals that name the key's path.
+// refusals that name the key's path. The blackout keys (issue 24) are the phasing codec's, read by the shared
+// controller/blackout_options_codec.hpp inside "lqr": the same round trip and refusals apply there.
 #include <gtest/gtest.h>
 
 #include <map>
@@ -34,6 +35,11 @@ LqrCycleOptions non_default() {
   o.max_od_age_s = 1.5 * 86400.0;
   o.estimate_density = true;
   o.density_estimate_gain = 0.25;
+  o.blackouts.rules = {BlackoutRule::kNoHighDragInEclipse};
+  o.blackouts.near_contact_s = 600.0;
+  o.blackouts.windows = {{"target", astro::Epoch::from_utc(2010, 1, 12, 0, 0, 0.0), astro::Epoch::from_utc(2010, 1, 12, 1, 30, 0.5)}};
+  o.blackouts.span_s = 24.0 * 3600.0;
+  o.blackouts.sample_step_s = 30.0;
   return o;
 }
 
@@ -87,6 +93,11 @@ TEST(LqrOptionsCodec, RoundTripOverEveryKeyIsExact) {
   EXPECT_NEAR(y.max_od_age_s, x.max_od_age_s, 1e-9);
   EXPECT_EQ(y.estimate_density, x.estimate_density);
   EXPECT_EQ(y.density_estimate_gain, x.density_estimate_gain);
+  EXPECT_EQ(y.blackouts.rules, x.blackouts.rules);
+  EXPECT_EQ(y.blackouts.near_contact_s, x.blackouts.near_contact_s);
+  EXPECT_EQ(y.blackouts.windows, x.blackouts.windows);
+  EXPECT_EQ(y.blackouts.span_s, x.blackouts.span_s);
+  EXPECT_EQ(y.blackouts.sample_step_s, x.blackouts.sample_step_s);
   const LqrCycleOptions z = decode_lqr_options(encode_lqr_options(y));
   EXPECT_EQ(*z.a0_m, *y.a0_m);
   EXPECT_EQ(*z.inclination_rad, *y.inclination_rad);
@@ -105,7 +116,12 @@ TEST(LqrOptionsCodec, EveryKeyChangesTheEncoding) {
       {"inclination_deg", 97.0},     {"relative_angle", "argument_of_latitude"},
       {"step_s", 600.0},       {"horizon_days", 1.0},
       {"settle_radius", 0.02}, {"estimate_density", false},
-      {"density_estimate_gain", 1.0}};
+      {"density_estimate_gain", 1.0},
+      {"blackout_rules", json::array({"no_high_drag_in_sunlight"})},
+      {"no_high_drag_near_contact_min", 0.0},
+      {"blackout_windows", json::array()},
+      {"blackout_span_hours", 48.0},
+      {"blackout_sample_step_s", 60.0}};
   std::set<std::string> covered;
   for (const auto& [key, value] : base.at("lqr").items()) {
     ASSERT_TRUE(other.count(key)) << "no test value for lqr." << key;
@@ -145,6 +161,33 @@ TEST(LqrOptionsCodec, RefusesUnknownAndMistypedKeysWithTheirPath) {
   expect_refused({{"lqr", {{"a0_km", 6000}}}}, "'lqr.a0_km' must be in", "lqr.a0_km");
   expect_refused({{"max_od_age_days", "3"}}, "'max_od_age_days' must be a number", "max_od_age_days");
   expect_refused(json::array(), "'<document>' must be an object", "<document>");
+}
+
+TEST(LqrOptionsCodec, RefusesBadBlackoutKeysWithTheirPath) {
+  const json window = {{"satellite", "chaser"}, {"start", "2010-01-12T00:00:00Z"}, {"end", "2010-01-12T01:00:00Z"}};
+  EXPECT_NO_THROW(decode_lqr_options({{"lqr", {{"blackout_windows", json::array({window})}}}}));
+  expect_refused({{"lqr", {{"blackout_rules", json::array({"no_drag_ever"})}}}}, "is not one of", "lqr.blackout_rules");
+  expect_refused({{"lqr", {{"blackout_rules", "no_high_drag_in_eclipse"}}}}, "must be an array", "lqr.blackout_rules");
+  expect_refused({{"lqr", {{"blackout_rules", json::array({"no_high_drag_in_eclipse", "no_high_drag_in_eclipse"})}}}},
+                 "twice", "lqr.blackout_rules");
+  expect_refused({{"lqr", {{"no_high_drag_near_contact_min", -1.0}}}}, "must be in", "lqr.no_high_drag_near_contact_min");
+  expect_refused({{"lqr", {{"blackout_span_hours", 0.5}}}}, "must be in", "lqr.blackout_span_hours");
+  expect_refused({{"lqr", {{"blackout_sample_step_s", 5.0}}}}, "must be in", "lqr.blackout_sample_step_s");
+  json w = window;
+  w["end"] = "2010-01-11T23:00:00Z";
+  expect_refused({{"lqr", {{"blackout_windows", json::array({w})}}}}, "must be after start", "lqr.blackout_windows[0].end");
+  w = window;
+  w["start"] = "tomorrow";
+  expect_refused({{"lqr", {{"blackout_windows", json::array({window, w})}}}}, "is not an ISO-8601 UTC time",
+                 "lqr.blackout_windows[1].start");
+  w = window;
+  w["colour"] = "grey";
+  expect_refused({{"lqr", {{"blackout_windows", json::array({w})}}}}, "is not a known key", "lqr.blackout_windows[0].colour");
+  w = window;
+  w.erase("satellite");
+  expect_refused({{"lqr", {{"blackout_windows", json::array({w})}}}}, "required", "lqr.blackout_windows[0].satellite");
+  // Outside "lqr" the keys are unknown (an lqr fleet's settings hold max_od_age_days and lqr only).
+  expect_refused({{"blackout_rules", json::array({"no_high_drag_in_eclipse"})}}, "is not a known key", "blackout_rules");
 }
 
 TEST(LqrOptionsCodec, TheLqrMembersReadThroughACallersReader) {

@@ -6,9 +6,13 @@
 // round trip through storage exactly, 450 times. And an --against run the daemon cannot serve is refused with
 // exit code 2 before anything is created there, instead of running in process. Both binaries as child processes
 // (loopback, temporary database). Label "integration"; the parity test runs 450 days twice (~1 min).
+// Blackouts (issue 24): mazal-case-1-eclipse (no high drag in eclipse) through the daemon equals the in-process
+// run, the daemon serves the lqr fleet's blackouts at GET .../blackouts, and every served pitch sample inside one
+// is the minimum-drag pitch, 90 deg.
 #include <gtest/gtest.h>
 #include <sqlite3.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -139,6 +143,65 @@ TEST(LqrAgainstDaemon, AScenarioTheDaemonCannotRunIsRefusedWithExitCode2) {
   std::tie(rc, log) = cli("simulate --scenario " + daily + " --days 3 " + daemon.against() + " --out " + out);
   EXPECT_EQ(rc, 0) << log;
   EXPECT_EQ(read_json(out + "/summary.json")["effort"]["cycles"], 3);
+}
+
+TEST(LqrAgainstDaemon, TheEclipseRuleThroughTheDaemonIsTheInProcessRunAndItsBlackoutsAreServed) {
+  RealDaemon daemon;
+  const std::string in_dir = daemon.dir.file("in_process"), d_dir = daemon.dir.file("through_daemon");
+  auto [rc, log] = cli("simulate --scenario mazal-case-1-eclipse --days 4 --out " + in_dir);
+  ASSERT_EQ(rc, 0) << log;
+  std::tie(rc, log) =
+      cli("simulate --scenario mazal-case-1-eclipse --days 4 " + daemon.against() + " --fleet eclipse --out " + d_dir);
+  ASSERT_EQ(rc, 0) << log;
+  const json in = read_json(in_dir + "/summary.json"), through = read_json(d_dir + "/summary.json");
+  ASSERT_EQ(through["status"], "completed") << through.dump(2);
+  EXPECT_EQ(through["effort"]["cycles"], 4);
+  EXPECT_NEAR(through["final"]["distance_km"].get<double>(), in["final"]["distance_km"].get<double>(), 1e-3);  // 1 m
+  EXPECT_NEAR(through["blackouts"]["chaser_hours_fixed_pitch"].get<double>(),
+              in["blackouts"]["chaser_hours_fixed_pitch"].get<double>(), 1e-9);
+  EXPECT_EQ(through["blackouts"]["intervals_planned"], in["blackouts"]["intervals_planned"]);
+  EXPECT_GT(in["blackouts"]["chaser_hours_fixed_pitch"].get<double>(), 0.3 * 96.0);
+  std::printf("mazal-case-1-eclipse, 4 days: final distance in process %.9f km, through dragfleetd %.9f km; chaser "
+              "held at 90 deg %.3f h\n", in["final"]["distance_km"].get<double>(),
+              through["final"]["distance_km"].get<double>(), in["blackouts"]["chaser_hours_fixed_pitch"].get<double>());
+
+  // GET /blackouts works for the lqr fleet: the plan in force's shadow passes per satellite.
+  HttpClient op = daemon.op();
+  const json b = body_json(op.get("/api/v1/fleets/eclipse/blackouts"));
+  ASSERT_TRUE(b.contains("blackouts")) << b.dump().substr(0, 500);
+  EXPECT_EQ(b["runner"], "lqr-controller");
+  EXPECT_EQ(b["blackouts"]["drag_mode"], "pitch");
+  EXPECT_EQ(b["blackouts"]["fixed_pitch_deg"], 90.0);
+  EXPECT_EQ(b["blackouts"]["rules"], json::array({"no_high_drag_in_eclipse"}));
+  for (const char* sat : {"chaser", "target"}) {
+    const json& list = b["blackouts"]["satellites"][sat];
+    ASSERT_GE(list.size(), 15u) << sat;
+    std::vector<std::pair<astro::Epoch, astro::Epoch>> intervals;
+    for (const auto& x : list) {
+      EXPECT_EQ(x["reason"], "eclipse");
+      intervals.emplace_back(astro::Epoch::parse_iso8601(x["start"].get<std::string>()),
+                             astro::Epoch::parse_iso8601(x["end"].get<std::string>()));
+    }
+    // The served pitch profile of the last day: 90 deg and flagged in every sample inside a blackout, a sample at
+    // every blackout boundary inside a hold.
+    const json cmds = body_json(op.get(std::string("/api/v1/fleets/eclipse/commands?satellite=") + sat +
+                                       "&from=2010-01-14T12:23:00.000Z&to=2010-01-15T12:23:00.000Z"));
+    ASSERT_EQ(cmds["commands"].size(), 1u) << cmds.dump().substr(0, 500);
+    const json& samples = cmds["commands"][0]["profile"]["samples"];
+    EXPECT_GT(samples.size(), 145u);
+    std::size_t inside = 0;
+    for (const auto& x : samples) {
+      const astro::Epoch t = astro::Epoch::parse_iso8601(x["t"].get<std::string>());
+      const bool in_blackout = std::any_of(intervals.begin(), intervals.end(),
+                                           [&](const auto& iv) { return iv.first <= t && t < iv.second; });
+      EXPECT_EQ(x.value("blackout", false), in_blackout) << x.dump();
+      if (in_blackout) {
+        EXPECT_EQ(x["angle_deg"].get<double>(), 90.0) << x.dump();
+        ++inside;
+      }
+    }
+    EXPECT_GT(inside, 40u) << sat;
+  }
 }
 
 }  // namespace

@@ -117,7 +117,7 @@ TEST(LqrScenario, EveryShippedControllerBlockReachesTheDaemonsCodecUnchanged) {
   // What `simulate --against` sends as the fleet's settings is decoded by dragfleetd into the options the
   // in-process run uses (lqr_run_options), for every bundled case.
   for (const char* name : {"mazal-case-1", "mazal-case-2", "mazal-case-3", "mazal-case-4", "mazal-case-5",
-                           "mazal-holdout-60deg"}) {
+                           "mazal-holdout-60deg", "mazal-case-1-eclipse"}) {
     SCOPED_TRACE(name);
     const LqrScenario s = test::bundled_case(name);
     const nlohmann::json sent = controller::encode_lqr_options(s.controller.options);
@@ -203,6 +203,13 @@ TEST(LqrScenario, BadControllerInputIsAClearError) {
   expect_error_naming(with(R"("controller": {"cycle_interval_s": 172800})"), "controller.cycle_interval_s");
   // The controller's faces default to the satellites' and obey the same rule.
   expect_error_naming(with(R"("controller": {"s2_m2": 0.07})"), "controller.s2_m2");
+  // Blackouts (issue 24): the codec's keys with their path; a case has no stations; windows name the pair.
+  expect_error_naming(with(R"("controller": {"blackout_rules": ["no_high_drag_at_night"]})"), "controller.blackout_rules");
+  expect_error_naming(with(R"("controller": {"no_high_drag_near_contact_min": 10})"),
+                      "'controller.no_high_drag_near_contact_min' needs ground stations");
+  expect_error_naming(with(R"("controller": {"blackout_windows": [{"satellite": "sat-1", "start": "2010-01-12T00:00:00Z",
+                                                                    "end": "2010-01-12T01:00:00Z"}]})"),
+                      "'controller.blackout_windows[0].satellite' = 'sat-1' is not one of the pair");
 }
 
 }  // namespace

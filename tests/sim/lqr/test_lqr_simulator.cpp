@@ -7,7 +7,10 @@
 //   * the mean semi-major axes decay as Eq. 10 says with the truth density and ballistic coefficient;
 //   * the out-of-plane amplitude is the secular J2 node drift (Vallado Eq. 9-41) integrated over Delta a:
 //     a sin(i) |int (Omega_dot(a_C, e_C) - Omega_dot(a_T, e_T)) dt|.
-// Plus the mechanics: threads change nothing, OD noise is seeded, a re-entry ends the run as data.
+// Plus the mechanics: threads change nothing, OD noise is seeded, a re-entry ends the run as data; and with a
+// blackout rule (issue 24, sim/scenarios/mazal-case-1-eclipse.json) the truth flies every piece of the schedule:
+// the hours it flew at the fixed pitch are those the cycles' schedules hold it there, and a hold the schedule says
+// starts in a blackout is flown at 90 deg.
 #include <gtest/gtest.h>
 
 #include <Eigen/Eigenvalues>
@@ -362,6 +365,50 @@ TEST(LqrSimulator, ACycleEveryHoldIsTheSampledLoopAndACycleThatPlansNothingStops
   EXPECT_EQ(stopped.records.size(), 2u * 144u);  // the two days flown; the third cycle's epoch is not recorded
   EXPECT_DOUBLE_EQ(stopped.summary.days_simulated, 2.0 - 600.0 / kSecondsPerDay);
   EXPECT_FALSE(stopped.summary.converged);
+}
+
+TEST(LqrSimulator, WithTheEclipseRuleTheTruthFliesEveryPieceOfTheSchedule) {
+  LqrScenario s = test::bundled_case("mazal-case-1-eclipse");
+  s.days = 3.0;
+  s.output.checkpoint_days = {};
+  ASSERT_EQ(s.controller.options.blackouts.rules.size(), 1u);
+  RecordingController recorder;
+  const LqrSimulationResult external = run_lqr_simulation(s, test::cssi(), {}, &recorder);
+  const LqrSimulationResult in_process = run_lqr_simulation(s, test::cssi());
+  ASSERT_EQ(external.summary.status, "completed") << external.summary.message;
+  ASSERT_EQ(recorder.plans.size(), 3u);
+  double planned_c = 0.0, planned_t = 0.0;
+  std::int64_t intervals = 0;
+  for (std::size_t d = 0; d < 3; ++d) {
+    const auto& samples = recorder.plans[d].schedule.samples;
+    intervals += static_cast<std::int64_t>(recorder.plans[d].chaser_blackouts.size() + recorder.plans[d].target_blackouts.size());
+    std::size_t hold = 0;
+    for (std::size_t j = 0; j + 1 < samples.size(); ++j) {
+      const double dt = samples[j + 1].t_s - samples[j].t_s;
+      if (samples[j].chaser_blackout) planned_c += dt;
+      if (samples[j].target_blackout) planned_t += dt;
+      if (!samples[j].hold_start) continue;
+      // The record of this hold: its command as flown from the hold's start.
+      const LqrStepRecord& rec = external.records[d * 144 + hold++];
+      EXPECT_EQ(rec.beta_chaser_rad, samples[j].beta_chaser_rad);
+      EXPECT_EQ(rec.beta_target_rad, samples[j].beta_target_rad);
+      if (samples[j].chaser_blackout) EXPECT_EQ(rec.beta_chaser_rad, lqr::kBlackoutPitchRad);
+    }
+    EXPECT_EQ(hold, 144u);
+  }
+  // ~38 % of the time in the shadow at this season's beta angle.
+  EXPECT_NEAR(external.summary.blackout_hours_chaser, planned_c / 3600.0, 1e-6);
+  EXPECT_NEAR(external.summary.blackout_hours_target, planned_t / 3600.0, 1e-6);
+  EXPECT_GT(planned_c / (3.0 * kSecondsPerDay), 0.3);
+  EXPECT_LT(planned_c / (3.0 * kSecondsPerDay), 0.45);
+  EXPECT_EQ(external.summary.blackout_intervals, intervals);
+  // The seam changes nothing, and the rule changes the flight (against the same days of case I).
+  EXPECT_EQ(external.summary.final.distance_km, in_process.summary.final.distance_km);
+  EXPECT_EQ(in_process.summary.blackout_hours_chaser, external.summary.blackout_hours_chaser);
+  LqrScenario plain = test::bundled_case("mazal-case-1");
+  plain.days = 3.0;
+  plain.output.checkpoint_days = {};
+  EXPECT_NE(run_lqr_simulation(plain, test::cssi()).summary.final.decay_chaser_km, in_process.summary.final.decay_chaser_km);
 }
 
 }  // namespace
