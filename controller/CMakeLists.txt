@@ -21,3 +21,7 @@ target_sources(dragfleet_controller PRIVATE uplink_plan.cpp)
 # Drag-mode blackouts: rules (eclipse, sunlight, near contacts) and operator windows cut out of the flown schedule.
 target_sources(dragfleet_controller PRIVATE blackout.cpp blackout_options_codec.cpp)
 target_link_libraries(dragfleet_controller PUBLIC dragfleet_astro_ephemeris)
+# Closed-loop 3D formation maneuvers (Traub's planner re-planned from OD): the cycle, its carried state, its options.
+target_sources(dragfleet_controller PRIVATE formation_maneuver_state.cpp formation_replan.cpp formation_state_fit.cpp
+               formation_replan_options_codec.cpp)
+target_link_libraries(dragfleet_controller PUBLIC dragfleet_planner3d)

@@ -78,12 +78,6 @@ ManeuverStatus map_status(NlpStatus s) {
   return ManeuverStatus::kFailed;
 }
 
-astro::SpacecraftShape shape_of(const SatelliteRequest& s) {
-  astro::SpacecraftShape shape = astro::spacecraft_shape_by_name(s.shape);
-  if (s.mass_kg > 0.0) shape.mass_kg = s.mass_kg;
-  return shape;
-}
-
 double inertia_of(const SatelliteRequest& s, const astro::SpacecraftShape& shape) {
   return s.inertia_z_kg_m2 > 0.0 ? s.inertia_z_kg_m2 : shape.inertia_kg_m2(2, 2);
 }
@@ -110,6 +104,115 @@ const char* to_string(ManeuverStatus status) {
   return "failed";
 }
 
+astro::SpacecraftShape satellite_shape(const SatelliteRequest& s) {
+  astro::SpacecraftShape shape = astro::spacecraft_shape_by_name(s.shape);
+  if (s.mass_kg > 0.0) shape.mass_kg = s.mass_kg;
+  return shape;
+}
+
+astro::MeanNonsingular request_chief_mean_elements(const ManeuverRequest& request) {
+  astro::MeanNonsingular chief;
+  chief.epoch = request.epoch;
+  chief.a_m = request.a_m;
+  chief.i_rad = request.i_rad;
+  chief.raan_rad = request.raan_rad;
+  chief.q1 = request.e * std::cos(request.argp_rad);
+  chief.q2 = request.e * std::sin(request.argp_rad);
+  chief.lambda_rad = astro::mean_anomaly_from_true(request.true_anomaly_rad, request.e) + request.argp_rad;
+  return chief;
+}
+
+TraubManeuverSpec maneuver_spec(const ManeuverRequest& request, const PreprocessingResult& pre,
+                                const astro::NsVector<double>& chief_initial) {
+  const astro::SpacecraftShape chief_shape = satellite_shape(request.chief);
+  const astro::SpacecraftShape deputy_shape = satellite_shape(request.deputy);
+  TraubManeuverSpec spec;
+  spec.model.density = pre.density.coefficients;
+  spec.model.chief_aero = to_aero_fit(pre.chief_fit);
+  spec.model.deputy_aero = to_aero_fit(pre.deputy_fit);
+  spec.model.chief_inertia_z_kg_m2 = inertia_of(request.chief, chief_shape);
+  spec.model.deputy_inertia_z_kg_m2 = inertia_of(request.deputy, deputy_shape);
+  spec.chief_initial = chief_initial;
+  spec.initial_formation = request.initial_formation;
+  spec.final_formation = request.final_formation;
+  spec.tf_min_s = request.tf_min_s;
+  spec.tf_max_s = request.tf_max_s;
+  spec.tf_guess_s = request.tf_guess_s;
+  spec.psi_max_rad = request.psi_max_rad;
+  spec.psi_dot_max_rad_s = request.psi_dot_max_rad_s;
+  spec.chief_torque_max_n_m = request.chief.max_wheel_torque_n_m;
+  spec.deputy_torque_max_n_m = request.deputy.max_wheel_torque_n_m;
+  return spec;
+}
+
+CollocationSettings collocation_settings(const SolverRequest& solver, double horizon_s, double period_s) {
+  CollocationSettings cs;
+  const int intervals = std::max(1, static_cast<int>(std::ceil(horizon_s / period_s * solver.intervals_per_orbit)));
+  cs.initial_mesh = Mesh::uniform(intervals, solver.points_per_interval);
+  cs.refine = solver.max_mesh_iterations > 0;
+  cs.refinement.tolerance = solver.mesh_tolerance;
+  cs.refinement.min_points = solver.min_points;
+  cs.refinement.max_points = solver.max_points;
+  cs.refinement.max_iterations = solver.max_mesh_iterations;
+  cs.ipopt.hessian = solver.exact_hessian ? HessianMode::kExact : HessianMode::kLimitedMemory;
+  cs.ipopt.tolerance = solver.ipopt_tolerance;
+  cs.ipopt.constraint_tolerance = solver.constraint_tolerance;
+  cs.ipopt.acceptable_tolerance = std::max(1e-4, 10.0 * solver.ipopt_tolerance);
+  cs.ipopt.acceptable_constraint_tolerance = 100.0 * solver.constraint_tolerance;
+  cs.ipopt.max_iterations = solver.max_iterations;
+  cs.ipopt.max_cpu_time_s = solver.max_cpu_time_s;
+  cs.warmup_iterations = solver.warmup_iterations;
+  cs.ipopt_warmup = cs.ipopt;
+  cs.ipopt_warmup.hessian = HessianMode::kLimitedMemory;
+  // The exact-Hessian solve after the L-BFGS warm-up starts from a point that is near but not at an optimum:
+  // monotone barrier from mu = 1e-5, start kept in place.
+  cs.ipopt_after_warmup = cs.ipopt;
+  cs.ipopt_after_warmup.adaptive_mu = false;
+  cs.ipopt_after_warmup.mu_init = 1e-5;
+  cs.ipopt_after_warmup.bound_push = 1e-8;
+  // Refined meshes start from the interpolated previous solution WITH its multipliers (costate mapping,
+  // LgrTranscription::map_multipliers) and at the barrier parameter where the previous solve ended (Ipopt reaches
+  // tol = 1e-5 at mu = 1e-6). Started at mu = 1e-5 instead, every refined solve first walked the iterate away from
+  // the active yaw-rate bounds along the mu = 1e-5 central path and back again (Delta a_C up by ~8 m, then down),
+  // which cost about half of its iterations; without the multipliers Ipopt re-estimates them from scratch.
+  cs.ipopt_refined = cs.ipopt_after_warmup;
+  cs.ipopt_refined.mu_init = 1e-6;
+  cs.warm_start_multipliers = true;
+  return cs;
+}
+
+PathConstraintCheck check_path_constraints(const CollocatedTrajectory& trajectory, const TraubManeuverSpec& spec) {
+  PathConstraintCheck pc;
+  bool ok = true;
+  auto abs_of = [](const PolynomialRange& r, bool enclosure) {
+    return enclosure ? std::max(std::abs(r.enclosure_min), std::abs(r.enclosure_max))
+                     : std::max(std::abs(r.sampled_min), std::abs(r.sampled_max));
+  };
+  auto check = [&](TrajectoryComponent c, int index, double limit, double& grid_max, double& enclosure_max) {
+    const PolynomialRange r = polynomial_range(trajectory, c, index, pc.min_points_per_interval);
+    pc.grid_points = r.samples;
+    grid_max = std::max(grid_max, abs_of(r, false));
+    enclosure_max = std::max(enclosure_max, abs_of(r, true));
+    ok = ok && r.enclosure_max <= limit && r.enclosure_min >= -limit;
+  };
+  check(TrajectoryComponent::kState, kPsiC, spec.psi_max_rad, pc.max_abs_psi_rad, pc.enclosure_abs_psi_rad);
+  check(TrajectoryComponent::kState, kPsiD, spec.psi_max_rad, pc.max_abs_psi_rad, pc.enclosure_abs_psi_rad);
+  check(TrajectoryComponent::kState, kPsiDotC, spec.psi_dot_max_rad_s, pc.max_abs_psi_dot_rad_s,
+        pc.enclosure_abs_psi_dot_rad_s);
+  check(TrajectoryComponent::kState, kPsiDotD, spec.psi_dot_max_rad_s, pc.max_abs_psi_dot_rad_s,
+        pc.enclosure_abs_psi_dot_rad_s);
+  check(TrajectoryComponent::kControl, kUC, spec.chief_torque_max_n_m, pc.max_abs_torque_n_m,
+        pc.enclosure_abs_torque_n_m);
+  check(TrajectoryComponent::kControl, kUD, spec.deputy_torque_max_n_m, pc.max_abs_torque_n_m,
+        pc.enclosure_abs_torque_n_m);
+  check(TrajectoryComponent::kStateTimeRate, kPsiC, spec.psi_dot_max_rad_s, pc.max_abs_yaw_profile_rate_rad_s,
+        pc.enclosure_abs_yaw_profile_rate_rad_s);
+  check(TrajectoryComponent::kStateTimeRate, kPsiD, spec.psi_dot_max_rad_s, pc.max_abs_yaw_profile_rate_rad_s,
+        pc.enclosure_abs_yaw_profile_rate_rad_s);
+  pc.satisfied = ok;
+  return pc;
+}
+
 ManeuverResult plan_maneuver(const ManeuverRequest& request, ManeuverObserver* observer,
                              const std::atomic<bool>* cancel, const PlanningEnvironment& environment) {
   const auto wall0 = std::chrono::steady_clock::now();
@@ -132,15 +235,9 @@ ManeuverResult plan_maneuver(const ManeuverRequest& request, ManeuverObserver* o
   try {
     request.validate();
     if (!(environment.sample_step_s > 0.0)) throw InvalidArgument("PlanningEnvironment: sample_step_s must be > 0");
-    chief_shape = shape_of(request.chief);
-    deputy_shape = shape_of(request.deputy);
-    chief.epoch = request.epoch;
-    chief.a_m = request.a_m;
-    chief.i_rad = request.i_rad;
-    chief.raan_rad = request.raan_rad;
-    chief.q1 = request.e * std::cos(request.argp_rad);
-    chief.q2 = request.e * std::sin(request.argp_rad);
-    chief.lambda_rad = astro::mean_anomaly_from_true(request.true_anomaly_rad, request.e) + request.argp_rad;
+    chief_shape = satellite_shape(request.chief);
+    deputy_shape = satellite_shape(request.deputy);
+    chief = request_chief_mean_elements(request);
   } catch (const Error& e) {
     return finish(ManeuverStatus::kInvalidRequest, e.what());
   }
@@ -164,21 +261,8 @@ ManeuverResult plan_maneuver(const ManeuverRequest& request, ManeuverObserver* o
   out.density_fit_relative_rms = pre.density.relative_rms;
   out.orbit_average_flow = pre.orbit_average;
 
-  spec.model.density = pre.density.coefficients;
-  spec.model.chief_aero = to_aero_fit(pre.chief_fit);
-  spec.model.deputy_aero = to_aero_fit(pre.deputy_fit);
-  spec.model.chief_inertia_z_kg_m2 = inertia_of(request.chief, chief_shape);
-  spec.model.deputy_inertia_z_kg_m2 = inertia_of(request.deputy, deputy_shape);
-  spec.chief_initial = chief.as_vector();
-  spec.initial_formation = request.initial_formation;
-  spec.final_formation = request.final_formation;
-  spec.tf_min_s = request.tf_min_s;
-  spec.tf_max_s = request.tf_max_s;
-  spec.tf_guess_s = request.tf_guess_s;
-  spec.psi_max_rad = request.psi_max_rad;
-  spec.psi_dot_max_rad_s = request.psi_dot_max_rad_s;
-  spec.chief_torque_max_n_m = request.chief.max_wheel_torque_n_m;
-  spec.deputy_torque_max_n_m = request.deputy.max_wheel_torque_n_m;
+  spec = maneuver_spec(request, pre, chief.as_vector());
+  out.model = spec.model;
   out.target_formation = request.final_formation;
 
   std::unique_ptr<TraubManeuverProblem> problem;
@@ -193,39 +277,7 @@ ManeuverResult plan_maneuver(const ManeuverRequest& request, ManeuverObserver* o
 
   // Collocation settings from the request.
   const double period_s = 2.0 * astro::constants::kPi * std::sqrt(std::pow(request.a_m, 3) / spec.model.mu_m3_s2);
-  CollocationSettings cs;
-  const int intervals =
-      std::max(1, static_cast<int>(std::ceil(request.tf_guess_s / period_s * request.solver.intervals_per_orbit)));
-  cs.initial_mesh = Mesh::uniform(intervals, request.solver.points_per_interval);
-  cs.refine = request.solver.max_mesh_iterations > 0;
-  cs.refinement.tolerance = request.solver.mesh_tolerance;
-  cs.refinement.min_points = request.solver.min_points;
-  cs.refinement.max_points = request.solver.max_points;
-  cs.refinement.max_iterations = request.solver.max_mesh_iterations;
-  cs.ipopt.hessian = request.solver.exact_hessian ? HessianMode::kExact : HessianMode::kLimitedMemory;
-  cs.ipopt.tolerance = request.solver.ipopt_tolerance;
-  cs.ipopt.constraint_tolerance = request.solver.constraint_tolerance;
-  cs.ipopt.acceptable_tolerance = std::max(1e-4, 10.0 * request.solver.ipopt_tolerance);
-  cs.ipopt.acceptable_constraint_tolerance = 100.0 * request.solver.constraint_tolerance;
-  cs.ipopt.max_iterations = request.solver.max_iterations;
-  cs.ipopt.max_cpu_time_s = request.solver.max_cpu_time_s;
-  cs.warmup_iterations = request.solver.warmup_iterations;
-  cs.ipopt_warmup = cs.ipopt;
-  cs.ipopt_warmup.hessian = HessianMode::kLimitedMemory;
-  // The exact-Hessian solve after the L-BFGS warm-up starts from a point that is near but not at an optimum:
-  // monotone barrier from mu = 1e-5, start kept in place.
-  cs.ipopt_after_warmup = cs.ipopt;
-  cs.ipopt_after_warmup.adaptive_mu = false;
-  cs.ipopt_after_warmup.mu_init = 1e-5;
-  cs.ipopt_after_warmup.bound_push = 1e-8;
-  // Refined meshes start from the interpolated previous solution WITH its multipliers (costate mapping,
-  // LgrTranscription::map_multipliers) and at the barrier parameter where the previous solve ended (Ipopt reaches
-  // tol = 1e-5 at mu = 1e-6). Started at mu = 1e-5 instead, every refined solve first walked the iterate away from
-  // the active yaw-rate bounds along the mu = 1e-5 central path and back again (Delta a_C up by ~8 m, then down),
-  // which cost about half of its iterations; without the multipliers Ipopt re-estimates them from scratch.
-  cs.ipopt_refined = cs.ipopt_after_warmup;
-  cs.ipopt_refined.mu_init = 1e-6;
-  cs.warm_start_multipliers = true;
+  const CollocationSettings cs = collocation_settings(request.solver, request.tf_guess_s, period_s);
 
   Bridge bridge(observer);
   const std::clock_t cpu0 = std::clock();
@@ -284,36 +336,7 @@ ManeuverResult plan_maneuver(const ManeuverRequest& request, ManeuverObserver* o
   }
 
   // Path constraints Eq. 40-42 on the whole trajectory (dense grid and Bernstein enclosures).
-  {
-    PathConstraintCheck& pc = out.path;
-    bool ok = true;
-    auto abs_of = [](const PolynomialRange& r, bool enclosure) {
-      return enclosure ? std::max(std::abs(r.enclosure_min), std::abs(r.enclosure_max))
-                       : std::max(std::abs(r.sampled_min), std::abs(r.sampled_max));
-    };
-    auto check = [&](TrajectoryComponent c, int index, double limit, double& grid_max, double& enclosure_max) {
-      const PolynomialRange r = polynomial_range(sol.trajectory, c, index, pc.min_points_per_interval);
-      pc.grid_points = r.samples;
-      grid_max = std::max(grid_max, abs_of(r, false));
-      enclosure_max = std::max(enclosure_max, abs_of(r, true));
-      ok = ok && r.enclosure_max <= limit && r.enclosure_min >= -limit;
-    };
-    check(TrajectoryComponent::kState, kPsiC, spec.psi_max_rad, pc.max_abs_psi_rad, pc.enclosure_abs_psi_rad);
-    check(TrajectoryComponent::kState, kPsiD, spec.psi_max_rad, pc.max_abs_psi_rad, pc.enclosure_abs_psi_rad);
-    check(TrajectoryComponent::kState, kPsiDotC, spec.psi_dot_max_rad_s, pc.max_abs_psi_dot_rad_s,
-          pc.enclosure_abs_psi_dot_rad_s);
-    check(TrajectoryComponent::kState, kPsiDotD, spec.psi_dot_max_rad_s, pc.max_abs_psi_dot_rad_s,
-          pc.enclosure_abs_psi_dot_rad_s);
-    check(TrajectoryComponent::kControl, kUC, spec.chief_torque_max_n_m, pc.max_abs_torque_n_m,
-          pc.enclosure_abs_torque_n_m);
-    check(TrajectoryComponent::kControl, kUD, spec.deputy_torque_max_n_m, pc.max_abs_torque_n_m,
-          pc.enclosure_abs_torque_n_m);
-    check(TrajectoryComponent::kStateTimeRate, kPsiC, spec.psi_dot_max_rad_s, pc.max_abs_yaw_profile_rate_rad_s,
-          pc.enclosure_abs_yaw_profile_rate_rad_s);
-    check(TrajectoryComponent::kStateTimeRate, kPsiD, spec.psi_dot_max_rad_s, pc.max_abs_yaw_profile_rate_rad_s,
-          pc.enclosure_abs_yaw_profile_rate_rad_s);
-    pc.satisfied = ok;
-  }
+  out.path = check_path_constraints(sol.trajectory, spec);
 
   if (status != ManeuverStatus::kOptimal && status != ManeuverStatus::kAcceptable) {
     std::string msg = sol.message;

@@ -13,13 +13,16 @@
 #include <string_view>
 #include <vector>
 
+#include "astro/aero/spacecraft_shape.hpp"
 #include "astro/atmosphere/atmosphere.hpp"
+#include "astro/elements/orbit_state.hpp"
 #include "astro/relative/formation_parameters.hpp"
 #include "planner3d/collocated_trajectory.hpp"
 #include "planner3d/collocation_solver.hpp"
 #include "planner3d/ipopt_adapter.hpp"
 #include "planner3d/maneuver_request.hpp"
 #include "planner3d/preprocessing.hpp"
+#include "planner3d/traub_maneuver_problem.hpp"
 #include "planner3d/verification.hpp"
 
 namespace dragfleet::planner3d {
@@ -96,6 +99,7 @@ struct ManeuverResult {
   PathConstraintCheck path;
   double terminal_formation_error_m = 0.0;  //!< collocated final state vs target (formation_error_m)
   // Pre-processing.
+  TraubModel model;  //!< the plant the plan was made with (fits of the pre-processing, inertias)
   astro::AnalyticDensityCoefficients density;
   double density_fit_relative_rms = 0.0;
   astro::FlowConditions orbit_average_flow;
@@ -118,6 +122,18 @@ struct PlanningEnvironment {
   std::shared_ptr<const astro::Atmosphere> atmosphere;
   double sample_step_s = 60.0;
 };
+
+/// The pieces of plan_maneuver that a re-planner (controller/formation_replan) composes with its own initial state:
+/// a satellite's shape with the request's mass; the request's chief as mean nonsingular elements at its epoch; the
+/// problem spec from the request, the pre-processing fits and the chief's mean elements at t = 0; the collocation
+/// settings of a horizon (start mesh of intervals_per_orbit x points_per_interval, the solver's Ipopt settings);
+/// and Eq. 40-42 checked on a delivered trajectory (the PathConstraintCheck above).
+astro::SpacecraftShape satellite_shape(const SatelliteRequest& satellite);
+astro::MeanNonsingular request_chief_mean_elements(const ManeuverRequest& request);
+TraubManeuverSpec maneuver_spec(const ManeuverRequest& request, const PreprocessingResult& preprocessing,
+                                const astro::NsVector<double>& chief_initial);
+CollocationSettings collocation_settings(const SolverRequest& solver, double horizon_s, double period_s);
+PathConstraintCheck check_path_constraints(const CollocatedTrajectory& trajectory, const TraubManeuverSpec& spec);
 
 /// Plans the maneuver. Never throws for an invalid request or a solver failure (status and message say it);
 /// throws only for broken internal contracts.

@@ -57,6 +57,25 @@ void TraubManeuverSpec::validate() const {
   require(!model.chief_aero.inverse_beta_cos.empty() && !model.deputy_aero.inverse_beta_cos.empty(),
           "aerodynamic fits are missing");
   require(model.density.A_kg_m3 > 0.0 && model.density.D_m < 0.0, "density coefficients must have A > 0, D < 0");
+  require(std::isfinite(terminal_tolerance_m) && terminal_tolerance_m >= 0.0,
+          "terminal tolerance must be finite and >= 0, got " + num(terminal_tolerance_m) + " m");
+  if (initial_state) {
+    require(initial_state->allFinite(), "initial state must be finite");
+    require((initial_state->segment<6>(kChief) - chief_initial).cwiseAbs().maxCoeff() == 0.0,
+            "the initial state's chief elements must equal chief_initial");
+    require(std::abs((*initial_state)(kPsiC)) <= psi_max_rad && std::abs((*initial_state)(kPsiD)) <= psi_max_rad,
+            "initial yaw outside +-psi_max");
+    require(std::abs((*initial_state)(kPsiDotC)) <= psi_dot_max_rad_s &&
+                std::abs((*initial_state)(kPsiDotD)) <= psi_dot_max_rad_s,
+            "initial yaw rate outside +-psi_dot_max");
+  }
+  if (guess_trajectory) {
+    require(guess_trajectory->state_dim() == kStateDim && guess_trajectory->control_dim() == kControlDim,
+            "guess trajectory dimensions do not match the plant");
+    require(guess_offset_s >= 0.0 && guess_offset_s < guess_trajectory->final_time(),
+            "guess offset " + num(guess_offset_s) + " s outside the guess trajectory [0, " +
+                num(guess_trajectory->final_time()) + ") s");
+  }
 }
 
 TraubManeuverProblem::TraubManeuverProblem(TraubManeuverSpec spec) : spec_(std::move(spec)) {
@@ -65,6 +84,26 @@ TraubManeuverProblem::TraubManeuverProblem(TraubManeuverSpec spec) : spec_(std::
   x0_.segment<6>(kChief) = spec_.chief_initial;
   x0_.segment<6>(kDeltaE) =
       astro::formation_to_element_differences(spec_.initial_formation, spec_.chief_initial, spec_.model.mu_m3_s2);
+  if (spec_.initial_state) x0_ = *spec_.initial_state;
+  if (spec_.guess_trajectory) {
+    // Warm start: the trajectory in force mapped onto [0, t_f,guess] (20 s spacing), shifted to start at x(0).
+    const CollocatedTrajectory& g = *spec_.guess_trajectory;
+    const int n = std::max(10, static_cast<int>(std::ceil(spec_.tf_guess_s / 20.0)));
+    Eigen::Matrix<double, 16, 1> shift = x0_ - Eigen::Matrix<double, 16, 1>(g.state(spec_.guess_offset_s));
+    shift.segment<4>(kPsiC).setZero();  // the yaw states are the plan's own (x(0) carries them)
+    guess_states_.reserve(n + 1);
+    guess_controls_.reserve(n + 1);
+    for (int k = 0; k <= n; ++k) {
+      const double s = static_cast<double>(k) / n;
+      const double t = spec_.guess_offset_s + s * spec_.tf_guess_s;
+      Eigen::Matrix<double, 16, 1> x = g.state(t);
+      x += (1.0 - s) * shift;
+      if (k == 0) x = x0_;
+      guess_states_.push_back(x);
+      guess_controls_.push_back(Eigen::Vector2d(g.control(t)));
+    }
+    return;
+  }
   // Guess: the plant with zero yaw over the guessed maneuver time (classical RK4, <= 20 s steps).
   const int steps = std::max(10, static_cast<int>(std::ceil(spec_.tf_guess_s / 20.0)));
   const double h = spec_.tf_guess_s / steps;
@@ -220,6 +259,11 @@ MatrixXb TraubManeuverProblem::events_sparsity() const {
 
 void TraubManeuverProblem::event_bounds(Eigen::VectorXd& lower, Eigen::VectorXd& upper) const {
   lower = upper = Eigen::VectorXd::Zero(6);
+  if (spec_.terminal_tolerance_m > 0.0) {
+    const double a = spec_.chief_initial(astro::ns_index::kA);
+    upper << spec_.terminal_tolerance_m, Eigen::VectorXd::Constant(5, spec_.terminal_tolerance_m / a);
+    lower = -upper;
+  }
 }
 
 double TraubManeuverProblem::objective(const Eigen::VectorXd& /*x0*/, const Eigen::VectorXd& xf, double /*tf*/) const {
@@ -268,7 +312,8 @@ void TraubManeuverProblem::guess(double s, Eigen::VectorXd& x, Eigen::VectorXd& 
   const std::size_t k = std::min(static_cast<std::size_t>(pos), guess_states_.size() - 2);
   const double w = pos - static_cast<double>(k);
   x = (1.0 - w) * guess_states_[k] + w * guess_states_[k + 1];
-  u = Eigen::Vector2d::Zero();
+  u = guess_controls_.empty() ? Eigen::Vector2d::Zero()
+                              : Eigen::Vector2d((1.0 - w) * guess_controls_[k] + w * guess_controls_[k + 1]);
 }
 
 }  // namespace dragfleet::planner3d

@@ -11,8 +11,11 @@
 // is offset by its initial value and divided by a scale in "metre-equivalents" (angles times R_E), chosen so that
 // the NLP variables change by O(1..100) over a maneuver; defects are in those units.
 #include <Eigen/Core>
+#include <memory>
+#include <optional>
 
 #include "astro/relative/formation_parameters.hpp"
+#include "planner3d/collocated_trajectory.hpp"
 #include "planner3d/optimal_control_problem.hpp"
 #include "planner3d/traub_dynamics.hpp"
 
@@ -28,6 +31,18 @@ struct TraubManeuverSpec {
   double psi_dot_max_rad_s = 0.1 * astro::constants::kDegToRad;  //!< Eq. 41 (symmetric)
   double chief_torque_max_n_m = 23e-6;                           //!< Eq. 42, Astrofein RW1
   double deputy_torque_max_n_m = 23e-6;
+  /// Re-planning from a measured state (controller/formation_replan): when set, x(0) is this 16-state (delta E, E_C,
+  /// yaw and yaw rate in force) instead of initial_formation with zero yaw; its E_C must equal chief_initial.
+  std::optional<Eigen::Matrix<double, 16, 1>> initial_state;
+  /// Warm start: the guess is this trajectory from its time guess_offset_s on (t in the new problem = t -
+  /// guess_offset_s), its orbital states shifted by (1 - s) (x(0) - guess(offset)) so that the guess starts at x(0)
+  /// and ends where the trajectory ends (s = t / t_f,guess); controls from the trajectory. Without it: the plant with
+  /// zero yaw and zero torque from x(0).
+  std::shared_ptr<const CollocatedTrajectory> guess_trajectory;
+  double guess_offset_s = 0.0;
+  /// Half-width of the terminal box on delta E(t_f) - g(fp_f, E_C(t_f)) in metre-equivalents (delta a in m, the
+  /// angles times a_C(0)); 0: the terminal formation is an equality (Traub's event constraints).
+  double terminal_tolerance_m = 0.0;
   /// Throws InvalidArgument (naming the value) for inverted or non-positive bounds, non-finite values, missing fits.
   void validate() const;
 };
@@ -99,6 +114,7 @@ class TraubManeuverProblem final : public OptimalControlProblem {
   TraubManeuverSpec spec_;
   Eigen::Matrix<double, 16, 1> x0_;
   std::vector<Eigen::Matrix<double, 16, 1>> guess_states_;  // equally spaced over [0, tf_guess]
+  std::vector<Eigen::Vector2d> guess_controls_;             // same times (empty: zero torque)
 };
 
 }  // namespace dragfleet::planner3d

@@ -12,3 +12,6 @@ dragfleet_library(dragfleet_sim
   PRIVATE_LINKS dragfleet_astro_aero Threads::Threads)
 # The bundled ground-station networks (data/groundstations/) a scenario's ground_stations block names.
 target_compile_definitions(dragfleet_sim PRIVATE DRAGFLEET_DATA_DIR="${DRAGFLEET_DATA_DIR}")
+# Closed-loop 3D formation maneuvers (issue 26): the truth flying the re-planned yaw profiles of controller/formation_replan.
+target_sources(dragfleet_sim PRIVATE formation/formation_scenario.cpp formation/formation_simulator.cpp
+               formation/formation_simulation_output.cpp)

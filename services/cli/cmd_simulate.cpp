@@ -4,12 +4,15 @@
 // are dragfleetd's for both kinds (phasing: DaemonPhasingController, lqr: DaemonLqrController); a scenario the
 // daemon cannot run is refused (exit 2) before anything is created there, never run in process instead.
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
 #include <map>
 
 #include "astro/spaceweather/cssi_space_weather.hpp"
+#include "controller/formation_maneuver_state.hpp"
+#include "planner3d/maneuver_request.hpp"
 #include "services/cli/cli_common.hpp"
 #include "services/cli/cmd_daemon_common.hpp"
 #include "services/cli/daemon_lqr_controller.hpp"
@@ -17,6 +20,9 @@
 #include "services/cli/output_directory.hpp"
 #include "services/report/report_page.hpp"
 #include "sim/fleet_simulator.hpp"
+#include "sim/formation/formation_scenario.hpp"
+#include "sim/formation/formation_simulation_output.hpp"
+#include "sim/formation/formation_simulator.hpp"
 #include "sim/lqr/lqr_scenario.hpp"
 #include "sim/lqr/lqr_simulation_output.hpp"
 #include "sim/lqr/lqr_simulator.hpp"
@@ -110,6 +116,44 @@ void run_lqr(const SimulateArgs& args, const std::string& path, const std::strin
   std::cout << summary;
 }
 
+/// A closed-loop 3D formation maneuver (issue 26): sim/formation/, the re-planning cycle in process.
+void run_formation(const SimulateArgs& args, const std::string& path, const std::string& text,
+                   std::optional<unsigned long long> seed) {
+  sim::FormationScenario sc;
+  try {
+    sc = sim::parse_formation_scenario(text, std::filesystem::path(path).filename().string());
+  } catch (const sim::ScenarioError& e) {
+    throw UsageError(e.what());
+  }
+  if (!args.against.empty()) {
+    throw UsageError(sc.name + ": --against is not supported for formation3d scenarios yet (the daemon's formation "
+                               "runner plans once; re-planning from stored OD is not wired)");
+  }
+  if (seed) sc.seed = *seed;
+  std::shared_ptr<const astro::SpaceWeather> sw;
+  if (sc.space_weather == "cssi") {
+    const planner3d::ManeuverRequest req = planner3d::parse_maneuver_request(sc.request_json);
+    sw = load_space_weather(args.space_weather, sc.name, req.epoch, std::ceil(req.tf_max_s / 86400.0) + 1.0);
+  }
+  const auto t0 = std::chrono::steady_clock::now();
+  auto progress = [&](double done, double total) {
+    const double el = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    std::fprintf(stderr, "simulate %s: %.2f of %.2f h flown, %.0f s elapsed\n", sc.name.c_str(), done / 3600.0,
+                 total / 3600.0, el);
+  };
+  const sim::FormationSimulationResult result = sim::run_formation_simulation(sc, sw, progress);
+  nlohmann::json summary = sim::formation_summary_json(result);
+  require_finite(summary);
+  std::map<std::string, std::string> files = {
+      {"summary.json", summary.dump(2) + "\n"},
+      {"replans.csv", sim::formation_replans_csv(result)},
+      {"trajectory.csv", sim::formation_trajectory_csv(result)},
+      {"final_state.json", controller::formation_state_to_json(result.final_state).dump() + "\n"},
+      {"scenario.json", text}};
+  write_output_directory(args.out, files);
+  std::cout << summary.dump(2) << '\n';
+}
+
 void run(const SimulateArgs& args) {
   const std::string path = scenario_path(args.scenario);
   const std::string text = read_file("--scenario", path);
@@ -127,6 +171,10 @@ void run(const SimulateArgs& args) {
   }
   if (sim::is_lqr_scenario(text)) {
     run_lqr(args, path, text, days, seed);
+    return;
+  }
+  if (sim::is_formation_scenario(text)) {
+    run_formation(args, path, text, seed);
     return;
   }
   sim::Scenario scenario;

@@ -16,3 +16,9 @@ dragfleet_test(test_controller_uplink SOURCES test_uplink_plan.cpp LINKS dragfle
 # Blackouts: shadow entry/exit against the beta-0 closed form and the exact orbit, the rules, the property over
 # random plans.
 dragfleet_test(test_controller_blackout SOURCES test_blackout.cpp LINKS dragfleet_controller)
+# Closed-loop 3D formation maneuvers: the re-planning cycle, its state as JSON, its options codec, the OD arc fit
+# (on the 2-orbit maneuver of tests/planner3d/test_short_maneuver.cpp: well under a minute).
+dragfleet_test(test_controller_formation
+  SOURCES test_formation_maneuver_state.cpp test_formation_replan_options_codec.cpp test_formation_replan.cpp
+          test_formation_state_fit.cpp
+  LINKS dragfleet_controller dragfleet_planner3d)

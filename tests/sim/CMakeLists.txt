@@ -15,7 +15,7 @@ dragfleet_test(test_sim_scenarios
   SOURCES test_full_scenarios.cpp
   LINKS dragfleet_sim
   LABELS scenario)
-foreach(d lqr)
+foreach(d lqr formation)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${d}/CMakeLists.txt)
     add_subdirectory(${d})
   endif()

@@ -1,0 +1,289 @@
+#include "sim/formation/formation_simulator.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <random>
+
+#include "astro/aero/sentman.hpp"
+#include "astro/core/errors.hpp"
+#include "astro/core/parallel_for.hpp"
+#include "astro/elements/brouwer_lyddane.hpp"
+#include "astro/elements/energy_mean_semi_major_axis.hpp"
+#include "astro/frames/earth_orientation.hpp"
+#include "astro/forces/aerodynamic_force.hpp"
+#include "astro/frames/frames.hpp"
+#include "astro/propagation/propagator.hpp"
+#include "astro/spaceweather/constant_space_weather.hpp"
+#include "controller/model_factory.hpp"
+#include "planner3d/maneuver_request.hpp"
+#include "planner3d/verification.hpp"
+
+namespace dragfleet::sim {
+
+namespace {
+
+using namespace planner3d::traub_index;
+
+double wrap_pi(double x) { return std::remainder(x, 2.0 * astro::constants::kPi); }
+
+astro::MeanNonsingular as_mean(const astro::NsVector<double>& v, const astro::Epoch& epoch) {
+  astro::MeanNonsingular m;
+  m.epoch = epoch;
+  m.a_m = v(0);
+  m.lambda_rad = v(1);
+  m.i_rad = v(2);
+  m.q1 = v(3);
+  m.q2 = v(4);
+  m.raan_rad = v(5);
+  return m;
+}
+
+/// The truth of one run: models, propagator settings and the pair's states.
+struct Truth {
+  std::shared_ptr<const astro::GravityModel> gravity;
+  std::shared_ptr<const astro::Atmosphere> atmosphere;
+  std::shared_ptr<const astro::GasSurfaceModel> gsi;
+  astro::SpacecraftShape chief_shape, deputy_shape;
+  astro::PropagatorOptions options;
+};
+
+astro::ForceModel force_of(const Truth& truth, const astro::SpacecraftShape& shape,
+                           std::shared_ptr<const astro::AttitudeLaw> law) {
+  astro::ForceModel f(truth.gravity);
+  f.add(std::make_shared<astro::AerodynamicForce>(truth.atmosphere, shape, truth.gsi));
+  f.set_attitude_law(std::move(law));
+  return f;
+}
+
+/// Flies the pair from `from` to `to` (seconds since `t0`) with the plan in force; samples every `record_step_s`
+/// (aligned on multiples of it since t0) and at `to`. Returns false (message) if a propagation stops.
+struct Pair {
+  astro::CartesianState chief, deputy;
+};
+
+bool fly(const Truth& truth, const controller::FormationPlanInForce& plan, const astro::Epoch& t0, double from,
+         double to, double record_step_s, Pair& pair, std::vector<FormationSample>* samples, std::string& message,
+         std::vector<Pair>* states = nullptr) {
+  std::vector<astro::Epoch> epochs;
+  std::vector<double> ts;
+  for (double t = (std::floor(from / record_step_s + 1e-9) + 1.0) * record_step_s; t < to - 1e-6; t += record_step_s) {
+    epochs.push_back(t0 + t);
+    ts.push_back(t);
+  }
+  epochs.push_back(t0 + to);
+  ts.push_back(to);
+  const astro::ForceModel fc = force_of(truth, truth.chief_shape, controller::yaw_attitude_law(plan, kPsiC));
+  const astro::ForceModel fd = force_of(truth, truth.deputy_shape, controller::yaw_attitude_law(plan, kPsiD));
+  astro::TrajectoryResult rc, rd;
+  const astro::Propagator prop(truth.options);
+  astro::parallel_for(2, [&](std::size_t i) {
+    if (i == 0) {
+      rc = prop.propagate_to(fc, pair.chief, epochs);
+    } else {
+      rd = prop.propagate_to(fd, pair.deputy, epochs);
+    }
+  });
+  if (!rc.summary.ok() || !rd.summary.ok()) {
+    message = "truth propagation stopped: " + (rc.summary.ok() ? rd.summary.message : rc.summary.message);
+    return false;
+  }
+  if (samples != nullptr) {
+    const planner3d::YawProfileAttitude yc(plan.trajectory, kPsiC, plan.start), yd(plan.trajectory, kPsiD, plan.start);
+    for (std::size_t j = 0; j < ts.size(); ++j) {
+      FormationSample s;
+      s.t_s = ts[j];
+      const astro::CartesianState& c = rc.states[j];
+      const astro::CartesianState& d = rd.states[j];
+      s.rho_lvlh_m = astro::dcm_lvlh_eci(c.r_eci_m, c.v_eci_m_s) * (d.r_eci_m - c.r_eci_m);
+      const double tp = (t0 + ts[j]) - plan.start;
+      s.psi_chief_rad = yc.yaw_rad(tp);
+      s.psi_deputy_rad = yd.yaw_rad(tp);
+      s.revision = plan.revision;
+      samples->push_back(s);
+    }
+  }
+  if (states != nullptr) {
+    for (std::size_t j = 0; j < ts.size(); ++j) states->push_back({rc.states[j], rd.states[j]});
+  }
+  pair.chief = rc.states.back();
+  pair.deputy = rd.states.back();
+  return true;
+}
+
+/// Largest |d psi / dt| of the flown yaw over [from, to] (1 s finite differences, both satellites); `last` carries
+/// the previous sample across segments (NaN at the start).
+double max_yaw_rate(const controller::FormationPlanInForce& plan, const astro::Epoch& t0, double from, double to,
+                    double last[2]) {
+  const planner3d::YawProfileAttitude yc(plan.trajectory, kPsiC, plan.start), yd(plan.trajectory, kPsiD, plan.start);
+  double worst = 0.0;
+  const double shift = t0 - plan.start;
+  for (double t = std::ceil(from); t <= to + 1e-9; t += 1.0) {
+    const double psi[2] = {yc.yaw_rad(t + shift), yd.yaw_rad(t + shift)};
+    for (int k = 0; k < 2; ++k) {
+      if (std::isfinite(last[k])) worst = std::max(worst, std::abs(psi[k] - last[k]));
+      last[k] = psi[k];
+    }
+  }
+  return worst;
+}
+
+/// The chief's mean a for the decay figures: the energy-integral mean a (zonal J2..J8 of EGM96) in CIRS, the
+/// estimator's (first-order Brouwer leaves a ~100 m short-period residual in a single state's mean a).
+double decay_mean_a(const astro::CartesianState& gcrf) {
+  const astro::Mat3 dcm = astro::EarthOrientation::standard()->dcm_cirs_gcrf(gcrf.epoch);
+  astro::CartesianState c = gcrf;
+  c.r_eci_m = dcm * gcrf.r_eci_m;
+  c.v_eci_m_s = dcm * gcrf.v_eci_m_s;
+  return astro::energy_mean_semi_major_axis(c, astro::kEgm96ZonalJ2ToJ8, astro::constants::kEarthRadiusEgm96);
+}
+
+FormationOutcome outcome_of(const Pair& pair, double chief_a0_m, const planner3d::ManeuverRequest& request) {
+  FormationOutcome o;
+  try {
+    const astro::MeanNonsingular mc = controller::mean_elements_in_cirs(pair.chief);
+    const astro::MeanNonsingular md = controller::mean_elements_in_cirs(pair.deputy);
+    const astro::NsVector<double> chief = mc.as_vector();
+    astro::NsVector<double> delta = md.as_vector() - chief;
+    delta(astro::ns_index::kLambda) = wrap_pi(delta(astro::ns_index::kLambda));
+    delta(astro::ns_index::kRaan) = wrap_pi(delta(astro::ns_index::kRaan));
+    const astro::NsVector<double> target =
+        astro::formation_to_element_differences(request.final_formation, chief, astro::constants::kMuEarth);
+    o.formation_error_m = planner3d::formation_error_m(chief, delta, target);
+    o.achieved = astro::element_differences_to_formation(delta, mc);
+    o.chief_decay_m = chief_a0_m - decay_mean_a(pair.chief);
+    // LVLH relative state against the target's: the target's relative state by the Brouwer map on the achieved
+    // mean chief (differences of two maps: the chief's short-period terms beyond J2 cancel).
+    const astro::CartesianState oc = controller::gcrf_state_of_cirs_mean(mc);
+    const astro::CartesianState ot = controller::gcrf_state_of_cirs_mean(as_mean(chief + target, mc.epoch));
+    const astro::Vec3 er = (pair.deputy.r_eci_m - pair.chief.r_eci_m) - (ot.r_eci_m - oc.r_eci_m);
+    const astro::Vec3 ev = (pair.deputy.v_eci_m_s - pair.chief.v_eci_m_s) - (ot.v_eci_m_s - oc.v_eci_m_s);
+    const astro::Mat3 dcm = astro::dcm_lvlh_eci(pair.chief.r_eci_m, pair.chief.v_eci_m_s);
+    const astro::Vec3 omega = pair.chief.r_eci_m.cross(pair.chief.v_eci_m_s) / pair.chief.r_eci_m.squaredNorm();
+    o.lvlh_position_error_vec_m = dcm * er;
+    o.lvlh_position_error_m = er.norm();
+    o.lvlh_velocity_error_m_s = (dcm * (ev - omega.cross(er))).norm();
+    o.ok = true;
+  } catch (const Error& e) {
+    o.message = std::string("terminal evaluation failed: ") + e.what();
+  }
+  return o;
+}
+
+}  // namespace
+
+FormationSimulationResult run_formation_simulation(const FormationScenario& scenario,
+                                                   std::shared_ptr<const astro::SpaceWeather> space_weather,
+                                                   const FormationProgress& progress) {
+  const auto wall0 = std::chrono::steady_clock::now();
+  FormationSimulationResult out;
+  out.scenario = scenario.name;
+  const planner3d::ManeuverRequest request = planner3d::parse_maneuver_request(scenario.request_json);
+  out.yaw_rate_limit_rad_s = request.psi_dot_max_rad_s;
+  if (scenario.space_weather == "constant") {
+    space_weather = std::make_shared<astro::ConstantSpaceWeather>(request.f107_sfu, request.f107a_sfu, request.ap);
+  } else if (!space_weather) {
+    throw InvalidArgument("run_formation_simulation: scenario '" + scenario.name +
+                          "' needs a CSSI space-weather provider");
+  }
+  Truth truth;
+  truth.gravity = controller::make_gravity(scenario.truth_gravity);
+  truth.atmosphere = controller::make_atmosphere(scenario.truth_atmosphere, space_weather);
+  truth.gsi = std::make_shared<astro::SentmanModel>(astro::SentmanModel::with_sesam());
+  truth.chief_shape = planner3d::satellite_shape(request.chief);
+  truth.deputy_shape = planner3d::satellite_shape(request.deputy);
+  truth.options.method = astro::IntegrationMethod::kRungeKuttaFehlberg78;
+  truth.options.abs_tolerance = scenario.abs_tolerance_m;
+  truth.options.rel_tolerance = scenario.rel_tolerance;
+  truth.options.max_step_s = scenario.max_step_s;
+  truth.options.initial_step_s = std::min(10.0, scenario.max_step_s);
+  controller::FormationReplanEnvironment env;
+  env.atmosphere = controller::make_atmosphere("nrlmsise00", space_weather);
+
+  // The initial plan (what the maneuver starts with, open loop).
+  const auto plan0 = std::chrono::steady_clock::now();
+  controller::FormationStart start = controller::start_formation_maneuver(scenario.request_json, env);
+  out.initial_plan_wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - plan0).count();
+  if (!start.ok) {
+    out.status = "failed";
+    out.message = start.message;
+    out.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+    return out;
+  }
+  const astro::Epoch t0 = request.epoch;
+  out.t_f_s = start.state.final_epoch - t0;
+  out.planned_chief_decay_m = start.state.initial_plan_chief_decay_m;
+  const Eigen::VectorXd x0 = start.state.plan.trajectory.state(0.0);
+  const astro::NsVector<double> chief0 = x0.segment<6>(kChief);
+  Pair initial;
+  initial.chief = controller::gcrf_state_of_cirs_mean(as_mean(chief0, t0));
+  initial.deputy = controller::gcrf_state_of_cirs_mean(as_mean(chief0 + x0.segment<6>(kDeltaE), t0));
+  const double chief_a0 = decay_mean_a(initial.chief);
+
+  // The closed loop.
+  std::mt19937_64 rng(scenario.seed);
+  std::normal_distribution<double> normal(0.0, 1.0);
+  auto noisy = [&](astro::CartesianState s) {
+    for (int k = 0; k < 3; ++k) s.r_eci_m(k) += scenario.od_position_sigma_m * normal(rng);
+    for (int k = 0; k < 3; ++k) s.v_eci_m_s(k) += scenario.od_velocity_sigma_m_s * normal(rng);
+    return s;
+  };
+  controller::FormationManeuverState state = start.state;
+  std::vector<double> stops;
+  if (scenario.closed_loop) {
+    for (const astro::Epoch& e : controller::replan_epochs(state, scenario.controller)) stops.push_back(e - t0);
+  }
+  stops.push_back(out.t_f_s);
+  Pair pair = initial;
+  double from = 0.0;
+  double last_psi[2] = {std::nan(""), std::nan("")};
+  for (std::size_t k = 0; k < stops.size(); ++k) {
+    const double to = stops[k];
+    out.max_abs_yaw_rate_flown_rad_s =
+        std::max(out.max_abs_yaw_rate_flown_rad_s, max_yaw_rate(state.plan, t0, from, to, last_psi));
+    std::string message;
+    std::vector<Pair> flown;
+    if (!fly(truth, state.plan, t0, from, to, scenario.record_step_s, pair, &out.samples, message, &flown)) {
+      out.status = "failed";
+      out.message = message;
+      break;
+    }
+    from = to;
+    if (progress) progress(to, out.t_f_s);
+    if (k + 1 == stops.size()) break;
+    // The OD of the arc since the last re-plan (every record step; its last pair at the re-plan epoch), or only
+    // that last pair.
+    std::vector<controller::FormationOd> arc;
+    for (std::size_t j = scenario.od_fit_arc ? 0 : flown.size() - 1; j < flown.size(); ++j) {
+      arc.push_back({flown[j].chief.epoch, noisy(flown[j].chief), noisy(flown[j].deputy)});
+    }
+    controller::FormationReplanOutcome r =
+        controller::replan_formation_maneuver(state, arc, scenario.controller, env);
+    out.replans.push_back(r.record);
+    state = std::move(r.state);
+  }
+  out.final_state = state;
+  if (out.status == "completed") {
+    out.closed_loop = outcome_of(pair, chief_a0, request);
+    if (!out.closed_loop.ok) {
+      out.status = "failed";
+      out.message = out.closed_loop.message;
+    }
+  }
+
+  // The open-loop baseline: the initial plan flown from the same start.
+  if (scenario.open_loop_baseline && scenario.closed_loop && out.status == "completed") {
+    Pair ol = initial;
+    std::string message;
+    if (fly(truth, start.state.plan, t0, 0.0, out.t_f_s, out.t_f_s, ol, nullptr, message)) {
+      out.open_loop = outcome_of(ol, chief_a0, request);
+      out.has_open_loop = out.open_loop.ok;
+    } else {
+      out.open_loop.message = message;
+    }
+  }
+  out.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+  return out;
+}
+
+}  // namespace dragfleet::sim
