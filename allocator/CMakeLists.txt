@@ -9,6 +9,7 @@ dragfleet_library(dragfleet_allocator
     phasing_time_matrix.cpp
     bottleneck_assignment.cpp
     annealing_assignment.cpp
+    crossing_free_assignment.cpp
     allocate.cpp
   PUBLIC_LINKS dragfleet_astro_core
   PRIVATE_LINKS Threads::Threads)

@@ -107,6 +107,10 @@ void validate(const AllocationProblem& problem, const AllocationOptions& options
     throw InvalidArgument("offset_neighbours = " + std::to_string(options.offset_neighbours) +
                           " must be in [0, 1000]");
   }
+  if (!std::isfinite(options.crossing_free_lookahead_s) || options.crossing_free_lookahead_s < 0.0) {
+    throw InvalidArgument("crossing_free_lookahead_s = " + std::to_string(options.crossing_free_lookahead_s) +
+                          " must be finite and >= 0");
+  }
   const auto& h = options.hysteresis;
   if (!(h.min_relative_improvement >= 0.0) || !std::isfinite(h.min_relative_improvement)) {
     throw InvalidArgument("hysteresis.min_relative_improvement = " + std::to_string(h.min_relative_improvement) +
@@ -149,31 +153,58 @@ PairCosting costing_of(const AllocationOptions& options) {
 }
 }  // namespace
 
-PhasingTimeMatrix phasing_time_matrix(const AllocationProblem& problem, const AllocationOptions& options) {
-  validate(problem, options);
+namespace {
+std::vector<PairStart> pair_starts(const AllocationProblem& problem) {
   std::vector<PairStart> starts;
-  std::vector<AuthorityProfile> profiles;
   starts.reserve(problem.satellites.size());
+  for (const auto& s : problem.satellites) starts.push_back({s.theta_rad, s.theta_dot_rad_s});
+  return starts;
+}
+
+std::vector<AuthorityProfile> satellite_profiles(const AllocationProblem& problem) {
+  std::vector<AuthorityProfile> profiles;
   profiles.reserve(problem.satellites.size());
   for (const auto& s : problem.satellites) {
-    starts.push_back({s.theta_rad, s.theta_dot_rad_s});
     profiles.push_back(make_profile(s.theta_ddot_rad_s2, s.theta_ddot_profile_rad_s2, problem.profile_step_s,
                                     "satellites[].theta_ddot_profile_rad_s2"));
   }
-  const AuthorityProfile ref = make_profile(problem.reference.theta_ddot_rad_s2,
-                                            problem.reference.theta_ddot_profile_rad_s2, problem.profile_step_s,
-                                            "reference.theta_ddot_profile_rad_s2");
-  return build_phasing_time_matrix(starts, profiles, ref, problem.slots_rad, costing_of(options));
+  return profiles;
+}
+
+AuthorityProfile reference_profile(const AllocationProblem& problem) {
+  return make_profile(problem.reference.theta_ddot_rad_s2, problem.reference.theta_ddot_profile_rad_s2,
+                      problem.profile_step_s, "reference.theta_ddot_profile_rad_s2");
+}
+}  // namespace
+
+PhasingTimeMatrix phasing_time_matrix(const AllocationProblem& problem, const AllocationOptions& options) {
+  validate(problem, options);
+  return build_phasing_time_matrix(pair_starts(problem), satellite_profiles(problem), reference_profile(problem),
+                                   problem.slots_rad, costing_of(options));
 }
 
 AllocationResult allocate(const AllocationProblem& problem, const AllocationOptions& options, std::mt19937_64& rng) {
-  const PhasingTimeMatrix matrix = phasing_time_matrix(problem, options);  // validates
-  const CostMatrix& costs = matrix.times_s;
+  validate(problem, options);
+  const std::vector<PairStart> starts = pair_starts(problem);
+  const std::vector<AuthorityProfile> profiles = satellite_profiles(problem);
+  const AuthorityProfile ref = reference_profile(problem);
+  // Crossing-free: the solutions of every (satellite, slot) are kept for the report (their targets are forced).
+  std::vector<double> keys;
+  std::vector<FlipFlopSolution> forced;
+  CostMatrix costs;
+  if (options.crossing_free) {
+    keys = along_track_keys(starts, options.crossing_free_lookahead_s);
+    costs = crossing_free_cost_matrix(starts, keys, profiles, ref, problem.slots_rad, options.flip_flop, &forced);
+  } else {
+    costs = build_phasing_time_matrix(starts, profiles, ref, problem.slots_rad, costing_of(options)).times_s;
+  }
   AllocationResult out;
   out.method = options.method;
 
   AssignmentSolution solution;
-  if (options.method == AllocationMethod::kExact) {
+  if (options.crossing_free) {
+    solution = solve_order_preserving_bottleneck(costs, forward_row_order(keys), forward_slot_order(problem.slots_rad));
+  } else if (options.method == AllocationMethod::kExact) {
     solution = solve_lexicographic_bottleneck(costs);
     out.certified_optimal = solution.feasible;
   } else {
@@ -221,19 +252,15 @@ AllocationResult allocate(const AllocationProblem& problem, const AllocationOpti
     }
   }
 
-  // Report: recompute the full flip-flop solution of each assigned pair.
-  const AuthorityProfile ref = make_profile(problem.reference.theta_ddot_rad_s2,
-                                            problem.reference.theta_ddot_profile_rad_s2, problem.profile_step_s,
-                                            "reference.theta_ddot_profile_rad_s2");
+  // Report: the full flip-flop solution of each assigned pair (recomputed, or the crossing-free one kept).
   out.assignments.reserve(problem.satellites.size());
   for (std::size_t i = 0; i < problem.satellites.size(); ++i) {
     const auto& s = problem.satellites[i];
     const std::size_t j = solution.col_of_row[i];
-    const AuthorityProfile prof = make_profile(s.theta_ddot_rad_s2, s.theta_ddot_profile_rad_s2,
-                                               problem.profile_step_s, "satellites[].theta_ddot_profile_rad_s2");
     const FlipFlopSolution ff =
-        solve_pair_to_slot({s.theta_rad, s.theta_dot_rad_s}, problem.slots_rad[j], prof, ref, costing_of(options))
-            .solution;
+        options.crossing_free
+            ? forced[i * problem.slots_rad.size() + j]
+            : solve_pair_to_slot(starts[i], problem.slots_rad[j], profiles[i], ref, costing_of(options)).solution;
     SlotAssignment a;
     a.satellite_id = s.id;
     a.slot_index = j;

@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "allocator/annealing_assignment.hpp"
+#include "allocator/crossing_free_assignment.hpp"
 #include "allocator/flip_flop.hpp"
 #include "allocator/phasing_time_matrix.hpp"
 #include "astro/core/errors.hpp"  // InvalidArgument, thrown for broken contracts
@@ -73,6 +74,12 @@ struct AllocationOptions {
   /// PairCosting). The assignment's reported times are then the manoeuvres' own times; the costs are in
   /// sorted_phasing_times_s / new_max_phasing_time_s.
   double reference_time_weight = 0.0;
+  /// Crossing-free (allocator/crossing_free_assignment.hpp): the satellites keep their along-track order (keys
+  /// wrapped theta + theta_dot x crossing_free_lookahead_s), each slot reached without passing the reference; the
+  /// best order-preserving assignment of the flip-flop times to those targets (method, offsets and
+  /// reference_time_weight do not apply). The hysteresis compares on the same costs.
+  bool crossing_free = false;
+  double crossing_free_lookahead_s = 86400.0;
   HysteresisOptions hysteresis;
 };
 

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <string>
 
+#include "astro/core/constants.hpp"
 #include "astro/core/errors.hpp"
 
 namespace dragfleet::command_gen {
@@ -20,6 +21,10 @@ void validate(const SwitchingFeedbackOptions& o) {
   if (!(o.rate_time_constant_s > 0.0) || !std::isfinite(o.rate_time_constant_s)) {
     throw InvalidArgument("switching_feedback.rate_time_constant_s = " + std::to_string(o.rate_time_constant_s) +
                           " must be finite and > 0");
+  }
+  if (!(o.keep_order_gap_rad >= 0.0) || !std::isfinite(o.keep_order_gap_rad)) {
+    throw InvalidArgument("switching_feedback.keep_order_gap_rad = " + std::to_string(o.keep_order_gap_rad) +
+                          " must be finite and >= 0");
   }
   if (!(o.approach_time_constant_s > 0.0) || !std::isfinite(o.approach_time_constant_s)) {
     throw InvalidArgument("switching_feedback.approach_time_constant_s = " +
@@ -74,6 +79,59 @@ double feedback_duty(const PairState& x, double target_rad, double satellite_aut
   return std::clamp(duty, 0.0, 1.0);
 }
 
+namespace {
+
+/// keep_order_gap_rad (SwitchingFeedbackOptions): the chain of neighbours in target order - the reference (fixed
+/// at 0) among the satellites, and the last one with the first a turn on - and, at one step, each satellite's duty
+/// overridden where a neighbour closes on it: gap g = x_upper - x_lower > 0 closing at |v| with
+/// v^2 >= 2 curve_factor A (g - g_min), A the opening acceleration of both giving way (upper in high drag, lower
+/// in low drag), or already within g_min and closing: the upper one flies high drag, the lower one low drag. A
+/// satellite pressed from both sides keeps the law's duty. A pair out of order (g <= 0) is left to the law. The
+/// room is what is left after one more step at the current closing rate: the duty holds for a step.
+struct ChainMember {
+  std::size_t index;  //!< satellite index, or npos for the reference
+  double target;
+};
+
+void keep_order(const std::vector<PairState>& x, const std::vector<double>& targets,
+                const std::vector<PairAuthority>& acc, double step_s, const SwitchingFeedbackOptions& o,
+                std::vector<double>& u) {
+  constexpr std::size_t kRef = static_cast<std::size_t>(-1);
+  std::vector<ChainMember> chain{{kRef, 0.0}};
+  for (std::size_t i = 0; i < x.size(); ++i) chain.push_back({i, targets[i]});
+  std::sort(chain.begin(), chain.end(), [](const ChainMember& a, const ChainMember& b) { return a.target < b.target; });
+  auto pos = [&](std::size_t i) { return i == kRef ? 0.0 : x[i].theta_rad; };
+  auto rate = [&](std::size_t i) { return i == kRef ? 0.0 : x[i].theta_dot_rad_s; };
+  std::vector<int> push(x.size(), 0);  // +1 pushed to high drag, -1 to low drag, 2 both (conflict)
+  auto press = [&](std::size_t i, int sign) {
+    if (i == kRef) return;
+    push[i] = push[i] == 0 || push[i] == sign ? sign : 2;
+  };
+  const std::size_t m = chain.size();
+  for (std::size_t k = 0; k < m; ++k) {
+    const std::size_t lo = chain[k].index;
+    const bool wraps = k + 1 == m;
+    if (wraps && m < 3) break;  // two members: the one gap is already counted
+    const std::size_t hi = chain[(k + 1) % m].index;
+    const double gap = pos(hi) + (wraps ? astro::constants::kTwoPi : 0.0) - pos(lo);
+    const double closing = rate(lo) - rate(hi);
+    if (!(gap > 0.0) || !(closing > 0.0)) continue;
+    const double opening = (hi == kRef ? 0.0 : acc[hi].forward_rad_s2) + (lo == kRef ? 0.0 : acc[lo].backward_rad_s2);
+    // The room left after the step about to be flown at the current closing rate (the law acts a step at a time).
+    const double room = gap - o.keep_order_gap_rad - closing * step_s;
+    if (room <= 0.0 || closing * closing >= 2.0 * o.curve_factor * opening * room) {
+      press(hi, +1);
+      press(lo, -1);
+    }
+  }
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    if (push[i] == 1) u[i] = 1.0;
+    if (push[i] == -1) u[i] = 0.0;
+  }
+}
+
+}  // namespace
+
 CommandSchedule feedback_schedule(const CoupledDynamics& dyn, const std::vector<PairState>& initial,
                                   const std::vector<double>& targets_rad, const SwitchingFeedbackOptions& o) {
   validate(o);
@@ -87,42 +145,51 @@ CommandSchedule feedback_schedule(const CoupledDynamics& dyn, const std::vector<
   CommandSchedule out;
   out.reference.assign(steps, o.reference_duty);
   out.satellites.assign(n, std::vector<double>(steps, 0.0));
-  // Prefix sums of the pair's two accelerations, for their means over a stop.
-  std::vector<PairAuthority> acc(steps);
-  std::vector<double> sum_f(steps + 1), sum_b(steps + 1);
+  // Per pair: its two accelerations at every step and their prefix sums, for their means over a stop.
+  std::vector<std::vector<PairAuthority>> acc(n, std::vector<PairAuthority>(steps));
+  std::vector<std::vector<double>> sum_f(n, std::vector<double>(steps + 1)), sum_b(n, std::vector<double>(steps + 1));
   for (std::size_t i = 0; i < n; ++i) {
     for (std::size_t k = 0; k < steps; ++k) {
-      acc[k] = pair_authority(dyn.satellite_authority(i, k), dyn.reference_authority(k), dyn.satellite_drift(i, k), o);
-      sum_f[k + 1] = sum_f[k] + acc[k].forward_rad_s2;
-      sum_b[k + 1] = sum_b[k] + acc[k].backward_rad_s2;
+      acc[i][k] = pair_authority(dyn.satellite_authority(i, k), dyn.reference_authority(k), dyn.satellite_drift(i, k), o);
+      sum_f[i][k + 1] = sum_f[i][k] + acc[i][k].forward_rad_s2;
+      sum_b[i][k + 1] = sum_b[i][k] + acc[i][k].backward_rad_s2;
     }
-    // Mean over [k, k + m) steps, the last value held past the horizon.
-    auto mean = [&](const std::vector<double>& sum, double last, std::size_t k, std::size_t m) {
-      const std::size_t end = std::min(k + m, steps);
-      return (sum[end] - sum[k] + static_cast<double>(k + m - end) * last) / static_cast<double>(m);
-    };
-    PairState x = initial[i];
-    for (std::size_t k = 0; k < steps; ++k) {
+  }
+  // Mean over [k, k + m) steps, the last value held past the horizon.
+  auto mean = [&](const std::vector<double>& sum, double last, std::size_t k, std::size_t m) {
+    const std::size_t end = std::min(k + m, steps);
+    return (sum[end] - sum[k] + static_cast<double>(k + m - end) * last) / static_cast<double>(m);
+  };
+  std::vector<PairState> x = initial;
+  std::vector<double> u(n);
+  std::vector<PairAuthority> now(n);
+  for (std::size_t k = 0; k < steps; ++k) {
+    for (std::size_t i = 0; i < n; ++i) {
       const double a = dyn.satellite_authority(i, k);
       const double r = dyn.reference_authority(k);
       const double d = dyn.satellite_drift(i, k);
-      const bool ahead = x.theta_rad >= targets_rad[i];
-      const std::vector<double>& sum = ahead ? sum_f : sum_b;
-      const double last = ahead ? acc[steps - 1].forward_rad_s2 : acc[steps - 1].backward_rad_s2;
-      double brake = ahead ? acc[k].forward_rad_s2 : acc[k].backward_rad_s2;
+      const bool ahead = x[i].theta_rad >= targets_rad[i];
+      const std::vector<double>& sum = ahead ? sum_f[i] : sum_b[i];
+      const double last = ahead ? acc[i][steps - 1].forward_rad_s2 : acc[i][steps - 1].backward_rad_s2;
+      double brake = ahead ? acc[i][k].forward_rad_s2 : acc[i][k].backward_rad_s2;
       for (int pass = 0; pass < 2 && brake > 0.0; ++pass) {
-        const double stop_steps = std::abs(x.theta_dot_rad_s) / (o.curve_factor * brake * dt);
+        const double stop_steps = std::abs(x[i].theta_dot_rad_s) / (o.curve_factor * brake * dt);
         const auto m = static_cast<std::size_t>(std::clamp(std::ceil(stop_steps), 1.0, 1e6));
         brake = mean(sum, last, k, m);
       }
-      PairAuthority curve = acc[k];
+      PairAuthority curve = acc[i][k];
       (ahead ? curve.forward_rad_s2 : curve.backward_rad_s2) = brake;
-      const double u = feedback_duty(x, targets_rad[i], a, r, d, curve, dt, o);
-      out.satellites[i][k] = u;
+      u[i] = feedback_duty(x[i], targets_rad[i], a, r, d, curve, dt, o);
+      now[i] = acc[i][k];
+    }
+    if (o.keep_order_gap_rad > 0.0) keep_order(x, targets_rad, now, dt, o, u);
+    for (std::size_t i = 0; i < n; ++i) {
+      out.satellites[i][k] = u[i];
       // One step of Eq. 6 (the dynamics' own discretisation: position gain of a step over itself).
-      const double accel = a * u - r * o.reference_duty + d;
-      x.theta_rad += dt * x.theta_dot_rad_s + accel * dyn.position_gain(k, k + 1);
-      x.theta_dot_rad_s += accel * dyn.rate_gain();
+      const double accel = dyn.satellite_authority(i, k) * u[i] - dyn.reference_authority(k) * o.reference_duty +
+                           dyn.satellite_drift(i, k);
+      x[i].theta_rad += dt * x[i].theta_dot_rad_s + accel * dyn.position_gain(k, k + 1);
+      x[i].theta_dot_rad_s += accel * dyn.rate_gain();
     }
   }
   return out;

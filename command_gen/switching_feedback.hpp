@@ -35,6 +35,10 @@ struct SwitchingFeedbackOptions {
   double curve_factor = 0.8;                     //!< fraction of the acceleration the switching curve assumes (0, 1]
   double rate_time_constant_s = 2.0 * 86400.0;   //!< rate error -> acceleration [s]
   double approach_time_constant_s = 10.0 * 86400.0;  //!< linear zone near the slot [s]
+  /// > 0: no satellite overtakes its neighbour in the targets' order (the reference at 0 among them; close
+  /// approaches, issue 24): where a neighbour closes on it faster than both could stop giving way before this gap
+  /// [rad], the upper one flies high drag and the lower one low drag. 0: off (the pairs fully decoupled).
+  double keep_order_gap_rad = 0.0;
 };
 
 /// Validates the options (InvalidArgument naming the field).

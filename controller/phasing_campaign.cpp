@@ -65,6 +65,7 @@ void PhasingCampaignOptions::finalise() {
   controller.commands.station_keeping.box_rate_rad_s = 0.5 * rate_tolerance_rad_s;
   controller.state_filter.od_position_sigma_m = od_position_sigma_m;
   controller.state_filter.od_velocity_sigma_m_s = od_velocity_sigma_m_s;
+  controller.crossing_gap_m = 2.0 * close_approach.approach.threshold_m;
   controller.validate();
 }
 
@@ -158,7 +159,11 @@ estimator::FleetBallisticOptions PhasingCampaign::ballistic_options(
 }
 
 PhasingCyclePlan PhasingCampaign::run_cycle(const astro::Epoch& epoch, const std::vector<estimator::SatelliteOd>& od) {
-  for (const auto& s : ballistics()) controller_.set_ballistics(s.id, s.bc_low_kg_m2, s.bc_high_kg_m2);
+  for (const auto& s : ballistics()) {
+    controller_.set_ballistics(s.id, s.bc_low_kg_m2, s.bc_high_kg_m2);
+    const auto share = state_.high_drag_availability.find(s.id);
+    controller_.set_high_drag_availability(s.id, share == state_.high_drag_availability.end() ? 1.0 : share->second);
+  }
   controller_.set_nominal_bound(!state_.full_fleet_epoch.has_value());
   std::mt19937_64 rng(cycle_seed(options_.seed, epoch));
   const PhasingCyclePlan* previous = state_.plan_in_force ? &*state_.plan_in_force : nullptr;
@@ -170,7 +175,7 @@ PhasingCyclePlan PhasingCampaign::run_cycle(const astro::Epoch& epoch, const std
   std::string track_error;
   const std::vector<SampledTrajectory> tracks = predict_tracks(plan, od, track_error);
   if (options_.uplink.enabled) apply_uplink(plan, tracks, track_error);
-  if (options_.blackouts.any()) apply_blackouts(plan, tracks, track_error);
+  if (options_.blackouts.any()) state_.high_drag_availability = apply_blackouts(plan, tracks, track_error);
   if (options_.bc_estimation) update_ballistics(plan);
   record_commanded(plan);
   if (options_.close_approach.span_s > 0.0) screen(plan, od);
@@ -293,17 +298,46 @@ void PhasingCampaign::apply_uplink(PhasingCyclePlan& plan, const std::vector<Sam
   }
 }
 
+namespace {
+
+/// The share of [from, to] outside the recurring rule blackouts (eclipse, sunlight, near contact): what a long
+/// high-drag window keeps of its length. Operator windows are one-offs and the open-ended blackouts beyond the
+/// prediction say nothing of the share: neither counts.
+double rule_availability(const std::vector<Blackout>& blackouts, const astro::Epoch& from, const astro::Epoch& to) {
+  const double span = to - from;
+  if (!(span > 0.0)) return 1.0;
+  std::vector<std::pair<double, double>> cut;
+  for (const auto& x : blackouts) {
+    if (x.reason == "operator" || x.reason == "unpredicted" || x.reason == "prediction_failed") continue;
+    const double a = std::max(0.0, x.start - from), e = std::min(span, x.end - from);
+    if (e > a) cut.emplace_back(a, e);
+  }
+  std::sort(cut.begin(), cut.end());
+  double covered = 0.0, reach = 0.0;
+  for (const auto& [a, e] : cut) {
+    if (e <= reach) continue;
+    covered += e - std::max(a, reach);
+    reach = e;
+  }
+  return 1.0 - covered / span;
+}
+
+}  // namespace
+
 // Blackouts (issue 24): each satellite's blackouts from the plan's epoch on - the rules on its predicted
 // trajectory (shadow, contacts with the deployment's stations), the operator's windows - cut out of what it flies
 // (with uplink at contacts from the upload's effective instant on: the on-board part is what the previous plan
 // sent, its own blackouts already cut out). A prediction that failed leaves a satellite under a rule in low
 // drag (said in the message). The open-ended blackouts ("unpredicted", "prediction_failed") are recorded up to the
-// end of the plan's horizon.
-void PhasingCampaign::apply_blackouts(PhasingCyclePlan& plan, const std::vector<SampledTrajectory>& tracks,
-                                      const std::string& track_error) const {
+// end of the plan's horizon. Returns each satellite's high-drag availability for the next plan
+// (rule_availability).
+std::map<std::string, double> PhasingCampaign::apply_blackouts(PhasingCyclePlan& plan,
+                                                               const std::vector<SampledTrajectory>& tracks,
+                                                               const std::string& track_error) const {
   const BlackoutOptions& b = options_.blackouts;
   const auto earth = astro::EarthOrientation::standard();
   const astro::Epoch horizon_end = plan.epoch + plan.step_s * options_.controller.horizon_steps;
+  std::map<std::string, double> availability;
   std::size_t count = 0;
   for (auto& sp : plan.satellites) {
     const auto track = std::find_if(tracks.begin(), tracks.end(), [&](const auto& t) { return t.id == sp.id; });
@@ -311,6 +345,11 @@ void PhasingCampaign::apply_blackouts(PhasingCyclePlan& plan, const std::vector<
     std::vector<Contact> contacts;
     if (trajectory && b.near_contact_s > 0.0) contacts = predict_contacts(*trajectory, options_.uplink.stations, *earth);
     std::vector<Blackout> blackouts = satellite_blackouts(sp.id, plan.epoch, trajectory, contacts, b, *earth);
+    if (trajectory && b.needs_trajectories()) {
+      const astro::Epoch to = std::min(trajectory->states.back().epoch, plan.epoch + b.span_s);
+      const double share = rule_availability(blackouts, plan.epoch, to);
+      if (share > 0.0 && share < 1.0) availability[sp.id] = share;
+    }
     // What is on board cannot be changed before the new commands are: with uplink at contacts the blackouts are
     // applied from the uplink's effective instant (the on-board commands had the previous plan's), and not at all
     // to a satellite no contact reached.
@@ -331,6 +370,7 @@ void PhasingCampaign::apply_blackouts(PhasingCyclePlan& plan, const std::vector<
     plan.message += "; blackouts: trajectory prediction failed (" + track_error + "), no high drag under the rules";
   }
   plan.message += "; blackouts: " + std::to_string(count) + " intervals";
+  return availability;
 }
 
 // Close approaches between the satellites of the new plan (issue 24), screened with the BCs it was planned with. A

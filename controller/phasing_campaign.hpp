@@ -77,6 +77,9 @@ struct PhasingCampaignState {
   /// summary bound); later cycles skip that second allocation.
   std::optional<astro::Epoch> full_fleet_epoch;
   int cycles_planned = 0;
+  /// Per satellite, the share of the latest plan's rule-blackout span free for high drag (absent: 1), planned with
+  /// by the next cycle (PhasingController::set_high_drag_availability).
+  std::map<std::string, double> high_drag_availability;
 };
 
 /// How far ahead of the plan in force the state remembers it: the filter's prediction and the modelled drift for
@@ -121,8 +124,8 @@ class PhasingCampaign {
                                                 std::string& error) const;
   void apply_uplink(PhasingCyclePlan& plan, const std::vector<SampledTrajectory>& tracks,
                     const std::string& track_error) const;
-  void apply_blackouts(PhasingCyclePlan& plan, const std::vector<SampledTrajectory>& tracks,
-                       const std::string& track_error) const;
+  std::map<std::string, double> apply_blackouts(PhasingCyclePlan& plan, const std::vector<SampledTrajectory>& tracks,
+                                                const std::string& track_error) const;
   void record_commanded(const PhasingCyclePlan& plan);
   void screen(PhasingCyclePlan& plan, const std::vector<estimator::SatelliteOd>& od) const;
   estimator::FleetBallisticOptions ballistic_options(

@@ -222,6 +222,8 @@ json campaign_state_to_json(const PhasingCampaignState& state) {
   for (const auto& [id, s] : state.commanded) commanded[id] = schedule_json(s);
   json commanded_until = json::object();
   for (const auto& [id, t] : state.commanded_until) commanded_until[id] = epoch_json(t);
+  json availability = json::object();
+  for (const auto& [id, f] : state.high_drag_availability) availability[id] = number_json(f);
   return {{"version", kCampaignStateVersion},
           {"plan_in_force", state.plan_in_force ? plan_json(*state.plan_in_force) : json(nullptr)},
           {"plan_q_ref_pa", number_json(state.plan_q_ref_pa)},
@@ -230,7 +232,8 @@ json campaign_state_to_json(const PhasingCampaignState& state) {
           {"commanded", commanded},
           {"commanded_until", commanded_until},
           {"full_fleet_epoch", state.full_fleet_epoch ? epoch_json(*state.full_fleet_epoch) : json(nullptr)},
-          {"cycles_planned", state.cycles_planned}};
+          {"cycles_planned", state.cycles_planned},
+          {"high_drag_availability", availability}};
 }
 
 PhasingCampaignState campaign_state_from_json(const json& doc) {
@@ -260,6 +263,17 @@ PhasingCampaignState campaign_state_from_json(const json& doc) {
     s.full_fleet_epoch = epoch_of(e, root + ".full_fleet_epoch");
   }
   s.cycles_planned = integer_at<int>(doc, "cycles_planned", root);
+  // (absent in a state written before blackouts informed the planner: every satellite at 1)
+  if (doc.contains("high_drag_availability")) {
+    const json& shares = member(doc, "high_drag_availability", root);
+    const std::string path = root + ".high_drag_availability";
+    if (!shares.is_object()) bad(path, "must be an object");
+    for (auto it = shares.begin(); it != shares.end(); ++it) {
+      const double v = number_at(shares, it.key().c_str(), path);
+      if (!(v > 0.0 && v <= 1.0)) bad(path + "." + it.key(), "must be in (0, 1]");
+      s.high_drag_availability[it.key()] = v;
+    }
+  }
   return s;
 }
 

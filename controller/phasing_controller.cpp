@@ -10,6 +10,7 @@
 #include "astro/core/constants.hpp"
 #include "astro/core/errors.hpp"
 #include "astro/elements/brouwer_lyddane.hpp"
+#include "allocator/crossing_free_assignment.hpp"
 #include "astro/forces/ballistic_drag_force.hpp"
 #include "estimator/relative_angle.hpp"
 #include "controller/numerical_trajectory_source.hpp"
@@ -122,6 +123,19 @@ PhasingController::PhasingController(std::vector<PhasingSatelliteConfig> satelli
   gravity_ = make_gravity(options_.gravity);
 }
 
+void PhasingController::set_high_drag_availability(const std::string& id, double fraction) {
+  if (!(fraction > 0.0 && fraction <= 1.0)) {
+    throw InvalidArgument("controller: high-drag availability of '" + id + "' = " + std::to_string(fraction) +
+                          " must be in (0, 1]");
+  }
+  config(id);  // an unknown satellite throws
+  if (fraction == 1.0) {
+    availability_.erase(id);
+  } else {
+    availability_[id] = fraction;
+  }
+}
+
 void PhasingController::set_ballistics(const std::string& id, double bc_low_kg_m2, double bc_high_kg_m2) {
   if (!(bc_low_kg_m2 > bc_high_kg_m2) || !(bc_high_kg_m2 > 0.0) || !std::isfinite(bc_low_kg_m2)) {
     throw InvalidArgument("controller: satellite '" + id + "' needs BC_L > BC_H > 0");
@@ -144,6 +158,10 @@ const PhasingSatelliteConfig& PhasingController::config(const std::string& id) c
 }
 
 namespace {
+
+/// avoid_crossings: the along-track order is read a day ahead (x + theta_dot x 1 day): a deployment cluster, all
+/// within a few km, by its drift rates (0.5 m/s of spread is ~1 deg/day); a spread fleet by its positions.
+constexpr double kCrossingFreeLookaheadS = 86400.0;
 
 /// Previous commands shifted to the new epoch by whole steps, in the order of the new problem's satellites; empty
 /// when the previous plan does not cover the same satellites.
@@ -175,27 +193,6 @@ std::optional<command_gen::CommandSchedule> shifted_commands(const PhasingCycleP
     out.satellites.push_back(shift_row(previous.commands.satellites[row]));
   }
   return out;
-}
-
-/// avoid_crossings (PhasingControllerOptions): with every slot on one side of the reference (a line of slots ahead,
-/// or behind), the first reference is the satellite the others drift away from towards that side - the highest
-/// mean orbit (the slowest) for slots ahead, the lowest for slots behind - so that no satellite has to pass it on
-/// the way to its slot. The estimator's default (nullopt) when the slots lie on both sides.
-std::optional<std::string> crossing_free_reference(const std::vector<estimator::SatelliteOd>& od,
-                                                   const std::vector<double>& slots_rad) {
-  const bool ahead = std::all_of(slots_rad.begin(), slots_rad.end(),
-                                 [](double x) { return estimator::wrap_to_pi(x) > 0.0; });
-  const bool behind = std::all_of(slots_rad.begin(), slots_rad.end(),
-                                  [](double x) { return estimator::wrap_to_pi(x) < 0.0; });
-  if ((!ahead && !behind) || od.empty()) return std::nullopt;
-  auto mean_a = [](const estimator::SatelliteOd& s) { return astro::cartesian_to_mean_keplerian(s.state).a_m; };
-  const auto pick = ahead ? std::max_element(od.begin(), od.end(), [&](const auto& x, const auto& y) {
-    return mean_a(x) < mean_a(y);
-  })
-                          : std::min_element(od.begin(), od.end(), [&](const auto& x, const auto& y) {
-                              return mean_a(x) < mean_a(y);
-                            });
-  return pick->id;
 }
 
 HighDragSchedule to_schedule(const std::vector<command_gen::HighDragWindow>& windows, const astro::Epoch& epoch,
@@ -265,6 +262,7 @@ struct PhasingController::Cycle {
   std::vector<std::string> non_reference;
   command_gen::PhasingProblem commands;
   command_gen::PhasingPlan generated;
+  std::optional<std::string> crossing_free_reference;  //!< avoid_crossings: the first cycle's chosen reference
 
   /// The model's authority profile of satellite `id` (Eq. 2-5).
   const std::vector<double>& model_authority(const std::string& id) const {
@@ -275,10 +273,12 @@ struct PhasingController::Cycle {
   }
 };
 
-/// The planning authority: the model's, less the margin.
+/// The planning authority: the model's, less the margin, times the satellite's high-drag availability.
 std::vector<double> PhasingController::planning_authority(const Cycle& c, const std::string& id) const {
   std::vector<double> a = c.model_authority(id);
-  for (double& x : a) x *= 1.0 - options_.authority_margin;
+  const auto share = availability_.find(id);
+  const double f = (1.0 - options_.authority_margin) * (share == availability_.end() ? 1.0 : share->second);
+  for (double& x : a) x *= f;
   return a;
 }
 
@@ -324,8 +324,8 @@ void PhasingController::estimate_state(Cycle& c) const {
   if (previous && previous->status == CycleStatus::kPlanned &&
       std::any_of(c.od.begin(), c.od.end(), [&](const auto& s) { return s.id == previous->reference_id; })) {
     fit.reference_id = previous->reference_id;
-  } else if (options_.avoid_crossings && !previous && !fit.reference_id) {
-    fit.reference_id = crossing_free_reference(c.od, slots_rad_);
+  } else if (c.crossing_free_reference) {
+    fit.reference_id = c.crossing_free_reference;
   }
   c.plan.estimate = estimator::estimate_relative_state(c.od, c.epoch, source, fit);
   c.plan.reference_id = c.plan.estimate.reference_id;
@@ -334,6 +334,21 @@ void PhasingController::estimate_state(Cycle& c) const {
   c.reference_mean = astro::cartesian_to_mean_keplerian(ref_now);
   c.same_reference = previous && previous->status == CycleStatus::kPlanned &&
                      previous->reference_id == c.plan.reference_id;
+}
+
+// 1b. avoid_crossings, first cycle: the reference whose crossing-free assignment is cheapest
+//     (allocator::best_crossing_free_reference), from the states relative to the estimator's reference and each
+//     satellite's planning authority standing for both roles. True when it differs from the estimate's.
+bool PhasingController::choose_crossing_free_reference(Cycle& c) const {
+  std::vector<allocator::FleetMember> fleet;
+  for (const auto& s : c.plan.estimate.satellites) {
+    fleet.push_back({s.id, s.theta_rad, s.theta_dot_rad_s,
+                     allocator::AuthorityProfile(options_.step_s, planning_authority(c, s.id), "planning authority")});
+  }
+  const auto best = allocator::best_crossing_free_reference(fleet, slots_rad_, kCrossingFreeLookaheadS);
+  if (!best || *best == c.plan.reference_id) return false;
+  c.crossing_free_reference = *best;
+  return true;
 }
 
 // 2. Control authority over the horizon (Eq. 2-5) for every satellite under control.
@@ -421,7 +436,11 @@ void PhasingController::allocate_slots(Cycle& c, std::mt19937_64& rng) const {
     for (double& x : problem.reference.theta_ddot_profile_rad_s2) x *= curve * d0;
   }
   allocator::AllocationOptions alloc_opt = options_.allocation;
-  if (c.same_reference) {
+  alloc_opt.crossing_free = options_.avoid_crossings;
+  alloc_opt.crossing_free_lookahead_s = kCrossingFreeLookaheadS;
+  // avoid_crossings: no hysteresis - the crossing-free assignment follows the order as the estimates firm up (the
+  // first days' rates of a deployment cluster are within the OD noise of each other), and it is unique.
+  if (c.same_reference && !options_.avoid_crossings) {
     for (const auto& s : c.previous->satellites) {
       if (!s.is_reference && std::find(c.non_reference.begin(), c.non_reference.end(), s.id) != c.non_reference.end()) {
         alloc_opt.hysteresis.previous.push_back({s.id, s.slot_index});
@@ -435,9 +454,9 @@ void PhasingController::allocate_slots(Cycle& c, std::mt19937_64& rng) const {
   c.plan.nominal_lower_bound_s = c.plan.allocation.new_max_phasing_time_s;
   if (!options_.nominal_bound) {
     c.plan.nominal_lower_bound_s = std::numeric_limits<double>::quiet_NaN();
-  } else if (options_.authority_margin > 0.0 || alloc_opt.reference_time_weight > 0.0) {
-    // The bound with the model as it is (no margin, no hysteresis, Planet's flip-flop costs): what an ideal
-    // controller could do.
+  } else if (options_.authority_margin > 0.0 || alloc_opt.reference_time_weight > 0.0 || alloc_opt.crossing_free) {
+    // The bound with the model as it is (no margin, no hysteresis, Planet's flip-flop costs, crossings allowed):
+    // what an ideal controller could do.
     allocator::AllocationProblem nominal = problem;
     nominal.reference.theta_ddot_profile_rad_s2 = c.model_authority(c.plan.reference_id);
     for (auto& s : nominal.satellites) s.theta_ddot_profile_rad_s2 = c.model_authority(s.id);
@@ -476,7 +495,9 @@ std::vector<int> PhasingController::command_problem(Cycle& c, const command_gen:
     pp.satellites.push_back({sats[i].id, sats[i].theta_rad, sats[i].theta_dot_rad_s, target,
                              planning_authority(c, sats[i].id), decay_rates(c, sats[i].id), low_drag_drift(c, sats[i].id)});
   }
-  if (options_.method == PlanningMethod::kSwitchingFeedback && options_.release_unreachable_turn) {
+  // (avoid_crossings: no release - a turn further passes every satellite on the way)
+  if (options_.method == PlanningMethod::kSwitchingFeedback && options_.release_unreachable_turn &&
+      !options_.avoid_crossings) {
     std::vector<std::vector<double>> estimated(pp.satellites.size());
     for (std::size_t i = 0; i < pp.satellites.size(); ++i) estimated[i] = c.model_authority(pp.satellites[i].id);
     release_unreachable_turns(pp, kept, releases, options_.max_turn_releases, c.model_authority(c.plan.reference_id),
@@ -543,14 +564,20 @@ PhasingCyclePlan PhasingController::run_cycle(const astro::Epoch& epoch, const s
         return plan;
       }
     }
-    Cycle c{epoch, od, previous, plan, {}, false, {}, {}, {}, {}, {}};
+    Cycle c{epoch, od, previous, plan, {}, false, {}, {}, {}, {}, {}, {}};
     estimate_state(c);
     model_authority(c);
+    if (options_.avoid_crossings && !previous && choose_crossing_free_reference(c)) {
+      c.plan.authority = {};
+      estimate_state(c);
+      model_authority(c);
+    }
     if (options_.state_filter.enabled) filter_pairs(c);
     allocate_slots(c, rng);
     command_gen::CommandGenOptions cg = options_.commands;
     cg.step_s = options_.step_s;
     cg.horizon_steps = static_cast<std::size_t>(options_.horizon_steps);
+    if (options_.avoid_crossings) cg.feedback.keep_order_gap_rad = options_.crossing_gap_m / c.reference_mean.a_m;
     const std::vector<int> releases = command_problem(c, cg, rng);
     // Part of the fleet not under control yet (commissioning): its satellites feel the reference's high drag and
     // cannot answer it, so the reference holds low drag whenever the others can do without it.

@@ -124,10 +124,16 @@ struct PhasingControllerOptions {
   /// PhasingCyclePlan::nominal_lower_bound_s; off: that field is NaN and the cycle does one allocation (the
   /// simulator needs the bound only until the fleet is complete: flock3p's 88 x 88 matrices, twice a day).
   bool nominal_bound = true;
-  /// Avoid close approaches between fleet members by crossing (issue 24): with every slot on one side of the
-  /// reference, the first cycle's reference is the satellite the others drift away from towards that side (the
-  /// highest orbit for slots ahead), so that none has to pass it at the small radial separation of an arriving pair.
+  /// Avoid close approaches between fleet members by crossing (issue 24; allocator/crossing_free_assignment.hpp):
+  /// the slot assignment keeps the fleet's along-track order (a deployment cluster ordered by drift rate), each
+  /// slot reached without passing the reference; the first cycle's reference is the satellite that makes that
+  /// assignment cheapest; no turn is released; with switching feedback no satellite overtakes its neighbour
+  /// (crossing_gap_m). The nominal bound stays the unconstrained one (the cost shows).
   bool avoid_crossings = false;
+  /// avoid_crossings with switching feedback: the along-track gap [m] no satellite closes below on its neighbour in
+  /// the slot order (command_gen::SwitchingFeedbackOptions::keep_order_gap_rad). Set by the campaign to twice its
+  /// close-approach threshold.
+  double crossing_gap_m = 2000.0;
   /// step/horizon are overwritten from the fields above, and the method flags (switching_feedback,
   /// fractional_duty) from `method`.
   command_gen::CommandGenOptions commands;
@@ -205,6 +211,11 @@ class PhasingController {
 
   /// Updates a satellite's ballistic coefficients (Planet's mitigation: estimates from observed decay).
   void set_ballistics(const std::string& id, double bc_low_kg_m2, double bc_high_kg_m2);
+  /// The share of time a satellite may fly high drag, in (0, 1] (1 by default): the blackout rules' recurring
+  /// share taken out (eclipse, sunlight, near contact; controller/blackout.hpp). The planning authority of the
+  /// satellite - as itself and as the reference - is the model's times this share, so the plan foresees the
+  /// windows the blackouts will cut (the flown high drag of a long window is its length times the share).
+  void set_high_drag_availability(const std::string& id, double fraction);
   /// PhasingControllerOptions::nominal_bound from the next cycle on.
   void set_nominal_bound(bool on) { options_.nominal_bound = on; }
   const std::vector<PhasingSatelliteConfig>& satellites() const { return satellites_; }
@@ -226,6 +237,7 @@ class PhasingController {
   std::vector<double> low_drag_drift(const Cycle& c, const std::string& id) const;
   command_gen::DecayRates decay_rates(const Cycle& c, const std::string& id) const;
   void estimate_state(Cycle& c) const;
+  bool choose_crossing_free_reference(Cycle& c) const;
   void model_authority(Cycle& c) const;
   void filter_pairs(Cycle& c) const;
   void allocate_slots(Cycle& c, std::mt19937_64& rng) const;
@@ -233,6 +245,7 @@ class PhasingController {
   void fill_plan(Cycle& c, const std::vector<int>& releases) const;
 
   std::vector<PhasingSatelliteConfig> satellites_;
+  std::map<std::string, double> availability_;  //!< set_high_drag_availability (absent: 1)
   std::vector<double> slots_rad_;
   std::shared_ptr<const astro::Atmosphere> atmosphere_;
   PhasingControllerOptions options_;

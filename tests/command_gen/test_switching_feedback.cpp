@@ -14,6 +14,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <random>
 
 #include "allocator/flip_flop.hpp"
@@ -229,6 +230,64 @@ TEST(SwitchingFeedback, GeneratorPlanHoldsTheReferenceAtTheBaseDutyAndPredictsEv
   }
   EXPECT_GE(plan.fleet_phasing_time_s, plan.lower_bound_s - slack);
   EXPECT_EQ(plan.phasing_steps, static_cast<std::size_t>(std::lround(plan.fleet_phasing_time_s / kDay)));
+}
+
+
+// keep_order_gap_rad (issue 24, close approaches): two satellites of a deployment cluster drifting back with nearly
+// the same rate, the one a little behind bound for the farther slot but with the weaker brake, so it starts braking
+// first and the other, still accelerating back, overtakes it (and has to pass it again to reach its own slot).
+// Reference: the plan's own predictions, checked step by step against an independent Eq. 6 pass of its commands.
+TEST(SwitchingFeedback, KeepOrderStopsANeighbourOvertakingOnTheWayAndBothStillArrive) {
+  auto plan_of = [](double gap_rad) {
+    PhasingProblem p;
+    p.reference = {"ref", {0.00686 * kDegPerDay2}, {}};
+    p.satellites.push_back({"near", -0.4950 * kDeg, -0.9899 * kDegPerDay, -294.55 * kDeg, {0.00816 * kDegPerDay2}, {}, {}});
+    p.satellites.push_back({"far", -0.4984 * kDeg, -0.9967 * kDegPerDay, -327.27 * kDeg, {0.00630 * kDegPerDay2}, {}, {}});
+    CommandGenOptions o;
+    o.horizon_steps = 900;
+    o.switching_feedback = true;
+    o.feedback.reference_duty = 0.3;
+    o.feedback.keep_order_gap_rad = gap_rad;
+    o.station_keeping.box_half_width_rad = 0.5 * kDeg;
+    o.station_keeping.box_rate_rad_s = 0.05 * kDegPerDay;
+    std::mt19937_64 rng(3);
+    return std::make_pair(p, generate_phasing_plan(p, o, rng));
+  };
+  // Steps at which "far" is ahead of "near" by more than `gap` after having been behind it by more than `gap`.
+  auto overtakes = [](const PhasingPlan& plan, double gap) {
+    int n = 0, side = 0;
+    for (std::size_t k = 0; k < plan.satellites[0].theta_rad.size(); ++k) {
+      const double d = plan.satellites[1].theta_rad[k] - plan.satellites[0].theta_rad[k];
+      if (std::abs(d) < gap) continue;
+      const int s = d > 0 ? 1 : -1;
+      if (side != 0 && s != side) ++n;
+      side = s;
+    }
+    return n;
+  };
+  const double gap = 2000.0 / testing::kRefSemiMajorAxis;
+  const auto [p0, free_plan] = plan_of(0.0);
+  EXPECT_GT(overtakes(free_plan, 0.5 * gap), 0);  // the decoupled law lets them cross: the check can fail
+  const auto [p, plan] = plan_of(gap);
+  EXPECT_EQ(overtakes(plan, 0.5 * gap), 0);
+  EXPECT_EQ(plan.status, PlanStatus::kConverged);
+  for (std::size_t i = 0; i < 2; ++i) {
+    const SatellitePlan& sp = plan.satellites[i];
+    EXPECT_TRUE(sp.reached) << sp.id;
+    double th = p.satellites[i].theta_rad, v = p.satellites[i].theta_dot_rad_s;
+    const double a = p.satellites[i].theta_ddot_rad_s2[0], r = p.reference.theta_ddot_rad_s2[0];
+    for (std::size_t k = 0; k + 1 < sp.theta_rad.size(); ++k) {
+      ASSERT_NEAR(sp.theta_rad[k], th, 1e-9) << sp.id << " step " << k;
+      const double g = a * plan.commands.satellites[i][k] - r * plan.commands.reference[k];
+      th += v * kDay + 0.5 * g * kDay * kDay;
+      v += g * kDay;
+    }
+    EXPECT_LT(std::abs(sp.theta_rad.back() - sp.target_theta_rad), 0.5 * kDeg) << sp.id;
+  }
+  // Keeping the order does not cost a turn (here it is even a week faster: the law is not time-optimal).
+  EXPECT_LT(plan.fleet_phasing_time_s, 1.2 * free_plan.fleet_phasing_time_s);
+  std::printf("keep order: %.1f days (free law %.1f days)\n", plan.fleet_phasing_time_s / kDay,
+              free_plan.fleet_phasing_time_s / kDay);
 }
 
 }  // namespace

@@ -6,7 +6,9 @@
 //    (zero-order hold: theta += dt theta_dot + dt^2 / 2 g, theta_dot += dt g).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <functional>
 #include <fstream>
 #include <memory>
 #include <random>
@@ -276,4 +278,105 @@ TEST(PhasingController, AKeptTurnOutOfTheLawsReachIsReleasedForTheNextOneOnlyWhe
     EXPECT_NEAR(sp.target_theta_rad, near.find(sp.id)->target_theta_rad, 1e-9) << sp.id;
     EXPECT_EQ(sp.turn_releases, 1) << sp.id;
   }
+}
+
+namespace {
+
+// Four satellites deployed at 450 km (0.3 m/s of spread), slots all round; the options of `tune` on the
+// switching-feedback planner.
+PhasingCyclePlan plan_with(const std::function<void(PhasingControllerOptions&)>& tune, double availability = 1.0,
+                           const PhasingCyclePlan* previous = nullptr, double epoch_offset_s = 3600.0) {
+  std::mt19937_64 rng(1);
+  const auto od = deployed(5, 450.0, 0.3);
+  std::vector<PhasingSatelliteConfig> configs;
+  for (const auto& s : od) configs.push_back({s.id, 60.0, 20.0});
+  PhasingControllerOptions opt;
+  opt.horizon_steps = 300;
+  opt.method = PlanningMethod::kSwitchingFeedback;
+  opt.commands.feedback.reference_duty = 0.3;
+  tune(opt);
+  auto atmosphere = std::make_shared<astro::Nrlmsise00Atmosphere>(cssi());
+  PhasingController controller(configs, allocator::equally_spaced_slots(5), atmosphere, opt);
+  for (const auto& s : od) controller.set_high_drag_availability(s.id, availability);
+  return controller.run_cycle(kEpoch + epoch_offset_s, od, previous, rng);
+}
+
+}  // namespace
+
+// The high-drag availability (the blackout rules' recurring share, issue 24) scales the planning authority: a plan
+// with availability f and no margin is the plan with availability 1 and margin 1 - f (reference: the margin's own
+// definition, planning authority = (1 - margin) x model).
+TEST(PhasingController, HighDragAvailabilityScalesThePlanningAuthorityLikeTheMargin) {
+  const PhasingCyclePlan a = plan_with([](PhasingControllerOptions& o) { o.authority_margin = 0.0; }, 0.6);
+  const PhasingCyclePlan m = plan_with([](PhasingControllerOptions& o) { o.authority_margin = 0.4; }, 1.0);
+  const PhasingCyclePlan full = plan_with([](PhasingControllerOptions& o) { o.authority_margin = 0.0; }, 1.0);
+  ASSERT_EQ(a.status, CycleStatus::kPlanned) << a.message;
+  ASSERT_EQ(m.status, CycleStatus::kPlanned) << m.message;
+  ASSERT_EQ(a.satellites.size(), m.satellites.size());
+  for (std::size_t i = 0; i < a.satellites.size(); ++i) {
+    EXPECT_EQ(a.satellites[i].slot_index, m.satellites[i].slot_index);
+    ASSERT_EQ(a.satellites[i].predicted_theta_rad.size(), m.satellites[i].predicted_theta_rad.size());
+    for (std::size_t k = 0; k < a.satellites[i].predicted_theta_rad.size(); ++k) {
+      ASSERT_NEAR(a.satellites[i].predicted_theta_rad[k], m.satellites[i].predicted_theta_rad[k], 1e-12);
+    }
+  }
+  EXPECT_NEAR(a.fleet_phasing_time_s, m.fleet_phasing_time_s, 1.0);
+  EXPECT_GT(a.fleet_phasing_time_s, full.fleet_phasing_time_s);  // less authority: a longer plan
+  std::mt19937_64 rng(1);
+  PhasingController c({{"a", 60.0, 20.0}, {"b", 60.0, 20.0}}, {1.0}, std::make_shared<astro::Nrlmsise00Atmosphere>(cssi()), {});
+  EXPECT_THROW(c.set_high_drag_availability("a", 0.0), InvalidArgument);
+  EXPECT_THROW(c.set_high_drag_availability("a", 1.01), InvalidArgument);
+  EXPECT_THROW(c.set_high_drag_availability("nobody", 0.5), InvalidArgument);
+}
+
+// avoid_crossings (issue 24): the slots are taken in the fleet's along-track order read forward from the reference
+// (allocator/crossing_free_assignment.hpp), the nominal bound stays the unconstrained optimum, and the plan's
+// predicted trajectories keep every neighbour more than the gap apart once they have separated (reference: the
+// predictions, pair by pair; without the option the same deployment's plan crosses).
+TEST(PhasingController, AvoidCrossingsTakesTheSlotsInTheFleetsOrderAndThePredictionsDoNotCross) {
+  auto crossings = [](const PhasingCyclePlan& p) {
+    int n = 0;
+    const double gap = 1000.0 / (astro::constants::kEarthRadius + 450e3);
+    std::vector<std::vector<double>> x;
+    for (const auto& s : p.satellites) {
+      if (s.is_reference) {
+        x.push_back(std::vector<double>(p.satellites.back().predicted_theta_rad.size(), 0.0));
+      } else {
+        x.push_back(s.predicted_theta_rad);
+        for (double& v : x.back()) v = v - s.theta_rad + std::remainder(s.theta_rad, 2.0 * astro::constants::kPi);
+      }
+    }
+    for (std::size_t i = 0; i < x.size(); ++i) {
+      for (std::size_t j = i + 1; j < x.size(); ++j) {
+        int side = 0;
+        for (std::size_t k = 0; k < x[i].size() && k < x[j].size(); ++k) {
+          const double d = std::remainder(x[i][k] - x[j][k], 2.0 * astro::constants::kPi);
+          if (std::abs(d) < gap) continue;
+          const int s = d > 0 ? 1 : -1;
+          // (a sign change through +-180 deg, the far side of the orbit, is not a pass)
+          if (side != 0 && s != side && std::abs(d) < 0.5 * astro::constants::kPi) ++n;
+          side = s;
+        }
+      }
+    }
+    return n;
+  };
+  const PhasingCyclePlan free_plan = plan_with([](PhasingControllerOptions&) {}, 1.0, nullptr, 86400.0);
+  const PhasingCyclePlan plan =
+      plan_with([](PhasingControllerOptions& o) { o.avoid_crossings = true; }, 1.0, nullptr, 86400.0);
+  ASSERT_EQ(plan.status, CycleStatus::kPlanned) << plan.message;
+  ASSERT_EQ(free_plan.status, CycleStatus::kPlanned) << free_plan.message;
+  EXPECT_GT(crossings(free_plan), 0);
+  EXPECT_EQ(crossings(plan), 0);
+  EXPECT_GE(plan.allocation.max_phasing_time_s, plan.nominal_lower_bound_s * (1.0 - 1e-9));
+  // Targets in the order of theta + theta_dot x 1 day, read forward from the reference.
+  std::vector<std::pair<double, double>> key_target;
+  for (const auto& s : plan.satellites) {
+    if (s.is_reference) continue;
+    const double x = std::remainder(s.theta_rad, 2.0 * astro::constants::kPi);
+    key_target.push_back({x + s.theta_dot_rad_s * 86400.0, x + s.target_theta_rad - s.theta_rad});
+  }
+  std::sort(key_target.begin(), key_target.end());
+  for (std::size_t k = 1; k < key_target.size(); ++k) EXPECT_LT(key_target[k - 1].second, key_target[k].second);
+  for (const auto& [key, target] : key_target) EXPECT_EQ(key >= 0.0, target > 0.0);
 }
