@@ -112,12 +112,16 @@ std::vector<astro::Epoch> replan_epochs(const FormationManeuverState& state, con
   const double interval = options.replan_interval_orbits * period;
   const double total = state.final_epoch - request.epoch;
   const double coast = options.final_coast_orbits * period;
+  // Counted back from the final coast: the last re-plan exactly one coast before t_f, each earlier one an interval
+  // before the next, the first at least half an interval after the start. Every re-plan but the first then fits a
+  // full interval of OD (formation_state_fit.hpp), and the open-loop stretch at the end is exactly the coast.
   std::vector<astro::Epoch> out;
-  for (int k = 1;; ++k) {
-    const double t = k * interval;
-    if (total - t < coast || total - t <= 0.0) break;
+  for (int k = 0;; ++k) {
+    const double t = total - coast - k * interval;
+    if (t < 0.5 * interval) break;
     out.push_back(request.epoch + t);
   }
+  std::reverse(out.begin(), out.end());
   return out;
 }
 
@@ -221,6 +225,10 @@ FormationReplanOutcome replan_formation_maneuver(const FormationManeuverState& s
   planner3d::CollocationSettings cs = planner3d::collocation_settings(solver, rec.remaining_s, period);
   if (options.warmup_iterations == 0) cs.ipopt = cs.ipopt_after_warmup;  // close start: monotone mu from 1e-5
 
+  if (observer != nullptr) {
+    observer->on_stage("re-plan at " + od.epoch.to_iso8601_utc(0) + ": " + std::to_string(rec.remaining_s / 3600.0) +
+                       " h to the final epoch, " + std::to_string(cs.initial_mesh.intervals()) + " intervals");
+  }
   planner3d::CollocationResult sol;
   std::unique_ptr<planner3d::TraubManeuverProblem> problem;
   try {
@@ -230,7 +238,6 @@ FormationReplanOutcome replan_formation_maneuver(const FormationManeuverState& s
     rec.solve_wall_s = wall();
     return keep(std::string("re-plan failed: ") + e.what());
   }
-  (void)observer;
   rec.solve_wall_s = wall();
   rec.ipopt_iterations = sol.total_ipopt_iterations;
   rec.mesh_converged = sol.mesh_converged;

@@ -21,7 +21,7 @@
 //      the OD epoch on (yaw and yaw rate continuous there by construction). Anything else keeps the previous
 //      commands, with the status and the reason in the record and in the state (last_status, last_message).
 // Inside the last final_coast_orbits of the maneuver no re-plan is made (status coasting): the commands in force
-// are flown to t_f. The terminal condition is an equality at every re-plan (the tightest; terminal_tolerance_m > 0
+// are flown to t_f; the re-plan epochs are counted back from there (replan_epochs). The terminal condition is an equality at every re-plan (the tightest; terminal_tolerance_m > 0
 // opens a box instead). Measurements behind these choices: docs/validation/planner3d.md, closed loop.
 #include <atomic>
 #include <memory>
@@ -90,9 +90,11 @@ FormationStart start_formation_maneuver(const std::string& request_json, const F
                                         planner3d::ManeuverObserver* observer = nullptr,
                                         const std::atomic<bool>* cancel = nullptr);
 
-/// The epochs at which a maneuver re-plans: start + k interval (k >= 1) while at least final_coast_orbits remain.
-/// (A last re-plan exactly one coast before t_f was tried and made the 2-orbit case worse, 8.6 m against 2.2 m:
-/// its arc since the previous re-plan was a quarter orbit, too short for the fit.)
+/// The epochs at which a maneuver re-plans, counted back from the final coast: t_f - coast - k interval (k >= 0)
+/// while at least half an interval after the start, ascending. The last re-plan is then exactly one coast before
+/// t_f and every re-plan but the first fits a full interval of OD. (Counted forward from the start instead, the
+/// coast was up to an interval longer; and a re-plan added at t_f - coast after a regular one a quarter interval
+/// earlier made the 2-orbit case worse, 8.6 m against 2.2 m: its arc was too short for the fit.)
 std::vector<astro::Epoch> replan_epochs(const FormationManeuverState& state, const FormationReplanOptions& options);
 
 struct FormationReplanOutcome {

@@ -105,15 +105,15 @@ TEST(FormationReplan, InsideTheFinalCoastNothingIsReplanned) {
   EXPECT_EQ(r.record.status, ReplanStatus::kCoasting);
   EXPECT_EQ(plan_json(r.state), plan_json(s));
   EXPECT_EQ(r.state.replans, 0);
-  // The re-plan epochs stop one coast before t_f.
+  // The re-plan epochs: counted back from one coast before t_f, an interval apart, the first at least half an
+  // interval after the start.
   o.replan_interval_orbits = 0.25;
   const std::vector<astro::Epoch> epochs = replan_epochs(s, o);
   ASSERT_FALSE(epochs.empty());
-  EXPECT_NEAR(epochs.front() - s.plan.start, 0.25 * period_s(), 1e-6);
-  for (std::size_t k = 1; k < epochs.size(); ++k) EXPECT_LT(epochs[k - 1], epochs[k]);
-  // Every one at least a coast before t_f, the last within one interval of that.
-  EXPECT_LE(epochs.back(), s.final_epoch - period_s());
-  EXPECT_GT(epochs.back(), s.final_epoch - 1.25 * period_s() - 1e-6);
+  EXPECT_NEAR(s.final_epoch - epochs.back(), period_s(), 1e-6);
+  for (std::size_t k = 1; k < epochs.size(); ++k) EXPECT_NEAR(epochs[k] - epochs[k - 1], 0.25 * period_s(), 1e-6);
+  EXPECT_GE(epochs.front() - s.plan.start, 0.125 * period_s());
+  EXPECT_LT(epochs.front() - s.plan.start, 0.375 * period_s());
 }
 
 }  // namespace

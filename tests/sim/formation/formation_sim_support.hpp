@@ -16,7 +16,7 @@ inline std::string bundled_formation_text(const std::string& name) {
 }
 
 /// Deputy 300 m ahead with 10 m cross-track -> the chief's position in 1.5-2.5 orbits; re-planned every half orbit,
-/// the last half orbit coasted; OD 1 m / 1 mm/s per axis; truth EGM96 10x10, NRLMSISE-00 at ISO 14222 moderate
+/// the last 0.75 orbit coasted (a re-plan half an orbit before t_f is infeasible: docs/validation/planner3d.md); OD 1 m / 1 mm/s per axis; truth EGM96 10x10, NRLMSISE-00 at ISO 14222 moderate
 /// activity (the request's constants), panel aerodynamics.
 inline std::string short_formation_scenario_text(unsigned long long seed = 1) {
   nlohmann::json r = nlohmann::json::parse(planner3d::builtin_case_json("traub-1"));
@@ -34,7 +34,7 @@ inline std::string short_formation_scenario_text(unsigned long long seed = 1) {
       {"maneuver", r},
       {"truth", {{"gravity", "egm96:10x10"}, {"atmosphere", "nrlmsise00"}, {"space_weather", "constant"}}},
       {"od", {{"position_sigma_m", 1.0}, {"velocity_sigma_m_s", 1e-3}}},
-      {"controller", {{"replan_interval_orbits", 0.5}, {"final_coast_orbits", 0.5}}}};
+      {"controller", {{"replan_interval_orbits", 0.5}, {"final_coast_orbits", 0.75}}}};
   return sc.dump();
 }
 

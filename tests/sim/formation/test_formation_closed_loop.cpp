@@ -24,15 +24,16 @@ TEST(FormationClosedLoop, ReplanningReachesTheFormationCloserThanOpenLoop) {
               r.closed_loop.lvlh_velocity_error_m_s, r.open_loop.formation_error_m, r.closed_loop.chief_decay_m,
               r.open_loop.chief_decay_m, r.planned_chief_decay_m, r.replans.size(), r.max_abs_yaw_rate_flown_rad_s *
               astro::constants::kRadToDeg);
-  // Measured (seed 1): closed loop 2.2 m, open loop 24.7 m.
+  // Measured (seed 1): closed loop 2.0 m (LVLH 1.8 m), open loop 24.7 m.
   EXPECT_LT(r.closed_loop.formation_error_m, 0.25 * r.open_loop.formation_error_m);
   EXPECT_LT(r.closed_loop.formation_error_m, 10.0);
   EXPECT_LT(r.closed_loop.lvlh_position_error_m, 10.0);
   ASSERT_EQ(r.replans.size(), 3u);
   for (const auto& p : r.replans) EXPECT_EQ(p.status, controller::ReplanStatus::kReplanned) << p.message;
   EXPECT_LE(r.max_abs_yaw_rate_flown_rad_s, r.yaw_rate_limit_rad_s);
-  // The re-planning costs no extra decay beyond 10 % of the open-loop flight's.
-  EXPECT_NEAR(r.closed_loop.chief_decay_m / r.open_loop.chief_decay_m, 1.0, 0.10);
+  // The re-planning costs no extra decay beyond 10 % of the open-loop flight's (it may cost less: the truth's
+  // differential authority is larger than the plan's model, docs/validation/planner3d.md).
+  EXPECT_LE(r.closed_loop.chief_decay_m, 1.10 * r.open_loop.chief_decay_m);
   // The summary says the same.
   const nlohmann::json j = formation_summary_json(r);
   EXPECT_EQ(j["replans"]["accepted"], 3);
