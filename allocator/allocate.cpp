@@ -190,11 +190,15 @@ AllocationResult allocate(const AllocationProblem& problem, const AllocationOpti
   const AuthorityProfile ref = reference_profile(problem);
   // Crossing-free: the solutions of every (satellite, slot) are kept for the report (their targets are forced).
   std::vector<double> keys;
+  std::vector<bool> ahead;
   std::vector<FlipFlopSolution> forced;
   CostMatrix costs;
   if (options.crossing_free) {
     keys = along_track_keys(starts, options.crossing_free_lookahead_s);
-    costs = crossing_free_cost_matrix(starts, keys, profiles, ref, problem.slots_rad, options.flip_flop, &forced);
+    std::vector<int> sides;
+    for (const auto& s : problem.satellites) sides.push_back(s.crossing_free_side);
+    ahead = ahead_of_reference(keys, sides);
+    costs = crossing_free_cost_matrix(starts, ahead, profiles, ref, problem.slots_rad, options.flip_flop, &forced);
   } else {
     costs = build_phasing_time_matrix(starts, profiles, ref, problem.slots_rad, costing_of(options)).times_s;
   }
@@ -203,7 +207,7 @@ AllocationResult allocate(const AllocationProblem& problem, const AllocationOpti
 
   AssignmentSolution solution;
   if (options.crossing_free) {
-    solution = solve_order_preserving_bottleneck(costs, forward_row_order(keys), forward_slot_order(problem.slots_rad));
+    solution = solve_order_preserving_bottleneck(costs, forward_row_order(keys, ahead), forward_slot_order(problem.slots_rad));
   } else if (options.method == AllocationMethod::kExact) {
     solution = solve_lexicographic_bottleneck(costs);
     out.certified_optimal = solution.feasible;

@@ -35,6 +35,9 @@ struct AllocationSatellite {
   double theta_dot_rad_s = 0.0;  //!< [rad/s]
   double theta_ddot_rad_s2 = 0.0;
   std::vector<double> theta_ddot_profile_rad_s2;
+  /// AllocationOptions::crossing_free: the side of the reference its slot is on, +1 ahead, -1 behind, 0 from its
+  /// order key (allocator/crossing_free_assignment.hpp, ahead_of_reference).
+  int crossing_free_side = 0;
 };
 
 /// The reference (theta = theta_dot = 0 by definition) and its own high-drag authority.

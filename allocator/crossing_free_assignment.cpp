@@ -62,19 +62,32 @@ std::vector<double> along_track_keys(const std::vector<PairStart>& satellites, d
   return keys;
 }
 
-double crossing_free_target(const PairStart& start, double key, double slot_rad) {
+std::vector<bool> ahead_of_reference(const std::vector<double>& keys, const std::vector<int>& sides) {
+  if (!sides.empty() && sides.size() != keys.size()) {
+    throw InvalidArgument("crossing-free assignment: " + std::to_string(sides.size()) + " sides for " +
+                          std::to_string(keys.size()) + " satellites");
+  }
+  std::vector<bool> ahead(keys.size());
+  for (std::size_t i = 0; i < keys.size(); ++i) {
+    const int side = sides.empty() || std::abs(keys[i]) >= kSideHoldBandRad ? 0 : sides[i];
+    ahead[i] = side > 0 || (side == 0 && keys[i] >= 0.0);
+  }
+  return ahead;
+}
+
+double crossing_free_target(const PairStart& start, bool ahead, double slot_rad) {
   const double s = wrap_to_two_pi(slot_rad);
-  const double t = key >= 0.0 ? s : s - astro::constants::kTwoPi;
+  const double t = ahead ? s : s - astro::constants::kTwoPi;
   return start.theta_rad + (t - wrap_to_pi(start.theta_rad));
 }
 
-std::vector<std::size_t> forward_row_order(const std::vector<double>& keys) {
+std::vector<std::size_t> forward_row_order(const std::vector<double>& keys, const std::vector<bool>& ahead) {
+  if (ahead.size() != keys.size()) throw InvalidArgument("forward_row_order: sides and keys differ in size");
   std::vector<std::size_t> order(keys.size());
   std::iota(order.begin(), order.end(), std::size_t{0});
-  // Ahead (key >= 0) before behind; within each, increasing key; ties by index (deterministic).
+  // Ahead before behind; within each, increasing key; ties by index (deterministic).
   std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
-    const bool ahead_a = keys[a] >= 0.0, ahead_b = keys[b] >= 0.0;
-    if (ahead_a != ahead_b) return ahead_a;
+    if (ahead[a] != ahead[b]) return static_cast<bool>(ahead[a]);
     return keys[a] < keys[b];
   });
   return order;
@@ -154,13 +167,13 @@ AssignmentSolution solve_order_preserving_bottleneck(const CostMatrix& costs, co
   return out;
 }
 
-CostMatrix crossing_free_cost_matrix(const std::vector<PairStart>& satellites, const std::vector<double>& keys,
+CostMatrix crossing_free_cost_matrix(const std::vector<PairStart>& satellites, const std::vector<bool>& ahead,
                                      const std::vector<AuthorityProfile>& satellite_authority,
                                      const AuthorityProfile& reference_authority, const std::vector<double>& slots_rad,
                                      FlipFlopMethod method, std::vector<FlipFlopSolution>* solutions) {
-  if (keys.size() != satellites.size() || satellite_authority.size() != satellites.size()) {
+  if (ahead.size() != satellites.size() || satellite_authority.size() != satellites.size()) {
     throw InvalidArgument("crossing-free cost matrix: " + std::to_string(satellites.size()) + " satellites, " +
-                          std::to_string(keys.size()) + " keys, " + std::to_string(satellite_authority.size()) +
+                          std::to_string(ahead.size()) + " sides, " + std::to_string(satellite_authority.size()) +
                           " authority profiles");
   }
   CostMatrix costs;
@@ -171,7 +184,7 @@ CostMatrix crossing_free_cost_matrix(const std::vector<PairStart>& satellites, c
   astro::parallel_for(satellites.size(), [&](std::size_t i) {
     for (std::size_t j = 0; j < slots_rad.size(); ++j) {
       const FlipFlopProblem p{satellites[i].theta_rad, satellites[i].theta_dot_rad_s,
-                              crossing_free_target(satellites[i], keys[i], slots_rad[j]), 0.0};
+                              crossing_free_target(satellites[i], ahead[i], slots_rad[j]), 0.0};
       FlipFlopSolution s = solve_flip_flop(p, satellite_authority[i], reference_authority, method);
       s.theta_target_rad = p.theta_target_rad;
       s.offset_turns = static_cast<int>(std::lround((p.theta_target_rad - slots_rad[j]) / astro::constants::kTwoPi));
@@ -200,9 +213,10 @@ std::optional<std::string> best_crossing_free_reference(const std::vector<FleetM
                             " satellites for " + std::to_string(slots_rad.size()) + " slots");
     }
     const std::vector<double> keys = along_track_keys(starts, lookahead_s);
-    const CostMatrix costs = crossing_free_cost_matrix(starts, keys, profiles, ref.authority, slots_rad, method);
+    const std::vector<bool> ahead = ahead_of_reference(keys, {});
+    const CostMatrix costs = crossing_free_cost_matrix(starts, ahead, profiles, ref.authority, slots_rad, method);
     const AssignmentSolution a =
-        solve_order_preserving_bottleneck(costs, forward_row_order(keys), forward_slot_order(slots_rad));
+        solve_order_preserving_bottleneck(costs, forward_row_order(keys, ahead), forward_slot_order(slots_rad));
     if (!a.feasible) continue;
     Value v{a.max_cost(), 0.0};
     for (double x : a.sorted_costs) v.sum += x;

@@ -36,13 +36,22 @@ namespace dragfleet::allocator {
 /// The order keys: wrap_to_pi(theta) + theta_dot * lookahead_s [rad].
 std::vector<double> along_track_keys(const std::vector<PairStart>& satellites, double lookahead_s);
 
-/// The crossing-free target of a satellite at `slot_rad`, continuous with start.theta_rad (which may be wrapped to
-/// [0, 2 pi)): theta + (t - x) with t = slot in (0, 2 pi) for key >= 0, slot - 2 pi for key < 0.
-double crossing_free_target(const PairStart& start, double key, double slot_rad);
+/// Which side of the reference each satellite takes its slot on: sides[i] > 0 ahead, < 0 behind, for a key
+/// within kSideHoldBandRad of the reference; otherwise (or with sides[i] = 0, or `sides` empty) by the key's
+/// sign. A campaign keeps each satellite's side near the reference: the key of a satellite drifting with the
+/// reference sits in the OD noise about zero, and a side taken from it anew each cycle would send that satellite
+/// round the orbit the other way (a whole turn between the two targets). On the far half of the orbit the key's
+/// sign is the geometry (a satellite passing 180 deg ahead is the nearest one behind the other way round).
+inline constexpr double kSideHoldBandRad = 0.5 * 3.14159265358979323846;
+std::vector<bool> ahead_of_reference(const std::vector<double>& keys, const std::vector<int>& sides);
 
-/// Row order (forward from the reference: keys >= 0 increasing, then keys < 0 increasing) and column order (slots
-/// by their angle in [0, 2 pi)).
-std::vector<std::size_t> forward_row_order(const std::vector<double>& keys);
+/// The crossing-free target of a satellite at `slot_rad`, continuous with start.theta_rad (which may be wrapped to
+/// [0, 2 pi)): theta + (t - x) with t = slot in (0, 2 pi) ahead of the reference, slot - 2 pi behind it.
+double crossing_free_target(const PairStart& start, bool ahead, double slot_rad);
+
+/// Row order (forward from the reference: the satellites ahead by increasing key, then those behind by increasing
+/// key) and column order (slots by their angle in [0, 2 pi)).
+std::vector<std::size_t> forward_row_order(const std::vector<double>& keys, const std::vector<bool>& ahead);
 std::vector<std::size_t> forward_slot_order(const std::vector<double>& slots_rad);
 
 /// The best order-preserving injection of the rows, taken in `row_order`, into the columns, taken in `col_order`:
@@ -52,9 +61,9 @@ AssignmentSolution solve_order_preserving_bottleneck(const CostMatrix& costs, co
                                                      const std::vector<std::size_t>& col_order);
 
 /// Cost matrix of the crossing-free targets: entry (i, j) is the flip-flop time of satellite i to
-/// crossing_free_target(i, slot j) (+inf when unreachable); `solutions` (if not null) receives the solutions,
-/// row-major.
-CostMatrix crossing_free_cost_matrix(const std::vector<PairStart>& satellites, const std::vector<double>& keys,
+/// crossing_free_target(i, ahead[i], slot j) (+inf when unreachable); `solutions` (if not null) receives the
+/// solutions, row-major.
+CostMatrix crossing_free_cost_matrix(const std::vector<PairStart>& satellites, const std::vector<bool>& ahead,
                                      const std::vector<AuthorityProfile>& satellite_authority,
                                      const AuthorityProfile& reference_authority, const std::vector<double>& slots_rad,
                                      FlipFlopMethod method, std::vector<FlipFlopSolution>* solutions = nullptr);

@@ -430,7 +430,14 @@ void PhasingController::allocate_slots(Cycle& c, std::mt19937_64& rng) const {
       const auto& r = problem.reference.theta_ddot_profile_rad_s2;
       for (std::size_t k = 0; k < a.size(); ++k) a[k] = curve * std::max(0.05 * a[k], a[k] - d0 * r[std::min(k, r.size() - 1)]);
     }
-    problem.satellites.push_back({s.id, s.theta_rad, s.theta_dot_rad_s, 0.0, std::move(a)});
+    // avoid_crossings: each satellite keeps the side of the reference its slot was first assigned on.
+    int side = 0;
+    if (const SatelliteCommandPlan* p = c.same_reference ? c.previous->find(s.id) : nullptr;
+        p && !p->is_reference && std::isfinite(p->target_theta_rad)) {
+      const double target_x = estimator::wrap_to_pi(p->theta_rad) + (p->target_theta_rad - p->theta_rad);
+      side = target_x > 0.0 ? 1 : -1;
+    }
+    problem.satellites.push_back({s.id, s.theta_rad, s.theta_dot_rad_s, 0.0, std::move(a), side});
   }
   if (feedback) {
     for (double& x : problem.reference.theta_ddot_profile_rad_s2) x *= curve * d0;

@@ -85,11 +85,39 @@ TEST(OrderPreservingBottleneck, RefusesAnOrderThatIsNotAPermutation) {
 TEST(CrossingFreeTarget, AheadReachedForwardBehindBackwardContinuousWithTheWrappedAngle) {
   // A satellite 1 deg behind the reference, reported wrapped at 359 deg.
   const PairStart behind{kTwoPi - 1.0 * kDeg, 0.0};
-  EXPECT_NEAR(crossing_free_target(behind, -0.5 * kDeg, 90.0 * kDeg), kTwoPi - 1.0 * kDeg - 269.0 * kDeg, 1e-12);
-  EXPECT_NEAR(crossing_free_target(behind, +0.5 * kDeg, 90.0 * kDeg), kTwoPi - 1.0 * kDeg + 91.0 * kDeg, 1e-12);
+  EXPECT_NEAR(crossing_free_target(behind, false, 90.0 * kDeg), kTwoPi - 1.0 * kDeg - 269.0 * kDeg, 1e-12);
+  EXPECT_NEAR(crossing_free_target(behind, true, 90.0 * kDeg), kTwoPi - 1.0 * kDeg + 91.0 * kDeg, 1e-12);
   const PairStart ahead{2.0 * kDeg, 0.0};
-  EXPECT_NEAR(crossing_free_target(ahead, 2.0 * kDeg, 300.0 * kDeg), 300.0 * kDeg, 1e-12);
-  EXPECT_NEAR(crossing_free_target(ahead, -0.1 * kDeg, 300.0 * kDeg), -60.0 * kDeg, 1e-12);
+  EXPECT_NEAR(crossing_free_target(ahead, true, 300.0 * kDeg), 300.0 * kDeg, 1e-12);
+  EXPECT_NEAR(crossing_free_target(ahead, false, 300.0 * kDeg), -60.0 * kDeg, 1e-12);
+  // The side: near the reference a given one wins over the key's sign; 0 leaves it to the key.
+  EXPECT_EQ(ahead_of_reference({-0.1, 0.2, -0.3, 0.0}, {1, -1, 0, 0}), (std::vector<bool>{true, false, false, true}));
+  EXPECT_EQ(ahead_of_reference({-0.1, 0.2}, {}), (std::vector<bool>{false, true}));
+  // On the far half of the orbit the key's sign decides (a satellite past 180 deg ahead is behind the other way).
+  EXPECT_EQ(ahead_of_reference({2.0, -2.0}, {-1, 1}), (std::vector<bool>{true, false}));
+  EXPECT_THROW(ahead_of_reference({-0.1, 0.2}, {1}), InvalidArgument);
+}
+
+// A satellite that drifts with the reference has a key in the noise about zero: with its side given (the
+// campaign's first assignment) its target stays on that side whatever the key's sign, and the others keep theirs.
+TEST(CrossingFreeAssignment, AGivenSideHoldsASatelliteWhoseKeyCrossesZero) {
+  AllocationProblem p;
+  p.reference = {"ref", 2e-14, {}};
+  p.slots_rad = fixed_spacing_slots(4, 5.0 * kDeg);  // 5, 10, 15 deg
+  p.satellites = {{"slow", kTwoPi - 1e-5, -1e-3 * kDegPerDay, 2e-14, {}, 0},
+                  {"mid", 0.02 * kDeg, 0.05 * kDegPerDay, 2e-14, {}, 0},
+                  {"fast", 0.05 * kDeg, 0.1 * kDegPerDay, 2e-14, {}, 0}};
+  AllocationOptions o;
+  o.crossing_free = true;
+  std::mt19937_64 rng(1);
+  const AllocationResult free_side = allocate(p, o, rng);
+  // By its key "slow" is behind: it takes the far slot 15 deg round the back (-345 deg), the others 5 and 10.
+  EXPECT_NEAR(free_side.assignments[0].target_theta_rad - kTwoPi, -345.0 * kDeg, 1e-3 * kDeg);
+  p.satellites[0].crossing_free_side = +1;
+  const AllocationResult held = allocate(p, o, rng);
+  EXPECT_NEAR(held.assignments[0].target_theta_rad - kTwoPi, 5.0 * kDeg, 1e-3 * kDeg);
+  EXPECT_NEAR(held.assignments[1].target_theta_rad, 10.0 * kDeg, 1e-9);
+  EXPECT_NEAR(held.assignments[2].target_theta_rad, 15.0 * kDeg, 1e-9);
 }
 
 struct Trajectory {
@@ -175,11 +203,12 @@ TEST(CrossingFreeAssignment, TargetsKeepTheFleetsOrderAndMostFlipFlopCrossingsGo
       std::vector<PairStart> starts;
       for (const auto& s : p.satellites) starts.push_back({s.theta_rad, s.theta_dot_rad_s});
       const auto keys = along_track_keys(starts, o.crossing_free_lookahead_s);
+      const auto ahead = ahead_of_reference(keys, {});
       auto target_x = [&](std::size_t i) {
         return std::remainder(starts[i].theta_rad, kTwoPi) + r.assignments[i].target_theta_rad - starts[i].theta_rad;
       };
       for (std::size_t i = 0; i < keys.size(); ++i) {
-        EXPECT_EQ(target_x(i) > 0, keys[i] >= 0) << i;
+        EXPECT_EQ(target_x(i) > 0, static_cast<bool>(ahead[i])) << i;
         EXPECT_LT(std::abs(target_x(i)), kTwoPi);
         for (std::size_t j = 0; j < keys.size(); ++j) {
           if (keys[i] < keys[j]) {

@@ -231,6 +231,38 @@ TEST(PhasingCampaign, WithBlackoutsTheFlownScheduleIsThePlannedOneMinusTheBlacko
   EXPECT_THROW(PhasingCampaign(fleet.priors, slots, fleet.atmosphere, o), InvalidArgument);
 }
 
+// The eclipse rule tells the next plan the share of high drag it leaves (issue 24): in the beta ~ 0 orbit above the
+// satellites are in shadow 39.4 % of each orbit (closed form, as above), so the next cycle plans with 60.6 % of
+// the authority; the share survives the state's JSON round trip and the restored campaign plans as the one that
+// ran through.
+TEST(PhasingCampaign, AnEclipseRuleTellsTheNextPlanTheShareOfHighDragLeft) {
+  const std::vector<double> slots = allocator::fixed_spacing_slots(3, 15.0 * kDeg);
+  MiniFleet fleet(93.0 * kDeg);
+  PhasingCampaignOptions o = mini_options();
+  o.blackouts.rules = {BlackoutRule::kNoHighDragInEclipse};
+  PhasingCampaign straight(fleet.priors, slots, fleet.atmosphere, o);
+  const PhasingCyclePlan first = straight.run_cycle(kEpoch, fleet.od());
+  ASSERT_EQ(first.status, CycleStatus::kPlanned) << first.message;
+  ASSERT_EQ(straight.state().high_drag_availability.size(), fleet.priors.size());
+  for (const auto& [id, share] : straight.state().high_drag_availability) EXPECT_NEAR(share, 1.0 - 0.394, 0.01) << id;
+  const json text = campaign_state_to_json(straight.state());
+  const PhasingCampaignState back = campaign_state_from_json(json::parse(text.dump()));
+  EXPECT_EQ(back.high_drag_availability, straight.state().high_drag_availability);
+  fleet.fly(first, kEpoch);
+  PhasingCampaign restored(fleet.priors, slots, fleet.atmosphere, o, back);
+  const PhasingCyclePlan a = straight.run_cycle(kEpoch + kDay, fleet.od());
+  const PhasingCyclePlan b = restored.run_cycle(kEpoch + kDay, fleet.od());
+  ASSERT_EQ(a.status, CycleStatus::kPlanned) << a.message;
+  EXPECT_EQ(windows_text(a), windows_text(b));
+  // A state written before the share existed reads as every satellite at 1; a share out of (0, 1] is refused.
+  json old = text;
+  old.erase("high_drag_availability");
+  EXPECT_TRUE(campaign_state_from_json(old).high_drag_availability.empty());
+  json bad = text;
+  bad["high_drag_availability"]["sat-01"] = 0.0;
+  EXPECT_THROW(campaign_state_from_json(bad), OptionsError);
+}
+
 // Uplink and blackouts together: a blackout posted after the previous upload cannot change what is on board, so it
 // applies from the new commands' effective instant on (before it the satellite flies its on-board commands).
 TEST(PhasingCampaign, ABlackoutAppliesFromTheUplinkOnNotToTheCommandsOnBoard) {

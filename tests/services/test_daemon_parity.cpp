@@ -144,6 +144,11 @@ TEST(DaemonParity, SmokeTleThroughTheDaemonIsTheInProcessRun) { expect_parity("s
 // the same on-board-then-new schedules; the plan in force serves its uplinks.
 TEST(DaemonParity, SmokeUplinkThroughTheDaemonIsTheInProcessRun) { expect_parity("smoke-uplink", 0, 0); }
 
+// Issue 24: the no-high-drag-in-eclipse rule. The daemon cuts the same shadow passes out of each plan and its
+// stored campaign state carries each satellite's high-drag availability to the next cycle, so the next plan is
+// planned with the same share of the authority as in process.
+TEST(DaemonParity, SmokeEclipseThroughTheDaemonIsTheInProcessRun) { expect_parity("smoke-eclipse", 0, 0); }
+
 TEST(DaemonParity, BcLessonWithTheDaemonKilledEverySevenCyclesEndsAsWithoutKills) {
   expect_parity("bc-lesson", 7, 8);  // 60 cycles: kills before cycles 7, 14, ..., 56
 }
