@@ -21,3 +21,6 @@ target_sources(dragfleet_controller PRIVATE uplink_plan.cpp)
 # Drag-mode blackouts: rules (eclipse, sunlight, near contacts) and operator windows cut out of the flown schedule.
 target_sources(dragfleet_controller PRIVATE blackout.cpp blackout_options_codec.cpp)
 target_link_libraries(dragfleet_controller PUBLIC dragfleet_astro_ephemeris)
+# Honest predictions (issue 21): the fleet's phasing time as P10/P50/P90 with a status, and each satellite's
+# remaining lifetime at its planned duty (both pure).
+target_sources(dragfleet_controller PRIVATE phasing_time_prediction.cpp decay_lifetime.cpp)

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <map>
 #include <random>
@@ -248,6 +249,87 @@ std::size_t release_unreachable_turns(command_gen::PhasingProblem& pp, const std
     }
   }
   return moved;
+}
+
+/// The cycle's phasing-time prediction (controller/phasing_time_prediction.hpp) from its command problem: each
+/// pair's state, target and planning authority, the plan's own arrivals, the pair filter's covariance (else the
+/// fit's sigmas), the planner's law.
+PhasingTimePrediction predict_plan(const PhasingCyclePlan& plan, const command_gen::PhasingProblem& pp,
+                                   const std::map<std::string, estimator::PairEstimate>& filtered,
+                                   const PhasingControllerOptions& options) {
+  PredictionProblem q;
+  q.step_s = options.step_s;
+  q.horizon_steps = static_cast<std::size_t>(options.horizon_steps);
+  q.reference_authority_rad_s2 = pp.reference.theta_ddot_rad_s2;
+  q.reference_authority_sigma = options.prediction_satellite_authority_sigma;
+  if (options.method == PlanningMethod::kSwitchingFeedback) {
+    q.reference_duty = options.commands.feedback.reference_duty;
+    q.curve_factor = options.commands.feedback.curve_factor;
+  }
+  q.seed = plan.seed;
+  for (const auto& s : pp.satellites) {
+    PredictionPair pair;
+    pair.id = s.id;
+    pair.theta_rad = s.theta_rad;
+    pair.theta_dot_rad_s = s.theta_dot_rad_s;
+    pair.target_theta_rad = s.target_theta_rad;
+    pair.authority_rad_s2 = s.theta_ddot_rad_s2;
+    pair.authority_sigma = options.prediction_satellite_authority_sigma;
+    const SatelliteCommandPlan* sp = plan.find(s.id);
+    pair.planned_time_s = sp ? sp->phasing_time_s : std::numeric_limits<double>::infinity();
+    if (const auto f = filtered.find(s.id); f != filtered.end()) {
+      pair.p_tt = f->second.p_tt;
+      pair.p_tv = f->second.p_tv;
+      pair.p_vv = f->second.p_vv;
+    } else {
+      for (const auto& e : plan.estimate.satellites) {
+        if (e.id != s.id) continue;
+        pair.p_tt = e.theta_sigma_rad * e.theta_sigma_rad;
+        pair.p_vv = e.theta_dot_sigma_rad_s * e.theta_dot_sigma_rad_s;
+      }
+    }
+    q.pairs.push_back(std::move(pair));
+  }
+  PredictionOptions po = options.prediction;
+  po.common_authority_sigma = options.state_filter.authority_uncertainty;
+  return predict_phasing_time(q, po);
+}
+
+/// Each satellite's remaining lifetime at the plan's mean duty (controller/decay_lifetime.hpp), the earliest, and
+/// the warning when it comes before the prediction's P90.
+void predict_lifetimes(PhasingCyclePlan& plan, const command_gen::PhasingProblem& pp, const LifetimeOptions& options) {
+  const auto& a_ref = plan.authority.reference_a_m;
+  if (a_ref.empty()) return;
+  const double rate_altitude = 0.5 * (a_ref.front() + a_ref.back()) - astro::constants::kEarthRadius;
+  auto mean = [](const std::vector<double>& row) {
+    double sum = 0.0;
+    for (const double u : row) sum += u;
+    return row.empty() ? 0.0 : std::clamp(sum / static_cast<double>(row.size()), 0.0, 1.0);
+  };
+  for (std::size_t k = 0; k < plan.satellites.size(); ++k) {
+    SatelliteCommandPlan& sp = plan.satellites[k];
+    command_gen::DecayRates rates = pp.reference.decay;
+    double duty = mean(plan.commands.reference);
+    if (!sp.is_reference) {
+      for (std::size_t i = 0; i < pp.satellites.size(); ++i) {
+        if (pp.satellites[i].id != sp.id) continue;
+        rates = pp.satellites[i].decay;
+        duty = i < plan.commands.satellites.size() ? mean(plan.commands.satellites[i]) : 0.0;
+      }
+    }
+    double altitude = rate_altitude;
+    for (const auto& e : plan.estimate.satellites) {
+      if (e.id == sp.id && e.mean_a_m > 0.0) altitude = e.mean_a_m - astro::constants::kEarthRadius;
+    }
+    sp.remaining_lifetime_s = remaining_lifetime_s(
+        altitude, std::min(0.0, decay_rate_at_duty(rates.da_dt_low_m_s, rates.da_dt_high_m_s, duty)), rate_altitude,
+        options);
+    if (sp.remaining_lifetime_s < plan.earliest_reentry_s) {
+      plan.earliest_reentry_s = sp.remaining_lifetime_s;
+      plan.earliest_reentry_id = sp.id;
+    }
+  }
+  plan.reentry_warning = plan.earliest_reentry_s < plan.prediction.p90_s;
 }
 
 }  // namespace
@@ -525,6 +607,31 @@ void PhasingController::fill_plan(Cycle& c, const std::vector<int>& releases) co
   plan.status = CycleStatus::kPlanned;
   plan.message = "command generator: ";
   plan.message += cmd.status == command_gen::PlanStatus::kConverged ? "converged" : "best effort (not converged)";
+  // Honest predictions (issue 21): the interval, and the lifetimes against it.
+  try {
+    plan.prediction = predict_plan(plan, c.commands, c.filtered, options_);
+  } catch (const std::exception& e) {  // a prediction never fails the cycle: it says so, at the cap
+    plan.prediction = {};
+    plan.prediction.status = PredictionStatus::kUnreachable;
+    plan.prediction.message = std::string("no prediction: ") + e.what();
+    plan.prediction.cap_s = options_.prediction.cap_horizons * options_.horizon_steps * options_.step_s;
+    plan.prediction.p10_s = plan.prediction.p50_s = plan.prediction.p90_s = plan.prediction.nominal_s =
+        plan.prediction.cap_s;
+  }
+  predict_lifetimes(plan, c.commands, options_.lifetime);
+  char buf[256];
+  std::snprintf(buf, sizeof buf, "; predicted phasing time P10/P50/P90 %.1f / %.1f / %.1f days (%s)",
+                plan.prediction.p10_s / 86400.0, plan.prediction.p50_s / 86400.0, plan.prediction.p90_s / 86400.0,
+                to_string(plan.prediction.status));
+  plan.message += buf;
+  if (plan.reentry_warning) {
+    std::snprintf(buf, sizeof buf,
+                  "; re-entry warning: '%s' reaches %.0f km in %.1f days at its planned duty, before the fleet's P90 "
+                  "phasing time of %.1f days",
+                  plan.earliest_reentry_id.c_str(), options_.lifetime.reentry_altitude_m / 1e3,
+                  plan.earliest_reentry_s / 86400.0, plan.prediction.p90_s / 86400.0);
+    plan.message += buf;
+  }
 }
 
 PhasingCyclePlan PhasingController::run_cycle(const astro::Epoch& epoch, const std::vector<estimator::SatelliteOd>& od,

@@ -5,6 +5,7 @@
 //   coupled command generation (command_gen/, Algorithm 3 + station keeping) -> high-drag windows per satellite.
 // The controller sees only OD and its own nominal models (gravity field, atmosphere with the space-weather
 // forecast, each satellite's current ballistic-coefficient estimates).
+#include <limits>
 #include <map>
 #include <memory>
 #include <optional>
@@ -21,6 +22,8 @@
 #include "controller/close_approach_screen.hpp"
 #include "controller/high_drag_schedule.hpp"
 #include "controller/blackout.hpp"
+#include "controller/decay_lifetime.hpp"
+#include "controller/phasing_time_prediction.hpp"
 #include "controller/uplink_plan.hpp"
 
 namespace dragfleet::controller {
@@ -131,6 +134,12 @@ struct PhasingControllerOptions {
   /// step/horizon are overwritten from the fields above, and the method flags (switching_feedback,
   /// fractional_duty) from `method`.
   command_gen::CommandGenOptions commands;
+  /// The fleet's phasing time as P10/P50/P90 (controller/phasing_time_prediction.hpp). The cycle sets its
+  /// common_authority_sigma to state_filter.authority_uncertainty (the authority error the pair filter assumes).
+  PredictionOptions prediction;
+  double prediction_satellite_authority_sigma = 0.1;  //!< each satellite's own relative authority error (1 sigma)
+  /// Each satellite's remaining lifetime at its planned duty (controller/decay_lifetime.hpp): re-entry altitude.
+  LifetimeOptions lifetime;
   /// Refuses a value out of range and an option the method cannot honour (release_unreachable_turn without
   /// switching feedback, per_pair_arrival with it).
   void validate() const;
@@ -168,6 +177,9 @@ struct SatelliteCommandPlan {
   /// Blackouts (PhasingCampaignOptions::blackouts, controller/blackout.hpp): the intervals, from the cycle epoch
   /// on, in which this satellite flies no high drag; `schedule` has none inside them.
   std::vector<Blackout> blackouts;
+  /// Remaining lifetime [s] from the cycle epoch at the plan's mean duty down to the re-entry altitude
+  /// (controller/decay_lifetime.hpp); +inf when the controller models no decay.
+  double remaining_lifetime_s = std::numeric_limits<double>::infinity();
 };
 
 struct PhasingCyclePlan {
@@ -193,6 +205,15 @@ struct PhasingCyclePlan {
   /// The screening of the plan's predicted trajectories for close approaches between its satellites
   /// (controller/plan_screening.hpp; empty when screening is off). Its warning is in `message`.
   CloseApproachScreen close_approaches;
+  /// The fleet's phasing time from the epoch as an interval with a status (controller/phasing_time_prediction.hpp):
+  /// finite whenever the pairs have authority, also for a plan the command generator did not converge
+  /// (fleet_phasing_time_s is then +inf); filled for planned cycles.
+  PhasingTimePrediction prediction;
+  /// The earliest remaining lifetime over the satellites and whose; reentry_warning when it is shorter than the
+  /// prediction's P90 (the fleet would re-enter before it is phased; the warning is also in `message`).
+  double earliest_reentry_s = std::numeric_limits<double>::infinity();
+  std::string earliest_reentry_id;
+  bool reentry_warning = false;
   const SatelliteCommandPlan* find(const std::string& id) const;
 };
 

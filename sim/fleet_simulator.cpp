@@ -237,6 +237,12 @@ CycleRecord run_controller_cycle(PhasingCampaignLink& link, bool in_process, con
   if (next.status != controller::CycleStatus::kPlanned) return rec;
   rec.predicted_phasing_days = next.fleet_phasing_time_s / kSecondsPerDay;
   rec.lower_bound_days = next.nominal_lower_bound_s / kSecondsPerDay;
+  rec.predicted_p10_days = next.prediction.p10_s / kSecondsPerDay;
+  rec.predicted_p50_days = next.prediction.p50_s / kSecondsPerDay;
+  rec.predicted_p90_days = next.prediction.p90_s / kSecondsPerDay;
+  rec.prediction_status = controller::to_string(next.prediction.status);
+  rec.earliest_reentry_days = next.earliest_reentry_s / kSecondsPerDay;
+  rec.reentry_warning = next.reentry_warning;
   // Commands take effect as uploaded: from the cycle epoch on, or with uplink at contacts from the end of the
   // upload in the contact the controller chose (before it the satellite flies what it had on board; a satellite no
   // contact reached keeps all of it).
@@ -408,6 +414,30 @@ void summarise(const std::vector<std::vector<bool>>& phased_flags, const std::ve
   summary.altitude_loss_km_mean = loss_sum / static_cast<double>(truth.size());
 }
 
+/// The predictions served at day 0 and day 30 into the summary (issue 21), as days since the scenario epoch.
+void score_predictions(SimulationResult& result) {
+  SimulationSummary& s = result.summary;
+  bool day0 = false, day30 = false;
+  for (const CycleRecord& c : result.cycles) {
+    if (c.status != to_string(controller::CycleStatus::kPlanned) || !std::isfinite(c.predicted_p50_days)) continue;
+    if (c.reentry_warning) ++s.cycles_reentry_warning;
+    if (!day0) {
+      day0 = true;
+      s.prediction_day0_p10_days = c.day + c.predicted_p10_days;
+      s.prediction_day0_p50_days = c.day + c.predicted_p50_days;
+      s.prediction_day0_p90_days = c.day + c.predicted_p90_days;
+      s.prediction_day0_status = c.prediction_status;
+    }
+    if (!day30 && c.day >= 30) {
+      day30 = true;
+      s.prediction_day30_p10_days = c.day + c.predicted_p10_days;
+      s.prediction_day30_p50_days = c.day + c.predicted_p50_days;
+      s.prediction_day30_p90_days = c.day + c.predicted_p90_days;
+      s.prediction_day30_status = c.prediction_status;
+    }
+  }
+}
+
 /// The oracle bound (known to the simulator only): the largest flip-flop time of Planet's exact slot assignment
 /// (Foster et al. Appendix B costs, no margin) at the scenario epoch, from the true deployment states, with every
 /// satellite's TRUE ballistic coefficients and the truth's density model without its fluctuation - what a
@@ -568,6 +598,7 @@ SimulationResult run_phasing_simulation(const Scenario& scenario, std::shared_pt
   summary.close_approaches = approaches.encounters;
   summary.min_separation_m = approaches.min_separation_m;
   summarise(phased_flags, truth, scenario, result);
+  score_predictions(result);
   return result;
 }
 

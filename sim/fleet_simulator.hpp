@@ -6,6 +6,7 @@
 // on. The controller never reads the truth.
 #include <functional>
 #include <memory>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -39,6 +40,14 @@ struct CycleRecord {
   std::string reference_id;
   double predicted_phasing_days = 0.0;
   double lower_bound_days = 0.0;  //!< the cycle's nominal bound from its epoch; NaN once the summary's bound is set
+  /// The cycle's phasing-time interval from its epoch (controller/phasing_time_prediction.hpp; NaN when not
+  /// planned), its status, the earliest satellite re-entry at the planned duty and whether it comes before the P90.
+  double predicted_p10_days = std::numeric_limits<double>::quiet_NaN();
+  double predicted_p50_days = std::numeric_limits<double>::quiet_NaN();
+  double predicted_p90_days = std::numeric_limits<double>::quiet_NaN();
+  std::string prediction_status;
+  double earliest_reentry_days = std::numeric_limits<double>::quiet_NaN();
+  bool reentry_warning = false;
   double cpu_s = 0.0;
   std::uint64_t seed = 0;
   std::vector<controller::PhasingSatelliteConfig> ballistics;  //!< the BCs in force after the cycle
@@ -101,6 +110,19 @@ struct SimulationSummary {
   int uplinks = 0;
   double uplink_delay_h_mean = 0.0, uplink_delay_h_max = 0.0;
   int uplinks_missed = 0;
+  /// The predictions served (issue 21), as days since the scenario epoch (cycle day + the interval), to score them
+  /// against phasing_time_days: the first planned cycle's (day 0) and the first planned cycle's at or after day
+  /// 30. NaN when there is no such cycle. cycles_reentry_warning: planned cycles that warned of a re-entry before
+  /// phasing.
+  double prediction_day0_p10_days = std::numeric_limits<double>::quiet_NaN();
+  double prediction_day0_p50_days = std::numeric_limits<double>::quiet_NaN();
+  double prediction_day0_p90_days = std::numeric_limits<double>::quiet_NaN();
+  std::string prediction_day0_status;
+  double prediction_day30_p10_days = std::numeric_limits<double>::quiet_NaN();
+  double prediction_day30_p50_days = std::numeric_limits<double>::quiet_NaN();
+  double prediction_day30_p90_days = std::numeric_limits<double>::quiet_NaN();
+  std::string prediction_day30_status;
+  int cycles_reentry_warning = 0;
   int satellites = 0;
   int days = 0;  //!< days simulated: the distinct days of daily.csv
   unsigned long long seed = 0;

@@ -34,6 +34,15 @@ nlohmann::json summary_json(const SimulationSummary& s) {
           {"phasing_time_over_lower_bound", s.phased ? nlohmann::json(s.ratio_to_lower_bound) : nlohmann::json(nullptr)},
           {"oracle_lower_bound_days", finite_or_null(s.oracle_lower_bound_days)},
           {"phasing_time_over_oracle_bound", s.phased ? finite_or_null(s.ratio_to_oracle_bound) : nlohmann::json(nullptr)},
+          {"prediction_day0_p10_days", finite_or_null(s.prediction_day0_p10_days)},
+          {"prediction_day0_p50_days", finite_or_null(s.prediction_day0_p50_days)},
+          {"prediction_day0_p90_days", finite_or_null(s.prediction_day0_p90_days)},
+          {"prediction_day0_status", s.prediction_day0_status},
+          {"prediction_day30_p10_days", finite_or_null(s.prediction_day30_p10_days)},
+          {"prediction_day30_p50_days", finite_or_null(s.prediction_day30_p50_days)},
+          {"prediction_day30_p90_days", finite_or_null(s.prediction_day30_p90_days)},
+          {"prediction_day30_status", s.prediction_day30_status},
+          {"cycles_reentry_warning", s.cycles_reentry_warning},
           {"days_phased_at_end", s.days_phased_at_end},
           {"first_phased_day", s.first_phased_day >= 0.0 ? nlohmann::json(s.first_phased_day) : nlohmann::json(nullptr)},
           {"longest_phased_days", s.longest_phased_days},
@@ -73,10 +82,14 @@ std::string daily_csv(const SimulationResult& r) {
 
 std::string cycles_csv(const SimulationResult& r) {
   std::ostringstream out;
-  out << "day,status,reference,predicted_phasing_days,lower_bound_days,cpu_s,seed,message\n";
+  // The interval columns (issue 21) come after the message so that readers by position keep working.
+  out << "day,status,reference,predicted_phasing_days,lower_bound_days,cpu_s,seed,message,predicted_p10_days,"
+         "predicted_p50_days,predicted_p90_days,prediction_status,earliest_reentry_days,reentry_warning\n";
   for (const auto& c : r.cycles) {
     out << c.day << ',' << c.status << ',' << c.reference_id << ',' << num(c.predicted_phasing_days) << ','
-        << num(c.lower_bound_days) << ',' << num(c.cpu_s) << ',' << c.seed << ',' << csv_text(c.message) << '\n';
+        << num(c.lower_bound_days) << ',' << num(c.cpu_s) << ',' << c.seed << ',' << csv_text(c.message) << ','
+        << num(c.predicted_p10_days) << ',' << num(c.predicted_p50_days) << ',' << num(c.predicted_p90_days) << ','
+        << c.prediction_status << ',' << num(c.earliest_reentry_days) << ',' << (c.reentry_warning ? 1 : 0) << '\n';
   }
   return out.str();
 }

@@ -214,6 +214,32 @@ std::vector<double> phased_values(const Table& t, const std::string& column) {
   return v;
 }
 
+/// The prediction scores over the phased runs that served them: the day-0 P10-P90 interval contains the
+/// actual phasing day; the day-30 P50 is within 10 % of it. Null when no phased run has the columns.
+nlohmann::json prediction_scores(const Table& t) {
+  const int phased = t.column("phased"), day = t.column("phasing_time_days"), p10 = t.column("prediction_day0_p10_days"),
+            p90 = t.column("prediction_day0_p90_days"), p50_30 = t.column("prediction_day30_p50_days");
+  if (phased < 0 || day < 0 || p10 < 0 || p90 < 0 || p50_30 < 0) return nullptr;
+  int n0 = 0, in0 = 0, n30 = 0, in30 = 0;
+  for (const auto& r : t.rows) {
+    if (r[phased] != "1") continue;
+    const auto d = number_or_empty(r[day]);
+    if (!d) continue;
+    if (const auto lo = number_or_empty(r[p10]), hi = number_or_empty(r[p90]); lo && hi) {
+      ++n0;
+      in0 += *lo <= *d && *d <= *hi;
+    }
+    if (const auto m = number_or_empty(r[p50_30])) {
+      ++n30;
+      in30 += std::abs(*m - *d) <= 0.1 * *d;
+    }
+  }
+  return {{"day0_p10_p90_contains_actual", n0 > 0 ? nlohmann::json(static_cast<double>(in0) / n0) : nlohmann::json(nullptr)},
+          {"day0_runs", n0},
+          {"day30_p50_within_10_percent", n30 > 0 ? nlohmann::json(static_cast<double>(in30) / n30) : nlohmann::json(nullptr)},
+          {"day30_runs", n30}};
+}
+
 nlohmann::json summary_of(const Table& t) {
   const int status = t.column("status"), phased = t.column("phased");
   int ok = 0, failed = 0, reentry = 0, n_phased = 0;
@@ -231,7 +257,8 @@ nlohmann::json summary_of(const Table& t) {
           {"phased", n_phased},
           {"success_rate", runs > 0 ? static_cast<double>(n_phased) / runs : 0.0},
           {"phasing_time_over_oracle_bound", quantiles(phased_values(t, "phasing_time_over_oracle_bound"))},
-          {"altitude_loss_km_max", quantiles(phased_values(t, "altitude_loss_km_max"))}};
+          {"altitude_loss_km_max", quantiles(phased_values(t, "altitude_loss_km_max"))},
+          {"predictions", prediction_scores(t)}};
 }
 
 std::string html_escape(const std::string& s) {
@@ -350,6 +377,7 @@ std::string last_line(const std::string& path) {
 const std::vector<std::string> kResultColumns = {
     "status", "phased", "phasing_time_days", "lower_bound_days", "oracle_lower_bound_days",
     "phasing_time_over_oracle_bound", "final_max_slot_error_deg", "max_overshoot_deg", "altitude_loss_km_max",
+    "prediction_day0_p10_days", "prediction_day0_p50_days", "prediction_day0_p90_days", "prediction_day30_p50_days",
     "wall_s", "message"};
 
 std::string json_num(const nlohmann::json& j) {
@@ -384,7 +412,9 @@ std::vector<std::string> finish_row(const Job& job, int wait_status) {
       f["status"] = s.value("status", "") == "reentry" ? "reentry" : "ok";
       f["phased"] = s.at("phased").get<bool>() ? "1" : "0";
       for (const char* k : {"phasing_time_days", "lower_bound_days", "oracle_lower_bound_days",
-                            "phasing_time_over_oracle_bound", "final_max_slot_error_deg", "max_overshoot_deg"}) {
+                            "phasing_time_over_oracle_bound", "final_max_slot_error_deg", "max_overshoot_deg",
+                            "prediction_day0_p10_days", "prediction_day0_p50_days", "prediction_day0_p90_days",
+                            "prediction_day30_p50_days"}) {
         f[k] = json_num(s.value(k, nlohmann::json()));
       }
       f["altitude_loss_km_max"] = json_num(s.at("altitude_loss_km").value("max", nlohmann::json()));

@@ -144,6 +144,27 @@ controller::PhasingCyclePlan DaemonPhasingController::run_cycle(const astro::Epo
   plan.seed = details.value("command_generator_seed", std::uint64_t{0});
   plan.fleet_phasing_time_s = number_or(outputs, "phasing_time_s", INFINITY);
   plan.nominal_lower_bound_s = number_or(details, "lower_bound_days", NAN) * kDay;
+  // The phasing-time interval and the earliest re-entry (issue 21), as the in-process plan carries them.
+  if (details.contains("phasing_time_prediction")) {
+    const json& pr = details.at("phasing_time_prediction");
+    plan.prediction.p10_s = number_or(pr, "p10_s", NAN);
+    plan.prediction.p50_s = number_or(pr, "p50_s", NAN);
+    plan.prediction.p90_s = number_or(pr, "p90_s", NAN);
+    plan.prediction.nominal_s = number_or(pr, "nominal_s", NAN);
+    const std::string st = pr.value("status", std::string());
+    plan.prediction.status = st == "converged"        ? controller::PredictionStatus::kConverged
+                             : st == "beyond_horizon" ? controller::PredictionStatus::kBeyondHorizon
+                                                      : controller::PredictionStatus::kUnreachable;
+    plan.prediction.message = pr.value("message", std::string());
+  }
+  if (details.contains("lifetime")) {
+    const json& lt = details.at("lifetime");
+    plan.earliest_reentry_s = number_or(lt, "earliest_reentry_s", INFINITY);
+    if (lt.contains("earliest_reentry_satellite") && lt.at("earliest_reentry_satellite").is_string()) {
+      plan.earliest_reentry_id = lt.at("earliest_reentry_satellite").get<std::string>();
+    }
+    plan.reentry_warning = lt.value("reentry_before_phasing", false);
+  }
   for (const auto& b : details.value("bc_estimates", json::array())) {
     plan.ballistics.push_back({b.at("satellite").get<std::string>(), b.at("bc_low_kg_m2").get<double>(),
                                b.at("bc_high_kg_m2").get<double>()});

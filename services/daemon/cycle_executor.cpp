@@ -307,6 +307,19 @@ JobOutcome CycleExecutor::run(const storage::JobRecord& job, JobControl& control
     ctx_.metrics.set_close_approaches(fleet_name, static_cast<std::int64_t>(ca->value("approaches", json::array()).size()),
                                       m.is_number() ? m.get<double>() : std::numeric_limits<double>::infinity());
   }
+  if (const auto pr = outcome.details.find("phasing_time_prediction"); status == "succeeded" && pr != outcome.details.end()) {
+    Metrics::PhasingPrediction m;
+    m.p10_s = pr->value("p10_s", 0.0);
+    m.p50_s = pr->value("p50_s", 0.0);
+    m.p90_s = pr->value("p90_s", 0.0);
+    m.earliest_reentry_s = std::numeric_limits<double>::infinity();
+    if (const auto lt = outcome.details.find("lifetime"); lt != outcome.details.end()) {
+      const json& e = lt->value("earliest_reentry_s", json(nullptr));
+      if (e.is_number()) m.earliest_reentry_s = e.get<double>();
+      m.reentry_before_phasing = lt->value("reentry_before_phasing", false);
+    }
+    ctx_.metrics.set_phasing_prediction(fleet_name, m);
+  }
   spdlog::info("cycle of fleet {} at {}: {} ({:.3f} s){}", fleet_name, cycle_epoch.to_iso8601_utc(3), status,
                duration_s, message.empty() ? "" : ": " + message);
 

@@ -89,6 +89,11 @@ void Metrics::set_close_approaches(const std::string& fleet, std::int64_t below_
   close_approaches_[fleet] = {below_threshold, min_separation_m};
 }
 
+void Metrics::set_phasing_prediction(const std::string& fleet, const PhasingPrediction& prediction) {
+  std::lock_guard lock(mutex_);
+  predictions_[fleet] = prediction;
+}
+
 void Metrics::set_jobs(std::int64_t queued, std::int64_t running) {
   std::lock_guard lock(mutex_);
   queued_ = queued;
@@ -169,6 +174,27 @@ std::string Metrics::render() const {
          "# TYPE dragfleet_plan_min_separation_meters gauge\n";
   for (const auto& [fleet, c] : close_approaches_) {
     out << "dragfleet_plan_min_separation_meters{fleet=\"" << label(fleet) << "\"} " << (std::isfinite(c.second) ? number(c.second) : "+Inf")
+        << '\n';
+  }
+  out << "# HELP dragfleet_plan_phasing_time_seconds The latest plan's predicted phasing time from its epoch, by quantile.\n"
+         "# TYPE dragfleet_plan_phasing_time_seconds gauge\n";
+  for (const auto& [fleet, p] : predictions_) {
+    const std::pair<const char*, double> q[] = {{"0.1", p.p10_s}, {"0.5", p.p50_s}, {"0.9", p.p90_s}};
+    for (const auto& [name, v] : q) {
+      out << "dragfleet_plan_phasing_time_seconds{fleet=\"" << label(fleet) << "\",quantile=\"" << name << "\"} "
+          << number(v) << '\n';
+    }
+  }
+  out << "# HELP dragfleet_plan_earliest_reentry_seconds The latest plan's shortest remaining satellite lifetime at its planned duty.\n"
+         "# TYPE dragfleet_plan_earliest_reentry_seconds gauge\n";
+  for (const auto& [fleet, p] : predictions_) {
+    out << "dragfleet_plan_earliest_reentry_seconds{fleet=\"" << label(fleet) << "\"} "
+        << (std::isfinite(p.earliest_reentry_s) ? number(p.earliest_reentry_s) : "+Inf") << '\n';
+  }
+  out << "# HELP dragfleet_plan_reentry_before_phasing 1 if the latest plan's earliest re-entry comes before its P90 phasing time.\n"
+         "# TYPE dragfleet_plan_reentry_before_phasing gauge\n";
+  for (const auto& [fleet, p] : predictions_) {
+    out << "dragfleet_plan_reentry_before_phasing{fleet=\"" << label(fleet) << "\"} " << (p.reentry_before_phasing ? 1 : 0)
         << '\n';
   }
   out << "# HELP dragfleet_jobs_finished_total Jobs finished, by kind and status.\n"

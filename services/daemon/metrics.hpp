@@ -2,7 +2,8 @@
 // Prometheus metrics of the daemon, rendered in the text exposition format 0.0.4
 // (https://prometheus.io/docs/instrumenting/exposition_formats/): requests by route, method and status, request
 // latency histogram by route, OD ingest counts, cycle durations and outcomes per fleet, the satellites left out of
-// cycles (by fleet and flag), the time of the last successful cycle per fleet, the job queue depth, and the heavy-request
+// cycles (by fleet and flag), the time of the last successful cycle per fleet, the latest plan's phasing-time
+// interval, earliest re-entry and re-entry-before-phasing flag per fleet, the job queue depth, and the heavy-request
 // pool's queue depth, bound and 503 refusals.
 // Thread-safe.
 #include <array>
@@ -25,6 +26,15 @@ class Metrics {
   void set_last_successful_cycle(const std::string& fleet, double unix_time_s);
   /// The fleet's latest plan: its close approaches below the screening threshold and its closest pair distance [m].
   void set_close_approaches(const std::string& fleet, std::int64_t below_threshold, double min_separation_m);
+  /// The fleet's latest plan: its predicted phasing time P10/P50/P90 [s] (controller/phasing_time_prediction.hpp),
+  /// the earliest remaining lifetime over its satellites [s] (+inf: none modelled) and whether that comes before
+  /// the P90 (the fleet would re-enter before it is phased).
+  struct PhasingPrediction {
+    double p10_s = 0.0, p50_s = 0.0, p90_s = 0.0;
+    double earliest_reentry_s = 0.0;
+    bool reentry_before_phasing = false;
+  };
+  void set_phasing_prediction(const std::string& fleet, const PhasingPrediction& prediction);
   void set_jobs(std::int64_t queued, std::int64_t running);
   /// The heavy-request pool (read_pool.hpp): requests waiting now and the queue's bound.
   void set_read_queue(std::int64_t depth, std::int64_t limit);
@@ -62,6 +72,7 @@ class Metrics {
   std::map<std::string, Histogram<kCycleBuckets.size()>> cycle_duration_;
   std::map<std::string, double> last_success_;
   std::map<std::string, std::pair<std::int64_t, double>> close_approaches_;  //!< fleet -> (count, min distance)
+  std::map<std::string, PhasingPrediction> predictions_;
   std::map<std::pair<std::string, std::string>, std::uint64_t> jobs_finished_;
   std::int64_t queued_ = 0;
   std::int64_t read_depth_ = 0;

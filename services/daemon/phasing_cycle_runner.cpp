@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <optional>
 #include <random>
@@ -19,6 +20,43 @@ namespace dragfleet::service {
 namespace {
 constexpr double kDeg = astro::constants::kDegToRad;
 constexpr double kDay = astro::constants::kSecondsPerDay;
+
+/// The plan's phasing-time interval and the satellites' lifetimes (issue 21), every number finite: a lifetime the
+/// controller cannot bound (no modelled decay) is null.
+nlohmann::json prediction_json(const controller::PhasingCyclePlan& plan) {
+  const auto& p = plan.prediction;
+  return {{"p10_s", p.p10_s},
+          {"p50_s", p.p50_s},
+          {"p90_s", p.p90_s},
+          {"nominal_s", p.nominal_s},
+          {"cap_s", p.cap_s},
+          {"status", controller::to_string(p.status)},
+          {"message", p.message},
+          {"samples", p.samples},
+          {"capped_samples", p.capped_samples},
+          {"pairs_beyond_horizon", p.pairs_beyond_horizon},
+          {"pairs_unreachable", p.pairs_unreachable}};
+}
+
+nlohmann::json lifetime_json(const controller::PhasingCyclePlan& plan, double reentry_altitude_m) {
+  auto finite = [](double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); };
+  nlohmann::json satellites = nlohmann::json::object();
+  for (const auto& s : plan.satellites) satellites[s.id] = finite(s.remaining_lifetime_s);
+  return {{"reentry_altitude_m", reentry_altitude_m},
+          {"remaining_lifetime_s", satellites},
+          {"earliest_reentry_s", finite(plan.earliest_reentry_s)},
+          {"earliest_reentry_satellite", plan.earliest_reentry_id.empty() ? nlohmann::json(nullptr)
+                                                                          : nlohmann::json(plan.earliest_reentry_id)},
+          {"reentry_before_phasing", plan.reentry_warning}};
+}
+
+std::string reentry_warning(const controller::PhasingCyclePlan& plan) {
+  char buf[256];
+  std::snprintf(buf, sizeof buf, "re-entry before phasing: '%s' re-enters in %.1f days at its planned duty, the fleet's "
+                "P90 phasing time is %.1f days", plan.earliest_reentry_id.c_str(), plan.earliest_reentry_s / kDay,
+                plan.prediction.p90_s / kDay);
+  return buf;
+}
 
 std::vector<double> slot_vector(const SlotPlanConfig& slots, std::size_t n) {
   switch (slots.kind) {
@@ -272,6 +310,12 @@ CycleOutcome PhasingCycleRunner::run(const FleetCycleRequest& request, JobContro
     if (!plan.close_approaches.approaches.empty()) {
       out.details["warnings"] = {controller::close_approach_warning(plan.close_approaches)};
     }
+  }
+  out.details["phasing_time_prediction"] = prediction_json(plan);
+  out.details["lifetime"] = lifetime_json(plan, options.controller.lifetime.reentry_altitude_m);
+  if (plan.reentry_warning) {
+    if (!out.details.contains("warnings")) out.details["warnings"] = nlohmann::json::array();
+    out.details["warnings"].push_back(reentry_warning(plan));
   }
   out.campaign_state = controller::campaign_state_to_json(campaign.state());
   return out;

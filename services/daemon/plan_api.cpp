@@ -212,7 +212,20 @@ HttpResponse plan_detail_of(const storage::FleetRecord& f, const std::optional<s
     out["phasing_time_s"] = outputs.value("phasing_time_s", json(nullptr));
     out["decay_cost_m"] = outputs.value("decay_cost_m", json(nullptr));
     out["predictions"] = outputs.value("predictions", json::array());
-    out["slot_assignment"] = outputs.value("details", json::object()).value("slot_assignment", json(nullptr));
+    const json details = outputs.value("details", json::object());
+    out["slot_assignment"] = details.value("slot_assignment", json(nullptr));
+    // The interval (issue 21): finite also when the plan did not converge (phasing_time_s is then null); the
+    // lifetimes and whether the fleet would re-enter before it is phased. Null for runners that give none.
+    const json prediction = details.value("phasing_time_prediction", json::object());
+    for (const char* k : {"p10_s", "p50_s", "p90_s"}) {
+      out[std::string("phasing_time_") + k] = prediction.value(k, json(nullptr));
+    }
+    out["phasing_time_status"] = prediction.value("status", json(nullptr));
+    out["phasing_time_message"] = prediction.value("message", json(nullptr));
+    const json lifetime = details.value("lifetime", json::object());
+    out["lifetime"] = lifetime.empty() ? json(nullptr) : lifetime;
+    out["reentry_before_phasing"] = lifetime.value("reentry_before_phasing", false);
+    out["warnings"] = details.value("warnings", json::array());
     return json_response(200, out);
   }
   const json details = outputs.value("details", json::object());

@@ -16,3 +16,6 @@ dragfleet_test(test_controller_uplink SOURCES test_uplink_plan.cpp LINKS dragfle
 # Blackouts: shadow entry/exit against the beta-0 closed form and the exact orbit, the rules, the property over
 # random plans.
 dragfleet_test(test_controller_blackout SOURCES test_blackout.cpp LINKS dragfleet_controller)
+# Honest predictions (issue 21): the phasing-time interval against the flip-flop closed form, ordering, determinism,
+# unconverged and unreachable plans; the lifetime against closed forms, quadrature and the controller's propagation.
+dragfleet_test(test_controller_prediction SOURCES test_phasing_time_prediction.cpp LINKS dragfleet_controller)

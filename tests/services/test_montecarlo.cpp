@@ -187,14 +187,16 @@ TEST(MonteCarlo, MergeRecomputesTheQuantilesOverThePhasedRuns) {
   Dir dir;
   const std::string header =
       "run,seed,status,phased,phasing_time_days,lower_bound_days,oracle_lower_bound_days,"
-      "phasing_time_over_oracle_bound,final_max_slot_error_deg,max_overshoot_deg,altitude_loss_km_max,wall_s,message\n";
+      "phasing_time_over_oracle_bound,final_max_slot_error_deg,max_overshoot_deg,altitude_loss_km_max,"
+      "prediction_day0_p10_days,prediction_day0_p50_days,prediction_day0_p90_days,prediction_day30_p50_days,wall_s,"
+      "message\n";
   fs::create_directories(dir / "p");
   fs::create_directories(dir / "q");
-  std::ofstream(dir / "p/runs.csv") << header << "0,7,ok,1,20,10,10,2,0.1,0.2,3,1,\n"
-                                    << "2,9,ok,1,10,10,10,1,0.1,0.2,1,1,\n";
-  std::ofstream(dir / "q/runs.csv") << header << "1,8,ok,0,,10,10,,5,0.2,9,1,\n"
-                                    << "3,10,failed,,,,,,,,,0.1,\"dragfleet: x, y\"\n"
-                                    << "4,11,ok,1,30,10,10,3,0.1,0.2,2,1,\n";
+  std::ofstream(dir / "p/runs.csv") << header << "0,7,ok,1,20,10,10,2,0.1,0.2,3,15,19,25,21,1,\n"
+                                    << "2,9,ok,1,10,10,10,1,0.1,0.2,1,11,12,14,12,1,\n";
+  std::ofstream(dir / "q/runs.csv") << header << "1,8,ok,0,,10,10,,5,0.2,9,,,,,1,\n"
+                                    << "3,10,failed,,,,,,,,,,,,,0.1,\"dragfleet: x, y\"\n"
+                                    << "4,11,ok,1,30,10,10,3,0.1,0.2,2,,,,,1,\n";
   ASSERT_EQ(cli("montecarlo --merge " + (dir / "p") + " " + (dir / "q") + " --out " + (dir / "m")), 0);
   const Csv m = read_csv(dir / "m/runs.csv");
   ASSERT_EQ(m.rows.size(), 5u);
@@ -212,6 +214,11 @@ TEST(MonteCarlo, MergeRecomputesTheQuantilesOverThePhasedRuns) {
   EXPECT_DOUBLE_EQ(r["p90"].get<double>(), 2.8);
   EXPECT_DOUBLE_EQ(r["max"].get<double>(), 3.0);
   EXPECT_DOUBLE_EQ(s["altitude_loss_km_max"]["max"].get<double>(), 3.0);  // the unphased run's 9 km is not counted
+  // The prediction scores over the phased runs that carry them: day 20 in [15, 25] and 21 within 10 %; day 10 in
+  // neither.
+  EXPECT_EQ(s["predictions"]["day0_runs"], 2);
+  EXPECT_DOUBLE_EQ(s["predictions"]["day0_p10_p90_contains_actual"].get<double>(), 0.5);
+  EXPECT_DOUBLE_EQ(s["predictions"]["day30_p50_within_10_percent"].get<double>(), 0.5);
   const std::string html = slurp(dir / "m/report.html");
   EXPECT_NE(html.find("<svg"), std::string::npos);
   EXPECT_EQ(html.find("<script"), std::string::npos);

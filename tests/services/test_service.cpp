@@ -788,3 +788,63 @@ TEST_F(ServiceTest, TheRealPhasingCycleGoesOnWithoutASatelliteWhoseOdIsUnusable)
   const json plan = call_json("GET", "/api/v1/fleets/f/plans/1", json(), 200);
   for (const auto& c : plan["commands"]) EXPECT_NE(c["satellite"], "c") << c.dump();
 }
+
+// Issue 21: GET /phasing-time serves the plan's P10/P50/P90 interval and status, finite also when the command
+// generator did not converge (a 20-day horizon for satellites 1 m/s apart: phasing_time_s is null then), the
+// satellites' lifetimes and the re-entry flag; the metrics carry the interval.
+TEST_F(ServiceTest, ThePhasingTimeRouteServesAFiniteIntervalAndTheLifetimes) {
+  service_.reset();
+  RunnerRegistry registry;
+  registry.set_cycle_runner("phasing", std::make_shared<PhasingCycleRunner>(std::string(DRAGFLEET_DATA_DIR) +
+                                                                            "/spaceweather/SpaceWeather-All-v1.2.txt"));
+  DaemonConfig config;
+  config.scheduler_enabled = false;
+  config.db_path = db_path_;
+  service_ = std::make_unique<Service>(config, pool_, clock_, registry);
+  service_->start();
+  call_json("POST", "/api/v1/fleets",
+            {{"name", "f"}, {"method", "phasing"}, {"settings", {{"horizon_days", 20}, {"planner", "switching_feedback"}}}},
+            201);
+  const double mu = 3.986004415e14, r = 6378137.0 + 450e3, v = std::sqrt(mu / r), inc = 97.0 * M_PI / 180.0;
+  json od = {{"fleet", "f"}, {"frame", "GCRF"}, {"states", json::array()}};
+  const char* names[] = {"a", "b", "c"};
+  for (int k = 0; k < 3; ++k) {
+    call_json("PUT", std::string("/api/v1/fleets/f/satellites/") + names[k],
+              {{"mass_kg", 5.0}, {"bc_low_kg_m2", 90.0}, {"bc_high_kg_m2", 30.0}}, 201);
+    const double u = 0.002 * k, dv = 1.0 * (k - 1);  // a few km apart, 1 m/s along track between neighbours
+    od["states"].push_back({{"satellite", names[k]},
+                            {"epoch", "2024-03-01T10:00:00.000Z"},
+                            {"r_km", {r * std::cos(u) / 1000.0, r * std::sin(u) * std::cos(inc) / 1000.0,
+                                      r * std::sin(u) * std::sin(inc) / 1000.0}},
+                            {"v_km_s", {-(v + dv) * std::sin(u) / 1000.0, (v + dv) * std::cos(u) * std::cos(inc) / 1000.0,
+                                        (v + dv) * std::cos(u) * std::sin(inc) / 1000.0}}});
+  }
+  call_json("POST", "/api/v1/ephemerides", od, 201);
+  const std::int64_t id = call_json("POST", "/api/v1/fleets/f/cycles", json::object(), 202)["job_id"].get<std::int64_t>();
+  json job;
+  for (int k = 0; k < 600; ++k) {
+    job = wait_job(id);
+    if (!job.is_null()) break;
+  }
+  ASSERT_EQ(job["status"], "succeeded") << job.dump();
+  const json t = call_json("GET", "/api/v1/fleets/f/phasing-time", json(), 200);
+  EXPECT_TRUE(t["phasing_time_s"].is_null()) << t.dump();  // the generator did not bring them in within 20 days
+  ASSERT_TRUE(t["phasing_time_p10_s"].is_number()) << t.dump();
+  const double p10 = t["phasing_time_p10_s"], p50 = t["phasing_time_p50_s"], p90 = t["phasing_time_p90_s"];
+  EXPECT_LE(p10, p50);
+  EXPECT_LE(p50, p90);
+  EXPECT_GT(p50, 20.0 * 86400.0);
+  EXPECT_EQ(t["phasing_time_status"], "beyond_horizon") << t.dump();
+  EXPECT_TRUE(t["phasing_time_message"].is_string());
+  ASSERT_TRUE(t["lifetime"].is_object()) << t.dump();
+  EXPECT_EQ(t["lifetime"]["remaining_lifetime_s"].size(), 3u);
+  for (const auto& [sat, life] : t["lifetime"]["remaining_lifetime_s"].items()) {
+    EXPECT_GT(life.get<double>(), 365.0 * 86400.0) << sat;  // 450 km, 90 kg/m^2: years
+  }
+  EXPECT_EQ(t["lifetime"]["reentry_altitude_m"], 200e3);
+  EXPECT_FALSE(t["reentry_before_phasing"].get<bool>());
+  const std::string metrics = call("GET", "/metrics", "", "-").body;
+  EXPECT_NE(metrics.find("dragfleet_plan_phasing_time_seconds{fleet=\"f\",quantile=\"0.5\"}"), std::string::npos);
+  EXPECT_NE(metrics.find("dragfleet_plan_reentry_before_phasing{fleet=\"f\"} 0"), std::string::npos);
+  EXPECT_NE(metrics.find("dragfleet_plan_earliest_reentry_seconds{fleet=\"f\"}"), std::string::npos);
+}

@@ -1,0 +1,281 @@
+#include "controller/phasing_time_prediction.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <random>
+#include <sstream>
+
+#include "allocator/authority_profile.hpp"
+#include "allocator/flip_flop.hpp"
+#include "astro/core/constants.hpp"
+#include "astro/core/errors.hpp"
+
+namespace dragfleet::controller {
+
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+/// Standard normal draws by Box-Muller from the raw 64-bit generator (the same sequence on every standard library).
+class Normal {
+ public:
+  explicit Normal(std::uint64_t seed) : rng_(seed ^ 0x9E3779B97F4A7C15ULL) {}
+  double operator()() {
+    if (has_spare_) {
+      has_spare_ = false;
+      return spare_;
+    }
+    // u1 in (0, 1], u2 in [0, 1), 53-bit resolution
+    const double u1 = (static_cast<double>(rng_() >> 11) + 1.0) * 0x1.0p-53;
+    const double u2 = static_cast<double>(rng_() >> 11) * 0x1.0p-53;
+    const double r = std::sqrt(-2.0 * std::log(u1));
+    spare_ = r * std::sin(astro::constants::kTwoPi * u2);
+    has_spare_ = true;
+    return r * std::cos(astro::constants::kTwoPi * u2);
+  }
+
+ private:
+  std::mt19937_64 rng_;
+  bool has_spare_ = false;
+  double spare_ = 0.0;
+};
+
+void check_profile(const std::vector<double>& a, const std::string& field) {
+  if (a.empty()) throw InvalidArgument("phasing time prediction: " + field + " is empty");
+  for (const double x : a) {
+    if (!std::isfinite(x) || x < 0.0) {
+      throw InvalidArgument("phasing time prediction: " + field + " has a value " + std::to_string(x) +
+                            " (must be finite and >= 0)");
+    }
+  }
+}
+
+void validate(const PredictionProblem& p) {
+  if (!(p.step_s > 0.0) || !std::isfinite(p.step_s)) {
+    throw InvalidArgument("phasing time prediction: step_s = " + std::to_string(p.step_s) + " must be > 0");
+  }
+  if (p.horizon_steps < 1) throw InvalidArgument("phasing time prediction: horizon_steps must be >= 1");
+  if (p.pairs.empty()) throw InvalidArgument("phasing time prediction: no pairs");
+  if (!(p.reference_duty >= 0.0 && p.reference_duty < 1.0)) {
+    throw InvalidArgument("phasing time prediction: reference_duty = " + std::to_string(p.reference_duty) +
+                          " must be in [0, 1)");
+  }
+  if (!(p.curve_factor > 0.0 && p.curve_factor <= 1.0)) {
+    throw InvalidArgument("phasing time prediction: curve_factor = " + std::to_string(p.curve_factor) +
+                          " must be in (0, 1]");
+  }
+  if (!(p.reference_authority_sigma >= 0.0 && p.reference_authority_sigma < 10.0)) {
+    throw InvalidArgument("phasing time prediction: reference_authority_sigma must be in [0, 10)");
+  }
+  check_profile(p.reference_authority_rad_s2, "reference_authority_rad_s2");
+  for (std::size_t i = 0; i < p.pairs.size(); ++i) {
+    const auto& q = p.pairs[i];
+    const std::string f = "pairs[" + std::to_string(i) + "] ('" + q.id + "')";
+    check_profile(q.authority_rad_s2, f + ".authority_rad_s2");
+    if (!std::isfinite(q.theta_rad) || !std::isfinite(q.theta_dot_rad_s) || !std::isfinite(q.target_theta_rad)) {
+      throw InvalidArgument("phasing time prediction: " + f + " has a state or target that is not finite");
+    }
+    if (!(q.p_tt >= 0.0) || !(q.p_vv >= 0.0) || !std::isfinite(q.p_tt) || !std::isfinite(q.p_vv) ||
+        !std::isfinite(q.p_tv)) {
+      throw InvalidArgument("phasing time prediction: " + f + " has a covariance that is not finite and >= 0");
+    }
+    if (!(q.authority_sigma >= 0.0 && q.authority_sigma < 10.0)) {
+      throw InvalidArgument("phasing time prediction: " + f + ".authority_sigma must be in [0, 10)");
+    }
+  }
+}
+
+/// The law's two acceleration profiles of one pair with authority factors f_sat, f_ref (see the header).
+struct LawProfiles {
+  allocator::AuthorityProfile forward;
+  allocator::AuthorityProfile backward;
+};
+
+LawProfiles law_profiles(const PredictionProblem& p, const PredictionPair& q, double f_sat, double f_ref) {
+  const auto& a = q.authority_rad_s2;
+  const auto& r = p.reference_authority_rad_s2;
+  const std::size_t n = std::max(a.size(), r.size());
+  std::vector<double> fwd(n), bwd(n);
+  const double d0 = p.reference_duty;
+  for (std::size_t k = 0; k < n; ++k) {
+    const double ak = f_sat * a[std::min(k, a.size() - 1)];
+    const double rk = f_ref * r[std::min(k, r.size() - 1)];
+    if (d0 > 0.0) {
+      fwd[k] = p.curve_factor * std::max(0.05 * ak, ak - d0 * rk);
+      bwd[k] = p.curve_factor * d0 * rk;
+    } else {
+      fwd[k] = ak;
+      bwd[k] = rk;
+    }
+  }
+  return {allocator::AuthorityProfile(p.step_s, std::move(fwd), "forward"),
+          allocator::AuthorityProfile(p.step_s, std::move(bwd), "backward")};
+}
+
+/// The law's time [s] from (theta, theta_dot) to (target, 0); +inf when it cannot reach.
+double law_time(const PredictionProblem& p, const PredictionPair& q, double theta, double theta_dot, double f_sat,
+                double f_ref) {
+  const LawProfiles law = law_profiles(p, q, f_sat, f_ref);
+  const allocator::FlipFlopProblem ff{theta, theta_dot, q.target_theta_rad, 0.0};
+  const allocator::FlipFlopSolution s = allocator::solve_flip_flop_line_search(ff, law.forward, law.backward);
+  if (s.status == allocator::FlipFlopStatus::kAtTarget) return 0.0;
+  if (s.status != allocator::FlipFlopStatus::kSolved || !std::isfinite(s.total_s)) return kInf;
+  return s.total_s;
+}
+
+/// Per pair: T = kappa L + offset (see the header).
+struct Calibration {
+  double kappa = 1.0;
+  double offset_s = 0.0;
+  bool reached = false;    //!< the plan brings the pair in within its horizon
+  double nominal_s = 0.0;  //!< the calibrated law at the nominal state and authority
+};
+
+std::string days(double s) {
+  std::ostringstream o;
+  o.setf(std::ios::fixed);
+  o.precision(1);
+  o << s / 86400.0;
+  return o.str();
+}
+
+}  // namespace
+
+const char* to_string(PredictionStatus status) {
+  switch (status) {
+    case PredictionStatus::kConverged: return "converged";
+    case PredictionStatus::kBeyondHorizon: return "beyond_horizon";
+    case PredictionStatus::kUnreachable: return "unreachable";
+  }
+  return "unknown";
+}
+
+void PredictionOptions::validate() const {
+  if (samples < 8 || samples > 100000) {
+    throw InvalidArgument("phasing time prediction: samples = " + std::to_string(samples) + " must be in [8, 100000]");
+  }
+  if (!(common_authority_sigma >= 0.0 && common_authority_sigma < 10.0)) {
+    throw InvalidArgument("phasing time prediction: common_authority_sigma = " + std::to_string(common_authority_sigma) +
+                          " must be in [0, 10)");
+  }
+  if (!(min_factor > 0.0 && min_factor <= 1.0)) {
+    throw InvalidArgument("phasing time prediction: min_factor = " + std::to_string(min_factor) + " must be in (0, 1]");
+  }
+  if (!(cap_horizons >= 1.0 && cap_horizons <= 1000.0)) {
+    throw InvalidArgument("phasing time prediction: cap_horizons = " + std::to_string(cap_horizons) +
+                          " must be in [1, 1000]");
+  }
+}
+
+double sample_quantile(const std::vector<double>& sorted, double q) {
+  if (sorted.empty()) throw InvalidArgument("sample_quantile: no samples");
+  if (!(q >= 0.0 && q <= 1.0)) throw InvalidArgument("sample_quantile: q = " + std::to_string(q) + " not in [0, 1]");
+  const double h = q * static_cast<double>(sorted.size() - 1);
+  const auto lo = static_cast<std::size_t>(std::floor(h));
+  const std::size_t hi = std::min(lo + 1, sorted.size() - 1);
+  return sorted[lo] + (h - static_cast<double>(lo)) * (sorted[hi] - sorted[lo]);
+}
+
+PhasingTimePrediction predict_phasing_time(const PredictionProblem& p, const PredictionOptions& o) {
+  o.validate();
+  validate(p);
+  const double horizon_s = static_cast<double>(p.horizon_steps) * p.step_s;
+  const double cap_s = o.cap_horizons * horizon_s;
+  PhasingTimePrediction out;
+  out.cap_s = cap_s;
+  out.samples = o.samples;
+
+  // Calibration on the plan (nominal state, authority factor 1).
+  std::vector<Calibration> cal(p.pairs.size());
+  std::vector<double> kappas;
+  std::vector<double> nominal_law(p.pairs.size());
+  for (std::size_t i = 0; i < p.pairs.size(); ++i) {
+    const auto& q = p.pairs[i];
+    nominal_law[i] = law_time(p, q, q.theta_rad, q.theta_dot_rad_s, 1.0, 1.0);
+    cal[i].reached = std::isfinite(q.planned_time_s) && q.planned_time_s >= 0.0 && q.planned_time_s <= horizon_s;
+    if (!cal[i].reached || !std::isfinite(nominal_law[i])) continue;
+    if (nominal_law[i] >= p.step_s) {
+      cal[i].kappa = q.planned_time_s / nominal_law[i];
+      kappas.push_back(cal[i].kappa);
+    } else {
+      cal[i].offset_s = q.planned_time_s - nominal_law[i];
+    }
+  }
+  double fleet_kappa = 1.0;
+  if (!kappas.empty()) {
+    std::vector<double> k = kappas;
+    std::sort(k.begin(), k.end());
+    fleet_kappa = std::clamp(sample_quantile(k, 0.5), 0.5, 4.0);
+  }
+  for (std::size_t i = 0; i < p.pairs.size(); ++i) {
+    if (!cal[i].reached) {
+      cal[i].kappa = fleet_kappa;
+      ++out.pairs_beyond_horizon;
+    }
+    const double t = cal[i].kappa * nominal_law[i] + cal[i].offset_s;
+    cal[i].nominal_s = std::isfinite(t) ? std::max(0.0, t) : kInf;
+    if (!(cal[i].nominal_s <= cap_s)) ++out.pairs_unreachable;
+    out.nominal_s = std::max(out.nominal_s, std::min(cal[i].nominal_s, cap_s));
+  }
+
+  // Samples.
+  Normal normal(p.seed);
+  std::vector<double> fleet(static_cast<std::size_t>(o.samples));
+  for (auto& fleet_time : fleet) {
+    const double common = 1.0 + o.common_authority_sigma * normal();
+    const double f_ref = std::max(o.min_factor, common * (1.0 + p.reference_authority_sigma * normal()));
+    double worst = 0.0;
+    bool capped = false;
+    for (std::size_t i = 0; i < p.pairs.size(); ++i) {
+      const auto& q = p.pairs[i];
+      const double f_sat = std::max(o.min_factor, common * (1.0 + q.authority_sigma * normal()));
+      const double z1 = normal(), z2 = normal();
+      double theta = q.theta_rad, theta_dot = q.theta_dot_rad_s;
+      if (q.p_tt > 0.0) {
+        const double l11 = std::sqrt(q.p_tt);
+        const double l21 = q.p_tv / l11;
+        const double l22 = std::sqrt(std::max(0.0, q.p_vv - l21 * l21));
+        theta += l11 * z1;
+        theta_dot += l21 * z1 + l22 * z2;
+      } else {
+        theta_dot += std::sqrt(q.p_vv) * z2;
+      }
+      double t = cal[i].kappa * law_time(p, q, theta, theta_dot, f_sat, f_ref) + cal[i].offset_s;
+      if (!(t <= cap_s)) {
+        t = cap_s;
+        capped = true;
+      }
+      worst = std::max(worst, std::max(0.0, t));
+    }
+    fleet_time = worst;
+    if (capped) ++out.capped_samples;
+  }
+  std::sort(fleet.begin(), fleet.end());
+  out.p10_s = sample_quantile(fleet, 0.1);
+  out.p50_s = sample_quantile(fleet, 0.5);
+  out.p90_s = sample_quantile(fleet, 0.9);
+
+  std::ostringstream msg;
+  if (out.pairs_unreachable > 0) {
+    out.status = PredictionStatus::kUnreachable;
+    msg << out.pairs_unreachable << " of " << p.pairs.size()
+        << " pairs cannot reach their targets with the modelled authority within " << days(cap_s)
+        << " days (the cap): the times are capped there";
+  } else if (out.pairs_beyond_horizon > 0 || out.p50_s > horizon_s) {
+    out.status = PredictionStatus::kBeyondHorizon;
+    msg << out.pairs_beyond_horizon << " of " << p.pairs.size() << " pairs not brought in within the "
+        << days(horizon_s) << "-day horizon; their times extend the law past it with the last authority held";
+  } else {
+    out.status = PredictionStatus::kConverged;
+    msg << "every pair arrives within the " << days(horizon_s) << "-day horizon";
+  }
+  msg << "; P10-P50-P90 " << days(out.p10_s) << " / " << days(out.p50_s) << " / " << days(out.p90_s) << " days ("
+      << o.samples << " samples";
+  if (out.capped_samples > 0) msg << ", " << out.capped_samples << " capped at " << days(cap_s) << " days";
+  msg << ")";
+  out.message = msg.str();
+  return out;
+}
+
+}  // namespace dragfleet::controller

@@ -1,0 +1,107 @@
+#pragma once
+// The fleet's predicted phasing time as an interval (issue 21, "honest predictions"): P10, P50, P90 and a status,
+// always finite when the pairs have authority. Pure: no I/O; deterministic per seed.
+//
+// Model. Every non-reference satellite i forms a pair with the reference; its relative angle theta obeys Planet's
+// Eq. 6 (Foster et al., "Differential drag control scheme for large constellations of Planet satellites and on-orbit
+// results", Eq. 6): theta_ddot = u_i a_i,k - u_ref r_k (+ drift), a_i,k and r_k the authorities of Eq. 5. The time a
+// pair needs from (theta_i, theta_dot_i) to (target_i, 0) with the planner's law is approximated by the
+// time-optimal two-phase manoeuvre of that law's two accelerations, the flip-flop of Appendix B (Eq. 8-11) solved
+// on the step-wise profiles by Algorithm 1's line search (allocator/flip_flop.hpp; exact motion inside the steps,
+// the last authority held beyond the horizon):
+//   - coupled planners (annealed windows, fractional duties): forward a_i, backward r (the planning authorities,
+//     margin included);
+//   - switching feedback (command_gen/switching_feedback.hpp): forward c max(0.05 a_i, a_i - d0 r), backward c d0 r
+//     (d0 the reference's base duty, c the braking-curve factor) - the law's own switching curve, the same costs
+//     the allocator charges for it (controller/phasing_controller.cpp, allocate_slots).
+// The planner is slower than the flip-flop (the coupling through the reference, the curve's linear zone, the
+// arrival margin), so each pair's law time is calibrated on the plan itself: kappa_i = T_plan,i / L_i(nominal) for a
+// pair the plan brings in within its horizon (an additive offset T_plan,i - L_i instead when L_i is under one step),
+// and for a pair it does not bring in the median kappa of the others (clamped to [0.5, 4]; 1 if none reached). At the
+// nominal state and authority the prediction therefore reproduces the plan's own arrival for every pair that
+// arrives, and extends the law beyond the horizon, with the last authority held, for every pair that does not.
+//
+// Uncertainty. N samples (default 128; the generator seeded from the cycle's seed, Box-Muller normals, so the
+// sequence is the same on every platform) of
+//   - the authority: f_i = max(f_min, (1 + s_c z_c)(1 + s_i z_i)) for each satellite and the reference, z_c common
+//     to the fleet (the density forecast: the state filter's authority_uncertainty, estimator/relative_state_filter)
+//     and z_i each satellite's own (its BC estimate; default 0.1, the BC estimator's pooled prior sigma);
+//   - the initial state: (theta_i, theta_dot_i) ~ N(estimate, P_i), P_i the pair filter's covariance when there is
+//     one, else the fit's sigmas (estimator/relative_state_estimator), uncorrelated;
+// each pair's time T_i = kappa_i L_i(sample) and the fleet's time max_i T_i per sample; the quantiles are the
+// sample quantiles (linear interpolation between order statistics, Hyndman & Fan type 7). A time beyond
+// cap_horizons x the horizon (or a law that cannot reach at all in that sample) is set to the cap and counted.
+//
+// Status: "unreachable" when some pair's law cannot reach its target at the nominal authority within the cap (the
+// quantiles are then the cap: finite, flagged); "beyond_horizon" when the plan did not bring every pair in within its
+// horizon or the P50 lies beyond it (the values are the law extended past the horizon); "converged" otherwise.
+// Limitations (stated, not modelled): a true authority above the planned one is assumed to speed a pair up like the
+// flip-flop does (a replanning controller uses most of it, a switching curve only part); the authority's change with
+// the solar cycle beyond the horizon is not modelled (held); commissioning still to come is not modelled.
+#include <cstddef>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace dragfleet::controller {
+
+struct PredictionPair {
+  std::string id;
+  double theta_rad = 0.0;         //!< at the cycle epoch (the target is on the same unwrapped scale)
+  double theta_dot_rad_s = 0.0;
+  double target_theta_rad = 0.0;
+  double p_tt = 0.0;  //!< covariance of (theta, theta_dot): [rad^2], [rad^2/s], [rad^2/s^2]; zeros = known exactly
+  double p_tv = 0.0;
+  double p_vv = 0.0;
+  std::vector<double> authority_rad_s2;  //!< the satellite's planning authority per step (Eq. 5, margin included)
+  /// The plan's own arrival from the cycle epoch [s]; not finite when the plan does not bring the pair in.
+  double planned_time_s = 0.0;
+  double authority_sigma = 0.1;  //!< s_i: the satellite's own relative 1-sigma authority error
+};
+
+struct PredictionProblem {
+  double step_s = 86400.0;
+  std::size_t horizon_steps = 0;
+  std::vector<double> reference_authority_rad_s2;  //!< the reference's planning authority per step
+  double reference_authority_sigma = 0.1;          //!< its own s_i
+  std::vector<PredictionPair> pairs;
+  /// The law: 0 = the flip-flop of the two authorities (coupled planners); in (0, 1) = switching feedback with this
+  /// base duty d0 and curve_factor c.
+  double reference_duty = 0.0;
+  double curve_factor = 1.0;
+  std::uint64_t seed = 0;
+};
+
+struct PredictionOptions {
+  int samples = 128;                    //!< N in [8, 100000]
+  double common_authority_sigma = 0.3;  //!< s_c, relative 1-sigma of the fleet-wide authority error
+  double min_factor = 0.2;              //!< f_min: the authority factor's floor, in (0, 1]
+  double cap_horizons = 10.0;           //!< cap on any time, in horizons (>= 1)
+  void validate() const;                //!< InvalidArgument naming the field
+};
+
+enum class PredictionStatus { kConverged, kBeyondHorizon, kUnreachable };
+const char* to_string(PredictionStatus status);  //!< "converged" | "beyond_horizon" | "unreachable"
+
+struct PhasingTimePrediction {
+  PredictionStatus status = PredictionStatus::kConverged;
+  std::string message;
+  double p10_s = 0.0;  //!< fleet phasing time from the cycle epoch [s]; finite
+  double p50_s = 0.0;
+  double p90_s = 0.0;
+  double nominal_s = 0.0;           //!< the calibrated law at the nominal state and authority (max over the pairs)
+  double cap_s = 0.0;               //!< the cap applied
+  int samples = 0;
+  int capped_samples = 0;           //!< samples in which some pair hit the cap
+  std::size_t pairs_beyond_horizon = 0;  //!< pairs the plan did not bring in within its horizon
+  std::size_t pairs_unreachable = 0;     //!< pairs whose law cannot reach at the nominal authority within the cap
+};
+
+/// The prediction (see above). InvalidArgument for a bad problem (no pairs, empty or negative authorities,
+/// non-finite states or covariances, a law parameter out of range) or options.
+PhasingTimePrediction predict_phasing_time(const PredictionProblem& problem, const PredictionOptions& options = {});
+
+/// Sample quantile of type 7 (linear between order statistics) of `sorted` (ascending, not empty), q in [0, 1].
+double sample_quantile(const std::vector<double>& sorted, double q);
+
+}  // namespace dragfleet::controller

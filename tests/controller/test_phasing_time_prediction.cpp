@@ -1,0 +1,338 @@
+// The phasing-time prediction (controller/phasing_time_prediction.hpp) and the remaining lifetime
+// (controller/decay_lifetime.hpp). References:
+//  - constant and equal authorities a, from rest to a target D ahead: the flip-flop of Foster et al. (Planet)
+//    Appendix B is T = 2 sqrt(D / (f a)) for an authority factor f, monotone in f, so with a fleet-wide factor
+//    f = 1 + s z (z standard normal) the time's q-quantile is T(1 + s z_{1-q}) in closed form;
+//  - the switching-feedback law's flip-flop against allocator::solve_flip_flop_closed_form (Eq. 8-11) with the law's
+//    accelerations c (a - d0 r) and c d0 r;
+//  - the lifetime against t = H / |k| (1 - exp(-(h0 - h_re) / H)) inside one band of Vallado Table 8-4, and against
+//    Simpson's rule on 1 / rho of astro::ExponentialAtmosphere::table_density over the whole descent.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+#include <limits>
+#include <memory>
+#include <random>
+#include <sstream>
+
+#include "allocator/flip_flop.hpp"
+#include "allocator/slot_vector.hpp"
+#include "astro/atmosphere/exponential_atmosphere.hpp"
+#include "astro/atmosphere/nrlmsise00_atmosphere.hpp"
+#include "astro/core/constants.hpp"
+#include "astro/elements/brouwer_lyddane.hpp"
+#include "astro/spaceweather/cssi_space_weather.hpp"
+#include "controller/decay_lifetime.hpp"
+#include "controller/phasing_controller.hpp"
+#include "controller/phasing_time_prediction.hpp"
+
+using namespace dragfleet;
+using namespace dragfleet::controller;
+
+namespace {
+
+constexpr double kDay = 86400.0;
+constexpr double kDeg = 3.14159265358979323846 / 180.0;
+constexpr double kZ90 = 1.2815515655446004;  // standard normal 0.9 quantile
+const double kInf = std::numeric_limits<double>::infinity();
+
+/// One pair per distance, from rest, constant authority a for the satellite and the reference, the plan's own times
+/// the closed form (kappa = 1), no state noise, no individual authority error.
+PredictionProblem from_rest(const std::vector<double>& distances_rad, double a, std::size_t horizon_steps = 400) {
+  PredictionProblem p;
+  p.step_s = kDay;
+  p.horizon_steps = horizon_steps;
+  p.reference_authority_rad_s2 = {a};
+  p.reference_authority_sigma = 0.0;
+  p.seed = 7;
+  for (std::size_t i = 0; i < distances_rad.size(); ++i) {
+    PredictionPair q;
+    q.id = "sat-" + std::to_string(i);
+    q.target_theta_rad = distances_rad[i];
+    q.authority_rad_s2 = {a};
+    q.authority_sigma = 0.0;
+    q.planned_time_s = 2.0 * std::sqrt(distances_rad[i] / a);
+    p.pairs.push_back(q);
+  }
+  return p;
+}
+
+const double kA = 0.2 * kDeg / kDay / kDay;  // 0.2 deg/day^2
+
+}  // namespace
+
+TEST(PhasingTimePrediction, QuantilesMatchTheFlipFlopClosedFormUnderAFleetWideAuthorityFactor) {
+  const double d = 60.0 * kDeg;
+  PredictionProblem p = from_rest({20.0 * kDeg, d, 35.0 * kDeg}, kA);
+  PredictionOptions o;
+  o.samples = 4000;
+  o.common_authority_sigma = 0.3;
+  const PhasingTimePrediction r = predict_phasing_time(p, o);
+  // The fleet's time is its farthest pair's; T decreases with f, so P10 of T is T at f's P90.
+  auto t = [&](double f) { return 2.0 * std::sqrt(d / (kA * f)); };
+  EXPECT_NEAR(r.p50_s / t(1.0), 1.0, 0.02);
+  EXPECT_NEAR(r.p10_s / t(1.0 + 0.3 * kZ90), 1.0, 0.02);
+  EXPECT_NEAR(r.p90_s / t(1.0 - 0.3 * kZ90), 1.0, 0.02);
+  EXPECT_NEAR(r.nominal_s / t(1.0), 1.0, 1e-6);
+  EXPECT_EQ(r.status, PredictionStatus::kConverged) << r.message;
+  EXPECT_EQ(r.capped_samples, 0);
+  RecordProperty("p10_p50_p90_days", std::to_string(r.p10_s / kDay) + " " + std::to_string(r.p50_s / kDay) + " " +
+                                         std::to_string(r.p90_s / kDay));
+}
+
+TEST(PhasingTimePrediction, ThePlansOwnArrivalCalibratesTheLaw) {
+  // The plan arrives 1.5 x later than the flip-flop: the prediction scales every sample by that.
+  PredictionProblem p = from_rest({40.0 * kDeg}, kA);
+  p.pairs[0].planned_time_s *= 1.5;
+  PredictionOptions o;
+  o.samples = 2000;
+  const PhasingTimePrediction r = predict_phasing_time(p, o);
+  const double t = 1.5 * 2.0 * std::sqrt(40.0 * kDeg / kA);
+  EXPECT_NEAR(r.nominal_s / t, 1.0, 1e-6);
+  EXPECT_NEAR(r.p50_s / t, 1.0, 0.02);
+}
+
+TEST(PhasingTimePrediction, TheSwitchingFeedbackLawIsTheFlipFlopOfItsOwnAccelerations) {
+  const double d0 = 0.3, c = 0.8;
+  PredictionProblem p = from_rest({30.0 * kDeg}, kA);
+  p.reference_duty = d0;
+  p.curve_factor = c;
+  const allocator::FlipFlopSolution ff = allocator::solve_flip_flop_closed_form(
+      {0.0, 0.0, 30.0 * kDeg, 0.0}, c * (kA - d0 * kA), c * d0 * kA);
+  ASSERT_EQ(ff.status, allocator::FlipFlopStatus::kSolved);
+  p.pairs[0].planned_time_s = ff.total_s;  // kappa = 1 if the law is the closed form
+  PredictionOptions o;
+  o.common_authority_sigma = 0.0;
+  const PhasingTimePrediction r = predict_phasing_time(p, o);
+  EXPECT_NEAR(r.nominal_s / ff.total_s, 1.0, 1e-6);
+  EXPECT_NEAR(r.p10_s / ff.total_s, 1.0, 1e-6);
+  EXPECT_NEAR(r.p90_s / ff.total_s, 1.0, 1e-6);
+}
+
+TEST(PhasingTimePrediction, APlanThatDidNotConvergeGetsAFiniteIntervalBeyondItsHorizon) {
+  // A 150 deg target with a 100-day horizon: the flip-flop needs 2 sqrt(150 / 0.2) = 54.8 days... at a tenth of the
+  // authority 173 days; the plan says inf (not reached).
+  PredictionProblem p = from_rest({150.0 * kDeg, 10.0 * kDeg}, 0.1 * kA, 100);
+  p.pairs[0].planned_time_s = kInf;
+  p.pairs[1].planned_time_s *= 1.2;  // reached, kappa 1.2, which the other pair inherits
+  p.pairs[0].p_tt = std::pow(0.5 * kDeg, 2);
+  p.pairs[0].p_vv = std::pow(0.01 * kDeg / kDay, 2);
+  p.pairs[0].p_tv = 0.3 * std::sqrt(p.pairs[0].p_tt * p.pairs[0].p_vv);
+  p.pairs[0].authority_sigma = 0.1;
+  const PhasingTimePrediction r = predict_phasing_time(p);
+  EXPECT_EQ(r.status, PredictionStatus::kBeyondHorizon) << r.message;
+  EXPECT_EQ(r.pairs_beyond_horizon, 1u);
+  for (const double v : {r.p10_s, r.p50_s, r.p90_s, r.nominal_s}) EXPECT_TRUE(std::isfinite(v));
+  EXPECT_LE(r.p10_s, r.p50_s);
+  EXPECT_LE(r.p50_s, r.p90_s);
+  EXPECT_NEAR(r.nominal_s / (1.2 * 2.0 * std::sqrt(150.0 * kDeg / (0.1 * kA))), 1.0, 1e-6);
+  EXPECT_GT(r.p50_s, 100.0 * kDay);
+  EXPECT_NE(r.message.find("beyond") == std::string::npos ? r.message.find("horizon") : 0u, std::string::npos);
+}
+
+TEST(PhasingTimePrediction, NoAuthorityIsUnreachableAtTheCapNeverInfinite) {
+  PredictionProblem p = from_rest({30.0 * kDeg}, kA, 50);
+  p.pairs[0].authority_rad_s2 = {0.0};  // the satellite can never move ahead
+  p.pairs[0].planned_time_s = kInf;
+  const PhasingTimePrediction r = predict_phasing_time(p);
+  EXPECT_EQ(r.status, PredictionStatus::kUnreachable) << r.message;
+  EXPECT_EQ(r.pairs_unreachable, 1u);
+  EXPECT_DOUBLE_EQ(r.p50_s, r.cap_s);
+  EXPECT_DOUBLE_EQ(r.cap_s, 10.0 * 50.0 * kDay);
+  EXPECT_EQ(r.capped_samples, r.samples);
+}
+
+TEST(PhasingTimePrediction, OrderedAndDeterministicPerSeedOverRandomProblems) {
+  std::mt19937_64 g(3);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  for (int trial = 0; trial < 40; ++trial) {
+    PredictionProblem p;
+    p.horizon_steps = 200;
+    p.seed = g();
+    p.reference_duty = trial % 2 ? 0.2 : 0.0;
+    p.curve_factor = trial % 2 ? 0.85 : 1.0;
+    for (int k = 0; k < 20; ++k) p.reference_authority_rad_s2.push_back(kA * (0.5 + u(g)));
+    for (int i = 0; i < 5; ++i) {
+      PredictionPair q;
+      q.id = std::to_string(i);
+      q.theta_rad = 360.0 * kDeg * u(g);
+      q.theta_dot_rad_s = (u(g) - 0.5) * 2.0 * kDeg / kDay;
+      q.target_theta_rad = q.theta_rad + (u(g) - 0.5) * 400.0 * kDeg;
+      for (int k = 0; k < 20; ++k) q.authority_rad_s2.push_back(kA * (0.5 + u(g)));
+      q.planned_time_s = u(g) < 0.3 ? kInf : 200.0 * kDay * u(g);
+      q.p_vv = std::pow(0.02 * kDeg / kDay, 2);
+      p.pairs.push_back(q);
+    }
+    const PhasingTimePrediction a = predict_phasing_time(p);
+    const PhasingTimePrediction b = predict_phasing_time(p);
+    for (const double v : {a.p10_s, a.p50_s, a.p90_s}) ASSERT_TRUE(std::isfinite(v)) << trial;
+    EXPECT_LE(a.p10_s, a.p50_s) << trial;
+    EXPECT_LE(a.p50_s, a.p90_s) << trial;
+    EXPECT_LE(a.p90_s, a.cap_s) << trial;
+    EXPECT_EQ(a.p10_s, b.p10_s);
+    EXPECT_EQ(a.p50_s, b.p50_s);
+    EXPECT_EQ(a.p90_s, b.p90_s);
+    EXPECT_EQ(a.message, b.message);
+  }
+}
+
+TEST(PhasingTimePrediction, RefusesBadInput) {
+  PredictionProblem p = from_rest({30.0 * kDeg}, kA);
+  PredictionOptions o;
+  o.samples = 2;
+  EXPECT_THROW(predict_phasing_time(p, o), InvalidArgument);
+  p.pairs[0].p_tt = -1.0;
+  EXPECT_THROW(predict_phasing_time(p), InvalidArgument);
+  p = from_rest({30.0 * kDeg}, kA);
+  p.pairs[0].authority_rad_s2.clear();
+  EXPECT_THROW(predict_phasing_time(p), InvalidArgument);
+  p = from_rest({30.0 * kDeg}, kA);
+  p.reference_duty = 1.0;
+  EXPECT_THROW(predict_phasing_time(p), InvalidArgument);
+}
+
+TEST(DecayLifetime, InsideOneBandItIsTheExponentialClosedForm) {
+  // 420 -> 405 km lies in the 400 km band (H = 58.515 km); rate given at the start altitude.
+  const double H = 58.515e3, k = -2.0 / kDay;  // 2 m/day
+  LifetimeOptions o;
+  o.reentry_altitude_m = 405e3;
+  const double t = remaining_lifetime_s(420e3, k, 420e3, o);
+  EXPECT_NEAR(t / (H / -k * (1.0 - std::exp(-15e3 / H))), 1.0, 1e-12);
+  // The same rate measured 10 km lower, where the density is exp(10 / H) higher, is a rate smaller by as much at
+  // 420 km: the lifetime longer by exp(10 / H).
+  EXPECT_NEAR(remaining_lifetime_s(420e3, k, 410e3, o) / t, std::exp(10e3 / H), 1e-12);
+}
+
+TEST(DecayLifetime, OverTheWholeDescentItIsTheQuadratureOfTheTablesInverseDensity) {
+  // t = rho(h_k) / |k| integral_{200 km}^{500 km} dh / rho(h), the integral by Simpson's rule on the table's
+  // density as astro::ExponentialAtmosphere evaluates it (1 m panels inside each band: the table is discontinuous
+  // at the band edges, so each band is integrated on its own).
+  const double k = -5.0 / kDay;
+  const double h0 = 500e3, hk = 480e3;
+  double integral = 0.0;
+  const double edges[] = {200e3, 250e3, 300e3, 350e3, 400e3, 450e3, 500e3};
+  for (int b = 0; b + 1 < 7; ++b) {
+    const int n = 50000;
+    const double lo = edges[b], hi = edges[b + 1], dh = (hi - lo) / n;
+    auto f = [&](double h) { return 1.0 / astro::ExponentialAtmosphere::table_density(std::min(h, hi - 1e-6)); };
+    double s = f(lo) + f(hi);
+    for (int i = 1; i < n; ++i) s += (i % 2 ? 4.0 : 2.0) * f(lo + i * dh);
+    integral += s * dh / 3.0;
+  }
+  const double expected = astro::ExponentialAtmosphere::table_density(hk) / -k * integral;
+  const double t = remaining_lifetime_s(h0, k, hk);
+  EXPECT_NEAR(t / expected, 1.0, 1e-6);
+  RecordProperty("lifetime_days", std::to_string(t / kDay));
+  EXPECT_EQ(remaining_lifetime_s(190e3, k, hk), 0.0);
+  EXPECT_EQ(remaining_lifetime_s(h0, 0.0, hk), kInf);
+  EXPECT_THROW(remaining_lifetime_s(h0, 1e-3, hk), InvalidArgument);
+  EXPECT_DOUBLE_EQ(decay_rate_at_duty(-1.0, -3.0, 0.25), -1.5);
+}
+
+namespace {
+
+std::shared_ptr<const astro::SpaceWeather> cssi() {
+  static const auto sw = [] {
+    std::ifstream in(std::string(DRAGFLEET_DATA_DIR) + "/spaceweather/SpaceWeather-All-v1.2.txt");
+    std::ostringstream text;
+    text << in.rdbuf();
+    return std::make_shared<astro::CssiSpaceWeather>(
+        astro::parse_cssi_space_weather(text.str(), "SpaceWeather-All-v1.2.txt"));
+  }();
+  return sw;
+}
+
+/// Four satellites released together at altitude_km with a 2 m/s along-track spread (as test_phasing_controller).
+std::vector<estimator::SatelliteOd> deployed(const astro::Epoch& epoch, double altitude_km) {
+  astro::MeanKeplerian m;
+  m.epoch = epoch;
+  m.a_m = astro::constants::kEarthRadius + altitude_km * 1e3;
+  m.i_rad = 97.4 * kDeg;
+  const astro::CartesianState c = astro::mean_to_cartesian(m);
+  std::vector<estimator::SatelliteOd> out;
+  for (int k = 0; k < 4; ++k) {
+    astro::CartesianState st = c;
+    st.v_eci_m_s += 2.0 * (k / 3.0 - 0.5) * c.v_eci_m_s.normalized();
+    out.push_back({"sat-0" + std::to_string(k + 1), st});
+  }
+  return out;
+}
+
+PhasingCyclePlan cycle(double altitude_km, int horizon_steps, PlanningMethod method, double bc_high_kg_m2 = 20.0) {
+  const astro::Epoch epoch = astro::Epoch::from_utc(2016, 6, 22);
+  std::vector<PhasingSatelliteConfig> configs;
+  for (int k = 1; k <= 4; ++k) configs.push_back({"sat-0" + std::to_string(k), 60.0, bc_high_kg_m2});
+  PhasingControllerOptions opt;
+  opt.horizon_steps = horizon_steps;
+  opt.method = method;
+  opt.nominal_bound = false;
+  auto atmosphere = std::make_shared<astro::Nrlmsise00Atmosphere>(cssi());
+  const PhasingController controller(configs, allocator::fixed_spacing_slots(4, 20.0 * kDeg), atmosphere, opt);
+  std::mt19937_64 rng(1);
+  return controller.run_cycle(epoch + 3600.0, deployed(epoch, altitude_km), nullptr, rng);
+}
+
+}  // namespace
+
+TEST(PhasingTimePrediction, ACyclePlanTheGeneratorDidNotConvergeCarriesAFiniteInterval) {
+  // A 30-day horizon is far too short for 2 m/s of spread: the generator's fleet time is +inf, the prediction is
+  // finite, ordered and beyond the horizon.
+  const PhasingCyclePlan plan = cycle(450.0, 30, PlanningMethod::kSwitchingFeedback);
+  ASSERT_EQ(plan.status, CycleStatus::kPlanned) << plan.message;
+  EXPECT_FALSE(std::isfinite(plan.fleet_phasing_time_s));
+  const auto& r = plan.prediction;
+  for (const double v : {r.p10_s, r.p50_s, r.p90_s}) EXPECT_TRUE(std::isfinite(v));
+  EXPECT_LE(r.p10_s, r.p50_s);
+  EXPECT_LE(r.p50_s, r.p90_s);
+  EXPECT_GT(r.p50_s, 30.0 * kDay);
+  EXPECT_EQ(r.status, PredictionStatus::kBeyondHorizon) << r.message;
+  EXPECT_NE(plan.message.find("P10/P50/P90"), std::string::npos) << plan.message;
+  RecordProperty("p10_p50_p90_days", std::to_string(r.p10_s / kDay) + " " + std::to_string(r.p50_s / kDay) + " " +
+                                         std::to_string(r.p90_s / kDay));
+}
+
+TEST(PhasingTimePrediction, AConvergedCyclePlansMedianIsThePlansOwnArrival) {
+  const PhasingCyclePlan plan = cycle(450.0, 400, PlanningMethod::kSwitchingFeedback);
+  ASSERT_EQ(plan.status, CycleStatus::kPlanned) << plan.message;
+  ASSERT_TRUE(std::isfinite(plan.fleet_phasing_time_s)) << plan.message;
+  const auto& r = plan.prediction;
+  EXPECT_EQ(r.status, PredictionStatus::kConverged) << r.message;
+  EXPECT_NEAR(r.nominal_s, plan.fleet_phasing_time_s, 1e-6 * plan.fleet_phasing_time_s);
+  EXPECT_LT(r.p10_s, plan.fleet_phasing_time_s);
+  EXPECT_GT(r.p90_s, plan.fleet_phasing_time_s);
+  EXPECT_NEAR(r.p50_s / plan.fleet_phasing_time_s, 1.0, 0.15);
+}
+
+TEST(PhasingTimePrediction, EverySatellitesLifetimeAndTheReentryWarning) {
+  // At 450 km in 2016 a 60 kg/m^2 Dove lasts years; at 280 km weeks, before a fleet whose high drag is only 5 % more than its low drag (BC_H = 57 kg/m^2) would be phased (a 20-day
+  // horizon: the controller's authority model needs the reference to stay up over it).
+  const PhasingCyclePlan high = cycle(450.0, 100, PlanningMethod::kFractionalDuty);
+  ASSERT_EQ(high.status, CycleStatus::kPlanned) << high.message;
+  for (const auto& s : high.satellites) {
+    EXPECT_GT(s.remaining_lifetime_s, 365.0 * kDay) << s.id;
+    EXPECT_TRUE(std::isfinite(s.remaining_lifetime_s)) << s.id;
+  }
+  EXPECT_FALSE(high.reentry_warning) << high.message;
+  // The lifetime model against the controller's own propagation (the authority model's mean a of the reference in
+  // low drag, NRLMSISE-00 with the forecast, over the horizon): the time the model takes from the first to the last
+  // altitude, at the mean rate of that propagation attributed to the mid altitude, is the horizon.
+  const PhasingCyclePlan mid = cycle(300.0, 60, PlanningMethod::kFractionalDuty);
+  ASSERT_EQ(mid.status, CycleStatus::kPlanned) << mid.message;
+  const auto& a = mid.authority.reference_a_m;
+  const double span = (a.size() - 1) * kDay;
+  const double h_first = a.front() - astro::constants::kEarthRadius, h_last = a.back() - astro::constants::kEarthRadius;
+  LifetimeOptions to_last;
+  to_last.reentry_altitude_m = h_last;
+  const double t = remaining_lifetime_s(h_first, (a.back() - a.front()) / span, 0.5 * (h_first + h_last), to_last);
+  RecordProperty("horizon_descent_km", std::to_string((h_first - h_last) / 1e3));
+  RecordProperty("model_over_propagation", std::to_string(t / span));
+  EXPECT_NEAR(t / span, 1.0, 0.1);
+  const PhasingCyclePlan low = cycle(280.0, 20, PlanningMethod::kFractionalDuty, 57.0);
+  ASSERT_EQ(low.status, CycleStatus::kPlanned) << low.message;
+  EXPECT_TRUE(low.reentry_warning) << low.message;
+  EXPECT_LT(low.earliest_reentry_s, low.prediction.p90_s);
+  EXPECT_NE(low.message.find("re-entry warning"), std::string::npos) << low.message;
+  RecordProperty("earliest_reentry_days_280km", std::to_string(low.earliest_reentry_s / kDay));
+  RecordProperty("earliest_reentry_days_450km", std::to_string(high.earliest_reentry_s / kDay));
+}
