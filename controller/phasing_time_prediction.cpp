@@ -86,42 +86,41 @@ void validate(const PredictionProblem& p) {
   }
 }
 
-/// The law's two acceleration profiles of one pair with authority factors f_sat, f_ref (see the header).
-struct LawProfiles {
-  allocator::AuthorityProfile forward;
-  allocator::AuthorityProfile backward;
+/// The pair's two authority profiles (the satellite's and the reference's), built once.
+struct PairProfiles {
+  allocator::AuthorityProfile satellite;
+  allocator::AuthorityProfile reference;
 };
 
-LawProfiles law_profiles(const PredictionProblem& p, const PredictionPair& q, double f_sat, double f_ref) {
-  const auto& a = q.authority_rad_s2;
-  const auto& r = p.reference_authority_rad_s2;
-  const std::size_t n = std::max(a.size(), r.size());
-  std::vector<double> fwd(n), bwd(n);
-  const double d0 = p.reference_duty;
-  for (std::size_t k = 0; k < n; ++k) {
-    const double ak = f_sat * a[std::min(k, a.size() - 1)];
-    const double rk = f_ref * r[std::min(k, r.size() - 1)];
-    if (d0 > 0.0) {
-      fwd[k] = p.curve_factor * std::max(0.05 * ak, ak - d0 * rk);
-      bwd[k] = p.curve_factor * d0 * rk;
-    } else {
-      fwd[k] = ak;
-      bwd[k] = rk;
-    }
-  }
-  return {allocator::AuthorityProfile(p.step_s, std::move(fwd), "forward"),
-          allocator::AuthorityProfile(p.step_s, std::move(bwd), "backward")};
+/// Mean of a profile over [0, t] (the tabulated mean for t = 0), the last value held beyond the table.
+double mean_over(const allocator::AuthorityProfile& a, double t_s) {
+  return t_s > 0.0 ? a.velocity_integral(t_s) / t_s : a.mean();
 }
 
-/// The law's time [s] from (theta, theta_dot) to (target, 0); +inf when it cannot reach.
-double law_time(const PredictionProblem& p, const PredictionPair& q, double theta, double theta_dot, double f_sat,
-                double f_ref) {
-  const LawProfiles law = law_profiles(p, q, f_sat, f_ref);
-  const allocator::FlipFlopProblem ff{theta, theta_dot, q.target_theta_rad, 0.0};
-  const allocator::FlipFlopSolution s = allocator::solve_flip_flop_line_search(ff, law.forward, law.backward);
-  if (s.status == allocator::FlipFlopStatus::kAtTarget) return 0.0;
-  if (s.status != allocator::FlipFlopStatus::kSolved || !std::isfinite(s.total_s)) return kInf;
-  return s.total_s;
+/// The law's time [s] from (theta, theta_dot) to (target, 0) with authority factors f_sat, f_ref; +inf when it
+/// cannot reach. The flip-flop closed form (Appendix B) with the law's two accelerations from the authorities'
+/// means over the manoeuvre: over the horizon first, then over the time found.
+double law_time(const PredictionProblem& p, const PairProfiles& prof, double theta, double theta_dot, double target,
+                double f_sat, double f_ref) {
+  const allocator::FlipFlopProblem ff{theta, theta_dot, target, 0.0};
+  double t = 0.0;
+  for (int pass = 0; pass < 2; ++pass) {
+    const double a = f_sat * mean_over(prof.satellite, t);
+    const double r = f_ref * mean_over(prof.reference, t);
+    double fwd = a, bwd = r;
+    if (p.reference_duty > 0.0) {
+      fwd = p.curve_factor * std::max(0.05 * a, a - p.reference_duty * r);
+      bwd = p.curve_factor * p.reference_duty * r;
+    }
+    if (theta == target && theta_dot == 0.0) return 0.0;
+    if (!(fwd > 0.0) || !(bwd > 0.0)) return kInf;
+    const allocator::FlipFlopSolution s = allocator::solve_flip_flop_closed_form(ff, fwd, bwd);
+    if (s.status == allocator::FlipFlopStatus::kAtTarget) return 0.0;
+    if (s.status != allocator::FlipFlopStatus::kSolved || !std::isfinite(s.total_s)) return kInf;
+    t = s.total_s;
+    if (prof.satellite.is_constant() && prof.reference.is_constant()) break;
+  }
+  return t;
 }
 
 /// Per pair: T = kappa L + offset (see the header).
@@ -190,9 +189,14 @@ PhasingTimePrediction predict_phasing_time(const PredictionProblem& p, const Pre
   std::vector<Calibration> cal(p.pairs.size());
   std::vector<double> kappas;
   std::vector<double> nominal_law(p.pairs.size());
+  std::vector<PairProfiles> profiles;
+  const allocator::AuthorityProfile reference(p.step_s, p.reference_authority_rad_s2, "reference_authority_rad_s2");
+  for (const auto& q : p.pairs) {
+    profiles.push_back({allocator::AuthorityProfile(p.step_s, q.authority_rad_s2, "authority_rad_s2"), reference});
+  }
   for (std::size_t i = 0; i < p.pairs.size(); ++i) {
     const auto& q = p.pairs[i];
-    nominal_law[i] = law_time(p, q, q.theta_rad, q.theta_dot_rad_s, 1.0, 1.0);
+    nominal_law[i] = law_time(p, profiles[i], q.theta_rad, q.theta_dot_rad_s, q.target_theta_rad, 1.0, 1.0);
     cal[i].reached = std::isfinite(q.planned_time_s) && q.planned_time_s >= 0.0 && q.planned_time_s <= horizon_s;
     if (!cal[i].reached || !std::isfinite(nominal_law[i])) continue;
     if (nominal_law[i] >= p.step_s) {
@@ -241,7 +245,8 @@ PhasingTimePrediction predict_phasing_time(const PredictionProblem& p, const Pre
       } else {
         theta_dot += std::sqrt(q.p_vv) * z2;
       }
-      double t = cal[i].kappa * law_time(p, q, theta, theta_dot, f_sat, f_ref) + cal[i].offset_s;
+      double t = cal[i].kappa * law_time(p, profiles[i], theta, theta_dot, q.target_theta_rad, f_sat, f_ref) +
+                 cal[i].offset_s;
       if (!(t <= cap_s)) {
         t = cap_s;
         capped = true;

@@ -6,9 +6,12 @@
 // Eq. 6 (Foster et al., "Differential drag control scheme for large constellations of Planet satellites and on-orbit
 // results", Eq. 6): theta_ddot = u_i a_i,k - u_ref r_k (+ drift), a_i,k and r_k the authorities of Eq. 5. The time a
 // pair needs from (theta_i, theta_dot_i) to (target_i, 0) with the planner's law is approximated by the
-// time-optimal two-phase manoeuvre of that law's two accelerations, the flip-flop of Appendix B (Eq. 8-11) solved
-// on the step-wise profiles by Algorithm 1's line search (allocator/flip_flop.hpp; exact motion inside the steps,
-// the last authority held beyond the horizon):
+// time-optimal two-phase manoeuvre of that law's two accelerations, the flip-flop of Appendix B (Eq. 8-11), in closed
+// form (allocator::solve_flip_flop_closed_form) with each authority's mean over the manoeuvre - over the horizon
+// first, then over the time found (the last value held beyond the horizon), as the switching-feedback law draws its
+// own curve with the means over the stop. Closed form for speed: Algorithm 1's line search on the step-wise
+// profiles costs 0.1 s per prediction of an 88-satellite fleet with 128 samples (flock3p: 80 s over a run), this
+// 0.01 s:
 //   - coupled planners (annealed windows, fractional duties): forward a_i, backward r (the planning authorities,
 //     margin included);
 //   - switching feedback (command_gen/switching_feedback.hpp): forward c max(0.05 a_i, a_i - d0 r), backward c d0 r

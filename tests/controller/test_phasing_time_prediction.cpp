@@ -110,6 +110,36 @@ TEST(PhasingTimePrediction, TheSwitchingFeedbackLawIsTheFlipFlopOfItsOwnAccelera
   EXPECT_NEAR(r.p90_s / ff.total_s, 1.0, 1e-6);
 }
 
+TEST(PhasingTimePrediction, TheMeanAuthorityClosedFormAgainstAlgorithm1OnAVaryingProfile) {
+  // The law in closed form with the authorities' means over the manoeuvre, against Algorithm 1's line search on the
+  // step-wise profiles themselves (allocator::solve_flip_flop_line_search, exact motion inside the steps): a
+  // +-30 % authority ramp over 200 days, targets 20-120 deg from rest and from a drift. No plan arrival (kappa 1).
+  double worst = 0.0;
+  for (const double d_deg : {20.0, 60.0, 120.0}) {
+    for (const double rate : {0.0, -0.3 * kDeg / kDay}) {
+      PredictionProblem p = from_rest({d_deg * kDeg}, kA, 200);
+      p.reference_authority_rad_s2.clear();
+      p.pairs[0].authority_rad_s2.clear();
+      for (int k = 0; k < 200; ++k) {
+        p.reference_authority_rad_s2.push_back(kA * (0.7 + 0.6 * k / 199.0));
+        p.pairs[0].authority_rad_s2.push_back(kA * (1.3 - 0.6 * k / 199.0));
+      }
+      p.pairs[0].theta_dot_rad_s = rate;
+      p.pairs[0].planned_time_s = kInf;
+      PredictionOptions o;
+      o.common_authority_sigma = 0.0;
+      const PhasingTimePrediction r = predict_phasing_time(p, o);
+      const allocator::FlipFlopSolution ls = allocator::solve_flip_flop_line_search(
+          {0.0, rate, d_deg * kDeg, 0.0}, allocator::AuthorityProfile(kDay, p.pairs[0].authority_rad_s2),
+          allocator::AuthorityProfile(kDay, p.reference_authority_rad_s2));
+      ASSERT_EQ(ls.status, allocator::FlipFlopStatus::kSolved);
+      worst = std::max(worst, std::abs(r.nominal_s / ls.total_s - 1.0));
+    }
+  }
+  RecordProperty("worst_relative_difference", std::to_string(worst));
+  EXPECT_LT(worst, 0.05);
+}
+
 TEST(PhasingTimePrediction, APlanThatDidNotConvergeGetsAFiniteIntervalBeyondItsHorizon) {
   // A 150 deg target with a 100-day horizon: the flip-flop needs 2 sqrt(150 / 0.2) = 54.8 days... at a tenth of the
   // authority 173 days; the plan says inf (not reached).
