@@ -40,7 +40,12 @@
 // horizon or the P50 lies beyond it (the values are the law extended past the horizon); "converged" otherwise.
 // Limitations (stated, not modelled): a true authority above the planned one is assumed to speed a pair up like the
 // flip-flop does (a replanning controller uses most of it, a switching curve only part); the authority's change with
-// the solar cycle beyond the horizon is not modelled (held); commissioning still to come is not modelled.
+// the solar cycle beyond the horizon is not modelled (held); commissioning still to come is not modelled; the
+// modelled low-drag drift is not in the law (the calibration on the plan absorbs it for the pairs that arrive); the
+// plan's arrival is into arrival_margin x the station-keeping box, so near the end the prediction runs a few days
+// late against a fleet counted as phased within its tolerances (smoke: 3 days at day 30); the closed loop is slower
+// than its own first plans (re-planning on noisy estimates), which only the authority spread covers (smoke's day-0
+// P90 28.3 days against the actual day 30; flock2p's 380 against 373; docs/VALIDATION.md).
 #include <cstddef>
 #include <cstdint>
 #include <string>
