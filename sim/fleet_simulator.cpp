@@ -414,30 +414,6 @@ void summarise(const std::vector<std::vector<bool>>& phased_flags, const std::ve
   summary.altitude_loss_km_mean = loss_sum / static_cast<double>(truth.size());
 }
 
-/// The predictions served at day 0 and day 30 into the summary (issue 21), as days since the scenario epoch.
-void score_predictions(SimulationResult& result) {
-  SimulationSummary& s = result.summary;
-  bool day0 = false, day30 = false;
-  for (const CycleRecord& c : result.cycles) {
-    if (c.status != to_string(controller::CycleStatus::kPlanned) || !std::isfinite(c.predicted_p50_days)) continue;
-    if (c.reentry_warning) ++s.cycles_reentry_warning;
-    if (!day0) {
-      day0 = true;
-      s.prediction_day0_p10_days = c.day + c.predicted_p10_days;
-      s.prediction_day0_p50_days = c.day + c.predicted_p50_days;
-      s.prediction_day0_p90_days = c.day + c.predicted_p90_days;
-      s.prediction_day0_status = c.prediction_status;
-    }
-    if (!day30 && c.day >= 30) {
-      day30 = true;
-      s.prediction_day30_p10_days = c.day + c.predicted_p10_days;
-      s.prediction_day30_p50_days = c.day + c.predicted_p50_days;
-      s.prediction_day30_p90_days = c.day + c.predicted_p90_days;
-      s.prediction_day30_status = c.prediction_status;
-    }
-  }
-}
-
 /// The oracle bound (known to the simulator only): the largest flip-flop time of Planet's exact slot assignment
 /// (Foster et al. Appendix B costs, no margin) at the scenario epoch, from the true deployment states, with every
 /// satellite's TRUE ballistic coefficients and the truth's density model without its fluctuation - what a
@@ -497,6 +473,30 @@ void screen_truth(const std::vector<TruthSatellite>& truth, const std::vector<st
     const auto it = seen.last.find(key);
     if (it == seen.last.end() || c.epoch - it->second > options.merge_gap_s) ++seen.encounters;
     seen.last[key] = c.epoch;
+  }
+}
+
+/// The predictions served at day 0 and day 30 into the summary (issue 21), as days since the scenario epoch.
+void score_predictions(SimulationResult& result) {
+  SimulationSummary& s = result.summary;
+  bool day0 = false, day30 = false;
+  for (const CycleRecord& c : result.cycles) {
+    if (c.status != to_string(controller::CycleStatus::kPlanned) || !std::isfinite(c.predicted_p50_days)) continue;
+    if (c.reentry_warning) ++s.cycles_reentry_warning;
+    if (!day0) {
+      day0 = true;
+      s.prediction_day0_p10_days = c.day + c.predicted_p10_days;
+      s.prediction_day0_p50_days = c.day + c.predicted_p50_days;
+      s.prediction_day0_p90_days = c.day + c.predicted_p90_days;
+      s.prediction_day0_status = c.prediction_status;
+    }
+    if (!day30 && c.day >= 30) {
+      day30 = true;
+      s.prediction_day30_p10_days = c.day + c.predicted_p10_days;
+      s.prediction_day30_p50_days = c.day + c.predicted_p50_days;
+      s.prediction_day30_p90_days = c.day + c.predicted_p90_days;
+      s.prediction_day30_status = c.prediction_status;
+    }
   }
 }
 
