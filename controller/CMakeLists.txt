@@ -25,3 +25,6 @@ target_link_libraries(dragfleet_controller PUBLIC dragfleet_astro_ephemeris)
 target_sources(dragfleet_controller PRIVATE formation_maneuver_state.cpp formation_replan.cpp formation_state_fit.cpp
                formation_replan_options_codec.cpp)
 target_link_libraries(dragfleet_controller PUBLIC dragfleet_planner3d)
+# Honest predictions (issue 21): the fleet's phasing time as P10/P50/P90 with a status, and each satellite's
+# remaining lifetime at its planned duty (both pure).
+target_sources(dragfleet_controller PRIVATE phasing_time_prediction.cpp decay_lifetime.cpp)

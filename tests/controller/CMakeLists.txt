@@ -22,3 +22,6 @@ dragfleet_test(test_controller_formation
   SOURCES test_formation_maneuver_state.cpp test_formation_replan_options_codec.cpp test_formation_replan.cpp
           test_formation_state_fit.cpp
   LINKS dragfleet_controller dragfleet_planner3d)
+# Honest predictions (issue 21): the phasing-time interval against the flip-flop closed form, ordering, determinism,
+# unconverged and unreachable plans; the lifetime against closed forms, quadrature and the controller's propagation.
+dragfleet_test(test_controller_prediction SOURCES test_phasing_time_prediction.cpp LINKS dragfleet_controller)
