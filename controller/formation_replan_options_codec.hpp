@@ -4,7 +4,8 @@
 // settings. Every key is optional (the defaults below); an unknown key, a wrong type or a value out of range is an
 // OptionsError naming the key's path ("controller.replan_interval_orbits").
 //
-//   replan_interval_orbits   re-plan every this many chief orbits from the maneuver start (default 1)
+//   replan_interval_orbits   re-plan every this many chief orbits, counted back from the final coast (default 2:
+//                            the longer OD arc fits delta a better; docs/validation/planner3d.md, closed loop)
 //   final_coast_orbits       no re-plan when less than this remains: the commands in force are flown to t_f
 //                            (default 1; docs/validation/planner3d.md, closed loop, has the measurements)
 //   intervals_per_orbit, points_per_interval   start mesh of a re-plan (8, 4: the initial plan's)
@@ -21,7 +22,7 @@
 namespace dragfleet::controller {
 
 struct FormationReplanOptions {
-  double replan_interval_orbits = 1.0;
+  double replan_interval_orbits = 2.0;
   double final_coast_orbits = 1.0;
   int intervals_per_orbit = 8;
   int points_per_interval = 4;

@@ -59,7 +59,11 @@ nlohmann::json formation_summary_json(const FormationSimulationResult& r) {
   j["t_f_h"] = r.t_f_s / 3600.0;
   j["planned_chief_decay_m"] = r.planned_chief_decay_m;
   j["closed_loop"] = outcome_json(r.closed_loop, r.planned_chief_decay_m);
-  if (r.has_open_loop) j["open_loop"] = outcome_json(r.open_loop, r.planned_chief_decay_m);
+  if (r.has_open_loop) {
+    j["open_loop"] = outcome_json(r.open_loop, r.planned_chief_decay_m);
+    j["closed_loop"]["chief_decay_vs_open_loop"] =
+        r.open_loop.chief_decay_m > 0.0 ? r.closed_loop.chief_decay_m / r.open_loop.chief_decay_m - 1.0 : 0.0;
+  }
   j["replans"] = {{"attempted", static_cast<int>(solve.size())},
                   {"accepted", replanned},
                   {"failed_kept", failed},

@@ -10,7 +10,7 @@ namespace {
 
 TEST(FormationReplanOptionsCodec, RoundTripAndDefaults) {
   const FormationReplanOptions d = formation_replan_options_from_json(nlohmann::json::object());
-  EXPECT_EQ(d.replan_interval_orbits, 1.0);
+  EXPECT_EQ(d.replan_interval_orbits, 2.0);
   EXPECT_EQ(d.final_coast_orbits, 1.0);
   FormationReplanOptions o;
   o.replan_interval_orbits = 0.5;

@@ -14,7 +14,7 @@ TEST(FormationScenario, TheBundledTraubCasesParse) {
     const FormationScenario s = parse_formation_scenario(text, name);
     EXPECT_EQ(s.name, name);
     EXPECT_EQ(s.truth_gravity, "egm96:10x10");
-    EXPECT_EQ(s.controller.replan_interval_orbits, 1.0);
+    EXPECT_EQ(s.controller.replan_interval_orbits, 2.0);
     EXPECT_TRUE(s.closed_loop);
     EXPECT_EQ(planner3d::parse_maneuver_request(s.request_json).name, std::string(name).substr(0, 7));
   }
