@@ -200,13 +200,18 @@ std::optional<std::string> best_crossing_free_reference(const std::vector<FleetM
                                                         FlipFlopMethod method) {
   std::optional<std::string> best;
   Value best_value;
+  std::size_t best_ambiguous = 0;
   for (const auto& ref : fleet) {
     std::vector<PairStart> starts;
     std::vector<AuthorityProfile> profiles;
+    std::size_t ambiguous = 0;
     for (const auto& s : fleet) {
       if (&s == &ref) continue;
       starts.push_back({wrap_to_two_pi(s.theta_rad - ref.theta_rad), s.theta_dot_rad_s - ref.theta_dot_rad_s});
       profiles.push_back(s.authority);
+      const double key = wrap_to_pi(starts.back().theta_rad) + starts.back().theta_dot_rad_s * lookahead_s;
+      const double sigma = std::hypot(s.theta_dot_sigma_rad_s, ref.theta_dot_sigma_rad_s) * lookahead_s;
+      if (std::abs(key) < 2.0 * sigma) ++ambiguous;
     }
     if (starts.size() > slots_rad.size()) {
       throw InvalidArgument("best_crossing_free_reference: " + std::to_string(starts.size()) +
@@ -220,9 +225,10 @@ std::optional<std::string> best_crossing_free_reference(const std::vector<FleetM
     if (!a.feasible) continue;
     Value v{a.max_cost(), 0.0};
     for (double x : a.sorted_costs) v.sum += x;
-    if (!best || v < best_value) {
+    if (!best || ambiguous < best_ambiguous || (ambiguous == best_ambiguous && v < best_value)) {
       best = ref.id;
       best_value = v;
+      best_ambiguous = ambiguous;
     }
   }
   return best;

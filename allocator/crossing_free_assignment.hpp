@@ -74,11 +74,15 @@ struct FleetMember {
   double theta_rad = 0.0;          //!< ahead of some common reference [rad]
   double theta_dot_rad_s = 0.0;    //!< [rad/s]
   AuthorityProfile authority = AuthorityProfile::constant(1.0);  //!< its high-drag authority (as either partner)
+  double theta_dot_sigma_rad_s = 0.0;  //!< 1-sigma of its theta_dot (the OD noise's), for the side's ambiguity
 };
 
-/// The reference that makes the crossing-free assignment cheapest: for each member as the reference, the others'
-/// states relative to it, the crossing-free optimum of their flip-flop times to `slots_rad`; the member with the
-/// smallest largest time (then sum; then the first in `fleet`). nullopt when no member gives a feasible assignment.
+/// The reference for the crossing-free assignment: for each member as the reference, the others' states relative
+/// to it and the crossing-free optimum of their flip-flop times to `slots_rad`. A member is ranked first by how
+/// many others have a key within two sigma of zero (sqrt(sigma_i^2 + sigma_ref^2) x lookahead: their side of the
+/// reference is the OD noise's, and a satellite sent to the wrong side passes the reference once it has drifted
+/// away from it - a deployment cluster's first days), then by the smallest largest time, then sum, then its place
+/// in `fleet`. nullopt when no member gives a feasible assignment.
 std::optional<std::string> best_crossing_free_reference(const std::vector<FleetMember>& fleet,
                                                         const std::vector<double>& slots_rad, double lookahead_s,
                                                         FlipFlopMethod method = FlipFlopMethod::kAuto);

@@ -418,14 +418,20 @@ void PhasingController::estimate_state(Cycle& c) const {
                      previous->reference_id == c.plan.reference_id;
 }
 
-// 1b. avoid_crossings, first cycle: the reference whose crossing-free assignment is cheapest
-//     (allocator::best_crossing_free_reference), from the states relative to the estimator's reference and each
-//     satellite's planning authority standing for both roles. True when it differs from the estimate's.
+// 1b. avoid_crossings, first cycle: the reference with the fewest satellites whose side of it is within the OD
+//     noise, then the cheapest crossing-free assignment (allocator::best_crossing_free_reference), from the states
+//     relative to the estimator's reference and each satellite's planning authority standing for both roles. True
+//     when it differs from the estimate's.
 bool PhasingController::choose_crossing_free_reference(Cycle& c) const {
   std::vector<allocator::FleetMember> fleet;
   for (const auto& s : c.plan.estimate.satellites) {
+    // Its rate's 1-sigma from its OD noise (the pair filter's measurement model, two equal satellites: / sqrt 2).
+    const estimator::OdNoiseModel m = options_.od_noise_of(s.id, s.od_source);
+    const double sigma = estimator::measurement_from_od_noise(0.0, 0.0, m, m, c.reference_mean.a_m).sigma_theta_dot_rad_s /
+                         std::sqrt(2.0);
     fleet.push_back({s.id, s.theta_rad, s.theta_dot_rad_s,
-                     allocator::AuthorityProfile(options_.step_s, planning_authority(c, s.id), "planning authority")});
+                     allocator::AuthorityProfile(options_.step_s, planning_authority(c, s.id), "planning authority"),
+                     sigma});
   }
   const auto best = allocator::best_crossing_free_reference(fleet, slots_rad_, kCrossingFreeLookaheadS);
   if (!best || *best == c.plan.reference_id) return false;

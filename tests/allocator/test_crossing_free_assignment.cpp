@@ -259,5 +259,36 @@ TEST(CrossingFreeAssignment, TheChosenReferenceIsTheCheapestCandidate) {
   EXPECT_EQ(*best, best_id);
 }
 
+// A reference whose neighbour drifts with it within the OD noise leaves that neighbour's side to chance: the search
+// prefers a reference with none (definition: |key| < 2 sigma x lookahead), whatever the cost, and among equals the
+// cheapest; with no sigma it is the cheapest (above).
+TEST(CrossingFreeAssignment, TheReferencePrefersNoNeighbourWithinTheNoiseOfItsRate) {
+  const AllocationProblem p = cluster_problem(8, 3, 0.5);
+  std::vector<FleetMember> fleet{{"ref", 0.0, 0.0, AuthorityProfile::constant(p.reference.theta_ddot_rad_s2)}};
+  for (const auto& s : p.satellites) {
+    fleet.push_back({s.id, s.theta_rad, s.theta_dot_rad_s, AuthorityProfile::constant(s.theta_ddot_rad_s2)});
+  }
+  const std::string cheapest = *best_crossing_free_reference(fleet, p.slots_rad, kDay);
+  // Give every member a rate sigma and put a twin of the cheapest one 0.01 deg/day away from it.
+  const double sigma = 0.02 * kDegPerDay;
+  for (auto& m : fleet) m.theta_dot_sigma_rad_s = sigma;
+  const auto twin_of = std::find_if(fleet.begin(), fleet.end(), [&](const FleetMember& m) { return m.id == cheapest; });
+  FleetMember twin = *twin_of;
+  twin.id = "twin";
+  twin.theta_dot_rad_s += 0.01 * kDegPerDay;
+  fleet.push_back(twin);
+  std::vector<double> slots = cluster_problem(9, 3, 0.5).slots_rad;
+  const std::string chosen = *best_crossing_free_reference(fleet, slots, kDay);
+  EXPECT_NE(chosen, cheapest);
+  EXPECT_NE(chosen, "twin");
+  // The chosen one has no member within 2 sigma of its rate.
+  const auto ref = std::find_if(fleet.begin(), fleet.end(), [&](const FleetMember& m) { return m.id == chosen; });
+  for (const auto& m : fleet) {
+    if (m.id == chosen) continue;
+    const double x = std::remainder(m.theta_rad - ref->theta_rad, kTwoPi);
+    EXPECT_GE(std::abs(x + (m.theta_dot_rad_s - ref->theta_dot_rad_s) * kDay), 2.0 * std::sqrt(2.0) * sigma * kDay) << m.id;
+  }
+}
+
 }  // namespace
 }  // namespace dragfleet::allocator
