@@ -6,6 +6,7 @@
 
 #include "astro/core/errors.hpp"
 #include "astro/elements/brouwer_lyddane.hpp"
+#include "astro/relative/nonsingular_vector.hpp"
 #include "planner3d/collocation_solver.hpp"
 #include "planner3d/maneuver_request.hpp"
 #include "planner3d/preprocessing.hpp"
@@ -19,22 +20,12 @@ namespace {
 using namespace planner3d::traub_index;
 using State16 = Eigen::Matrix<double, 16, 1>;
 
-double wrap_pi(double x) { return std::remainder(x, 2.0 * astro::constants::kPi); }
-
 double orbit_period_s(const planner3d::ManeuverRequest& r) {
   return 2.0 * astro::constants::kPi * std::sqrt(std::pow(r.a_m, 3) / astro::constants::kMuEarth);
 }
 
 astro::MeanNonsingular as_mean(const astro::NsVector<double>& v, const astro::Epoch& epoch) {
-  astro::MeanNonsingular m;
-  m.epoch = epoch;
-  m.a_m = v(0);
-  m.lambda_rad = v(1);
-  m.i_rad = v(2);
-  m.q1 = v(3);
-  m.q2 = v(4);
-  m.raan_rad = v(5);
-  return m;
+  return astro::mean_nonsingular_of(v, epoch);
 }
 
 /// The problem spec of a re-plan: the request's bounds and target, the model given.

@@ -16,6 +16,7 @@
 #include "astro/frames/frames.hpp"
 #include "astro/gravity/j2_gravity.hpp"
 #include "astro/propagation/propagator.hpp"
+#include "astro/relative/nonsingular_vector.hpp"
 #include "astro/relative/relative_position_map.hpp"
 
 namespace dragfleet::planner3d {
@@ -181,18 +182,7 @@ TruthModelResult propagate_truth_model(
   std::shared_ptr<const astro::GasSurfaceModel> gsi = settings.surface_model;
   if (!gsi) gsi = std::make_shared<astro::SentmanModel>(astro::SentmanModel::with_sesam());
 
-  auto as_mean = [&](const astro::NsVector<double>& v) {
-    astro::MeanNonsingular m;
-    m.epoch = epoch;
-    m.a_m = v(0);
-    m.lambda_rad = v(1);
-    m.i_rad = v(2);
-    m.q1 = v(3);
-    m.q2 = v(4);
-    m.raan_rad = v(5);
-    m.mu_m3_s2 = gravity->mu();
-    return m;
-  };
+  auto as_mean = [&](const astro::NsVector<double>& v) { return astro::mean_nonsingular_of(v, epoch, gravity->mu()); };
   astro::CartesianState sc = astro::mean_to_cartesian(as_mean(chief_initial));
   astro::CartesianState sd = astro::mean_to_cartesian(as_mean(chief_initial + delta_e_initial));
 

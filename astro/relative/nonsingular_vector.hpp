@@ -33,6 +33,21 @@ using NsJacobian = Eigen::Matrix<T, 6, 6>;
 
 using Mat63 = Eigen::Matrix<double, 6, 3>;
 
+/// The mean elements whose as_vector() is `v` (Traub Eq. 11 order), at `epoch`.
+inline MeanNonsingular mean_nonsingular_of(const NsVector<double>& v, const Epoch& epoch,
+                                           double mu_m3_s2 = constants::kMuEarth) {
+  MeanNonsingular m;
+  m.epoch = epoch;
+  m.a_m = v(0);
+  m.lambda_rad = v(1);
+  m.i_rad = v(2);
+  m.q1 = v(3);
+  m.q2 = v(4);
+  m.raan_rad = v(5);
+  m.mu_m3_s2 = mu_m3_s2;
+  return m;
+}
+
 /// Named positions in NsVector (Traub Eq. 11).
 namespace ns_index {
 inline constexpr int kA = 0;

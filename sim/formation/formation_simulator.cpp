@@ -14,6 +14,7 @@
 #include "astro/forces/aerodynamic_force.hpp"
 #include "astro/frames/frames.hpp"
 #include "astro/propagation/propagator.hpp"
+#include "astro/relative/nonsingular_vector.hpp"
 #include "astro/spaceweather/constant_space_weather.hpp"
 #include "controller/model_factory.hpp"
 #include "planner3d/maneuver_request.hpp"
@@ -28,15 +29,7 @@ using namespace planner3d::traub_index;
 double wrap_pi(double x) { return std::remainder(x, 2.0 * astro::constants::kPi); }
 
 astro::MeanNonsingular as_mean(const astro::NsVector<double>& v, const astro::Epoch& epoch) {
-  astro::MeanNonsingular m;
-  m.epoch = epoch;
-  m.a_m = v(0);
-  m.lambda_rad = v(1);
-  m.i_rad = v(2);
-  m.q1 = v(3);
-  m.q2 = v(4);
-  m.raan_rad = v(5);
-  return m;
+  return astro::mean_nonsingular_of(v, epoch);
 }
 
 /// The truth of one run: models, propagator settings and the pair's states.

@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "astro/atmosphere/nrlmsise00_atmosphere.hpp"
+#include "astro/relative/nonsingular_vector.hpp"
 #include "astro/spaceweather/constant_space_weather.hpp"
 #include "controller/formation_replan.hpp"
 #include "planner3d/maneuver_request.hpp"
@@ -44,17 +45,7 @@ inline const FormationStart& short_start() {
 /// mapped to GCRF; no noise).
 inline FormationOd od_on_plan(const FormationPlanInForce& plan, const astro::Epoch& epoch) {
   const Eigen::VectorXd x = plan.trajectory.state(epoch - plan.start);
-  auto mean = [&](const astro::NsVector<double>& v) {
-    astro::MeanNonsingular m;
-    m.epoch = epoch;
-    m.a_m = v(0);
-    m.lambda_rad = v(1);
-    m.i_rad = v(2);
-    m.q1 = v(3);
-    m.q2 = v(4);
-    m.raan_rad = v(5);
-    return m;
-  };
+  auto mean = [&](const astro::NsVector<double>& v) { return astro::mean_nonsingular_of(v, epoch); };
   const astro::NsVector<double> c = x.segment<6>(planner3d::traub_index::kChief);
   const astro::NsVector<double> d = c + astro::NsVector<double>(x.segment<6>(planner3d::traub_index::kDeltaE));
   return {epoch, gcrf_state_of_cirs_mean(mean(c)), gcrf_state_of_cirs_mean(mean(d))};
