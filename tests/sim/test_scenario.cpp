@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "controller/phasing_options_codec.hpp"
+#include "sim/formation/formation_scenario.hpp"
 #include "sim/scenario.hpp"
 
 using namespace dragfleet::sim;
@@ -35,6 +36,7 @@ TEST(Scenario, BundledScenariosParse) {
     if (e.path().extension() != ".json") continue;
     const std::string text = read(e.path());
     if (text.find("\"method\": \"lqr\"") != std::string::npos) continue;  // LQR cases: sim/lqr
+    if (is_formation_scenario(text)) continue;  // formation maneuvers: tests/sim/formation
     EXPECT_NO_THROW(parse_scenario(text, e.path().filename().string())) << e.path();
     ++count;
   }
@@ -72,6 +74,7 @@ TEST(Scenario, EveryShippedControllerBlockReachesTheDaemonsCodecUnchanged) {
   for (const auto& e : std::filesystem::directory_iterator(std::string(DRAGFLEET_SOURCE_DIR) + "/sim/scenarios")) {
     const std::string text = read(e.path());
     if (text.find("\"method\": \"lqr\"") != std::string::npos) continue;
+    if (is_formation_scenario(text)) continue;
     const Scenario s = parse_scenario(text, e.path().filename().string());
     const nlohmann::json settings = dragfleet::controller::encode_phasing_options(s.campaign);
     EXPECT_EQ(dragfleet::controller::encode_phasing_options(dragfleet::controller::decode_phasing_options(settings)),
