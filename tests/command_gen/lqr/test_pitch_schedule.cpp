@@ -372,7 +372,11 @@ TEST(PitchSchedule, WithAnEclipseEveryOrbitTheClosedLoopStillConvergesLater) {
   const auto settle = settling_time_s(s, radius);
   ASSERT_TRUE(entry.has_value());
   ASSERT_TRUE(settle.has_value());
-  const auto plain = first_entry_time_s(plan_pitch_schedule(c, w0, PitchScheduleOptions{450.0 * kDay}), radius);
+  const auto plain = first_entry_time_s(plan_pitch_schedule(c, w0, [] {
+    PitchScheduleOptions plain_options;
+    plain_options.horizon_s = 450.0 * kDay;
+    return plain_options;
+  }()), radius);
   ASSERT_TRUE(plain.has_value());
   RecordProperty("days_to_radius_eclipse", std::to_string(*entry / kDay));
   RecordProperty("days_settled_eclipse", std::to_string(*settle / kDay));
