@@ -30,6 +30,7 @@
 #include "allocator/bottleneck_assignment.hpp"
 #include "allocator/flip_flop.hpp"
 #include "allocator/phasing_time_matrix.hpp"
+#include "astro/core/constants.hpp"
 
 namespace dragfleet::allocator {
 
@@ -42,7 +43,7 @@ std::vector<double> along_track_keys(const std::vector<PairStart>& satellites, d
 /// reference sits in the OD noise about zero, and a side taken from it anew each cycle would send that satellite
 /// round the orbit the other way (a whole turn between the two targets). On the far half of the orbit the key's
 /// sign is the geometry (a satellite passing 180 deg ahead is the nearest one behind the other way round).
-inline constexpr double kSideHoldBandRad = 0.5 * 3.14159265358979323846;
+inline constexpr double kSideHoldBandRad = 0.5 * astro::constants::kPi;
 std::vector<bool> ahead_of_reference(const std::vector<double>& keys, const std::vector<int>& sides);
 
 /// The crossing-free target of a satellite at `slot_rad`, continuous with start.theta_rad (which may be wrapped to

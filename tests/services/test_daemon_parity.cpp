@@ -124,7 +124,9 @@ void expect_parity(const std::string& scenario, int kill_every, int expected_res
     const nlohmann::json uplink = nlohmann::json::parse(api.get("/api/v1/fleets/parity/uplink").body);
     ASSERT_EQ(uplink["uplink"]["satellites"].size(), static_cast<std::size_t>(s.satellites)) << uplink.dump();
     for (const auto& [id, u] : uplink["uplink"]["satellites"].items()) {
-      if (!u["missed"].get<bool>()) EXPECT_FALSE(u["station"].get<std::string>().empty()) << id;
+      if (!u["missed"].get<bool>()) {
+        EXPECT_FALSE(u["station"].get<std::string>().empty()) << id;
+      }
     }
   }
   ::testing::Test::RecordProperty("phasing_time_days", std::to_string(through.summary.phasing_time_days));

@@ -13,6 +13,7 @@
 #include "services/daemon/auth.hpp"
 #include "services/daemon/config.hpp"
 #include "services/daemon/metrics.hpp"
+#include "services/daemon/phasing_cycle_runner.hpp"
 #include "services/daemon/router.hpp"
 #include "services/daemon/service.hpp"
 #include "services/daemon/test_double_runners.hpp"
@@ -52,6 +53,19 @@ class ServiceTest : public dragfleet::service::testing::InProcessServiceTest {
             {"states",
              {{{"satellite", "a"}, {"epoch", epoch}, {"r_km", {6878.137, 0, 0}}, {"v_km_s", {0, 1.0, 7.54}}},
               {{"satellite", "b"}, {"epoch", epoch}, {"r_km", {6878.0, 40.0, 0}}, {"v_km_s", {-0.04, 1.0, 7.54}}}}}};
+  }
+
+  // The service restarted on the same database with the real phasing runner (the bundled CSSI file), no scheduler.
+  void restart_with_the_real_phasing_runner() {
+    service_.reset();
+    RunnerRegistry registry;
+    registry.set_cycle_runner("phasing", std::make_shared<PhasingCycleRunner>(std::string(DRAGFLEET_DATA_DIR) +
+                                                                              "/spaceweather/SpaceWeather-All-v1.2.txt"));
+    DaemonConfig config;
+    config.scheduler_enabled = false;
+    config.db_path = db_path_;
+    service_ = std::make_unique<Service>(config, pool_, clock_, registry);
+    service_->start();
   }
 
   std::string uploader_, viewer_;
@@ -723,21 +737,12 @@ TEST_F(ServiceTest, JobErrorsCarryNoLibraryText) {
   EXPECT_NE(error.find("a JSON value is missing or has the wrong type"), std::string::npos) << error;
 }
 
-#include "services/daemon/phasing_cycle_runner.hpp"
 
 // The fleet that one bad state poisoned, with the real phasing controller: a satellite whose newest stored state has
 // 7.6 m/s made every cycle of the fleet fail ("NRLMSISE-00: altitude_km = -15.7 outside [0, 1000] km"). Now that
 // satellite is left out (unusable_od) and the controller plans the others.
 TEST_F(ServiceTest, TheRealPhasingCycleGoesOnWithoutASatelliteWhoseOdIsUnusable) {
-  service_.reset();
-  RunnerRegistry registry;
-  registry.set_cycle_runner("phasing", std::make_shared<PhasingCycleRunner>(std::string(DRAGFLEET_DATA_DIR) +
-                                                                            "/spaceweather/SpaceWeather-All-v1.2.txt"));
-  DaemonConfig config;
-  config.scheduler_enabled = false;
-  config.db_path = db_path_;
-  service_ = std::make_unique<Service>(config, pool_, clock_, registry);
-  service_->start();
+  restart_with_the_real_phasing_runner();
   call_json("POST", "/api/v1/fleets",
             {{"name", "f"}, {"method", "phasing"}, {"settings", {{"horizon_days", 40}, {"annealing_iterations", 2000}}}},
             201);
@@ -793,15 +798,7 @@ TEST_F(ServiceTest, TheRealPhasingCycleGoesOnWithoutASatelliteWhoseOdIsUnusable)
 // generator did not converge (a 20-day horizon for satellites 1 m/s apart: phasing_time_s is null then), the
 // satellites' lifetimes and the re-entry flag; the metrics carry the interval.
 TEST_F(ServiceTest, ThePhasingTimeRouteServesAFiniteIntervalAndTheLifetimes) {
-  service_.reset();
-  RunnerRegistry registry;
-  registry.set_cycle_runner("phasing", std::make_shared<PhasingCycleRunner>(std::string(DRAGFLEET_DATA_DIR) +
-                                                                            "/spaceweather/SpaceWeather-All-v1.2.txt"));
-  DaemonConfig config;
-  config.scheduler_enabled = false;
-  config.db_path = db_path_;
-  service_ = std::make_unique<Service>(config, pool_, clock_, registry);
-  service_->start();
+  restart_with_the_real_phasing_runner();
   call_json("POST", "/api/v1/fleets",
             {{"name", "f"}, {"method", "phasing"}, {"settings", {{"horizon_days", 20}, {"planner", "switching_feedback"}}}},
             201);

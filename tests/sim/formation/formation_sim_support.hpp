@@ -6,7 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "../scenario_loader.hpp"
-#include "planner3d/maneuver_request.hpp"
+#include "tests/controller/formation_test_support.hpp"
 #include "sim/formation/formation_scenario.hpp"
 
 namespace dragfleet::sim::test_support {
@@ -19,14 +19,7 @@ inline std::string bundled_formation_text(const std::string& name) {
 /// the last 0.75 orbit coasted (a re-plan half an orbit before t_f is infeasible: docs/validation/planner3d.md); OD 1 m / 1 mm/s per axis; truth EGM96 10x10, NRLMSISE-00 at ISO 14222 moderate
 /// activity (the request's constants), panel aerodynamics.
 inline std::string short_formation_scenario_text(unsigned long long seed = 1) {
-  nlohmann::json r = nlohmann::json::parse(planner3d::builtin_case_json("traub-1"));
-  r.erase("description");
-  r["name"] = "two-orbit";
-  r["initial_formation"] = {{"rho_m", 0}, {"alpha0_deg", 0}, {"rho_z_m", 10}, {"beta0_deg", 90}, {"d_m", 300}, {"v_d_m_s", 0}};
-  r["final_formation"] = {{"rho_m", 0}, {"alpha0_deg", 0}, {"rho_z_m", 0}, {"beta0_deg", 0}, {"d_m", 0}, {"v_d_m_s", 0}};
-  r["bounds"]["t_f_min_orbits"] = 1.5;
-  r["bounds"]["t_f_max_orbits"] = 2.5;
-  r["bounds"]["t_f_guess_orbits"] = 2.0;
+  const nlohmann::json r = nlohmann::json::parse(controller::test::short_request_json());
   const nlohmann::json sc = {
       {"method", "formation3d"},
       {"name", "two-orbit-closed-loop"},

@@ -392,7 +392,9 @@ TEST(LqrSimulator, WithTheEclipseRuleTheTruthFliesEveryPieceOfTheSchedule) {
       const LqrStepRecord& rec = external.records[d * 144 + hold++];
       EXPECT_EQ(rec.beta_chaser_rad, samples[j].beta_chaser_rad);
       EXPECT_EQ(rec.beta_target_rad, samples[j].beta_target_rad);
-      if (samples[j].chaser_blackout) EXPECT_EQ(rec.beta_chaser_rad, lqr::kBlackoutPitchRad);
+      if (samples[j].chaser_blackout) {
+        EXPECT_EQ(rec.beta_chaser_rad, lqr::kBlackoutPitchRad);
+      }
     }
     EXPECT_EQ(hold, 144u);
   }
