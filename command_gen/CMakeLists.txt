@@ -8,6 +8,7 @@ set(DRAGFLEET_COMMAND_GEN_PHASING_SOURCES
   high_drag_windows.cpp
   station_keeping.cpp
   switching_feedback.cpp
+  feedback_anchor.cpp
   phasing_command_generator.cpp
 )
 set(DRAGFLEET_COMMAND_GEN_LQR_SOURCES

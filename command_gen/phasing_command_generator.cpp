@@ -302,10 +302,29 @@ PhasingPlan switching_feedback_plan(const PlanInputs& in, std::mt19937_64& rng) 
       forward[i][k] = std::max(0.0, in.dynamics.satellite_authority(i, k) - backward[k]);
     }
   }
-  const FlipFlopBound bound = flip_flop_bound(in, forward, backward);
+  FlipFlopBound bound = flip_flop_bound(in, forward, backward);
+  if (in.problem.anchor) {
+    // Steered against the anchor: each pair's own optimum is its optimum in the anchor frame, and the reference's
+    // travel there (authority r_k, no drift) bounds the fleet too.
+    const FeedbackAnchor& anchor = *in.problem.anchor;
+    const PairAuthority ref = pair_authority(in.dynamics.reference_authority(0), in.dynamics.reference_authority(0),
+                                             0.0, in.options.feedback);
+    bound.lower_bound_s = pair_time_optimum_s(anchor.reference_error_rad, anchor.reference_rate_rad_s, ref);
+    for (std::size_t i = 0; i < in.pairs(); ++i) {
+      const PairAuthority own = pair_authority(in.dynamics.satellite_authority(i, 0), in.dynamics.reference_authority(0),
+                                               in.dynamics.satellite_drift(i, 0), in.options.feedback);
+      const double t = pair_time_optimum_s(in.initial[i].theta_rad - in.targets[i] + anchor.reference_error_rad,
+                                           in.initial[i].theta_dot_rad_s + anchor.reference_rate_rad_s, own);
+      bound.per_pair[i].total_s = t;
+      if (std::isfinite(t)) bound.lower_bound_s = std::max(bound.lower_bound_s, t);
+    }
+    plan.commands = anchored_feedback_schedule(in.dynamics, in.initial, in.targets, anchor, in.options.feedback,
+                                               &plan.anchor_track);
+  } else {
+    plan.commands = feedback_schedule(in.dynamics, in.initial, in.targets, in.options.feedback);
+  }
   plan.lower_bound_s = bound.lower_bound_s;
   plan.coupled_lower_bound_s = plan.lower_bound_s;  // the pairs do not share commands
-  plan.commands = feedback_schedule(in.dynamics, in.initial, in.targets, in.options.feedback);
   const bool all_reached = fill_satellite_plans(in, bound.per_pair, plan);
   plan.phasing_steps = std::isfinite(plan.fleet_phasing_time_s)
                            ? static_cast<std::size_t>(std::lround(plan.fleet_phasing_time_s / dt))
@@ -628,6 +647,13 @@ void validate(const PhasingProblem& problem, const CommandGenOptions& o) {
                           " must be in [1, 100]");
   }
   if (o.switching_feedback) validate(o.feedback);
+  if (problem.anchor) {
+    if (!o.switching_feedback) throw InvalidArgument("anchor: only with switching_feedback");
+    if (o.feedback.keep_order_gap_rad > 0.0) throw InvalidArgument("anchor: not with feedback.keep_order_gap_rad");
+    if (!std::isfinite(problem.anchor->reference_error_rad) || !std::isfinite(problem.anchor->reference_rate_rad_s)) {
+      throw InvalidArgument("anchor: the reference's error and rate must be finite");
+    }
+  }
   if (problem.reference.id.empty()) {
     throw InvalidArgument("reference.id is empty");
   }

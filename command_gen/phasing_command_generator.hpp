@@ -35,6 +35,7 @@
 // (high-drag time; altitude lost when da/dt in low and high drag are given).
 #include <cstddef>
 #include <cstdint>
+#include <optional>
 #include <random>
 #include <string>
 #include <vector>
@@ -42,6 +43,7 @@
 #include "astro/core/errors.hpp"  // InvalidArgument, thrown for broken contracts
 #include "command_gen/command_annealer.hpp"
 #include "command_gen/coupled_dynamics.hpp"
+#include "command_gen/feedback_anchor.hpp"
 #include "command_gen/high_drag_windows.hpp"
 #include "command_gen/station_keeping.hpp"
 #include "command_gen/switching_feedback.hpp"
@@ -71,6 +73,9 @@ struct PhasingReference {
 struct PhasingProblem {
   std::vector<PhasingSatellite> satellites;
   PhasingReference reference;
+  /// switching_feedback only: steer the reference too, against the fleet's anchor (command_gen/feedback_anchor.hpp);
+  /// absent: the reference flies the base duty.
+  std::optional<FeedbackAnchor> anchor;
 };
 
 enum class InitialSchedule {
@@ -169,6 +174,9 @@ struct PhasingPlan {
   std::uint64_t seed = 0;               //!< seed of the annealing's generator (drawn from the caller's)
   std::uint64_t iterations = 0;         //!< annealing iterations over all attempts
   CommandSchedule commands;             //!< duty per step, horizon_steps per row
+  /// With PhasingProblem::anchor: the reference's state in the anchor frame at every step boundary (horizon + 1),
+  /// the anchor the next plan continues from; empty otherwise.
+  std::vector<PairState> anchor_track;
 };
 
 /// Validates problem and options (InvalidArgument naming the field).

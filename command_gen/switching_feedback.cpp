@@ -26,6 +26,10 @@ void validate(const SwitchingFeedbackOptions& o) {
     throw InvalidArgument("switching_feedback.keep_order_gap_rad = " + std::to_string(o.keep_order_gap_rad) +
                           " must be finite and >= 0");
   }
+  if (!(o.approach_distance_rad >= 0.0) || !std::isfinite(o.approach_distance_rad)) {
+    throw InvalidArgument("switching_feedback.approach_distance_rad = " + std::to_string(o.approach_distance_rad) +
+                          " must be finite and >= 0");
+  }
   if (!(o.approach_time_constant_s > 0.0) || !std::isfinite(o.approach_time_constant_s)) {
     throw InvalidArgument("switching_feedback.approach_time_constant_s = " +
                           std::to_string(o.approach_time_constant_s) + " must be finite and > 0");
@@ -56,10 +60,12 @@ double feedback_duty(const PairState& x, double target_rad, double satellite_aut
   if (!(satellite_authority_rad_s2 > 0.0)) return 0.0;
   const PairAuthority pa = pair_authority(satellite_authority_rad_s2, reference_authority_rad_s2, drift_rad_s2, o);
   const double e = x.theta_rad - target_rad;
-  const double tau = o.approach_time_constant_s;
   // The braking acceleration of the approach: forward (own high drag) when the pair comes back from ahead (e > 0),
   // backward when it comes up from behind.
   const double brake = o.curve_factor * (e >= 0.0 ? curve.forward_rad_s2 : curve.backward_rad_s2);
+  const double tau = o.approach_distance_rad > 0.0 && brake > 0.0
+                         ? std::max(o.rate_time_constant_s, std::sqrt(o.approach_distance_rad / (2.0 * brake)))
+                         : o.approach_time_constant_s;
   const double distance = std::abs(e);
   // Desired speed towards the slot: the braking curve sqrt(2 brake |e|), or the line |e| / tau near the slot,
   // whichever is slower (they meet at |e| = 2 brake tau^2); slope = d(theta_dot_des)/d(e) < 0.

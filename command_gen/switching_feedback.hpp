@@ -34,7 +34,13 @@ struct SwitchingFeedbackOptions {
   double reference_duty = 0.15;                  //!< d0: the reference's constant duty (0, 1)
   double curve_factor = 0.8;                     //!< fraction of the acceleration the switching curve assumes (0, 1]
   double rate_time_constant_s = 2.0 * 86400.0;   //!< rate error -> acceleration [s]
-  double approach_time_constant_s = 10.0 * 86400.0;  //!< linear zone near the slot [s]
+  double approach_time_constant_s = 10.0 * 86400.0;  //!< linear zone near the slot [s] (approach_distance_rad 0)
+  /// > 0: the linear zone is where the braking curve would be slower than it reaches the slot from this distance
+  /// [rad]: tau = sqrt(approach_distance / (2 brake)) per pair and step (at least rate_time_constant_s), so a pair
+  /// brakes time-optimally down to about the box and settles exponentially inside it, whatever its authority - a
+  /// fixed tau makes a strong pair crawl the last degrees (smoke, 0.5 deg box: tau 10 days met the curve at 4 deg,
+  /// 21 days of exponential tail). The controller sets it to the slot tolerance.
+  double approach_distance_rad = 0.0;
   /// > 0: no satellite overtakes its neighbour in the targets' order (the reference at 0 among them; close
   /// approaches, issue 24): where a neighbour closes on it faster than both could stop giving way before this gap
   /// [rad], the upper one flies high drag and the lower one low drag. 0: off (the pairs fully decoupled).

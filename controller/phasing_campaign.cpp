@@ -66,6 +66,9 @@ void PhasingCampaignOptions::finalise() {
   controller.state_filter.od_position_sigma_m = od_position_sigma_m;
   controller.state_filter.od_velocity_sigma_m_s = od_velocity_sigma_m_s;
   controller.crossing_gap_m = 2.0 * close_approach.approach.threshold_m;
+  // The switching feedback's linear zone from the tolerance (SwitchingFeedbackOptions::approach_distance_rad),
+  // unless a fixed time constant was asked for.
+  controller.commands.feedback.approach_distance_rad = feedback_approach_fixed ? 0.0 : slot_tolerance_rad;
   controller.validate();
 }
 
@@ -77,6 +80,11 @@ PhasingCyclePlan memory_of(const PhasingCyclePlan& plan) {
   m.step_s = plan.step_s;
   m.phasing_steps = plan.phasing_steps;
   m.commands = plan.commands;
+  const auto head = [](const std::vector<double>& v) {
+    return std::vector<double>(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(std::min(v.size(), kFilterMemorySteps + 1)));
+  };
+  m.anchor_error_rad = head(plan.anchor_error_rad);
+  m.anchor_rate_rad_s = head(plan.anchor_rate_rad_s);
   for (const auto& s : plan.satellites) {
     SatelliteCommandPlan k;
     k.id = s.id;
@@ -88,9 +96,6 @@ PhasingCyclePlan memory_of(const PhasingCyclePlan& plan) {
     k.target_theta_rad = s.target_theta_rad;
     k.turn_releases = s.turn_releases;
     k.filtered = s.filtered;
-    const auto head = [](const std::vector<double>& v) {
-      return std::vector<double>(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(std::min(v.size(), kFilterMemorySteps + 1)));
-    };
     if (s.filtered) {  // the filter's prediction: only read with a filtered state, at the elapsed step
       k.predicted_theta_rad = head(s.predicted_theta_rad);
       k.predicted_theta_dot_rad_s = head(s.predicted_theta_dot_rad_s);

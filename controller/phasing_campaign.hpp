@@ -40,13 +40,16 @@ struct PhasingCampaignOptions {
   double rate_tolerance_rad_s = 0.05 * 3.14159265358979323846 / 180.0 / 86400.0;  //!< ... and |theta_dot| below
   /// Planet's mitigation: re-estimate each satellite's BC_L, BC_H every cycle (estimator/fleet_ballistic_estimator).
   bool bc_estimation = true;
-  std::size_t bc_window_arcs = 30;      //!< the estimator's batch window, in cycles
+  std::size_t bc_window_arcs = 120;     //!< the estimator's batch window, in cycles (the default controller's)
   bool bc_weighted_pooling = false;     //!< FleetBallisticOptions::weighted_pooling
   double bc_prior_relative_sigma = 0.1; //!< FleetBallisticOptions::pooled_relative_sigma
   /// The OD noise the controller assumes (per axis, 1 sigma): the state filter's measurement model and, propagated
   /// into one cycle's mean a, the BC estimator's arc sigma.
   double od_position_sigma_m = 10.0;
   double od_velocity_sigma_m_s = 0.01;
+  /// switching_feedback: approach the slot with the fixed time constant controller.commands.feedback.
+  /// approach_time_constant_s instead of the one derived from the slot tolerance (finalise).
+  bool feedback_approach_fixed = false;
   /// Close-approach screening of every new plan (controller/plan_screening.hpp): threshold, span, sampling.
   PlanScreeningOptions close_approach;
   /// Uplink at ground-station contacts (controller/uplink_plan.hpp); off by default. Stations come from the

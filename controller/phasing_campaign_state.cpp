@@ -135,13 +135,19 @@ json plan_json(const PhasingCyclePlan& p) {
   for (const auto& r : p.commands.satellites) rows.push_back(numbers_json(r));
   json sats = json::array();
   for (const auto& s : p.satellites) sats.push_back(satellite_json(s));
-  return {{"epoch", epoch_json(p.epoch)},
-          {"reference", p.reference_id},
-          {"step_s", number_json(p.step_s)},
-          {"phasing_steps", p.phasing_steps},
-          {"reference_commands", numbers_json(p.commands.reference)},
-          {"satellite_commands", rows},
-          {"satellites", sats}};
+  json out = {{"epoch", epoch_json(p.epoch)},
+              {"reference", p.reference_id},
+              {"step_s", number_json(p.step_s)},
+              {"phasing_steps", p.phasing_steps},
+              {"reference_commands", numbers_json(p.commands.reference)},
+              {"satellite_commands", rows},
+              {"satellites", sats}};
+  // feedback_anchor only (absent otherwise, so that plans without it keep their stored form)
+  if (!p.anchor_error_rad.empty()) {
+    out["anchor_error_rad"] = numbers_json(p.anchor_error_rad);
+    out["anchor_rate_rad_s"] = numbers_json(p.anchor_rate_rad_s);
+  }
+  return out;
 }
 
 PhasingCyclePlan plan_of(const json& j, const std::string& path) {
@@ -152,6 +158,13 @@ PhasingCyclePlan plan_of(const json& j, const std::string& path) {
   p.step_s = number_at(j, "step_s", path);
   p.phasing_steps = integer_at<std::size_t>(j, "phasing_steps", path);
   p.commands.reference = numbers_at(j, "reference_commands", path);
+  if (j.contains("anchor_error_rad") || j.contains("anchor_rate_rad_s")) {
+    p.anchor_error_rad = numbers_at(j, "anchor_error_rad", path);
+    p.anchor_rate_rad_s = numbers_at(j, "anchor_rate_rad_s", path);
+    if (p.anchor_error_rad.size() != p.anchor_rate_rad_s.size()) {
+      bad(path + ".anchor_rate_rad_s", "must have as many numbers as anchor_error_rad");
+    }
+  }
   const json& rows = member(j, "satellite_commands", path);
   if (!rows.is_array()) bad(path + ".satellite_commands", "must be an array");
   for (std::size_t k = 0; k < rows.size(); ++k) {

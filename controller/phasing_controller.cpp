@@ -66,13 +66,15 @@ void PhasingControllerOptions::validate() const {
   }
   const bool feedback = method == PlanningMethod::kSwitchingFeedback;
   if (feedback) command_gen::validate(commands.feedback);  // a bad base duty fails here, not mid-cycle
-  if (release_unreachable_turn && !(feedback && keep_target_turn)) {
-    throw InvalidArgument("controller: release_unreachable_turn needs the switching_feedback planner and keep_target_turn");
+  if (feedback && release_unreachable_turn && !keep_target_turn) {
+    throw InvalidArgument("controller: release_unreachable_turn needs keep_target_turn");
   }
   if (commands.per_pair_arrival && feedback) {
     throw InvalidArgument("controller: per_pair_arrival does not apply to the switching_feedback planner (every pair "
                           "arrives on its own there)");
   }
+  // (feedback_anchor and release_unreachable_turn are switching_feedback's, the other planners ignore them;
+  // avoid_crossings keeps the reference at its base duty whatever feedback_anchor says)
   if (max_turn_releases < 0) {
     throw InvalidArgument("controller: max_turn_releases = " + std::to_string(max_turn_releases) + " must be >= 0");
   }
@@ -248,6 +250,14 @@ std::size_t release_unreachable_turns(command_gen::PhasingProblem& pp, const std
   return moved;
 }
 
+/// Every pair of the problem within twice the station-keeping box of its target (the campaign's tolerances).
+bool fleet_inside_tolerances(const command_gen::PhasingProblem& pp, const command_gen::StationKeepingOptions& box) {
+  return std::all_of(pp.satellites.begin(), pp.satellites.end(), [&](const command_gen::PhasingSatellite& s) {
+    return std::abs(s.theta_rad - s.target_theta_rad) <= 2.0 * box.box_half_width_rad &&
+           std::abs(s.theta_dot_rad_s) <= 2.0 * box.box_rate_rad_s;
+  });
+}
+
 /// The cycle's phasing-time prediction (controller/phasing_time_prediction.hpp) from its command problem: each
 /// pair's state, target and planning authority, the plan's own arrivals, the pair filter's covariance (else the
 /// fit's sigmas), the planner's law.
@@ -267,8 +277,9 @@ PhasingTimePrediction predict_plan(const PhasingCyclePlan& plan, const command_g
   for (const auto& s : pp.satellites) {
     PredictionPair pair;
     pair.id = s.id;
-    pair.theta_rad = s.theta_rad;
-    pair.theta_dot_rad_s = s.theta_dot_rad_s;
+    // (feedback_anchor: the law's frame - the pair's state shifted by the reference's there)
+    pair.theta_rad = s.theta_rad + (pp.anchor ? pp.anchor->reference_error_rad : 0.0);
+    pair.theta_dot_rad_s = s.theta_dot_rad_s + (pp.anchor ? pp.anchor->reference_rate_rad_s : 0.0);
     pair.target_theta_rad = s.target_theta_rad;
     pair.authority_rad_s2 = s.theta_ddot_rad_s2;
     pair.authority_sigma = options.prediction_satellite_authority_sigma;
@@ -562,6 +573,57 @@ void PhasingController::allocate_slots(Cycle& c, std::mt19937_64& rng) const {
   }
 }
 
+// 4a. feedback_anchor: the previous plan's anchor at this epoch (same reference, whole steps since, within its
+//     memory), corrected by the fleet's common motion against that plan; else the one that minimises the
+//     bottleneck of this problem with the law's accelerations (the allocator's: times the curve factor) at the
+//     first step.
+//     The correction: the plan moved the anchor with the modelled authorities, and a reference whose true
+//     authority differs (flock2p: 40 % below) would drag every other pair with the difference, (r_model - r_true)
+//     u_ref, as a common acceleration the law fights with its own authority (an anchor carried uncorrected
+//     overshot slots by 11 deg). Each satellite's innovation - its state now less the plan's prediction for now,
+//     the reference's 0 among them - is taken out of the anchor as the fleet's mean, so that the fleet's mean state
+//     in the anchor frame is the one the plan predicted and the model's errors show only in the pairs' differences.
+command_gen::FeedbackAnchor PhasingController::anchor_of(const Cycle& c, const command_gen::CommandGenOptions& cg) const {
+  const command_gen::PhasingProblem& pp = c.commands;
+  if (const PhasingCyclePlan* p = c.same_reference ? c.previous : nullptr; p) {
+    const double elapsed_s = c.epoch - p->epoch;
+    const auto k = static_cast<std::size_t>(std::max(0.0, std::round(elapsed_s / p->step_s)));
+    if (k < p->anchor_error_rad.size() && k < p->anchor_rate_rad_s.size() &&
+        std::abs(elapsed_s - static_cast<double>(k) * p->step_s) < 1.0) {
+      double d_theta = 0.0, d_rate = 0.0;
+      std::size_t members = 1;  // the reference, whose innovation is 0
+      for (const auto& s : pp.satellites) {
+        const SatelliteCommandPlan* q = p->find(s.id);
+        if (!q || q->is_reference || k >= q->predicted_theta_rad.size() || k >= q->predicted_theta_dot_rad_s.size()) {
+          continue;
+        }
+        d_theta += std::remainder(s.theta_rad - q->predicted_theta_rad[k], astro::constants::kTwoPi);
+        d_rate += s.theta_dot_rad_s - q->predicted_theta_dot_rad_s[k];
+        ++members;
+      }
+      const double n = static_cast<double>(members);
+      return {p->anchor_error_rad[k] - d_theta / n, p->anchor_rate_rad_s[k] - d_rate / n};
+    }
+  }
+  const auto& fb = cg.feedback;
+  const double r0 = pp.reference.theta_ddot_rad_s2.front();
+  auto law = [&](double a, double drift) {
+    command_gen::PairAuthority p = command_gen::pair_authority(a, r0, drift, fb);
+    p.forward_rad_s2 *= fb.curve_factor;
+    p.backward_rad_s2 *= fb.curve_factor;
+    return p;
+  };
+  std::vector<command_gen::PairState> x;
+  std::vector<double> targets;
+  std::vector<command_gen::PairAuthority> pairs;
+  for (const auto& s : pp.satellites) {
+    x.push_back({s.theta_rad, s.theta_dot_rad_s});
+    targets.push_back(s.target_theta_rad);
+    pairs.push_back(law(s.theta_ddot_rad_s2.front(), s.drift_theta_ddot_rad_s2.empty() ? 0.0 : s.drift_theta_ddot_rad_s2.front()));
+  }
+  return command_gen::choose_feedback_anchor(x, targets, pairs, law(r0, 0.0));
+}
+
 // 4. The command problem: each pair from its estimated state to its slot's target, with the planning authority,
 //    decay and modelled drift; keep_target_turn and release_unreachable_turn choose the target's whole turn.
 std::vector<int> PhasingController::command_problem(Cycle& c, const command_gen::CommandGenOptions& cg,
@@ -590,6 +652,9 @@ std::vector<int> PhasingController::command_problem(Cycle& c, const command_gen:
     pp.satellites.push_back({sats[i].id, sats[i].theta_rad, sats[i].theta_dot_rad_s, target,
                              planning_authority(c, sats[i].id), decay_rates(c, sats[i].id), low_drag_drift(c, sats[i].id)});
   }
+  if (options_.method == PlanningMethod::kSwitchingFeedback && options_.feedback_anchor && !options_.avoid_crossings) {
+    pp.anchor = anchor_of(c, cg);
+  }
   // (avoid_crossings: no release - a turn further passes every satellite on the way)
   if (options_.method == PlanningMethod::kSwitchingFeedback && options_.release_unreachable_turn &&
       !options_.avoid_crossings) {
@@ -611,6 +676,10 @@ void PhasingController::fill_plan(Cycle& c, const std::vector<int>& releases) co
   plan.seed = cmd.seed;
   plan.phasing_steps = cmd.phasing_steps;
   plan.commands = cmd.commands;
+  for (const command_gen::PairState& x : cmd.anchor_track) {
+    plan.anchor_error_rad.push_back(x.theta_rad);
+    plan.anchor_rate_rad_s.push_back(x.theta_dot_rad_s);
+  }
   const double a = c.reference_mean.a_m;
   const double period = astro::constants::kTwoPi * std::sqrt(a * a * a / astro::constants::kMuEarth);
   auto fill = [&](const command_gen::SatellitePlan& sp, bool is_ref) {
@@ -699,6 +768,14 @@ PhasingCyclePlan PhasingController::run_cycle(const astro::Epoch& epoch, const s
     cg.horizon_steps = static_cast<std::size_t>(options_.horizon_steps);
     if (options_.avoid_crossings) cg.feedback.keep_order_gap_rad = options_.crossing_gap_m / c.reference_mean.a_m;
     const std::vector<int> releases = command_problem(c, cg, rng);
+    // The fleet's anchor in station keeping: once every pair is inside its tolerances (twice the station-keeping
+    // box), the anchor flies the station-keeping duty instead of the phasing one - the whole fleet's mean duty, and
+    // with it the decay, drops while both signs of authority stay (sin-105 at 0.5 throughout: 28 km lost in 150
+    // days against Sin's 11 km at arrival). The anchor is virtual, so its duty may change from one plan to the next.
+    if (c.commands.anchor && fleet_inside_tolerances(c.commands, cg.station_keeping) &&
+        cg.station_keeping.duty_cycle > 0.0 && cg.station_keeping.duty_cycle < cg.feedback.reference_duty) {
+      cg.feedback.reference_duty = cg.station_keeping.duty_cycle;
+    }
     // Part of the fleet not under control yet (commissioning): its satellites feel the reference's high drag and
     // cannot answer it, so the reference holds low drag whenever the others can do without it.
     cg.hold_reference = options_.commands.hold_reference || od.size() < satellites_.size();

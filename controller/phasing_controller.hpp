@@ -56,7 +56,11 @@ struct PhasingControllerOptions {
     o.sample_step_s = 300.0;
     return o;
   }();
-  PlanningMethod method = PlanningMethod::kAnnealedWindows;
+  /// The default controller (issue 21; docs/validation/phasing.md, "The default controller"): switching feedback
+  /// against the fleet's anchor at the base duty 0.5, the pair filter, kept turns with one release, four pulses per
+  /// orbit, reassignment only for a gain of 100 % and 60 days, 120 days of BC arcs - the settings measured best on
+  /// smoke, bc-lesson and flock2p; an operator sets only the slots, the tolerances, the cycle and the horizon.
+  PlanningMethod method = PlanningMethod::kSwitchingFeedback;
   int authority_samples_per_orbit = 24;
   int horizon_steps = 250;               //!< planning horizon in steps of step_s
   double step_s = 86400.0;               //!< Eq. 6 discretisation (1 day at ~500 km)
@@ -66,19 +70,19 @@ struct PhasingControllerOptions {
   /// satellites have already drifted (with noisy OD and changing BC estimates the optimum wanders by a few percent).
   allocator::AllocationOptions allocation = [] {
     allocator::AllocationOptions o;
-    o.hysteresis.min_relative_improvement = 0.10;
-    o.hysteresis.min_absolute_improvement_s = 10.0 * 86400.0;
+    o.hysteresis.min_relative_improvement = 1.0;
+    o.hysteresis.min_absolute_improvement_s = 60.0 * 86400.0;
     return o;
   }();
   /// Planning margin on the control authority: slot allocation and command generation use (1 - margin) times the
   /// modelled authority, so that braking starts early enough when the true authority falls short of the model (an
   /// unmodelled density fluctuation, BC estimates still settling). Overshooting a slot costs a second flip-flop;
   /// arriving early costs a few days of station keeping. 0 = plan with the model as it is.
-  double authority_margin = 0.0;
+  double authority_margin = 0.2;
   /// Cycle-to-cycle Kalman filter of each pair's (theta, theta_dot) with the model of the commands flown since the
   /// previous plan (estimator/relative_state_filter.hpp). The OD noise sigmas are the measurement model.
   struct StateFilter {
-    bool enabled = false;
+    bool enabled = true;
     double od_position_sigma_m = 10.0;      //!< per axis, 1 sigma, each satellite
     double od_velocity_sigma_m_s = 0.01;
     double authority_uncertainty = 0.3;     //!< 1-sigma relative error of the modelled authority
@@ -99,7 +103,7 @@ struct PhasingControllerOptions {
   /// differs from the orbit mean (a circular orbit's geodetic altitude, hence its density, varies twice per orbit:
   /// ~30 % at 475 km); four pulses sample the orbit every 90 deg and cancel that second harmonic (sin-105: inside
   /// 0.1 deg for 41 days instead of 26).
-  int partial_duty_pulses_per_orbit = 1;
+  int partial_duty_pulses_per_orbit = 4;
   /// Model each pair's free relative acceleration in low drag from the satellites' low-drag BCs,
   /// d_i,k = theta_ddot_i,k (1/BC_L,i - 1/BC_L,ref) / (1/BC_H,i - 1/BC_L,i) (Eq. 5 with the two low-drag BCs; the
   /// authority row theta_ddot_i,k carries 3 q_ref,k / a_ref), in the command generator's Eq. 6
@@ -109,8 +113,8 @@ struct PhasingControllerOptions {
   bool model_low_drag_differential = false;
   /// Keep a satellite's target on the same whole turn while it keeps its slot: the allocator re-chooses the target
   /// slot + 2 pi k every cycle (the hysteresis pins the slot index only), and a satellite drifting a turn every ~80 days
-  /// (flock3p) flips between two arrivals a turn apart. Off by default.
-  bool keep_target_turn = false;
+  /// (flock3p) flips between two arrivals a turn apart.
+  bool keep_target_turn = true;
   /// With switching_feedback and keep_target_turn: a kept turn is given up for the next one along the pair's motion
   /// when the law, run with the estimated authority (no planning margin), arrives at the next turn more than
   /// turn_release_gain_s earlier than at the kept one - i.e. the kept turn is out of the law's reach and the pair
@@ -120,7 +124,7 @@ struct PhasingControllerOptions {
   /// further turn is offered, only for a worse arrival by the gain, and at most max_turn_releases times per
   /// satellite: released every time the model said so (flock3p, 760 days), the Doves whose authority estimate kept
   /// falling coasted from turn to turn (sat-64: -2.9 deg/day from day 240 to 600; 81 of 87 arrived, 83 without).
-  bool release_unreachable_turn = false;
+  bool release_unreachable_turn = true;
   double turn_release_gain_s = 30.0 * 86400.0;
   int max_turn_releases = 1;
   /// Run the second exact allocation with the unscaled model (no margin, no hysteresis, Planet's costs) for
@@ -133,13 +137,23 @@ struct PhasingControllerOptions {
   /// assignment cheapest; no turn is released; with switching feedback no satellite overtakes its neighbour
   /// (crossing_gap_m). The nominal bound stays the unconstrained one (the cost shows).
   bool avoid_crossings = false;
+  /// switching_feedback: steer the reference too, against the fleet's anchor - a virtual point flying the base duty
+  /// (command_gen/feedback_anchor.hpp), chosen on the first cycle to minimise the campaign's bottleneck and then
+  /// carried from plan to plan (PhasingCyclePlan::anchor_*). Off: the reference flies the base duty itself. With
+  /// avoid_crossings it is off whatever this says (the keep-order guard is relative to the reference).
+  bool feedback_anchor = true;
   /// avoid_crossings with switching feedback: the along-track gap [m] no satellite closes below on its neighbour in
   /// the slot order (command_gen::SwitchingFeedbackOptions::keep_order_gap_rad). Set by the campaign to twice its
   /// close-approach threshold.
   double crossing_gap_m = 2000.0;
   /// step/horizon are overwritten from the fields above, and the method flags (switching_feedback,
   /// fractional_duty) from `method`.
-  command_gen::CommandGenOptions commands;
+  command_gen::CommandGenOptions commands = [] {
+    command_gen::CommandGenOptions o;
+    o.feedback.reference_duty = 0.5;  // the anchor's duty: both signs of authority alike (docs/validation/phasing.md)
+    o.feedback.curve_factor = 0.8;
+    return o;
+  }();
   /// The fleet's phasing time as P10/P50/P90 (controller/phasing_time_prediction.hpp). The cycle sets its
   /// common_authority_sigma to state_filter.authority_uncertainty (the authority error the pair filter assumes).
   PredictionOptions prediction;
@@ -204,6 +218,10 @@ struct PhasingCyclePlan {
   estimator::ControlAuthorityProfile authority;
   allocator::AllocationResult allocation;
   command_gen::CommandSchedule commands;  //!< duty per step, for warm starts of the next cycle
+  /// feedback_anchor: the reference's state in the anchor frame at every step from the epoch (error relative to its
+  /// target [rad], rate [rad/s]): the anchor the next cycle continues from; empty otherwise.
+  std::vector<double> anchor_error_rad;
+  std::vector<double> anchor_rate_rad_s;
   std::vector<SatelliteCommandPlan> satellites;  //!< reference first
   /// The ballistic coefficients in force after this cycle (the campaign's estimates, or the priors), per satellite
   /// of the fleet: what the next cycle will plan with.
@@ -262,6 +280,7 @@ class PhasingController {
   void model_authority(Cycle& c) const;
   void filter_pairs(Cycle& c) const;
   void allocate_slots(Cycle& c, std::mt19937_64& rng) const;
+  command_gen::FeedbackAnchor anchor_of(const Cycle& c, const command_gen::CommandGenOptions& cg) const;
   std::vector<int> command_problem(Cycle& c, const command_gen::CommandGenOptions& cg, const std::mt19937_64& rng) const;
   void fill_plan(Cycle& c, const std::vector<int>& releases) const;
 

@@ -27,7 +27,7 @@ void read_planner(JsonObjectReader& r, PhasingCampaignOptions& o) {
                                 {"annealed_windows", "fractional_duty", "switching_feedback"}));
   const bool feedback = c.method == PlanningMethod::kSwitchingFeedback;
   for (const char* k : {"reference_duty", "feedback_curve_factor", "release_unreachable_turn", "turn_release_gain_days",
-                        "max_turn_releases"}) {
+                        "max_turn_releases", "feedback_anchor", "feedback_approach_days"}) {
     if (!feedback && r.has(k)) r.fail(k, std::string("applies to planner 'switching_feedback' only, not '") +
                                              to_string(c.method) + "'");
   }
@@ -40,6 +40,15 @@ void read_planner(JsonObjectReader& r, PhasingCampaignOptions& o) {
   c.release_unreachable_turn = r.boolean("release_unreachable_turn", c.release_unreachable_turn);
   c.turn_release_gain_s = from_settings_unit(r.number("turn_release_gain_days", to_settings_unit(c.turn_release_gain_s, kDays), 0.0, 10000.0), kDays);
   c.max_turn_releases = static_cast<int>(r.integer("max_turn_releases", c.max_turn_releases, 0, 100));
+  // "reference": the reference flies the base duty; "fleet": every satellite, the reference too, steers against
+  // the fleet's anchor (command_gen/feedback_anchor.hpp).
+  c.feedback_anchor = r.string("feedback_anchor", c.feedback_anchor ? "fleet" : "reference", {"reference", "fleet"}) == "fleet";
+  // 0: the linear zone near the slot from the slot tolerance (command_gen::SwitchingFeedbackOptions::
+  // approach_distance_rad); > 0: a fixed time constant in days.
+  const double approach_days =
+      r.number("feedback_approach_days", o.feedback_approach_fixed ? to_settings_unit(c.commands.feedback.approach_time_constant_s, kDays) : 0.0, 0.0, 365.0);
+  o.feedback_approach_fixed = approach_days > 0.0;
+  if (o.feedback_approach_fixed) c.commands.feedback.approach_time_constant_s = from_settings_unit(approach_days, kDays);
 }
 
 void read_models(JsonObjectReader& r, PhasingCampaignOptions& o) {
@@ -161,6 +170,19 @@ PhasingCampaignOptions read_phasing_options(JsonObjectReader& r, const PhasingCa
   c.authority_margin = r.number("authority_margin", c.authority_margin, 0.0, 0.8);
   c.keep_target_turn = r.boolean("keep_target_turn", c.keep_target_turn);
   c.avoid_crossings = r.boolean("avoid_crossings", c.avoid_crossings);
+  // avoid_crossings keeps the reference at its base duty (the keep-order guard and the crossing-free assignment are
+  // relative to it): it implies feedback_anchor "reference" unless the anchor was asked for too.
+  if (c.feedback_anchor && c.avoid_crossings) {
+    if (r.has("feedback_anchor")) {
+      r.fail("feedback_anchor", "'fleet' does not go with avoid_crossings (the keep-order guard needs the reference "
+                                "at its base duty)");
+    }
+    c.feedback_anchor = false;
+  }
+  if (c.method != PlanningMethod::kSwitchingFeedback) {  // the other planners have neither (and encode neither)
+    c.feedback_anchor = false;
+    c.release_unreachable_turn = false;
+  }
   c.model_low_drag_differential = r.boolean("low_drag_differential", c.model_low_drag_differential);
   c.allocation.reference_time_weight = r.number("reference_time_weight", c.allocation.reference_time_weight, 0.0, 1e6);
   auto& h = c.allocation.hysteresis;
@@ -250,6 +272,8 @@ json encode_phasing_options(const PhasingCampaignOptions& o) {
     j["release_unreachable_turn"] = c.release_unreachable_turn;
     j["turn_release_gain_days"] = to_settings_unit(c.turn_release_gain_s, kDays);
     j["max_turn_releases"] = c.max_turn_releases;
+    j["feedback_anchor"] = c.feedback_anchor ? "fleet" : "reference";
+    j["feedback_approach_days"] = o.feedback_approach_fixed ? to_settings_unit(c.commands.feedback.approach_time_constant_s, kDays) : 0.0;
   } else {
     j["per_pair_arrival"] = c.commands.per_pair_arrival;
   }

@@ -9,8 +9,8 @@
 //   max_od_age_days, fit_sample_step_s, slot_tolerance_deg, rate_tolerance_deg_per_day,
 //   planner ("annealed_windows" | "fractional_duty" | "switching_feedback"),
 //     per_pair_arrival (annealed_windows, fractional_duty),
-//     reference_duty, feedback_curve_factor, release_unreachable_turn, turn_release_gain_days, max_turn_releases
-//     (switching_feedback),
+//     reference_duty, feedback_curve_factor, release_unreachable_turn, turn_release_gain_days, max_turn_releases,
+//     feedback_anchor ("reference" | "fleet"), feedback_approach_days (0: from the tolerance) (switching_feedback),
 //   authority_margin, keep_target_turn, low_drag_differential, reference_time_weight,
 //   reallocation_min_gain_fraction, reallocation_min_gain_days, station_keeping_duty, station_keeping_segment_days,
 //   partial_duty_pulses_per_orbit, state_filter, state_filter_authority_uncertainty,

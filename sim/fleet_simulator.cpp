@@ -432,6 +432,7 @@ double oracle_lower_bound_s(const Scenario& scenario, const std::vector<TruthSat
   o.state_filter.enabled = false;
   o.release_unreachable_turn = false;
   o.avoid_crossings = false;  // the unconstrained optimum: what avoiding crossings costs shows against it
+  o.feedback_anchor = false;
   o.commands.per_pair_arrival = false;
   o.commands.annealing.k_max = 1;  // only the allocation's bound is read
   o.nominal_bound = true;

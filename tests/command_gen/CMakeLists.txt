@@ -6,6 +6,7 @@ set(DRAGFLEET_TEST_COMMAND_GEN_PHASING_SOURCES
   test_high_drag_windows.cpp
   test_station_keeping.cpp
   test_switching_feedback.cpp
+  test_feedback_anchor.cpp
   test_phasing_command_generator.cpp
 )
 set(DRAGFLEET_TEST_COMMAND_GEN_LQR_SOURCES

@@ -5,6 +5,7 @@
 // the options, unknown and misplaced keys are refused with their path.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <memory>
@@ -98,10 +99,13 @@ std::string windows_text(const PhasingCyclePlan& p) {
   return out;
 }
 
-TEST(PhasingCampaign, AStateRestoredFromJsonAfterEveryCyclePlansBitForBitAsTheCampaignThatRanThrough) {
+/// Runs nine cycles twice - straight through, and restored from the JSON of the state before every cycle - and
+/// checks the plans and states agree to the bit; `final` receives the state of the campaign that ran through.
+void expect_restored_plans_bit_for_bit(const PhasingCampaignOptions& options, PhasingCampaignState& final,
+                                       double raan_rad = 0.0) {
   const std::vector<double> slots = allocator::fixed_spacing_slots(3, 15.0 * kDeg);
-  MiniFleet fleet;
-  PhasingCampaign straight(fleet.priors, slots, fleet.atmosphere, mini_options());
+  MiniFleet fleet(raan_rad);
+  PhasingCampaign straight(fleet.priors, slots, fleet.atmosphere, options);
   PhasingCampaignState carried;
   bool learnt = false;
   for (int day = 0; day < 9; ++day) {
@@ -110,8 +114,7 @@ TEST(PhasingCampaign, AStateRestoredFromJsonAfterEveryCyclePlansBitForBitAsTheCa
     const PhasingCyclePlan a = straight.run_cycle(t, od);
     // The other campaign lives one cycle: built from the state the previous one left, as text.
     const std::string text = campaign_state_to_json(carried).dump();
-    PhasingCampaign restored(fleet.priors, slots, fleet.atmosphere, mini_options(),
-                             campaign_state_from_json(json::parse(text)));
+    PhasingCampaign restored(fleet.priors, slots, fleet.atmosphere, options, campaign_state_from_json(json::parse(text)));
     const PhasingCyclePlan b = restored.run_cycle(t, od);
     carried = restored.state();
     ASSERT_EQ(a.status, CycleStatus::kPlanned) << a.message;
@@ -130,9 +133,40 @@ TEST(PhasingCampaign, AStateRestoredFromJsonAfterEveryCyclePlansBitForBitAsTheCa
   }
   // Six records are needed before the first estimate: by day 8 the estimator has moved off the prior.
   EXPECT_TRUE(learnt);
-  EXPECT_EQ(straight.state().cycles_planned, 9);
+  final = straight.state();
+}
+
+TEST(PhasingCampaign, AStateRestoredFromJsonAfterEveryCyclePlansBitForBitAsTheCampaignThatRanThrough) {
+  PhasingCampaignState state;
+  expect_restored_plans_bit_for_bit(mini_options(), state);
+  EXPECT_EQ(state.cycles_planned, 9);
   // The window keeps only what the estimator reads.
-  for (const auto& [id, h] : straight.state().bc_histories) EXPECT_LE(h.epochs.size(), 31u) << id;
+  for (const auto& [id, h] : state.bc_histories) EXPECT_LE(h.epochs.size(), 31u) << id;
+}
+
+TEST(PhasingCampaign, TheFleetsAnchorIsCarriedThroughTheStateAndMovesTheReference) {
+  PhasingCampaignOptions o = mini_options();
+  o.controller.method = PlanningMethod::kSwitchingFeedback;
+  o.controller.state_filter.enabled = true;
+  o.controller.keep_target_turn = true;
+  o.controller.feedback_anchor = true;
+  o.finalise();
+  PhasingCampaignState state;
+  expect_restored_plans_bit_for_bit(o, state);
+  // ... and with the eclipse rule in an orbit with eclipses (the share of high drag left carried too).
+  PhasingCampaignOptions eclipse = o;
+  eclipse.blackouts.rules = {BlackoutRule::kNoHighDragInEclipse};
+  PhasingCampaignState eclipse_state;
+  expect_restored_plans_bit_for_bit(eclipse, eclipse_state, 93.0 * kDeg);
+  const auto& plan = state.plan_in_force;
+  ASSERT_TRUE(plan.has_value());
+  // The memory holds the anchor over the filter's span; the reference does not fly the base duty throughout.
+  EXPECT_EQ(plan->anchor_error_rad.size(), kFilterMemorySteps + 1);
+  EXPECT_EQ(plan->anchor_rate_rad_s.size(), kFilterMemorySteps + 1);
+  const auto& ref = plan->commands.reference;
+  EXPECT_TRUE(std::any_of(ref.begin(), ref.end(), [&](double d) {
+    return std::abs(d - o.controller.commands.feedback.reference_duty) > 0.05;
+  }));
 }
 
 TEST(PhasingCampaign, WithUplinkAtContactsEachSatelliteFliesItsOnBoardCommandsUntilItsUploadEnds) {
@@ -338,12 +372,13 @@ json non_default_settings() {
   return {{"gravity", "zonal:4"}, {"atmosphere", "exponential:1.5"}, {"seed", 99}, {"horizon_days", 321},
           {"annealing_iterations", 12345}, {"max_od_age_days", 2.0}, {"fit_sample_step_s", 120.0},
           {"slot_tolerance_deg", 0.75}, {"rate_tolerance_deg_per_day", 0.125}, {"planner", "switching_feedback"},
-          {"reference_duty", 0.25}, {"feedback_curve_factor", 0.875}, {"release_unreachable_turn", true},
-          {"turn_release_gain_days", 45.0}, {"max_turn_releases", 3}, {"authority_margin", 0.125},
-          {"keep_target_turn", true}, {"low_drag_differential", true}, {"reference_time_weight", 2.0},
+          {"reference_duty", 0.25}, {"feedback_curve_factor", 0.875}, {"release_unreachable_turn", false},
+          {"turn_release_gain_days", 45.0}, {"max_turn_releases", 3}, {"feedback_anchor", "reference"},
+          {"feedback_approach_days", 7.0}, {"authority_margin", 0.125},
+          {"keep_target_turn", false}, {"low_drag_differential", true}, {"reference_time_weight", 2.0},
           {"reallocation_min_gain_fraction", 0.5}, {"reallocation_min_gain_days", 30.0},
           {"station_keeping_duty", 0.375}, {"station_keeping_segment_days", 12},
-          {"partial_duty_pulses_per_orbit", 4}, {"state_filter", true}, {"state_filter_authority_uncertainty", 0.5},
+          {"partial_duty_pulses_per_orbit", 2}, {"state_filter", false}, {"state_filter_authority_uncertainty", 0.5},
           {"state_filter_accel_sigma_fraction", 0.25}, {"od_position_sigma_m", 20.0},
           {"od_velocity_sigma_m_s", 0.02}, {"bc_estimation", false}, {"bc_window_days", 90},
           {"bc_weighted_pooling", true}, {"bc_prior_relative_sigma", 0.25}, {"close_approach_threshold_m", 500.0},
@@ -364,19 +399,29 @@ TEST(PhasingOptionsCodec, SettingsToOptionsToSettingsIsTheIdentityForEveryKey) {
   // The other planners' keys too.
   json annealed = settings;
   for (const char* k : {"reference_duty", "feedback_curve_factor", "release_unreachable_turn", "turn_release_gain_days",
-                        "max_turn_releases"}) {
+                        "max_turn_releases", "feedback_anchor", "feedback_approach_days"}) {
     annealed.erase(k);
   }
   annealed["planner"] = "fractional_duty";
   annealed["per_pair_arrival"] = true;
   EXPECT_EQ(encode_phasing_options(decode_phasing_options(annealed)), annealed);
+  // The fleet's anchor (not with avoid_crossings) and the approach from the tolerance (0).
+  json anchored = settings;
+  anchored["avoid_crossings"] = false;
+  anchored["feedback_anchor"] = "fleet";
+  anchored["feedback_approach_days"] = 0.0;
+  EXPECT_EQ(encode_phasing_options(decode_phasing_options(anchored)), anchored);
+  EXPECT_TRUE(decode_phasing_options(anchored).controller.feedback_anchor);
+  EXPECT_EQ(decode_phasing_options(anchored).controller.commands.feedback.approach_distance_rad, 0.75 * kDeg);
+  EXPECT_EQ(decode_phasing_options(settings).controller.commands.feedback.approach_distance_rad, 0.0);
   // Every key reaches the options: changing one alone changes the options' encoding.
   const json defaults = encode_phasing_options(decode_phasing_options(json::object()));
   for (const auto& [key, value] : settings.items()) {
     if (key == "planner" || !defaults.contains(key)) continue;
     json one = json::object();
     one[key] = value;
-    if (key == "release_unreachable_turn") continue;  // needs the switching_feedback planner and kept turns
+    // (kept turns are what the default release of an unreachable turn needs)
+    if (key == "release_unreachable_turn" || key == "keep_target_turn") continue;
     EXPECT_NE(encode_phasing_options(decode_phasing_options(one)), defaults) << key;
   }
 }
@@ -413,8 +458,11 @@ TEST(PhasingOptionsCodec, UnknownMistypedAndMisplacedKeysAreRefusedWithTheirPath
   refused({{"horizon_days", 100.5}}, "horizon_days");
   refused({{"authority_margin", 0.95}}, "authority_margin");
   refused({{"planner", "plan_continuity"}}, "planner");
-  refused({{"reference_duty", 0.2}}, "reference_duty");  // annealed windows have no base duty
+  refused({{"planner", "annealed_windows"}, {"reference_duty", 0.2}}, "reference_duty");  // no base duty there
   refused({{"planner", "switching_feedback"}, {"per_pair_arrival", true}}, "per_pair_arrival");
+  refused({{"planner", "switching_feedback"}, {"feedback_anchor", "fleet"}, {"avoid_crossings", true}}, "feedback_anchor");
+  refused({{"planner", "switching_feedback"}, {"feedback_anchor", "satellite"}}, "feedback_anchor");
+  refused({{"planner", "annealed_windows"}, {"feedback_anchor", "fleet"}}, "feedback_anchor");  // nor an anchor
   refused({{"gravity", "egm2008"}}, "gravity");
   refused({{"atmosphere", "exponential:-1"}}, "atmosphere");
   refused({{"plan_continuity", true}}, "plan_continuity");  // removed: measured worse

@@ -74,6 +74,11 @@ Cycle run(bool model_drift, bool keep_turn = false, const PhasingCyclePlan* prev
   opt.horizon_steps = 120;
   opt.model_low_drag_differential = model_drift;
   opt.keep_target_turn = keep_turn;
+  // Planned with the model as it is and the reference at its base duty (the predictions are checked against Eq. 6
+  // with the model's authorities and the reference's row).
+  opt.authority_margin = 0.0;
+  opt.feedback_anchor = false;
+  opt.release_unreachable_turn = keep_turn;
   opt.method = feedback ? PlanningMethod::kSwitchingFeedback : PlanningMethod::kFractionalDuty;
   auto atmosphere = std::make_shared<astro::Nrlmsise00Atmosphere>(cssi());
   const PhasingController controller(c.configs, allocator::fixed_spacing_slots(4, 10.0 * kDeg), atmosphere, opt);
@@ -177,7 +182,7 @@ TEST(PhasingController, SwitchingFeedbackFliesTheReferenceAtItsBaseDutyAndKeepsA
   const Cycle first = run(false, false, nullptr, true);
   ASSERT_EQ(first.plan.status, CycleStatus::kPlanned) << first.plan.message;
   for (double u : first.plan.commands.reference) {
-    EXPECT_DOUBLE_EQ(u, command_gen::SwitchingFeedbackOptions{}.reference_duty);
+    EXPECT_DOUBLE_EQ(u, PhasingControllerOptions{}.commands.feedback.reference_duty);
   }
   PhasingCyclePlan far = first.plan;
   for (std::size_t i = 0; i < first.plan.satellites.size(); ++i) {
@@ -210,6 +215,7 @@ Cycle run_release(const PhasingCyclePlan* previous, bool release) {
   opt.authority_margin = 0.0;
   opt.keep_target_turn = true;
   opt.method = PlanningMethod::kSwitchingFeedback;
+  opt.feedback_anchor = false;  // the release is checked against the reference at its base duty
   opt.release_unreachable_turn = release;
   auto atmosphere = std::make_shared<astro::Nrlmsise00Atmosphere>(cssi());
   const PhasingController controller(c.configs, allocator::fixed_spacing_slots(4, 10.0 * kDeg), atmosphere, opt);
@@ -379,4 +385,72 @@ TEST(PhasingController, AvoidCrossingsTakesTheSlotsInTheFleetsOrderAndThePredict
   std::sort(key_target.begin(), key_target.end());
   for (std::size_t k = 1; k < key_target.size(); ++k) EXPECT_LT(key_target[k - 1].second, key_target[k].second);
   for (const auto& [key, target] : key_target) EXPECT_EQ(key >= 0.0, target > 0.0);
+}
+
+namespace {
+
+/// `n` satellites on one circular orbit at `altitude_km`, satellite k `spacing` ahead of satellite k - 1 in mean
+/// anomaly, no relative velocity: a fleet already in a line of that spacing.
+std::vector<estimator::SatelliteOd> in_line(int n, double altitude_km, double spacing_rad) {
+  std::vector<estimator::SatelliteOd> out;
+  for (int k = 0; k < n; ++k) {
+    astro::MeanKeplerian m;
+    m.epoch = kEpoch;
+    m.a_m = astro::constants::kEarthRadius + altitude_km * 1e3;
+    m.i_rad = 97.4 * kDeg;
+    m.M_rad = spacing_rad * k;
+    out.push_back({"sat-0" + std::to_string(k + 1), astro::mean_to_cartesian(m)});
+  }
+  return out;
+}
+
+double mean_duty(const command_gen::CommandSchedule& u) {
+  double sum = 0.0;
+  std::size_t count = 0;
+  for (const auto* row : {&u.reference}) {
+    for (double d : *row) sum += d, ++count;
+  }
+  for (const auto& row : u.satellites) {
+    for (double d : row) sum += d, ++count;
+  }
+  return sum / static_cast<double>(count);
+}
+
+}  // namespace
+
+// The fleet's anchor (PhasingControllerOptions::feedback_anchor) flies the station-keeping duty once every pair is
+// inside its tolerances, the phasing duty otherwise: the fleet's mean duty over the plan is the anchor's (each pair
+// at rest on its slot flies it; the reference follows the same law). Reference: the law's definition
+// (command_gen/feedback_anchor.hpp) - a pair at rest on its target is held there at the anchor's duty.
+TEST(PhasingController, TheAnchorFliesTheStationKeepingDutyOnceTheFleetIsInsideItsTolerances) {
+  auto plan = [](const std::vector<estimator::SatelliteOd>& od) {
+    std::vector<PhasingSatelliteConfig> configs;
+    for (const auto& s : od) configs.push_back({s.id, 60.0, 20.0});
+    PhasingControllerOptions opt;
+    opt.horizon_steps = 60;
+    opt.commands.station_keeping.box_half_width_rad = 0.25 * kDeg;
+    opt.commands.station_keeping.box_rate_rad_s = 0.025 * kDeg / 86400.0;
+    opt.commands.feedback.approach_distance_rad = 0.5 * kDeg;
+    EXPECT_TRUE(opt.feedback_anchor);  // the default controller
+    const PhasingController controller(configs, allocator::fixed_spacing_slots(4, 5.0 * kDeg),
+                                       std::make_shared<astro::Nrlmsise00Atmosphere>(cssi()), opt);
+    std::mt19937_64 rng(1);
+    return controller.run_cycle(kEpoch + 3600.0, od, nullptr, rng);
+  };
+  const PhasingControllerOptions defaults;
+  const double d_sk = defaults.commands.station_keeping.duty_cycle, d_phase = defaults.commands.feedback.reference_duty;
+  ASSERT_LT(d_sk, d_phase);
+  // In line 5 deg apart, on the line of the slots (one sign or the other): inside the tolerances.
+  PhasingCyclePlan phased = plan(in_line(4, 450.0, 5.0 * kDeg));
+  if (phased.status == CycleStatus::kPlanned && phased.fleet_phasing_time_s > 0.0) phased = plan(in_line(4, 450.0, -5.0 * kDeg));
+  ASSERT_EQ(phased.status, CycleStatus::kPlanned) << phased.message;
+  for (const auto& s : phased.satellites) {
+    if (s.is_reference) continue;
+    ASSERT_NEAR(s.theta_rad, s.target_theta_rad, 0.5 * kDeg) << s.id << ": the fleet must start in its slots";
+  }
+  EXPECT_NEAR(mean_duty(phased.commands), d_sk, 0.05);
+  // Spread from one point: phasing, the anchor at the phasing duty.
+  const PhasingCyclePlan phasing = plan(deployed(4, 450.0, 0.1));
+  ASSERT_EQ(phasing.status, CycleStatus::kPlanned) << phasing.message;
+  EXPECT_GT(mean_duty(phasing.commands), d_sk + 0.1);
 }

@@ -836,7 +836,10 @@ TEST_F(ServiceTest, ThePhasingTimeRouteServesAFiniteIntervalAndTheLifetimes) {
   ASSERT_TRUE(t["lifetime"].is_object()) << t.dump();
   EXPECT_EQ(t["lifetime"]["remaining_lifetime_s"].size(), 3u);
   for (const auto& [sat, life] : t["lifetime"]["remaining_lifetime_s"].items()) {
-    EXPECT_GT(life.get<double>(), 365.0 * 86400.0) << sat;  // 450 km, 90 kg/m^2: years
+    // 450 km near the 2024 maximum at the default anchor's mean duty 0.5 (effective BC ~45 kg/m^2): months (about
+    // 210-290 days), not days nor years
+    EXPECT_GT(life.get<double>(), 120.0 * 86400.0) << sat;
+    EXPECT_LT(life.get<double>(), 5.0 * 365.0 * 86400.0) << sat;
   }
   EXPECT_EQ(t["lifetime"]["reentry_altitude_m"], 200e3);
   EXPECT_FALSE(t["reentry_before_phasing"].get<bool>());

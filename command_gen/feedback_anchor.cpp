@@ -1,0 +1,133 @@
+#include "command_gen/feedback_anchor.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <string>
+
+#include "allocator/flip_flop.hpp"
+#include "astro/core/errors.hpp"
+
+namespace dragfleet::command_gen {
+
+double pair_time_optimum_s(double error_rad, double rate_rad_s, const PairAuthority& authority) {
+  if (!(authority.forward_rad_s2 > 0.0) || !(authority.backward_rad_s2 > 0.0)) {
+    return std::numeric_limits<double>::infinity();
+  }
+  // Appendix B with a_sat = forward (theta_ddot > 0) and a_ref = backward (theta_ddot < 0), to (0, 0).
+  return allocator::solve_flip_flop_closed_form({error_rad, rate_rad_s, 0.0, 0.0}, authority.forward_rad_s2,
+                                                authority.backward_rad_s2)
+      .total_s;
+}
+
+FeedbackAnchor choose_feedback_anchor(const std::vector<PairState>& initial, const std::vector<double>& targets_rad,
+                                      const std::vector<PairAuthority>& pairs, const PairAuthority& reference) {
+  const std::size_t n = initial.size();
+  if (targets_rad.size() != n || pairs.size() != n) {
+    throw InvalidArgument("choose_feedback_anchor: " + std::to_string(n) + " states, " +
+                          std::to_string(targets_rad.size()) + " targets and " + std::to_string(pairs.size()) +
+                          " authorities");
+  }
+  // The anchor's search box: the reference's error and rate in the frame shift every pair's by the same amount,
+  // so the min-max lies where the shifted errors (and rates) straddle 0 - between minus the largest and minus the
+  // smallest of the pairs' own (the reference's 0 among them).
+  double e_lo = 0.0, e_hi = 0.0, v_lo = 0.0, v_hi = 0.0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const double e = initial[i].theta_rad - targets_rad[i];
+    e_lo = std::min(e_lo, -e);
+    e_hi = std::max(e_hi, -e);
+    v_lo = std::min(v_lo, -initial[i].theta_dot_rad_s);
+    v_hi = std::max(v_hi, -initial[i].theta_dot_rad_s);
+  }
+  auto worst = [&](double e_ref, double v_ref) {
+    double t = pair_time_optimum_s(e_ref, v_ref, reference);
+    for (std::size_t i = 0; i < n; ++i) {
+      if (!(pairs[i].forward_rad_s2 > 0.0) || !(pairs[i].backward_rad_s2 > 0.0)) continue;
+      t = std::max(t, pair_time_optimum_s(initial[i].theta_rad - targets_rad[i] + e_ref,
+                                          initial[i].theta_dot_rad_s + v_ref, pairs[i]));
+    }
+    return t;
+  };
+  FeedbackAnchor best;
+  double best_t = worst(0.0, 0.0);
+  constexpr int kGrid = 40;  // 41 x 41 candidates over the box
+  const double de = (e_hi - e_lo) / kGrid, dv = (v_hi - v_lo) / kGrid;
+  for (int a = 0; a <= kGrid; ++a) {
+    for (int b = 0; b <= kGrid; ++b) {
+      const double e = e_lo + a * de, v = v_lo + b * dv;
+      const double t = worst(e, v);
+      if (t < best_t) {
+        best_t = t;
+        best = {e, v};
+      }
+    }
+  }
+  // Pattern search around the best node in the eight directions (a min-max has ridges along which the axes alone
+  // stall), halving the steps when none improves.
+  double se = de, sv = dv;
+  for (int it = 0; it < 80 && (se > 0.0 || sv > 0.0); ++it) {
+    bool moved = false;
+    for (const auto& [ue, uv] : {std::pair{1, 0}, {-1, 0}, {0, 1}, {0, -1}, {1, 1}, {1, -1}, {-1, 1}, {-1, -1}}) {
+      const FeedbackAnchor cand{best.reference_error_rad + ue * se, best.reference_rate_rad_s + uv * sv};
+      const double t = worst(cand.reference_error_rad, cand.reference_rate_rad_s);
+      if (t < best_t) {
+        best_t = t;
+        best = cand;
+        moved = true;
+      }
+    }
+    if (!moved) {
+      se *= 0.5;
+      sv *= 0.5;
+    }
+  }
+  return best;
+}
+
+CommandSchedule anchored_feedback_schedule(const CoupledDynamics& dyn, const std::vector<PairState>& initial,
+                                           const std::vector<double>& targets_rad, const FeedbackAnchor& anchor,
+                                           const SwitchingFeedbackOptions& options,
+                                           std::vector<PairState>* anchor_track) {
+  if (options.keep_order_gap_rad > 0.0) {
+    throw InvalidArgument("anchored_feedback_schedule: keep_order_gap_rad must be 0 (no keep-order guard with the anchor)");
+  }
+  const std::size_t n = dyn.satellite_count();
+  const std::size_t steps = dyn.steps();
+  if (initial.size() != n || targets_rad.size() != n) {
+    throw InvalidArgument("anchored_feedback_schedule: " + std::to_string(initial.size()) + " states and " +
+                          std::to_string(targets_rad.size()) + " targets for " + std::to_string(n) + " satellites");
+  }
+  // The frame's dynamics: the satellites as they are, the reference as pair n (authority r_k, no drift), the
+  // anchor (authority r_k, duty d0) in the reference's place.
+  std::vector<std::vector<double>> authority(n + 1, std::vector<double>(steps));
+  std::vector<double> reference(steps);
+  std::vector<std::vector<double>> drift;
+  if (dyn.has_drift()) drift.assign(n + 1, std::vector<double>(steps, 0.0));
+  for (std::size_t k = 0; k < steps; ++k) {
+    reference[k] = dyn.reference_authority(k);
+    authority[n][k] = reference[k];
+    for (std::size_t i = 0; i < n; ++i) {
+      authority[i][k] = dyn.satellite_authority(i, k);
+      if (!drift.empty()) drift[i][k] = dyn.satellite_drift(i, k);
+    }
+  }
+  const CoupledDynamics frame(dyn.step_s(), steps, std::move(authority), std::move(reference), dyn.discretisation(),
+                              std::move(drift));
+  std::vector<PairState> x0;
+  x0.reserve(n + 1);
+  for (const PairState& s : initial) {
+    x0.push_back({s.theta_rad + anchor.reference_error_rad, s.theta_dot_rad_s + anchor.reference_rate_rad_s});
+  }
+  x0.push_back({anchor.reference_error_rad, anchor.reference_rate_rad_s});
+  std::vector<double> targets = targets_rad;
+  targets.push_back(0.0);
+  CommandSchedule in_frame = feedback_schedule(frame, x0, targets, options);
+  if (anchor_track) *anchor_track = frame.propagate(x0, in_frame).pairs[n];
+  CommandSchedule out;
+  out.reference = std::move(in_frame.satellites[n]);
+  in_frame.satellites.pop_back();
+  out.satellites = std::move(in_frame.satellites);
+  return out;
+}
+
+}  // namespace dragfleet::command_gen

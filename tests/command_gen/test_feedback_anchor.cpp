@@ -1,0 +1,186 @@
+// Tests of the fleet's anchor for the switching feedback (command_gen/feedback_anchor.hpp) and of the linear zone
+// derived from the tolerance (SwitchingFeedbackOptions::approach_distance_rad).
+// References:
+//  - the two-satellite time optimum (Foster et al. Appendix B closed form, allocator::solve_flip_flop_closed_form):
+//    for a line of satellites to be sent D, 2D, 3D ahead of a reference at equal authorities +-a, the min-max
+//    over the anchor is the closed form 2 sqrt(1.5 D / a) at the reference moved 1.5 D back;
+//  - an independent brute-force grid over the anchor (no coordinate search) may not beat the chosen one;
+//  - Eq. 6 twice: the physical relative state of a pair equals its state in the anchor frame minus the
+//    reference's there, at every step (independent propagation with the anchor's constant duty);
+//  - the braking curve and the line meet at the approach distance: tau = sqrt(D / (2 b)).
+#include "command_gen/feedback_anchor.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "command_gen/phasing_command_generator.hpp"
+#include "tests/allocator/planet_like_fleet.hpp"
+
+namespace dragfleet::command_gen {
+namespace {
+
+using testing::kDay;
+using testing::kDeg;
+using testing::kDegPerDay2;
+
+constexpr double kA = 0.05 * kDegPerDay2;  // a Dove's authority at ~400 km
+
+// The bottleneck of an anchor, evaluated here pair by pair with the closed form.
+double bottleneck(const std::vector<PairState>& x, const std::vector<double>& t, const std::vector<PairAuthority>& p,
+                  const PairAuthority& ref, const FeedbackAnchor& a) {
+  double worst = pair_time_optimum_s(a.reference_error_rad, a.reference_rate_rad_s, ref);
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    worst = std::max(worst, pair_time_optimum_s(x[i].theta_rad - t[i] + a.reference_error_rad,
+                                                x[i].theta_dot_rad_s + a.reference_rate_rad_s, p[i]));
+  }
+  return worst;
+}
+
+TEST(FeedbackAnchor, ALineSentAheadIsCentredOnTheAnchorAtTheClosedFormOptimum) {
+  const double d = 5.0 * kDeg;
+  const std::vector<PairState> x(3, PairState{0.0, 0.0});
+  const std::vector<double> targets{d, 2 * d, 3 * d};
+  const PairAuthority sym{kA, kA};
+  const std::vector<PairAuthority> pairs(3, sym);
+  const FeedbackAnchor a = choose_feedback_anchor(x, targets, pairs, sym);
+  // The reference moves back 1.5 D and the last satellite ahead 1.5 D: both at the closed form for 1.5 D.
+  EXPECT_NEAR(a.reference_error_rad, 1.5 * d, 1e-3 * d);
+  EXPECT_NEAR(a.reference_rate_rad_s, 0.0, 1e-6 * std::sqrt(kA * d));
+  const double expected = 2.0 * std::sqrt(1.5 * d / kA);
+  EXPECT_NEAR(bottleneck(x, targets, pairs, sym, a), expected, 1e-4 * expected);
+  // Against the reference fixed (the anchor at {0, 0}): the last satellite's 3 D alone, sqrt(2) slower.
+  EXPECT_NEAR(bottleneck(x, targets, pairs, sym, {}) / expected, std::sqrt(2.0), 1e-9);
+}
+
+TEST(FeedbackAnchor, NoAnchorOfAnIndependentGridBeatsTheChosenOne) {
+  // A Planet-like deployment: spread rates, targets all around, asymmetric law accelerations (d0 = 0.3).
+  const testing::PlanetLikeFleet fleet = testing::deployed_fleet(12, 0.5, 10.0, 7);
+  SwitchingFeedbackOptions o;
+  o.reference_duty = 0.3;
+  std::vector<PairState> x;
+  std::vector<double> targets;
+  std::vector<PairAuthority> pairs;
+  const double r = fleet.reference_authority_rad_s2;
+  for (std::size_t i = 0; i < fleet.satellites.size(); ++i) {
+    const auto& s = fleet.satellites[i];
+    const double theta = std::remainder(s.theta_rad, 2.0 * M_PI);
+    x.push_back({theta, s.theta_dot_rad_s});
+    targets.push_back(static_cast<double>(i + 1) * 30.0 * kDeg - (i >= 6 ? 360.0 * kDeg : 0.0));
+    pairs.push_back(pair_authority(s.authority_rad_s2, r, 0.0, o));
+  }
+  const PairAuthority ref = pair_authority(r, r, 0.0, o);
+  const FeedbackAnchor chosen = choose_feedback_anchor(x, targets, pairs, ref);
+  const double best = bottleneck(x, targets, pairs, ref, chosen);
+  double grid_best = bottleneck(x, targets, pairs, ref, {});
+  // The grid spans +-180 deg and +-2 x the spread's rate (3 dv / a, Planet Eq. 4) in 0.5 deg and 1/60 steps.
+  const double rate_span = 2.0 * 3.0 * 0.5 / testing::kRefSemiMajorAxis;
+  for (int a = -360; a <= 360; ++a) {
+    for (int b = -60; b <= 60; ++b) {
+      grid_best = std::min(grid_best, bottleneck(x, targets, pairs, ref, {a * 0.5 * kDeg, b * rate_span / 60.0}));
+    }
+  }
+  EXPECT_LE(best, grid_best * (1.0 + 1e-3));
+  EXPECT_LT(best, bottleneck(x, targets, pairs, ref, {}));  // better than the reference fixed
+}
+
+TEST(FeedbackAnchor, PhysicalStatesAreTheFrameStatesLessTheReferencesAndEveryPairArrives) {
+  const std::size_t steps = 120;
+  const std::size_t n = 3;
+  const std::vector<std::vector<double>> a(n, std::vector<double>(steps, kA));
+  const std::vector<double> r(steps, kA);
+  const CoupledDynamics dyn(kDay, steps, a, r);
+  const std::vector<PairState> x0(n, PairState{0.0, 0.0});
+  const std::vector<double> targets{5 * kDeg, 10 * kDeg, 15 * kDeg};
+  SwitchingFeedbackOptions o;
+  o.reference_duty = 0.5;
+  o.approach_distance_rad = 0.5 * kDeg;
+  const FeedbackAnchor anchor = choose_feedback_anchor(
+      x0, targets, std::vector<PairAuthority>(n, pair_authority(kA, kA, 0.0, o)), pair_authority(kA, kA, 0.0, o));
+  std::vector<PairState> track;
+  const CommandSchedule u = anchored_feedback_schedule(dyn, x0, targets, anchor, o, &track);
+  ASSERT_EQ(track.size(), steps + 1);
+  // The frame, propagated here: the satellites' rows against the anchor's constant duty.
+  CommandSchedule frame_u = u;
+  frame_u.reference.assign(steps, o.reference_duty);
+  std::vector<PairState> frame_x0;
+  for (const PairState& s : x0) frame_x0.push_back({s.theta_rad + anchor.reference_error_rad, s.theta_dot_rad_s + anchor.reference_rate_rad_s});
+  const FleetTrajectory frame = dyn.propagate(frame_x0, frame_u);
+  const FleetTrajectory physical = dyn.propagate(x0, u);
+  for (std::size_t i = 0; i < n; ++i) {
+    for (std::size_t k = 0; k <= steps; ++k) {
+      EXPECT_NEAR(physical.pairs[i][k].theta_rad, frame.pairs[i][k].theta_rad - track[k].theta_rad, 1e-12);
+      EXPECT_NEAR(physical.pairs[i][k].theta_dot_rad_s, frame.pairs[i][k].theta_dot_rad_s - track[k].theta_dot_rad_s,
+                  1e-17);
+    }
+    // Arrived: inside 0.25 deg of the slot with the reference, and staying, well before the horizon.
+    for (std::size_t k = 80; k <= steps; ++k) {
+      EXPECT_NEAR(physical.pairs[i][k].theta_rad, targets[i], 0.25 * kDeg) << i << " at " << k;
+    }
+  }
+  // The reference moved: its duty is not the base duty throughout.
+  EXPECT_TRUE(std::any_of(u.reference.begin(), u.reference.end(), [&](double d) { return std::abs(d - 0.5) > 0.1; }));
+}
+
+TEST(FeedbackAnchor, TheAnchoredLineArrivesFasterThanTheReferenceFixed) {
+  // smoke's geometry in the model: three satellites sent 5, 10, 15 deg ahead.
+  const std::size_t steps = 150;
+  const std::size_t n = 3;
+  const CoupledDynamics dyn(kDay, steps, std::vector<std::vector<double>>(n, std::vector<double>(steps, kA)),
+                            std::vector<double>(steps, kA));
+  const std::vector<PairState> x0(n, PairState{0.0, 0.0});
+  const std::vector<double> targets{5 * kDeg, 10 * kDeg, 15 * kDeg};
+  SwitchingFeedbackOptions o;
+  o.reference_duty = 0.5;
+  o.approach_distance_rad = 0.5 * kDeg;
+  auto arrival = [&](const CommandSchedule& u) {
+    const FleetTrajectory t = dyn.propagate(x0, u);
+    std::size_t last_out = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+      for (std::size_t k = 0; k <= steps; ++k) {
+        if (std::abs(t.pairs[i][k].theta_rad - targets[i]) > 0.25 * kDeg) last_out = std::max(last_out, k + 1);
+      }
+    }
+    return static_cast<double>(last_out);
+  };
+  const PairAuthority law = pair_authority(kA, kA, 0.0, o);
+  const FeedbackAnchor anchor = choose_feedback_anchor(x0, targets, std::vector<PairAuthority>(n, law), law);
+  const double anchored = arrival(anchored_feedback_schedule(dyn, x0, targets, anchor, o));
+  const double fixed = arrival(feedback_schedule(dyn, x0, targets, o));
+  // The optimum with the full authority (the flip-flop oracle of the farthest pair): 2 sqrt(15 deg / a).
+  const double oracle_days = 2.0 * std::sqrt(15 * kDeg / kA) / kDay;
+  EXPECT_LT(anchored, 0.8 * fixed) << anchored << " vs " << fixed;
+  EXPECT_LT(anchored, 1.5 * oracle_days) << anchored << " vs the oracle " << oracle_days;
+}
+
+TEST(SwitchingFeedbackApproach, TheLineMeetsTheCurveAtTheApproachDistance) {
+  SwitchingFeedbackOptions o;
+  o.reference_duty = 0.5;
+  o.curve_factor = 0.8;
+  o.approach_distance_rad = 1.0 * kDeg;
+  o.rate_time_constant_s = 0.5 * kDay;
+  const double brake = o.curve_factor * 0.5 * kA;  // backward: d0 r, times the curve factor
+  // On the curve outside the distance (e < 0: coming up from behind, braking backward), the desired rate is
+  // sqrt(2 b |e|) and a pair moving at it is held there: its duty is the curve's feed-forward.
+  for (const double e_deg : {-4.0, -2.0, -1.01}) {
+    const double e = e_deg * kDeg;
+    const PairState on_curve{e, std::sqrt(2.0 * brake * -e)};
+    const double u = feedback_duty(on_curve, 0.0, kA, kA, 0.0, kDay, o);
+    // Feed-forward of the curve: slope x rate = -b, i.e. accel = -b -> duty (-b + d0 r) / a.
+    EXPECT_NEAR(u, (-brake + 0.5 * kA) / kA, 1e-9) << e_deg;
+  }
+  // Inside it, the line theta_dot = -e / tau with tau = sqrt(D / (2 b)): a pair on the line is held on it (where
+  // the line's deceleration e / tau^2 = 2 b e / D is within the authority: at the junction it is 2 b).
+  const double tau = std::sqrt(o.approach_distance_rad / (2.0 * brake));
+  for (const double e_deg : {-0.5, -0.3, -0.1}) {
+    const double e = e_deg * kDeg;
+    const PairState on_line{e, -e / tau};
+    const double u = feedback_duty(on_line, 0.0, kA, kA, 0.0, kDay, o);
+    // accel = slope x rate = (-1 / tau) (-e / tau) = e / tau^2 (< 0).
+    EXPECT_NEAR(u, (e / (tau * tau) + 0.5 * kA) / kA, 1e-9) << e_deg;
+  }
+}
+
+}  // namespace
+}  // namespace dragfleet::command_gen
