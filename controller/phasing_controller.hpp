@@ -37,7 +37,8 @@ struct PhasingSatelliteConfig {
 /// How the commands are planned (mutually exclusive; each has its own options in PhasingControllerOptions):
 enum class PlanningMethod {
   /// Planet's coupled binary windows (Foster et al. Algorithm 3, simulated annealing) with station keeping;
-  /// `commands.per_pair_arrival` applies.
+  /// `commands.per_pair_arrival` applies (on by default when read by the options codec: with one common arrival
+  /// step the daily replan never phased flock2p, controller/phasing_options_codec.cpp).
   kAnnealedWindows,
   /// Fractional daily duties realising the coupled lower bound exactly (command_gen/coupled_reachability.hpp), no
   /// annealing; `commands.per_pair_arrival` applies.

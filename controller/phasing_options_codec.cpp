@@ -13,6 +13,8 @@ using nlohmann::json;
 namespace {
 
 constexpr double kDay = astro::constants::kSecondsPerDay;
+/// The annealed_windows planner's default of per_pair_arrival (read_planner).
+constexpr bool kAnnealedPerPairArrivalDefault = true;
 
 PlanningMethod method_of(const std::string& name) {
   if (name == "fractional_duty") return PlanningMethod::kFractionalDuty;
@@ -34,7 +36,13 @@ void read_planner(JsonObjectReader& r, PhasingCampaignOptions& o) {
   if (feedback && r.has("per_pair_arrival")) {
     r.fail("per_pair_arrival", "does not apply to planner 'switching_feedback' (every pair arrives on its own there)");
   }
-  c.commands.per_pair_arrival = r.boolean("per_pair_arrival", c.commands.per_pair_arrival);
+  // per_pair_arrival defaults to on with annealed_windows (issue 21): with one common arrival step the daily replan
+  // lets the pairs off the critical path coast past their slots and the fleet's arrival recede by about a day a day
+  // (flock2p: 559 of 560 plans converged, each 250-370 days ahead; not phased, 119 deg at day 559; with it phased
+  // at day 480, docs/HISTORY.md). fractional_duty keeps the struct's default.
+  const bool per_pair_default =
+      c.method == PlanningMethod::kAnnealedWindows ? kAnnealedPerPairArrivalDefault : c.commands.per_pair_arrival;
+  c.commands.per_pair_arrival = r.boolean("per_pair_arrival", per_pair_default);
   c.commands.feedback.reference_duty = r.number("reference_duty", c.commands.feedback.reference_duty, 0.01, 0.9);
   c.commands.feedback.curve_factor = r.number("feedback_curve_factor", c.commands.feedback.curve_factor, 0.1, 1.0);
   c.release_unreachable_turn = r.boolean("release_unreachable_turn", c.release_unreachable_turn);

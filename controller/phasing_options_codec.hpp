@@ -8,7 +8,8 @@
 //   gravity, atmosphere (controller/model_factory.hpp specs), seed, horizon_days, annealing_iterations,
 //   max_od_age_days, fit_sample_step_s, slot_tolerance_deg, rate_tolerance_deg_per_day,
 //   planner ("annealed_windows" | "fractional_duty" | "switching_feedback"),
-//     per_pair_arrival (annealed_windows, fractional_duty),
+//     per_pair_arrival (annealed_windows, fractional_duty; default on with annealed_windows, off with
+//     fractional_duty: the one default that is the planner's, not the struct's - CommandGenOptions keeps false),
 //     reference_duty, feedback_curve_factor, release_unreachable_turn, turn_release_gain_days, max_turn_releases
 //     (switching_feedback),
 //   authority_margin, keep_target_turn, low_drag_differential, reference_time_weight,

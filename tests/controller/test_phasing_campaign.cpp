@@ -381,6 +381,19 @@ TEST(PhasingOptionsCodec, SettingsToOptionsToSettingsIsTheIdentityForEveryKey) {
   }
 }
 
+// Issue 21: per_pair_arrival is on by default with annealed_windows (the common arrival step never phased flock2p
+// in closed loop) and off with fractional_duty; an explicit value is kept and round-trips.
+TEST(PhasingOptionsCodec, PerPairArrivalIsTheAnnealedPlannersDefault) {
+  EXPECT_TRUE(decode_phasing_options(json::object()).controller.commands.per_pair_arrival);
+  EXPECT_TRUE(decode_phasing_options({{"planner", "annealed_windows"}}).controller.commands.per_pair_arrival);
+  EXPECT_FALSE(decode_phasing_options({{"planner", "fractional_duty"}}).controller.commands.per_pair_arrival);
+  const json off = {{"planner", "annealed_windows"}, {"per_pair_arrival", false}};
+  const PhasingCampaignOptions o = decode_phasing_options(off);
+  EXPECT_FALSE(o.controller.commands.per_pair_arrival);
+  EXPECT_EQ(encode_phasing_options(decode_phasing_options(encode_phasing_options(o))), encode_phasing_options(o));
+  EXPECT_FALSE(decode_phasing_options(encode_phasing_options(o)).controller.commands.per_pair_arrival);
+}
+
 // Found by fuzz_options_codec (tests/fuzz/corpus/options_codec/regression_rate_tolerance_5_15.json): a value in a
 // scaled unit came back one ulp off (5.15 deg/day -> 5.1499999999999995 -> 5.149999999999999), so stored settings
 // drifted at every round trip. Every scaled key now gives the operator's decimal back, and stays there.
