@@ -13,7 +13,7 @@ dragfleet_library(dragfleet_controller
 # as JSON, and its options codec.
 target_sources(dragfleet_controller PRIVATE lqr_cycle.cpp lqr_cycle_state.cpp lqr_options_codec.cpp)
 # Close-approach screening between fleet members (pure: trajectories in, approaches out).
-target_sources(dragfleet_controller PRIVATE close_approach_screen.cpp plan_screening.cpp)
+target_sources(dragfleet_controller PRIVATE close_approach_screen.cpp close_approach_bound.cpp plan_screening.cpp)
 # Ground-station contacts (pure: a trajectory and stations in, rise/set out).
 target_sources(dragfleet_controller PRIVATE contact_predictor.cpp ground_station_network.cpp)
 # Uplink at contacts: the contact each satellite's new commands go up at, and what it flies until then.

@@ -47,13 +47,16 @@ struct PairMinimum {
   std::string first_id, second_id;
   astro::Epoch epoch;
   double distance_m = 0.0;
+  /// The pair was not propagated (plan_screening.hpp's pruning, controller/close_approach_bound.hpp):
+  /// distance_m is a lower bound of its closest approach over the span, epoch the span's start.
+  bool lower_bound = false;
 };
 
 struct CloseApproachScreen {
   double threshold_m = 0.0;
   astro::Epoch from, to;                    //!< the span screened
   std::vector<CloseApproach> approaches;    //!< encounters below the threshold, by epoch
-  std::vector<PairMinimum> pair_minima;     //!< every pair's closest approach over the span
+  std::vector<PairMinimum> pair_minima;     //!< every pair's closest approach over the span (or a lower bound)
 };
 
 /// Throws InvalidArgument when the trajectories do not share their epochs or have fewer than two samples.

@@ -6,6 +6,7 @@
 
 #include "astro/core/errors.hpp"
 #include "astro/forces/ballistic_drag_force.hpp"
+#include "controller/close_approach_bound.hpp"
 #include "controller/numerical_trajectory_source.hpp"
 
 namespace dragfleet::controller {
@@ -25,13 +26,15 @@ std::vector<SampledTrajectory> predict_plan_trajectories(const PhasingCyclePlan&
                                                          const std::vector<PhasingSatelliteConfig>& ballistics,
                                                          std::shared_ptr<const astro::GravityModel> gravity,
                                                          std::shared_ptr<const astro::Atmosphere> atmosphere,
-                                                         double span_s, double step_s) {
+                                                         double span_s, double step_s, const std::vector<bool>* only) {
   std::vector<astro::Epoch> epochs;
   const auto n = static_cast<std::size_t>(std::ceil(span_s / step_s - 1e-9));
   for (std::size_t k = 0; k <= n; ++k) epochs.push_back(plan.epoch + std::min(span_s, static_cast<double>(k) * step_s));
   NumericalTrajectorySource source(fit_propagator_options());
   std::vector<estimator::TrajectorySource::Request> requests;
-  for (const auto& sp : plan.satellites) {
+  for (std::size_t k = 0; k < plan.satellites.size(); ++k) {
+    const auto& sp = plan.satellites[k];
+    if (only && !(*only)[k]) continue;
     const auto s = std::find_if(od.begin(), od.end(), [&](const auto& x) { return x.id == sp.id; });
     const auto b = std::find_if(ballistics.begin(), ballistics.end(), [&](const auto& x) { return x.id == sp.id; });
     if (s == od.end() || b == ballistics.end()) {
@@ -58,10 +61,65 @@ CloseApproachScreen screen_plan(const PhasingCyclePlan& plan, const std::vector<
                                 std::shared_ptr<const astro::Atmosphere> atmosphere,
                                 const PlanScreeningOptions& options) {
   options.validate();
-  return screen_close_approaches(predict_plan_trajectories(plan, od, ballistics, std::move(gravity),
-                                                           std::move(atmosphere), options.span_s,
-                                                           options.sample_step_s),
-                                 options.approach);
+  if (!options.prune_far_pairs || !atmosphere || plan.satellites.size() < 2) {
+    return screen_close_approaches(predict_plan_trajectories(plan, od, ballistics, std::move(gravity),
+                                                             std::move(atmosphere), options.span_s,
+                                                             options.sample_step_s),
+                                   options.approach);
+  }
+  // Lower bounds of every pair's distance from the ODs; a pair whose bound exceeds twice the threshold has no
+  // approach below it (the Hermite error of the screen's samples is ~3e-5 of the separation) and is not screened.
+  const std::size_t n = plan.satellites.size();
+  std::vector<ApproachBoundSatellite> bound_input;
+  for (const auto& sp : plan.satellites) {
+    const auto s = std::find_if(od.begin(), od.end(), [&](const auto& x) { return x.id == sp.id; });
+    const auto b = std::find_if(ballistics.begin(), ballistics.end(), [&](const auto& x) { return x.id == sp.id; });
+    if (s == od.end() || b == ballistics.end()) {
+      throw InvalidArgument("plan trajectories: no OD or BCs for '" + sp.id + "'");
+    }
+    bound_input.push_back({sp.id, s->state, std::min(b->bc_low_kg_m2, b->bc_high_kg_m2)});
+  }
+  const std::vector<double> bound =
+      pair_distance_lower_bounds(bound_input, *atmosphere, plan.epoch + options.span_s);
+  const double far_m = 2.0 * options.approach.threshold_m;
+  std::vector<bool> needed(n, false);
+  for (std::size_t i = 0; i < n; ++i) {
+    for (std::size_t j = i + 1; j < n; ++j) {
+      if (!(bound[i * n + j] > far_m)) needed[i] = needed[j] = true;
+    }
+  }
+  std::vector<std::size_t> index(n, n);  // into the screened subset
+  std::size_t m = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (needed[i]) index[i] = m++;
+  }
+  // The screened satellites: every pair among them exactly as in the full screening (each propagation is that
+  // satellite's alone), pruned pairs among them included.
+  CloseApproachScreen sub;
+  if (m > 0) {
+    sub = screen_close_approaches(predict_plan_trajectories(plan, od, ballistics, std::move(gravity),
+                                                            std::move(atmosphere), options.span_s,
+                                                            options.sample_step_s, &needed),
+                                  options.approach);
+  }
+  CloseApproachScreen screen;
+  screen.threshold_m = options.approach.threshold_m;
+  screen.from = plan.epoch;
+  screen.to = plan.epoch + options.span_s;
+  screen.approaches = std::move(sub.approaches);
+  for (std::size_t i = 0; i < n; ++i) {
+    for (std::size_t j = i + 1; j < n; ++j) {
+      if (needed[i] && needed[j]) {
+        // pair_minima of the subset are in its pair order: (index[i], index[j]) with index[i] < index[j].
+        const std::size_t a = index[i], b = index[j];
+        screen.pair_minima.push_back(sub.pair_minima[a * m - a * (a + 1) / 2 + (b - a - 1)]);
+      } else {
+        screen.pair_minima.push_back(
+            {plan.satellites[i].id, plan.satellites[j].id, plan.epoch, bound[i * n + j], true});
+      }
+    }
+  }
+  return screen;
 }
 
 std::string close_approach_warning(const CloseApproachScreen& screen) {

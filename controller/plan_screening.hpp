@@ -22,18 +22,24 @@ struct PlanScreeningOptions {
   CloseApproachOptions approach;   //!< threshold (default 1 km) and encounter merging
   double span_s = 2.0 * 86400.0;   //!< screened from the plan's epoch; 0 = no screening
   double sample_step_s = 300.0;    //!< Hermite error ~3e-5 of the separation (close_approach_screen.hpp)
+  /// Propagate only the satellites of the pairs that controller/close_approach_bound.hpp cannot prove to stay
+  /// farther apart than twice the threshold over the span; the others' pair minima are that lower bound. The
+  /// approaches found are those of the full screening (false: every satellite propagated, every pair exact).
+  bool prune_far_pairs = true;
   void validate() const;           //!< throws InvalidArgument naming the option
 };
 
-/// Every satellite of `plan` propagated from its OD flying its schedule, sampled every `step_s` over
-/// [plan.epoch, plan.epoch + span_s] (the last sample at the span's end). Throws NumericalError when a
-/// propagation stops (re-entry), InvalidArgument for a satellite without OD or BCs.
+/// Every satellite of `plan` (those `only` lists, in the plan's order, when it is given) propagated from its OD
+/// flying its schedule, sampled every `step_s` over [plan.epoch, plan.epoch + span_s] (the last sample at the
+/// span's end). Throws NumericalError when a propagation stops (re-entry), InvalidArgument for a satellite without
+/// OD or BCs.
 std::vector<SampledTrajectory> predict_plan_trajectories(const PhasingCyclePlan& plan,
                                                          const std::vector<estimator::SatelliteOd>& od,
                                                          const std::vector<PhasingSatelliteConfig>& ballistics,
                                                          std::shared_ptr<const astro::GravityModel> gravity,
                                                          std::shared_ptr<const astro::Atmosphere> atmosphere,
-                                                         double span_s, double step_s);
+                                                         double span_s, double step_s,
+                                                         const std::vector<bool>* only = nullptr);
 
 /// Screens `plan` (planned) from the OD it was made from; `ballistics` are the BCs the plan was made with.
 /// Throws NumericalError when a propagation stops (re-entry).

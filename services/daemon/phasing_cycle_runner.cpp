@@ -163,7 +163,8 @@ nlohmann::json ballistics_json(const controller::PhasingCyclePlan& plan,
 }
 
 /// The plan's close-approach screening (controller/plan_screening.hpp): the encounters below the threshold and the
-/// closest approach of every pair over the span screened.
+/// closest approach of every pair over the span screened ("lower_bound": a pair proved far and not propagated, its
+/// distance a lower bound; min_separation_m is then the smallest of the exact minima and the bounds).
 nlohmann::json close_approaches_json(const controller::CloseApproachScreen& screen) {
   nlohmann::json approaches = nlohmann::json::array();
   for (const auto& c : screen.approaches) {
@@ -180,7 +181,7 @@ nlohmann::json close_approaches_json(const controller::CloseApproachScreen& scre
   double closest = std::numeric_limits<double>::infinity();
   for (const auto& m : screen.pair_minima) {
     pairs.push_back({{"satellites", {m.first_id, m.second_id}}, {"epoch", m.epoch.to_iso8601_utc(3)},
-                     {"distance_m", m.distance_m}});
+                     {"distance_m", m.distance_m}, {"lower_bound", m.lower_bound}});
     closest = std::min(closest, m.distance_m);
   }
   return {{"threshold_m", screen.threshold_m},

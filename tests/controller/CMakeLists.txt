@@ -9,6 +9,8 @@ dragfleet_test(test_controller_lqr
   LINKS dragfleet_controller)
 # Close-approach screening against closed forms and brute force on exact two-body positions.
 dragfleet_test(test_controller_close_approach SOURCES test_close_approach_screen.cpp LINKS dragfleet_controller)
+# The plan screening's pruning bound against brute force on propagated flocks (full models, four solar epochs).
+dragfleet_test(test_controller_close_approach_bound SOURCES test_close_approach_bound.cpp LINKS dragfleet_controller)
 # Contacts against a closed form and against elevation every second of a propagated orbit.
 dragfleet_test(test_controller_contacts SOURCES test_contact_predictor.cpp LINKS dragfleet_controller)
 # Uplink at contacts: the contact chosen, the flown schedule, the property over random plans; the network reader.
