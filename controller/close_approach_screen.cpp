@@ -38,9 +38,8 @@ std::size_t interval_of(const std::vector<astro::CartesianState>& s, const astro
   return std::min(k, s.size() - 2);
 }
 
-CloseApproach approach_at(const SampledTrajectory& first, const SampledTrajectory& second, const astro::Epoch& t) {
-  const astro::CartesianState a = interpolate_state(first, t);
-  const astro::CartesianState b = interpolate_state(second, t);
+CloseApproach approach_of(const SampledTrajectory& first, const SampledTrajectory& second,
+                          const astro::CartesianState& a, const astro::CartesianState& b, const astro::Epoch& t) {
   const astro::Vec3 d = b.r_eci_m - a.r_eci_m;
   const astro::Vec3 radial = a.r_eci_m.normalized();
   const astro::Vec3 cross = a.r_eci_m.cross(a.v_eci_m_s).normalized();
@@ -57,13 +56,24 @@ CloseApproach approach_at(const SampledTrajectory& first, const SampledTrajector
   return c;
 }
 
+CloseApproach approach_at(const SampledTrajectory& first, const SampledTrajectory& second, const astro::Epoch& t) {
+  return approach_of(first, second, interpolate_state(first, t), interpolate_state(second, t), t);
+}
+
+/// At sample k the Hermite interpolant is the sample itself to the bit (s = 0: weights 1, 0, 0, 0 and
+/// derivative weights 0, 1, 0, 0; the last sample s = (t_k - t_{k-1}) / h = 1 exactly: 0, 0, 1, 0 and 0, 0, 0, 1),
+/// so the samples are read directly.
+CloseApproach approach_at_sample(const SampledTrajectory& first, const SampledTrajectory& second, std::size_t k) {
+  return approach_of(first, second, first.states[k], second.states[k], first.states[k].epoch);
+}
+
 /// The pair's local minima of the distance: brackets from the samples, each refined by Brent's method.
 std::vector<CloseApproach> pair_minima(const SampledTrajectory& a, const SampledTrajectory& b, double prune_m) {
   const std::size_t n = a.states.size();
   std::vector<double> dist(n), along(n);
   double max_speed = 0.0, max_step = 0.0;
   for (std::size_t k = 0; k < n; ++k) {
-    const CloseApproach c = approach_at(a, b, a.states[k].epoch);
+    const CloseApproach c = approach_at_sample(a, b, k);
     dist[k] = c.distance_m;
     along[k] = c.along_track_m;
     max_speed = std::max(max_speed, c.relative_speed_m_s);
@@ -91,7 +101,7 @@ std::vector<CloseApproach> pair_minima(const SampledTrajectory& a, const Sampled
     CloseApproach c = approach_at(a, b, t0 + x);
     // Brent's minimum of a bracket whose ends are lower (a monotone stretch) is one of those ends.
     for (std::size_t k : {lo, hi}) {
-      if (dist[k] < c.distance_m) c = approach_at(a, b, a.states[k].epoch);
+      if (dist[k] < c.distance_m) c = approach_at_sample(a, b, k);
     }
     const bool known = std::any_of(out.begin(), out.end(), [&](const CloseApproach& o) {
       return std::abs(o.epoch - c.epoch) < 1e-3;
@@ -121,7 +131,7 @@ astro::CartesianState interpolate_state(const SampledTrajectory& trajectory, con
 }
 
 CloseApproachScreen screen_close_approaches(const std::vector<SampledTrajectory>& trajectories,
-                                            const CloseApproachOptions& options) {
+                                            const CloseApproachOptions& options, const std::vector<bool>* skip_pairs) {
   options.validate();
   CloseApproachScreen screen;
   screen.threshold_m = options.threshold_m;
@@ -144,15 +154,16 @@ CloseApproachScreen screen_close_approaches(const std::vector<SampledTrajectory>
   screen.to = ref.back().epoch;
   for (std::size_t i = 0; i < trajectories.size(); ++i) {
     for (std::size_t j = i + 1; j < trajectories.size(); ++j) {
+      if (skip_pairs && (*skip_pairs)[i * trajectories.size() + j]) continue;
       const std::vector<CloseApproach> minima = pair_minima(trajectories[i], trajectories[j], options.threshold_m);
       PairMinimum m{trajectories[i].id, trajectories[j].id, ref.front().epoch, std::numeric_limits<double>::infinity()};
       for (const auto& c : minima) {
         if (c.distance_m < m.distance_m) m.epoch = c.epoch, m.distance_m = c.distance_m;
       }
       if (minima.empty()) {  // nothing in reach of the threshold: the closest sample
-        for (const auto& s : ref) {
-          const double d = approach_at(trajectories[i], trajectories[j], s.epoch).distance_m;
-          if (d < m.distance_m) m.epoch = s.epoch, m.distance_m = d;
+        for (std::size_t k = 0; k < ref.size(); ++k) {
+          const double d = approach_at_sample(trajectories[i], trajectories[j], k).distance_m;
+          if (d < m.distance_m) m.epoch = ref[k].epoch, m.distance_m = d;
         }
       }
       screen.pair_minima.push_back(m);

@@ -60,8 +60,11 @@ struct CloseApproachScreen {
 };
 
 /// Throws InvalidArgument when the trajectories do not share their epochs or have fewer than two samples.
+/// `skip_pairs` (row-major n x n, pair i < j at i * n + j): pairs not screened - neither approaches nor a pair
+/// minimum (the caller has shown them far apart, plan_screening.hpp).
 CloseApproachScreen screen_close_approaches(const std::vector<SampledTrajectory>& trajectories,
-                                            const CloseApproachOptions& options = {});
+                                            const CloseApproachOptions& options = {},
+                                            const std::vector<bool>* skip_pairs = nullptr);
 
 /// The state at `t` (inside the trajectory's span) by cubic Hermite interpolation of the bracketing samples.
 astro::CartesianState interpolate_state(const SampledTrajectory& trajectory, const astro::Epoch& t);

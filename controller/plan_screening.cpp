@@ -68,7 +68,8 @@ CloseApproachScreen screen_plan(const PhasingCyclePlan& plan, const std::vector<
                                    options.approach);
   }
   // Lower bounds of every pair's distance from the ODs; a pair whose bound exceeds twice the threshold has no
-  // approach below it (the Hermite error of the screen's samples is ~3e-5 of the separation) and is not screened.
+  // approach below it (the Hermite error of the screen's samples is ~3e-5 of the separation) and is not screened;
+  // a satellite all of whose pairs are so is not propagated.
   const std::size_t n = plan.satellites.size();
   std::vector<ApproachBoundSatellite> bound_input;
   for (const auto& sp : plan.satellites) {
@@ -93,26 +94,31 @@ CloseApproachScreen screen_plan(const PhasingCyclePlan& plan, const std::vector<
   for (std::size_t i = 0; i < n; ++i) {
     if (needed[i]) index[i] = m++;
   }
-  // The screened satellites: every pair among them exactly as in the full screening (each propagation is that
-  // satellite's alone), pruned pairs among them included.
+  // The screened satellites: every unpruned pair among them exactly as in the full screening (each propagation
+  // is that satellite's alone).
+  std::vector<bool> skip(m * m, false);
+  for (std::size_t i = 0; i < n; ++i) {
+    for (std::size_t j = i + 1; j < n; ++j) {
+      if (needed[i] && needed[j] && bound[i * n + j] > far_m) skip[index[i] * m + index[j]] = true;
+    }
+  }
   CloseApproachScreen sub;
   if (m > 0) {
     sub = screen_close_approaches(predict_plan_trajectories(plan, od, ballistics, std::move(gravity),
                                                             std::move(atmosphere), options.span_s,
                                                             options.sample_step_s, &needed),
-                                  options.approach);
+                                  options.approach, &skip);
   }
   CloseApproachScreen screen;
   screen.threshold_m = options.approach.threshold_m;
   screen.from = plan.epoch;
   screen.to = plan.epoch + options.span_s;
   screen.approaches = std::move(sub.approaches);
+  std::size_t next = 0;  // the subset's pair minima are in the same pair order
   for (std::size_t i = 0; i < n; ++i) {
     for (std::size_t j = i + 1; j < n; ++j) {
-      if (needed[i] && needed[j]) {
-        // pair_minima of the subset are in its pair order: (index[i], index[j]) with index[i] < index[j].
-        const std::size_t a = index[i], b = index[j];
-        screen.pair_minima.push_back(sub.pair_minima[a * m - a * (a + 1) / 2 + (b - a - 1)]);
+      if (needed[i] && needed[j] && !skip[index[i] * m + index[j]]) {
+        screen.pair_minima.push_back(sub.pair_minima[next++]);
       } else {
         screen.pair_minima.push_back(
             {plan.satellites[i].id, plan.satellites[j].id, plan.epoch, bound[i * n + j], true});

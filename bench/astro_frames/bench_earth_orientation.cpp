@@ -50,6 +50,14 @@ void BM_DcmItrfGcrfWithoutEop(benchmark::State& state) {
 }
 BENCHMARK(BM_DcmItrfGcrfWithoutEop);
 
+// The precession-nutation part alone (Q of IERS 2010 Eq. 5.10 with the EOP's dX, dY; the EOP lookup included):
+// what interpolating the celestial-intermediate matrix over nodes could save of BM_DcmItrfGcrfWithEop.
+void BM_DcmCirsGcrfWithEop(benchmark::State& state) {
+  const auto earth = with_eop();
+  over_a_day(state, [&](const Epoch& t) { return earth->dcm_cirs_gcrf(t); });
+}
+BENCHMARK(BM_DcmCirsGcrfWithEop);
+
 void BM_GmstRotationBaseline(benchmark::State& state) {
   over_a_day(state, [](const Epoch& t) { return Mat3(rot3(gmst_iau82(t))); });
 }

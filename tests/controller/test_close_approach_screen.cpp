@@ -107,6 +107,22 @@ TEST(CloseApproachScreen, ThresholdDecidesWhatIsReported) {
   EXPECT_NEAR(screen.pair_minima.front().distance_m, 300.0, 1.0);
 }
 
+// The screen reads the samples directly where it evaluates the separation at a sample epoch: that is the Hermite
+// interpolant there to the bit (weights 1, 0, 0, 0 at s = 0; 0, 0, 1, 0 at the last sample, s = 1 exactly).
+TEST(CloseApproachScreen, InterpolantAtASampleIsTheSampleToTheBit) {
+  Circle c{kA1, 0.3, 1e-4};
+  SampledTrajectory t = sample("c", c, kT0, 86400.0, 300.0);
+  t.states.back() = c.at(kT0, 86400.0 + 17.3);  // an uneven last step, as at a span's end
+  t.states.back().epoch = t.states[t.states.size() - 2].epoch + 317.3;
+  for (const auto& s : t.states) {
+    const astro::CartesianState x = interpolate_state(t, s.epoch);
+    for (int k = 0; k < 3; ++k) {
+      EXPECT_EQ(x.r_eci_m[k], s.r_eci_m[k]);
+      EXPECT_EQ(x.v_eci_m_s[k], s.v_eci_m_s[k]);
+    }
+  }
+}
+
 TEST(CloseApproachScreen, RefusesMismatchedSamplingAndBadOptions) {
   Circle c{kA1, 0.0, 0.0};
   EXPECT_THROW(screen_close_approaches({sample("a", c, kT0, 3600.0, 300.0), sample("b", c, kT0, 3600.0, 600.0)}),
