@@ -82,7 +82,7 @@ export function operationsPanel({ screen, uplinks, missed, emptyText }) {
     if (closest.length) {
       body.push(el('details', { open: !n }, el('summary', {}, `Closest pairs over the span (${closest.length} of ${screen.pair_minima.length})`),
         table(['pair', 'time (UTC)', 'distance'], closest.map((m) => [m.satellites.join(' / '), formatUtc(parseUtc(m.epoch)),
-          fmt(m.distance_m, 0, 'm')]), { class: 'pair-minima' })));
+          (m.lower_bound ? '> ' : '') + fmt(m.distance_m, 0, 'm')]), { class: 'pair-minima' })));
     }
   }
   if (uplinks.length || missed.length) {
