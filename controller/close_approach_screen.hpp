@@ -47,18 +47,24 @@ struct PairMinimum {
   std::string first_id, second_id;
   astro::Epoch epoch;
   double distance_m = 0.0;
+  /// The pair was not propagated (plan_screening.hpp's pruning, controller/close_approach_bound.hpp):
+  /// distance_m is a lower bound of its closest approach over the span, epoch the span's start.
+  bool lower_bound = false;
 };
 
 struct CloseApproachScreen {
   double threshold_m = 0.0;
   astro::Epoch from, to;                    //!< the span screened
   std::vector<CloseApproach> approaches;    //!< encounters below the threshold, by epoch
-  std::vector<PairMinimum> pair_minima;     //!< every pair's closest approach over the span
+  std::vector<PairMinimum> pair_minima;     //!< every pair's closest approach over the span (or a lower bound)
 };
 
 /// Throws InvalidArgument when the trajectories do not share their epochs or have fewer than two samples.
+/// `skip_pairs` (row-major n x n, pair i < j at i * n + j): pairs not screened - neither approaches nor a pair
+/// minimum (the caller has shown them far apart, plan_screening.hpp).
 CloseApproachScreen screen_close_approaches(const std::vector<SampledTrajectory>& trajectories,
-                                            const CloseApproachOptions& options = {});
+                                            const CloseApproachOptions& options = {},
+                                            const std::vector<bool>* skip_pairs = nullptr);
 
 /// The state at `t` (inside the trajectory's span) by cubic Hermite interpolation of the bracketing samples.
 astro::CartesianState interpolate_state(const SampledTrajectory& trajectory, const astro::Epoch& t);
