@@ -250,14 +250,6 @@ std::size_t release_unreachable_turns(command_gen::PhasingProblem& pp, const std
   return moved;
 }
 
-/// Every pair of the problem within twice the station-keeping box of its target (the campaign's tolerances).
-bool fleet_inside_tolerances(const command_gen::PhasingProblem& pp, const command_gen::StationKeepingOptions& box) {
-  return std::all_of(pp.satellites.begin(), pp.satellites.end(), [&](const command_gen::PhasingSatellite& s) {
-    return std::abs(s.theta_rad - s.target_theta_rad) <= 2.0 * box.box_half_width_rad &&
-           std::abs(s.theta_dot_rad_s) <= 2.0 * box.box_rate_rad_s;
-  });
-}
-
 /// The cycle's phasing-time prediction (controller/phasing_time_prediction.hpp) from its command problem: each
 /// pair's state, target and planning authority, the plan's own arrivals, the pair filter's covariance (else the
 /// fit's sigmas), the planner's law.
@@ -768,14 +760,6 @@ PhasingCyclePlan PhasingController::run_cycle(const astro::Epoch& epoch, const s
     cg.horizon_steps = static_cast<std::size_t>(options_.horizon_steps);
     if (options_.avoid_crossings) cg.feedback.keep_order_gap_rad = options_.crossing_gap_m / c.reference_mean.a_m;
     const std::vector<int> releases = command_problem(c, cg, rng);
-    // The fleet's anchor in station keeping: once every pair is inside its tolerances (twice the station-keeping
-    // box), the anchor flies the station-keeping duty instead of the phasing one - the whole fleet's mean duty, and
-    // with it the decay, drops while both signs of authority stay (sin-105 at 0.5 throughout: 28 km lost in 150
-    // days against Sin's 11 km at arrival). The anchor is virtual, so its duty may change from one plan to the next.
-    if (c.commands.anchor && fleet_inside_tolerances(c.commands, cg.station_keeping) &&
-        cg.station_keeping.duty_cycle > 0.0 && cg.station_keeping.duty_cycle < cg.feedback.reference_duty) {
-      cg.feedback.reference_duty = cg.station_keeping.duty_cycle;
-    }
     // Part of the fleet not under control yet (commissioning): its satellites feel the reference's high drag and
     // cannot answer it, so the reference holds low drag whenever the others can do without it.
     cg.hold_reference = options_.commands.hold_reference || od.size() < satellites_.size();
