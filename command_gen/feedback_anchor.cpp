@@ -20,6 +20,12 @@ double pair_time_optimum_s(double error_rad, double rate_rad_s, const PairAuthor
       .total_s;
 }
 
+double anchored_time_optimum_s(const PairState& x, double target_rad, const FeedbackAnchor& anchor,
+                               const PairAuthority& authority) {
+  return pair_time_optimum_s(x.theta_rad - target_rad + anchor.reference_error_rad,
+                             x.theta_dot_rad_s + anchor.reference_rate_rad_s, authority);
+}
+
 FeedbackAnchor choose_feedback_anchor(const std::vector<PairState>& initial, const std::vector<double>& targets_rad,
                                       const std::vector<PairAuthority>& pairs, const PairAuthority& reference) {
   const std::size_t n = initial.size();
@@ -43,8 +49,7 @@ FeedbackAnchor choose_feedback_anchor(const std::vector<PairState>& initial, con
     double t = pair_time_optimum_s(e_ref, v_ref, reference);
     for (std::size_t i = 0; i < n; ++i) {
       if (!(pairs[i].forward_rad_s2 > 0.0) || !(pairs[i].backward_rad_s2 > 0.0)) continue;
-      t = std::max(t, pair_time_optimum_s(initial[i].theta_rad - targets_rad[i] + e_ref,
-                                          initial[i].theta_dot_rad_s + v_ref, pairs[i]));
+      t = std::max(t, anchored_time_optimum_s(initial[i], targets_rad[i], {e_ref, v_ref}, pairs[i]));
     }
     return t;
   };

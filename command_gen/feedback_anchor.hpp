@@ -50,6 +50,11 @@ FeedbackAnchor choose_feedback_anchor(const std::vector<PairState>& initial, con
 /// flip-flop closed form); +inf when an acceleration is not positive.
 double pair_time_optimum_s(double error_rad, double rate_rad_s, const PairAuthority& authority);
 
+/// pair_time_optimum_s of a pair at `x` with target `target_rad`, in the frame of `anchor` (its state shifted by the
+/// reference's there).
+double anchored_time_optimum_s(const PairState& x, double target_rad, const FeedbackAnchor& anchor,
+                               const PairAuthority& authority);
+
 /// The law of switching_feedback.hpp run in the anchor frame over the dynamics' horizon: every satellite and the
 /// reference steered to their targets (options.reference_duty is d0, the anchor's duty). Returns the schedule
 /// with the reference's row from its own law; `anchor_track` (if given) receives the reference's state in the

@@ -313,8 +313,7 @@ PhasingPlan switching_feedback_plan(const PlanInputs& in, std::mt19937_64& rng) 
     for (std::size_t i = 0; i < in.pairs(); ++i) {
       const PairAuthority own = pair_authority(in.dynamics.satellite_authority(i, 0), in.dynamics.reference_authority(0),
                                                in.dynamics.satellite_drift(i, 0), in.options.feedback);
-      const double t = pair_time_optimum_s(in.initial[i].theta_rad - in.targets[i] + anchor.reference_error_rad,
-                                           in.initial[i].theta_dot_rad_s + anchor.reference_rate_rad_s, own);
+      const double t = anchored_time_optimum_s(in.initial[i], in.targets[i], anchor, own);
       bound.per_pair[i].total_s = t;
       if (std::isfinite(t)) bound.lower_bound_s = std::max(bound.lower_bound_s, t);
     }

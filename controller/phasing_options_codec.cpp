@@ -179,17 +179,14 @@ PhasingCampaignOptions read_phasing_options(JsonObjectReader& r, const PhasingCa
   c.keep_target_turn = r.boolean("keep_target_turn", c.keep_target_turn);
   c.avoid_crossings = r.boolean("avoid_crossings", c.avoid_crossings);
   // avoid_crossings keeps the reference at its base duty (the keep-order guard and the crossing-free assignment are
-  // relative to it): it implies feedback_anchor "reference" unless the anchor was asked for too.
+  // relative to it): it implies feedback_anchor "reference" - so that its encoding reads back - unless the anchor
+  // was asked for too. (The other planners ignore feedback_anchor and release_unreachable_turn and encode neither.)
   if (c.feedback_anchor && c.avoid_crossings) {
     if (r.has("feedback_anchor")) {
       r.fail("feedback_anchor", "'fleet' does not go with avoid_crossings (the keep-order guard needs the reference "
                                 "at its base duty)");
     }
     c.feedback_anchor = false;
-  }
-  if (c.method != PlanningMethod::kSwitchingFeedback) {  // the other planners have neither (and encode neither)
-    c.feedback_anchor = false;
-    c.release_unreachable_turn = false;
   }
   c.model_low_drag_differential = r.boolean("low_drag_differential", c.model_low_drag_differential);
   c.allocation.reference_time_weight = r.number("reference_time_weight", c.allocation.reference_time_weight, 0.0, 1e6);
