@@ -30,12 +30,9 @@ astro::Epoch ceil_second(const astro::Epoch& t) {
 /// cut here starts and ends at arbitrary instants - quantised, the simulator in process and a satellite flying the
 /// daemon's served commands fly the same windows to the bit (with partial duties and the eclipse rule they differed
 /// by < 0.5 ns, enough for the plans of the two to part in the ninth digit of a duty after a few days).
-/// `direction` -1 / 0 / +1: down, nearest, up (the head's end and the tail's start keep their side of the blackout).
-astro::Epoch on_nanosecond(const astro::Epoch& t, int direction = 0) {
-  const double x = t.tai_fraction_seconds() * 1e9;
-  const double r = direction < 0 ? std::floor(x) : direction > 0 ? std::ceil(x) : std::round(x);
-  return astro::Epoch::from_tai_nanoseconds(static_cast<std::int64_t>(t.tai_whole_seconds()) * 1'000'000'000 +
-                                            static_cast<std::int64_t>(r));
+/// Rounded down for the head's end and up for the tail's start, so that they keep their side of the blackout.
+astro::Epoch on_nanosecond(const astro::Epoch& t, astro::Epoch::NsRounding rounding = astro::Epoch::NsRounding::kNearest) {
+  return astro::Epoch::from_tai_nanoseconds(t.to_tai_nanoseconds(rounding));
 }
 
 /// The penumbra margin along the trajectory at seconds since its first sample (> 0 sunlit).
@@ -72,8 +69,8 @@ void cut(const DragWindow& w, const astro::Epoch& a, const astro::Epoch& b, doub
   const bool tail = b < w.end;
   double k1 = std::ceil((std::min(b, w.end) - w.start) / period_s);
   while (tail && w.start + k1 * period_s < b) k1 += 1.0;
-  const astro::Epoch p0 = on_nanosecond(w.start + k0 * period_s, -1);
-  const astro::Epoch p1 = on_nanosecond(w.start + k1 * period_s, +1);
+  const astro::Epoch p0 = on_nanosecond(w.start + k0 * period_s, astro::Epoch::NsRounding::kDown);
+  const astro::Epoch p1 = on_nanosecond(w.start + k1 * period_s, astro::Epoch::NsRounding::kUp);
   if (w.start < p0) out.push_back({w.start, p0, w.duty});
   for (double k = k0; k < k1; k += 1.0) {
     const astro::Epoch ps = on_nanosecond(w.start + k * period_s);

@@ -235,7 +235,10 @@ CycleRecord run_controller_cycle(PhasingCampaignLink& link, bool in_process, con
   if (!next.ballistics.empty()) in_force.ballistics = next.ballistics;
   rec.ballistics = in_force.ballistics;
   if (next.status != controller::CycleStatus::kPlanned) return rec;
-  rec.predicted_phasing_days = next.fleet_phasing_time_s / kSecondsPerDay;
+  // The plan's own time when the generator converged; else the prediction's P50, its best finite estimate
+  // (issue 21: never inf; prediction_status says which).
+  rec.predicted_phasing_days =
+      (std::isfinite(next.fleet_phasing_time_s) ? next.fleet_phasing_time_s : next.prediction.p50_s) / kSecondsPerDay;
   rec.lower_bound_days = next.nominal_lower_bound_s / kSecondsPerDay;
   rec.predicted_p10_days = next.prediction.p10_s / kSecondsPerDay;
   rec.predicted_p50_days = next.prediction.p50_s / kSecondsPerDay;
@@ -534,7 +537,7 @@ SimulationResult run_phasing_simulation(const Scenario& scenario, std::shared_pt
                                         int days, std::optional<unsigned long long> seed, const ProgressFn& progress,
                                         PhasingCampaignLink* link) {
   scenario.validate();
-  const int n_days = days > 0 ? days : scenario.days;
+  int n_days = days > 0 ? days : scenario.days;
   const unsigned long long run_seed = seed.value_or(scenario.seed);
   std::mt19937_64 rng(run_seed);  // the truth's: deployment, true BCs, density phase, OD noise
   const TruthSky sky = truth_sky(scenario, space_weather, rng);
@@ -553,6 +556,10 @@ SimulationResult run_phasing_simulation(const Scenario& scenario, std::shared_pt
   summary.satellites = scenario.satellites;
   summary.seed = run_seed;
   summary.oracle_lower_bound_days = oracle_lower_bound_s(scenario, truth, sky) / kSecondsPerDay;
+  if (days <= 0 && scenario.span_over_oracle_bound > 0.0 && std::isfinite(summary.oracle_lower_bound_days)) {
+    n_days = static_cast<int>(std::min(2000.0, std::max<double>(
+        n_days, std::ceil(scenario.span_over_oracle_bound * summary.oracle_lower_bound_days))));
+  }
   PlanInForce in_force;
   in_force.ballistics = fleet;
   std::vector<std::vector<bool>> phased_flags;

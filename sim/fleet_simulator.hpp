@@ -38,6 +38,8 @@ struct CycleRecord {
   std::string status;             //!< planned | refused_stale_od | failed
   std::string message;
   std::string reference_id;
+  /// The plan's fleet phasing time from its epoch; when the generator did not converge, the prediction's P50
+  /// (finite; prediction_status then says beyond_horizon or not converged).
   double predicted_phasing_days = 0.0;
   double lower_bound_days = 0.0;  //!< the cycle's nominal bound from its epoch; NaN once the summary's bound is set
   /// The cycle's phasing-time interval from its epoch (controller/phasing_time_prediction.hpp; NaN when not

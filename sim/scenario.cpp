@@ -281,6 +281,7 @@ Scenario parse_scenario(std::string_view json_text, std::string_view source) {
     }
   }
   s.days = static_cast<int>(top.integer("days", s.days, 1, 2000));
+  s.span_over_oracle_bound = top.number("span_over_oracle_bound", 0.0, 0.0, 20.0);
   s.seed = static_cast<unsigned long long>(top.integer("seed", 1, 0, 2147483647));
   if (!top.has("fleet")) top.fail("fleet", "is required");
   read_orbit(top, s);

@@ -40,6 +40,9 @@ struct Scenario {
   std::string description;
   astro::Epoch epoch;
   int days = 30;
+  /// When > 0, the run lasts max(days, this x the oracle bound) (at most 2000 days): a Monte Carlo that varies the
+  /// altitude, the epoch or the fleet gives each run a span in proportion to what its truth allows.
+  double span_over_oracle_bound = 0.0;
   unsigned long long seed = 1;
 
   // Orbit (all satellites start from one deployment point).

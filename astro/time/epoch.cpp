@@ -148,6 +148,13 @@ Epoch Epoch::from_tai_nanoseconds(std::int64_t tai_ns) {
   return Epoch(whole, 0.0) + static_cast<double>(rem) * 1e-9;
 }
 
+std::int64_t Epoch::to_tai_nanoseconds(NsRounding rounding) const {
+  // From the stored parts, not one large double (which keeps only ~0.1 us at 1e9 s).
+  const double x = tai_frac_s_ * 1e9;
+  const double r = rounding == NsRounding::kDown ? std::floor(x) : rounding == NsRounding::kUp ? std::ceil(x) : std::round(x);
+  return tai_whole_s_ * 1'000'000'000 + static_cast<std::int64_t>(r);
+}
+
 Epoch Epoch::from_mjd_utc(double mjd_utc) {
   if (!std::isfinite(mjd_utc)) throw InvalidArgument("non-finite MJD");
   const double day_f = std::floor(mjd_utc);

@@ -47,6 +47,10 @@ class Epoch {
   static Epoch from_tai_parts(std::int64_t whole_seconds, double fraction_seconds);
   /// From integer TAI nanoseconds since J2000 TAI (how the daemon stores and serves epochs: storage/epoch_codec).
   static Epoch from_tai_nanoseconds(std::int64_t tai_ns);
+  /// Integer TAI nanoseconds since J2000 TAI, the grid the daemon stores and serves epochs on: to the nearest
+  /// nanosecond, or down / up (a cut that must not grow a window past its bound).
+  enum class NsRounding { kNearest, kDown, kUp };
+  std::int64_t to_tai_nanoseconds(NsRounding rounding = NsRounding::kNearest) const;
   std::int64_t tai_whole_seconds() const { return tai_whole_s_; }  //!< [s] whole TAI seconds since J2000 TAI
   double tai_fraction_seconds() const { return tai_frac_s_; }      //!< [s] in [0, 1)
 

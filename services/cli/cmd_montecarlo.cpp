@@ -44,7 +44,7 @@ namespace fs = std::filesystem;
 using ojson = nlohmann::ordered_json;
 
 struct MonteCarloArgs {
-  std::string scenario, out, days, seed_base, space_weather;
+  std::string scenario, out, days, seed_base, space_weather, span_over_oracle;
   int runs = 0;
   int jobs = 0;
   int first_run = 0;
@@ -375,7 +375,7 @@ std::string last_line(const std::string& path) {
 }
 
 const std::vector<std::string> kResultColumns = {
-    "status", "phased", "phasing_time_days", "lower_bound_days", "oracle_lower_bound_days",
+    "status", "days", "phased", "phasing_time_days", "lower_bound_days", "oracle_lower_bound_days",
     "phasing_time_over_oracle_bound", "final_max_slot_error_deg", "max_overshoot_deg", "altitude_loss_km_max",
     "prediction_day0_p10_days", "prediction_day0_p50_days", "prediction_day0_p90_days", "prediction_day30_p50_days",
     "wall_s", "message"};
@@ -411,6 +411,7 @@ std::vector<std::string> finish_row(const Job& job, int wait_status) {
       const nlohmann::json s = nlohmann::json::parse(in);
       f["status"] = s.value("status", "") == "reentry" ? "reentry" : "ok";
       f["phased"] = s.at("phased").get<bool>() ? "1" : "0";
+      f["days"] = json_num(s.value("days", nlohmann::json()));  // the run's span (span_over_oracle_bound)
       for (const char* k : {"phasing_time_days", "lower_bound_days", "oracle_lower_bound_days",
                             "phasing_time_over_oracle_bound", "final_max_slot_error_deg", "max_overshoot_deg",
                             "prediction_day0_p10_days", "prediction_day0_p50_days", "prediction_day0_p90_days",
@@ -447,6 +448,11 @@ void run_campaign(const MonteCarloArgs& args) {
   if (args.first_run < 0) throw UsageError("option --first-run: expected an integer >= 0");
   std::vector<Vary> vary;
   for (const auto& v : args.vary) vary.push_back(parse_vary(v));
+  std::optional<double> span_over_oracle;
+  if (!args.span_over_oracle.empty()) {
+    span_over_oracle = parse_finite("--span-over-oracle", args.span_over_oracle);
+    if (*span_over_oracle <= 0.0 || *span_over_oracle > 20.0) throw UsageError("option --span-over-oracle: expected 0 < F <= 20");
+  }
   if (!args.days.empty()) {
     const double d = parse_finite("--days", args.days);
     if (d < 1 || d > 2000 || d != static_cast<int>(d)) throw UsageError("option --days: expected an integer 1..2000");
@@ -499,6 +505,7 @@ void run_campaign(const MonteCarloArgs& args) {
       job.seed = seed_base + static_cast<unsigned long long>(job.run);
       std::mt19937_64 rng(job.seed);
       ojson run_doc = doc;
+      if (span_over_oracle) run_doc["span_over_oracle_bound"] = *span_over_oracle;
       for (const auto& v : vary) {
         if (v.key == "seed") continue;  // the seeds vary anyway
         std::string value;
@@ -617,6 +624,9 @@ void register_montecarlo(CLI::App& app) {
                   "altitude_km, satellites, od_position_sigma_m, od_velocity_sigma_m_s, start_year)")
       ->take_all();
   sub->add_option("--days", args->days, "Simulated days of each run (default: the scenario's)");
+  sub->add_option("--span-over-oracle", args->span_over_oracle,
+                  "Each run lasts max(the scenario's days, F x its oracle bound), at most 2000 (written into its "
+                  "scenario.json as span_over_oracle_bound)");
   sub->add_option("--space-weather", args->space_weather, "CSSI space-weather file (passed to each simulate)");
   sub->add_option("--merge", args->merge, "Merge the runs.csv of these directories into --out")->take_all();
   sub->add_option("--out", args->out, "Output directory")->required();

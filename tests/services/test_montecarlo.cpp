@@ -4,6 +4,8 @@
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -173,6 +175,22 @@ TEST(MonteCarlo, FailingRunIsARowAndLosesNoOther) {
   EXPECT_EQ(summary["runs"], 3);
   EXPECT_EQ(summary["failed"], 1);
   EXPECT_EQ(summary["ok"], 2);
+}
+
+// --span-over-oracle F: each run lasts max(the scenario's days, F x its oracle bound), written into its scenario.json
+// (smoke: 40 days, an oracle bound of about 23 days, so F = 2.5 gives about 58).
+TEST(MonteCarlo, SpanOverTheOracleBoundSetsEachRunsDays) {
+  Dir dir;
+  ASSERT_EQ(cli("montecarlo --scenario smoke --runs 1 --span-over-oracle 2.5 --out " + (dir / "mc")), 0);
+  const Csv c = read_csv(dir / "mc/runs.csv");
+  ASSERT_EQ(c.rows.size(), 1u);
+  ASSERT_GE(c.col("days"), 0);
+  const double oracle = std::stod(c.rows[0][c.col("oracle_lower_bound_days")]);
+  EXPECT_GT(oracle, 16.0);
+  EXPECT_EQ(std::stod(c.rows[0][c.col("days")]), std::max(40.0, std::ceil(2.5 * oracle)));
+  const auto scenario = nlohmann::json::parse(slurp(dir / "mc/runs/0/scenario.json"));
+  EXPECT_EQ(scenario["span_over_oracle_bound"], 2.5);
+  EXPECT_EQ(cli("montecarlo --scenario smoke --runs 1 --span-over-oracle 0 --out " + (dir / "bad")), 2);
 }
 
 TEST(MonteCarlo, BadVaryExitsTwo) {

@@ -126,3 +126,18 @@ TEST(Epoch, MjdAndSecondsOfDayAreTheCalendarFieldsToTheBit) {
   EXPECT_EQ(leap.mjd_utc(), reference_mjd(leap));
   EXPECT_DOUBLE_EQ(leap.seconds_of_day_utc(), 86400.25);
 }
+
+// The integer TAI nanoseconds the daemon stores and serves (storage/epoch_codec) and the blackout cuts lie on: a
+// round trip through from_tai_nanoseconds is exact either side of J2000 (to the nearest: the fraction is a double),
+// and the directed roundings bracket an instant that is off the grid.
+TEST(Epoch, TaiNanosecondsRoundTripAndDirectedRounding) {
+  for (const std::int64_t ns : {std::int64_t{0}, std::int64_t{1}, std::int64_t{-1}, std::int64_t{-1'000'000'001},
+                                std::int64_t{851'472'000'123'456'789}, std::int64_t{-315'619'200'999'999'999}}) {
+    const Epoch t = Epoch::from_tai_nanoseconds(ns);
+    EXPECT_EQ(t.to_tai_nanoseconds(), ns);
+  }
+  const Epoch off = Epoch::from_tai_parts(851'472'000, 0.25e-9 + 7e-9);  // 7.25 ns past a whole second
+  EXPECT_EQ(off.to_tai_nanoseconds(), 851'472'000'000'000'007);
+  EXPECT_EQ(off.to_tai_nanoseconds(Epoch::NsRounding::kDown), 851'472'000'000'000'007);
+  EXPECT_EQ(off.to_tai_nanoseconds(Epoch::NsRounding::kUp), 851'472'000'000'000'008);
+}
