@@ -11,6 +11,7 @@
 #   SCENARIO   bundled scenario name or JSON file (default smoke)
 #   DRAGFLEET  the dragfleet binary (default: dragfleet on PATH)
 #   DAYS       simulated days of each run (default: the scenario's)
+#   SPAN       each run lasts max(the scenario's days, SPAN x its oracle bound) (montecarlo --span-over-oracle)
 #   SEED_BASE  seed of run 0 (default: the scenario's)
 #   VARY       space-separated KEY=LO:HI list, e.g. "authority_factor=0.6:1.0 density_fluctuation=0:0.3"
 #SBATCH --job-name=dragfleet-mc
@@ -28,6 +29,7 @@ SCENARIO="${SCENARIO:-smoke}"
 args=(montecarlo --scenario "$SCENARIO" --first-run "$SLURM_ARRAY_TASK_ID" --runs 1 --jobs 1
       --out "$OUT/task-$SLURM_ARRAY_TASK_ID")
 [[ -n "${DAYS:-}" ]] && args+=(--days "$DAYS")
+[[ -n "${SPAN:-}" ]] && args+=(--span-over-oracle "$SPAN")
 [[ -n "${SEED_BASE:-}" ]] && args+=(--seed-base "$SEED_BASE")
 for v in ${VARY:-}; do args+=(--vary "$v"); done
 
