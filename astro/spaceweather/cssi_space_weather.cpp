@@ -136,6 +136,17 @@ CssiSpaceWeather::CssiSpaceWeather(const CssiSpaceWeatherTable& table) {
     }
   }
 
+  // Flare bursts: a daily F10.7 above 3 x its centred 81-day mean is a noon measurement taken during a solar radio
+  // burst, not the slowly varying EUV proxy NRLMSISE-00 is fitted to (the shipped file's 2011-03-07, the X1.5 flare:
+  // 938.6 sfu against a mean of 115.0, flux qualifier 0; it drives the model's exospheric temperature to -1500 K and
+  // stopped every run through that day). Such a day takes its 81-day mean, the thermosphere's response to the quiet
+  // flux. Even the strongest active-region growth keeps a genuine day below about twice its mean (the file's
+  // largest otherwise: 2.2 x).
+  constexpr double kBurstOverMean = 3.0;
+  for (Day& d : days_) {
+    if (d.f107_obs_ctr81_sfu > 0.0 && d.f107_obs_sfu > kBurstOverMean * d.f107_obs_ctr81_sfu) d.f107_obs_sfu = d.f107_obs_ctr81_sfu;
+  }
+
   // Monthly predictions: every day of the record's month that has no daily record; days between the last daily
   // record and the first predicted month hold the latest record before them.
   for (const auto& r : table.monthly_predicted) {

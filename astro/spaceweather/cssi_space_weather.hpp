@@ -23,6 +23,8 @@
 // predicted record whose geomagnetic fields are all zero (all eight Kp, the Kp sum, all eight ap, Ap and Cp; the
 // producer's placeholder for "no prediction", seen in the last MONTHLY_PREDICTED record of the shipped file) is
 // treated as blank in the same way. The MONTHLY_FIT block is not used.
+// A daily F10.7 above 3 x its centred 81-day mean (a solar radio burst during the noon measurement; the shipped
+// file's 2011-03-07, 938.6 sfu) is replaced by that mean.
 // The source of a result is the least certain one among the days its values come from.
 #include <cstdint>
 #include <vector>

@@ -115,6 +115,19 @@ TEST(CssiSpaceWeather, ObservedNotAdjustedFlux) {
   EXPECT_EQ(s.f107a_81d_sfu, 175.1);
 }
 
+// A solar radio burst in the noon measurement (the reader's 3 x the 81-day mean rule):
+//   line 19534: "2011 03 06 ... 142.5 114.5  90.0" (observed 142.5)
+//   line 19535: "2011 03 07 ... 938.6 115.0 100.5" (observed 938.6, 8.2 x its Ctr81; flux qualifier 0)
+//   line 19536: "2011 03 08 ... 166.7 115.4 101.6" (observed 166.7)
+// 2011-03-07 takes its 81-day mean, 115.0; the days around keep their own.
+TEST(CssiSpaceWeather, AFlareBurstDayTakesItsEightyOneDayMean) {
+  EXPECT_EQ(observed_record(2011, 3, 7).f107_obs_sfu, 938.6);  // the table keeps what the file says
+  EXPECT_EQ(shipped().at(Epoch::from_utc(2011, 3, 8, 12, 0, 0.0)).f107_prev_day_sfu, 115.0);
+  EXPECT_EQ(shipped().at(Epoch::from_utc(2011, 3, 7, 12, 0, 0.0)).f107_prev_day_sfu, 142.5);
+  EXPECT_EQ(shipped().at(Epoch::from_utc(2011, 3, 9, 12, 0, 0.0)).f107_prev_day_sfu, 166.7);
+  EXPECT_EQ(shipped().at(Epoch::from_utc(2011, 3, 8, 12, 0, 0.0)).f107a_81d_sfu, 115.4);
+}
+
 TEST(CssiSpaceWeather, PreviousDayConventionAtEveryHourOfTheDay) {
   // Throughout 2016-10-22 the flux is that of 10-21 (77.8); from 10-23 00:00 it is that of 10-22 (77.5).
   for (int h = 0; h < 24; ++h) {
