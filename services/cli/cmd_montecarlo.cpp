@@ -623,7 +623,7 @@ void register_montecarlo(CLI::App& app) {
                   "KEY=LO:HI, uniform per run (keys: seed, authority_factor, density_fluctuation, bc_scatter, "
                   "altitude_km, satellites, od_position_sigma_m, od_velocity_sigma_m_s, start_year)")
       ->take_all();
-  sub->add_option("--days", args->days, "Simulated days of each run (default: the scenario's)");
+  sub->add_option("--days", args->days, "Simulated days of each run (default: the scenario's; fixes the span, so --span-over-oracle then has no effect)");
   sub->add_option("--span-over-oracle", args->span_over_oracle,
                   "Each run lasts max(the scenario's days, F x its oracle bound), at most 2000 (written into its "
                   "scenario.json as span_over_oracle_bound)");
