@@ -20,8 +20,8 @@ std::shared_ptr<const astro::SpaceWeather> cssi_ptr() {
   return std::shared_ptr<const astro::SpaceWeather>(std::shared_ptr<const astro::SpaceWeather>{}, &test::cssi());
 }
 
-std::shared_ptr<const astro::SpaceWeather> burst() {  // 2011-03-08's inputs as the file has them (Ap 7)
-  return std::make_shared<astro::ConstantSpaceWeather>(938.6, 115.0, 7.0);
+std::shared_ptr<const astro::SpaceWeather> burst() {  // the 2011-03-07 burst and its 81-day mean
+  return std::make_shared<astro::ConstantSpaceWeather>(938.6, 115.0, 7.0);  // Ap 7: a quiet day
 }
 
 TEST(FlareFilteredSpaceWeather, ReplacesABurstOnly) {
