@@ -568,16 +568,23 @@ void PhasingController::allocate_slots(Cycle& c, std::mt19937_64& rng) const {
 // 4a. feedback_anchor: the previous plan's anchor at this epoch (same reference, whole steps since, within its
 //     memory), corrected by the fleet's common motion against that plan; else the one that minimises the
 //     bottleneck of this problem with the law's accelerations (the allocator's: times the curve factor) at the
-//     first step.
+//     first step. The anchor is carried only while the targets it was chosen for hold (targets_held: every
+//     satellite of the previous plan keeps its slot and turn, keep_target_turn); a new target - a slot changed, a
+//     turn re-chosen or released - chooses it again, since the anchor that balanced the old targets' bottleneck
+//     steers the whole fleet towards them (a fleet whose first turns were chosen on rates within kilometre-level
+//     OD noise, 8 turns back, carried that anchor and flew every satellite, the reference too, at high drag for
+//     200 days: docs/HISTORY.md, session 17). A satellite joining the fleet keeps the anchor (flock3p's
+//     commissioning: re-chosen on every join it did worse, session 16).
 //     The correction: the plan moved the anchor with the modelled authorities, and a reference whose true
 //     authority differs (flock2p: 40 % below) would drag every other pair with the difference, (r_model - r_true)
 //     u_ref, as a common acceleration the law fights with its own authority (an anchor carried uncorrected
 //     overshot slots by 11 deg). Each satellite's innovation - its state now less the plan's prediction for now,
 //     the reference's 0 among them - is taken out of the anchor as the fleet's mean, so that the fleet's mean state
 //     in the anchor frame is the one the plan predicted and the model's errors show only in the pairs' differences.
-command_gen::FeedbackAnchor PhasingController::anchor_of(const Cycle& c, const command_gen::CommandGenOptions& cg) const {
+command_gen::FeedbackAnchor PhasingController::anchor_of(const Cycle& c, const command_gen::CommandGenOptions& cg,
+                                                          bool targets_held) const {
   const command_gen::PhasingProblem& pp = c.commands;
-  if (const PhasingCyclePlan* p = c.same_reference ? c.previous : nullptr; p) {
+  if (const PhasingCyclePlan* p = c.same_reference && targets_held ? c.previous : nullptr; p) {
     const double elapsed_s = c.epoch - p->epoch;
     const auto k = static_cast<std::size_t>(std::max(0.0, std::round(elapsed_s / p->step_s)));
     if (k < p->anchor_error_rad.size() && k < p->anchor_rate_rad_s.size() &&
@@ -616,6 +623,36 @@ command_gen::FeedbackAnchor PhasingController::anchor_of(const Cycle& c, const c
   return command_gen::choose_feedback_anchor(x, targets, pairs, law(r0, 0.0));
 }
 
+// 4b. turn_settled (keep_target_turn): the previous cycle chose its target's turn on its rate estimate; that choice
+//     is a decision worth holding only if the rate's uncertainty then could not move it. The law brakes a pair
+//     from rate v with its braking acceleration b (forward when v < 0, backward when v > 0, times the curve factor:
+//     PairAuthority), so it stops at theta + v |v| / (2 b(v)). Over the rate's 2-sigma interval of the previous
+//     cycle's filter the stopping point moves by
+//         spread = s(v + 2 sigma_v) - s(v - 2 sigma_v),   s(v) = v |v| / (2 b(v)),
+//     and the turn is settled when spread < pi: within half a turn every rate in the interval leads to the same or
+//     an adjacent turn (targets are a turn apart). Why: a fleet's first days of OD under kilometre-level noise gave
+//     rates of -4.2 and -0.9 deg/day to satellites at rest; the turns chosen on them were 8 and 1 turns back, and
+//     kept, the satellites flew away from their slots for the rest of the run (docs/HISTORY.md, session 16). The
+//     estimator's covariance is the controller's own knowledge of that noise (state_filter: od_*_sigma). Without a
+//     filter (no covariance) every turn counts as settled, as before.
+bool PhasingController::turn_settled(const Cycle& c, const SatelliteCommandPlan& previous,
+                                     const command_gen::SwitchingFeedbackOptions& fb) const {
+  if (!previous.filtered) return true;
+  const double sigma_v = std::sqrt(std::max(0.0, previous.filtered->p_vv));
+  const double v = previous.filtered->theta_dot_rad_s;
+  const std::vector<double> a = planning_authority(c, previous.id);
+  const std::vector<double> r = planning_authority(c, c.plan.reference_id);
+  const std::vector<double> d = low_drag_drift(c, previous.id);
+  if (a.empty() || r.empty()) return true;
+  const command_gen::PairAuthority pa = command_gen::pair_authority(a.front(), r.front(), d.empty() ? 0.0 : d.front(), fb);
+  auto stop = [&](double rate) {
+    const double brake = fb.curve_factor * (rate < 0.0 ? pa.forward_rad_s2 : pa.backward_rad_s2);
+    if (!(brake > 0.0)) return std::copysign(std::numeric_limits<double>::infinity(), rate);
+    return rate * std::abs(rate) / (2.0 * brake);
+  };
+  return stop(v + 2.0 * sigma_v) - stop(v - 2.0 * sigma_v) < astro::constants::kPi;
+}
+
 // 4. The command problem: each pair from its estimated state to its slot's target, with the planning authority,
 //    decay and modelled drift; keep_target_turn and release_unreachable_turn choose the target's whole turn.
 std::vector<int> PhasingController::command_problem(Cycle& c, const command_gen::CommandGenOptions& cg,
@@ -634,9 +671,10 @@ std::vector<int> PhasingController::command_problem(Cycle& c, const command_gen:
     const SatelliteCommandPlan* p = c.previous ? c.previous->find(a.satellite_id) : nullptr;
     // A satellite's releases are counted over the campaign, whatever happened to its slot or the reference.
     if (p) releases[i] = p->turn_releases;
-    // (a previous plan restored without its target has NaN there: not kept)
+    // (a previous plan restored without its target has NaN there: not kept; a turn chosen on a rate the filter
+    // did not know yet is not kept either: turn_settled)
     if (options_.keep_target_turn && c.same_reference && p && !p->is_reference && p->slot_index == a.slot_index &&
-        std::isfinite(p->target_theta_rad)) {
+        std::isfinite(p->target_theta_rad) && turn_settled(c, *p, cg.feedback)) {
       const double delta = std::remainder(sats[i].theta_rad - p->theta_rad, astro::constants::kTwoPi);
       target = sats[i].theta_rad + (p->target_theta_rad - p->theta_rad) - delta;
       kept[i] = true;
@@ -644,16 +682,22 @@ std::vector<int> PhasingController::command_problem(Cycle& c, const command_gen:
     pp.satellites.push_back({sats[i].id, sats[i].theta_rad, sats[i].theta_dot_rad_s, target,
                              planning_authority(c, sats[i].id), decay_rates(c, sats[i].id), low_drag_drift(c, sats[i].id)});
   }
-  if (options_.method == PlanningMethod::kSwitchingFeedback && options_.feedback_anchor && !options_.avoid_crossings) {
-    pp.anchor = anchor_of(c, cg);
+  const bool anchored =
+      options_.method == PlanningMethod::kSwitchingFeedback && options_.feedback_anchor && !options_.avoid_crossings;
+  bool targets_held = true;
+  for (std::size_t i = 0; i < sats.size(); ++i) {
+    if (!kept[i] && c.previous && c.previous->find(sats[i].id)) targets_held = false;
   }
+  if (anchored) pp.anchor = anchor_of(c, cg, targets_held);
   // (avoid_crossings: no release - a turn further passes every satellite on the way)
   if (options_.method == PlanningMethod::kSwitchingFeedback && options_.release_unreachable_turn &&
       !options_.avoid_crossings) {
     std::vector<std::vector<double>> estimated(pp.satellites.size());
     for (std::size_t i = 0; i < pp.satellites.size(); ++i) estimated[i] = c.model_authority(pp.satellites[i].id);
-    release_unreachable_turns(pp, kept, releases, options_.max_turn_releases, c.model_authority(c.plan.reference_id),
-                              estimated, cg, options_.turn_release_gain_s, rng);
+    const std::size_t moved =
+        release_unreachable_turns(pp, kept, releases, options_.max_turn_releases, c.model_authority(c.plan.reference_id),
+                                  estimated, cg, options_.turn_release_gain_s, rng);
+    if (anchored && moved > 0) pp.anchor = anchor_of(c, cg, false);
   }
   return releases;
 }

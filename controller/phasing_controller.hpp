@@ -275,13 +275,16 @@ class PhasingController {
   const PhasingSatelliteConfig& config(const std::string& id) const;
   std::vector<double> planning_authority(const Cycle& c, const std::string& id) const;
   std::vector<double> low_drag_drift(const Cycle& c, const std::string& id) const;
+  bool turn_settled(const Cycle& c, const SatelliteCommandPlan& previous,
+                    const command_gen::SwitchingFeedbackOptions& fb) const;
   command_gen::DecayRates decay_rates(const Cycle& c, const std::string& id) const;
   void estimate_state(Cycle& c) const;
   bool choose_crossing_free_reference(Cycle& c) const;
   void model_authority(Cycle& c) const;
   void filter_pairs(Cycle& c) const;
   void allocate_slots(Cycle& c, std::mt19937_64& rng) const;
-  command_gen::FeedbackAnchor anchor_of(const Cycle& c, const command_gen::CommandGenOptions& cg) const;
+  command_gen::FeedbackAnchor anchor_of(const Cycle& c, const command_gen::CommandGenOptions& cg,
+                                        bool targets_held) const;
   std::vector<int> command_problem(Cycle& c, const command_gen::CommandGenOptions& cg, const std::mt19937_64& rng) const;
   void fill_plan(Cycle& c, const std::vector<int>& releases) const;
 

@@ -3,7 +3,7 @@
 // --out DIR/runs/<k> [--days D]), J of them in parallel (posix_spawn + waitpid). Run k (k = first_run .. first_run +
 // runs - 1) gets seed B + k; each --vary KEY=LO:HI value is drawn uniform in [LO, HI] from a std::mt19937_64 seeded
 // with B + k (the keys in the order given; integers with std::uniform_int_distribution<long long>, reals with
-// std::uniform_real_distribution<double>), and written into the run's scenario.json. Writes DIR/runs.csv (one row
+// std::uniform_real_distribution<double>; od_noise log-uniform), and written into the run's scenario.json. Writes DIR/runs.csv (one row
 // per run, a failed run included with the last line of its stderr), DIR/summary.json and DIR/report.html, which are
 // always computed from the rows of runs.csv, so `--merge DIR1 DIR2 ... --out DIR` (split outputs, e.g. Slurm array
 // tasks) recomputes them identically. The exit code is 0 once every row is written, failed runs included (their
@@ -52,6 +52,9 @@ struct MonteCarloArgs {
   std::vector<std::string> merge;
 };
 
+/// --vary od_noise: the velocity sigma that goes with a position sigma [1/s].
+constexpr double kOdNoiseVelocityPerPosition = 1e-3;
+
 /// A --vary KEY=LO:HI.
 struct Vary {
   std::string key;
@@ -71,6 +74,10 @@ const std::map<std::string, std::pair<std::vector<std::string>, bool>>& vary_key
       {"od_position_sigma_m", {{"od", "position_sigma_m"}, false}},
       {"od_velocity_sigma_m_s", {{"od", "velocity_sigma_m_s"}, false}},
       {"start_year", {{"epoch"}, true}},
+      // One OD product's quality: position sigma LO..HI m drawn log-uniform, velocity sigma = position x 1e-3 /s
+      // (the family's ends, 10 m with 1 cm/s and 1 km with 1 m/s; the ratio is about the orbit rate n = 1.1e-3 /s
+      // of a low orbit, as in one orbit-consistent error). Each decade is drawn equally often.
+      {"od_noise", {{"od", "position_sigma_m"}, false}},
   };
   return keys;
 }
@@ -93,6 +100,7 @@ Vary parse_vary(const std::string& spec) {
   v.lo = parse_finite("--vary " + v.key + " LO", spec.substr(eq + 1, colon - eq - 1));
   v.hi = parse_finite("--vary " + v.key + " HI", spec.substr(colon + 1));
   if (v.lo > v.hi) throw UsageError("option --vary " + v.key + ": LO > HI in '" + spec + "'");
+  if (v.key == "od_noise" && !(v.lo > 0.0)) throw UsageError("option --vary od_noise: LO must be > 0 m (log-uniform)");
   if (v.integer && (v.lo != std::floor(v.lo) || v.hi != std::floor(v.hi))) {
     throw UsageError("option --vary " + v.key + ": expected integer bounds, got '" + spec + "'");
   }
@@ -522,6 +530,11 @@ void run_campaign(const MonteCarloArgs& args) {
           } else {
             set_path(run_doc, vary_keys().at(v.key).first, x);
           }
+        } else if (v.key == "od_noise") {
+          const double x = std::exp(std::uniform_real_distribution<double>(std::log(v.lo), std::log(v.hi))(rng));
+          value = num(x);
+          set_path(run_doc, vary_keys().at(v.key).first, x);
+          set_path(run_doc, {"od", "velocity_sigma_m_s"}, x * kOdNoiseVelocityPerPosition);
         } else {
           const double x = std::uniform_real_distribution<double>(v.lo, v.hi)(rng);
           value = num(x);
@@ -621,7 +634,8 @@ void register_montecarlo(CLI::App& app) {
   sub->add_option("--first-run", args->first_run, "Number of the first run (default 0): runs K .. K+N-1");
   sub->add_option("--vary", args->vary,
                   "KEY=LO:HI, uniform per run (keys: seed, authority_factor, density_fluctuation, bc_scatter, "
-                  "altitude_km, satellites, od_position_sigma_m, od_velocity_sigma_m_s, start_year)")
+                  "altitude_km, satellites, od_position_sigma_m, od_velocity_sigma_m_s, start_year; od_noise LO:HI in m is "
+                  "log-uniform and sets both OD sigmas, the velocity's at 1e-3 /s x the position's)")
       ->take_all();
   sub->add_option("--days", args->days, "Simulated days of each run (default: the scenario's; fixes the span, so --span-over-oracle then has no effect)");
   sub->add_option("--span-over-oracle", args->span_over_oracle,

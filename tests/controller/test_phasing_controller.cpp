@@ -176,6 +176,41 @@ TEST(PhasingController, KeepTargetTurnHoldsTheWholeTurnOfTheSlot) {
   EXPECT_EQ(checked, 3u);
 }
 
+TEST(PhasingController, ATurnChosenOnAnUnsettledRateIsNotKept) {
+  // keep_target_turn holds a turn only when the previous cycle's rate estimate could not have moved it: the law's
+  // stopping point over the rate's 2-sigma interval of the previous filter spans less than half a turn
+  // (PhasingController::turn_settled, its derivation). The same previous plan as KeepTargetTurnHoldsTheWholeTurnOfTheSlot
+  // (targets a turn ahead of the allocator's) with its filter's rate sigma set to 1 deg/day - kilometre-level OD
+  // noise on the first day, against pair accelerations of ~0.01 deg/day^2, a stopping point uncertain by hundreds
+  // of turns - gives the allocator's own turn back; with the filter's own sigma (fractions of a mdeg/day after a
+  // cycle of GPS-grade OD) the turn is kept (the test above).
+  const double two_pi = 2.0 * 3.14159265358979323846;
+  const Cycle first = run(false);
+  ASSERT_EQ(first.plan.status, CycleStatus::kPlanned) << first.plan.message;
+  PhasingCyclePlan unsettled = first.plan;
+  std::size_t with_filter = 0;
+  for (auto& sp : unsettled.satellites) {
+    if (sp.is_reference) continue;
+    sp.target_theta_rad += two_pi;
+    ASSERT_TRUE(sp.filtered.has_value()) << sp.id;  // the state filter is on by default
+    const double sigma = 1.0 * kDeg / 86400.0;
+    sp.filtered->p_vv = sigma * sigma;
+    ++with_filter;
+  }
+  ASSERT_EQ(with_filter, 3u);
+  const Cycle kept = run(false, true, &unsettled);
+  const Cycle free = run(false, false, &unsettled);
+  ASSERT_EQ(kept.plan.status, CycleStatus::kPlanned) << kept.plan.message;
+  ASSERT_EQ(free.plan.status, CycleStatus::kPlanned) << free.plan.message;
+  for (const auto& sp : kept.plan.satellites) {
+    if (sp.is_reference) continue;
+    const SatelliteCommandPlan* allocator_choice = free.plan.find(sp.id);
+    ASSERT_NE(allocator_choice, nullptr);
+    EXPECT_NEAR(sp.target_theta_rad, allocator_choice->target_theta_rad, 1e-9) << sp.id;
+    EXPECT_NEAR(sp.target_theta_rad, unsettled.find(sp.id)->target_theta_rad - two_pi, 1e-9) << sp.id;
+  }
+}
+
 TEST(PhasingController, SwitchingFeedbackFliesTheReferenceAtItsBaseDutyAndKeepsAFarTurn) {
   // switching_feedback: the reference's row is the base duty on every step; with keep_target_turn a previous target
   // a turn further along each pair's motion is kept (the law coasts and brakes later).
@@ -308,6 +343,44 @@ PhasingCyclePlan plan_with(const std::function<void(PhasingControllerOptions&)>&
 }
 
 }  // namespace
+
+// feedback_anchor: the previous plan's anchor is carried while the targets it was chosen for hold, and chosen
+// again when one of them changes (PhasingController::anchor_of). Reference: the fresh choice of the same cycle
+// without a previous plan, and the previous plan's own anchor track.
+TEST(PhasingController, TheAnchorIsCarriedWhileItsTargetsHoldAndChosenAgainWhenOneChanges) {
+  const double two_pi = 2.0 * 3.14159265358979323846;
+  auto tune = [](PhasingControllerOptions& o) {
+    o.feedback_anchor = true;
+    o.keep_target_turn = true;
+    o.release_unreachable_turn = false;
+  };
+  const PhasingCyclePlan fresh = plan_with(tune);
+  ASSERT_EQ(fresh.status, CycleStatus::kPlanned) << fresh.message;
+  ASSERT_FALSE(fresh.anchor_error_rad.empty());
+  // The previous plan's anchor 20 deg away from the fresh choice: carried, it shows.
+  PhasingCyclePlan moved = fresh;
+  for (double& e : moved.anchor_error_rad) e += 20.0 * kDeg;
+  const PhasingCyclePlan held = plan_with(tune, 1.0, &moved);
+  ASSERT_EQ(held.status, CycleStatus::kPlanned) << held.message;
+  EXPECT_NEAR(held.anchor_error_rad.front(), moved.anchor_error_rad.front(), 0.5 * kDeg);
+  // One satellite's turn re-chosen (its previous target a turn away, chosen on a rate the filter did not know): the
+  // anchor is chosen again, as without a previous plan.
+  PhasingCyclePlan changed = moved;
+  for (auto& sp : changed.satellites) {
+    if (sp.is_reference) continue;
+    sp.target_theta_rad += two_pi;
+    ASSERT_TRUE(sp.filtered.has_value());
+    sp.filtered->p_vv = std::pow(1.0 * kDeg / 86400.0, 2);
+    break;
+  }
+  const PhasingCyclePlan rechosen = plan_with(tune, 1.0, &changed);
+  ASSERT_EQ(rechosen.status, CycleStatus::kPlanned) << rechosen.message;
+  EXPECT_NEAR(rechosen.anchor_error_rad.front(), fresh.anchor_error_rad.front(), 0.5 * kDeg);
+  RecordProperty("anchor_deg_fresh_held_rechosen",
+                 std::to_string(fresh.anchor_error_rad.front() / kDeg) + " " +
+                     std::to_string(held.anchor_error_rad.front() / kDeg) + " " +
+                     std::to_string(rechosen.anchor_error_rad.front() / kDeg));
+}
 
 // The high-drag availability (the blackout rules' recurring share, issue 24) scales the planning authority: a plan
 // with availability f and no margin is the plan with availability 1 and margin 1 - f (reference: the margin's own

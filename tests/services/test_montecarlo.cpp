@@ -193,6 +193,27 @@ TEST(MonteCarlo, SpanOverTheOracleBoundSetsEachRunsDays) {
   EXPECT_EQ(cli("montecarlo --scenario smoke --runs 1 --span-over-oracle 0 --out " + (dir / "bad")), 2);
 }
 
+TEST(MonteCarlo, OdNoiseIsOneLogUniformDrawSettingBothSigmas) {
+  // --vary od_noise=LO:HI (services/cli/cmd_montecarlo.cpp): run k's position sigma is exp(U[ln LO, ln HI]) drawn
+  // from std::mt19937_64(B + k) - recomputed here from that definition - and its velocity sigma 1e-3 /s of it.
+  Dir dir;
+  ASSERT_EQ(cli("montecarlo --scenario smoke --days 1 --runs 3 --jobs 2 --vary od_noise=10:1000 --out " + (dir / "mc")), 0);
+  const Csv c = read_csv(dir / "mc/runs.csv");
+  ASSERT_EQ(c.rows.size(), 3u);
+  ASSERT_GE(c.col("od_noise"), 0);
+  for (int k = 0; k < 3; ++k) {
+    std::mt19937_64 rng(kSmokeSeed + static_cast<unsigned long long>(k));
+    const double expected = std::exp(std::uniform_real_distribution<double>(std::log(10.0), std::log(1000.0))(rng));
+    const auto scenario = nlohmann::json::parse(slurp(dir / ("mc/runs/" + std::to_string(k) + "/scenario.json")));
+    const double position = scenario["od"]["position_sigma_m"].get<double>();
+    EXPECT_DOUBLE_EQ(position, expected) << "run " << k;
+    EXPECT_DOUBLE_EQ(scenario["od"]["velocity_sigma_m_s"].get<double>(), 1e-3 * position) << "run " << k;
+    EXPECT_DOUBLE_EQ(std::stod(c.rows[k][c.col("od_noise")]), position) << "run " << k;
+  }
+  EXPECT_EQ(cli("montecarlo --scenario smoke --days 1 --runs 1 --vary od_noise=0:1000 --out " + (dir / "bad")), 2);
+  EXPECT_FALSE(fs::exists(dir / "bad"));
+}
+
 TEST(MonteCarlo, BadVaryExitsTwo) {
   Dir dir;
   EXPECT_EQ(cli("montecarlo " + kSmoke + " --runs 1 --vary no_such_key=1:2 --out " + (dir / "x")), 2);
