@@ -250,6 +250,37 @@ std::size_t release_unreachable_turns(command_gen::PhasingProblem& pp, const std
   return moved;
 }
 
+/// turn_settled's test (PhasingController::turn_settled, 4b below) on one pair: from error e = theta - T and rate
+/// v with the law's accelerations `law`, the turn reached first among T - 2 pi, T, T + 2 pi (T itself within tie_s
+/// of the first) is the same at v - 2 sigma_v and v + 2 sigma_v.
+bool turn_is_settled(double error_rad, double rate_rad_s, double sigma_rate_rad_s, const command_gen::PairAuthority& law,
+                     double tie_s) {
+  auto first_turn = [&](double v) {
+    const double t_kept = command_gen::pair_time_optimum_s(error_rad, v, law);
+    int best = 0;
+    double t_best = t_kept;
+    for (const int k : {-1, 1}) {
+      const double t = command_gen::pair_time_optimum_s(error_rad - k * astro::constants::kTwoPi, v, law);
+      if (t < t_best) {
+        t_best = t;
+        best = k;
+      }
+    }
+    return t_kept <= t_best + tie_s ? 0 : best;
+  };
+  const double sigma = std::max(0.0, sigma_rate_rad_s);
+  return first_turn(rate_rad_s - 2.0 * sigma) == first_turn(rate_rad_s + 2.0 * sigma);
+}
+
+/// The law's accelerations (PairAuthority, times the curve factor) of a pair at its first step.
+command_gen::PairAuthority law_authority(double satellite_rad_s2, double reference_rad_s2, double drift_rad_s2,
+                                         const command_gen::SwitchingFeedbackOptions& fb) {
+  command_gen::PairAuthority pa = command_gen::pair_authority(satellite_rad_s2, reference_rad_s2, drift_rad_s2, fb);
+  pa.forward_rad_s2 *= fb.curve_factor;
+  pa.backward_rad_s2 *= fb.curve_factor;
+  return pa;
+}
+
 /// The cycle's phasing-time prediction (controller/phasing_time_prediction.hpp) from its command problem: each
 /// pair's state, target and planning authority, the plan's own arrivals, the pair filter's covariance (else the
 /// fit's sigmas), the planner's law.
@@ -287,6 +318,15 @@ PhasingTimePrediction predict_plan(const PhasingCyclePlan& plan, const command_g
         pair.p_tt = e.theta_sigma_rad * e.theta_sigma_rad;
         pair.p_vv = e.theta_dot_sigma_rad_s * e.theta_dot_sigma_rad_s;
       }
+    }
+    // A turn the rate's uncertainty could still change is the controller's to re-choose on a better estimate
+    // (keep_target_turn holds only settled turns): each sample then takes the turn it reaches first.
+    if (options.keep_target_turn && !s.theta_ddot_rad_s2.empty() && !pp.reference.theta_ddot_rad_s2.empty()) {
+      const command_gen::PairAuthority law =
+          law_authority(s.theta_ddot_rad_s2.front(), pp.reference.theta_ddot_rad_s2.front(),
+                        s.drift_theta_ddot_rad_s2.empty() ? 0.0 : s.drift_theta_ddot_rad_s2.front(), options.commands.feedback);
+      pair.free_turn = !turn_is_settled(s.theta_rad - s.target_theta_rad, s.theta_dot_rad_s, std::sqrt(pair.p_vv), law,
+                                        options.turn_release_gain_s);
     }
     q.pairs.push_back(std::move(pair));
   }
@@ -624,33 +664,28 @@ command_gen::FeedbackAnchor PhasingController::anchor_of(const Cycle& c, const c
 }
 
 // 4b. turn_settled (keep_target_turn): the previous cycle chose its target's turn on its rate estimate; that choice
-//     is a decision worth holding only if the rate's uncertainty then could not move it. The law brakes a pair
-//     from rate v with its braking acceleration b (forward when v < 0, backward when v > 0, times the curve factor:
-//     PairAuthority), so it stops at theta + v |v| / (2 b(v)). Over the rate's 2-sigma interval of the previous
-//     cycle's filter the stopping point moves by
-//         spread = s(v + 2 sigma_v) - s(v - 2 sigma_v),   s(v) = v |v| / (2 b(v)),
-//     and the turn is settled when spread < pi: within half a turn every rate in the interval leads to the same or
-//     an adjacent turn (targets are a turn apart). Why: a fleet's first days of OD under kilometre-level noise gave
-//     rates of -4.2 and -0.9 deg/day to satellites at rest; the turns chosen on them were 8 and 1 turns back, and
-//     kept, the satellites flew away from their slots for the rest of the run (docs/HISTORY.md, session 16). The
-//     estimator's covariance is the controller's own knowledge of that noise (state_filter: od_*_sigma). Without a
-//     filter (no covariance) every turn counts as settled, as before.
+//     is a decision worth holding only if the rate's uncertainty then could not have changed it. The law's
+//     two-satellite optimum (Appendix B's flip-flop closed form, pair_time_optimum_s, with the law's accelerations
+//     times the curve factor: PairAuthority) from the previous state to the target's turn and to the turns either
+//     side picks the turn reached first (the kept one on a near tie, within turn_release_gain_s); the turn is
+//     settled when that pick is the same at both ends of the previous filter's 2-sigma rate interval,
+//     v -/+ 2 sqrt(P_vv). A settled turn is then held whatever the
+//     allocator says later (the hysteresis keep_target_turn is for); an unsettled one is left to the allocator, on
+//     the filter's better estimate. Why: a fleet's first OD under kilometre-level noise gave rates of -4.2 and
+//     -1.3 deg/day to satellites at rest; the turns chosen on them were 8 and 1 turns back, and kept, the
+//     satellites flew away from their slots for the rest of the run (docs/HISTORY.md, session 16). The filter's
+//     covariance is the controller's own knowledge of that noise (state_filter: od_*_sigma). Without a filter (no
+//     covariance) every turn counts as settled, as before.
 bool PhasingController::turn_settled(const Cycle& c, const SatelliteCommandPlan& previous,
                                      const command_gen::SwitchingFeedbackOptions& fb) const {
   if (!previous.filtered) return true;
-  const double sigma_v = std::sqrt(std::max(0.0, previous.filtered->p_vv));
-  const double v = previous.filtered->theta_dot_rad_s;
   const std::vector<double> a = planning_authority(c, previous.id);
   const std::vector<double> r = planning_authority(c, c.plan.reference_id);
   const std::vector<double> d = low_drag_drift(c, previous.id);
   if (a.empty() || r.empty()) return true;
-  const command_gen::PairAuthority pa = command_gen::pair_authority(a.front(), r.front(), d.empty() ? 0.0 : d.front(), fb);
-  auto stop = [&](double rate) {
-    const double brake = fb.curve_factor * (rate < 0.0 ? pa.forward_rad_s2 : pa.backward_rad_s2);
-    if (!(brake > 0.0)) return std::copysign(std::numeric_limits<double>::infinity(), rate);
-    return rate * std::abs(rate) / (2.0 * brake);
-  };
-  return stop(v + 2.0 * sigma_v) - stop(v - 2.0 * sigma_v) < astro::constants::kPi;
+  return turn_is_settled(previous.theta_rad - previous.target_theta_rad, previous.theta_dot_rad_s,
+                         std::sqrt(std::max(0.0, previous.filtered->p_vv)),
+                         law_authority(a.front(), r.front(), d.empty() ? 0.0 : d.front(), fb), options_.turn_release_gain_s);
 }
 
 // 4. The command problem: each pair from its estimated state to its slot's target, with the planning authority,

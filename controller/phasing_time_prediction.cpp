@@ -245,8 +245,13 @@ PhasingTimePrediction predict_phasing_time(const PredictionProblem& p, const Pre
       } else {
         theta_dot += std::sqrt(q.p_vv) * z2;
       }
-      double t = cal[i].kappa * law_time(p, profiles[i], theta, theta_dot, q.target_theta_rad, f_sat, f_ref) +
-                 cal[i].offset_s;
+      double law = law_time(p, profiles[i], theta, theta_dot, q.target_theta_rad, f_sat, f_ref);
+      if (q.free_turn) {
+        for (const double turn : {-astro::constants::kTwoPi, astro::constants::kTwoPi}) {
+          law = std::min(law, law_time(p, profiles[i], theta, theta_dot, q.target_theta_rad + turn, f_sat, f_ref));
+        }
+      }
+      double t = cal[i].kappa * law + cal[i].offset_s;
       if (!(t <= cap_s)) {
         t = cap_s;
         capped = true;

@@ -31,7 +31,9 @@
 //     and z_i each satellite's own (its BC estimate; default 0.1, the BC estimator's pooled prior sigma);
 //   - the initial state: (theta_i, theta_dot_i) ~ N(estimate, P_i), P_i the pair filter's covariance when there is
 //     one, else the fit's sigmas (estimator/relative_state_estimator), uncorrelated;
-// each pair's time T_i = kappa_i L_i(sample) and the fleet's time max_i T_i per sample; the quantiles are the
+// each pair's time T_i = kappa_i L_i(sample) - for a pair whose turn is not settled (free_turn: the controller
+// re-chooses it once its rate is known) L_i is that of the turn the sample reaches first - and the fleet's time
+// max_i T_i per sample; the quantiles are the
 // sample quantiles (linear interpolation between order statistics, Hyndman & Fan type 7). A time beyond
 // cap_horizons x the horizon (or a law that cannot reach at all in that sample) is set to the cap and counted.
 //
@@ -65,6 +67,10 @@ struct PredictionPair {
   /// The plan's own arrival from the cycle epoch [s]; not finite when the plan does not bring the pair in.
   double planned_time_s = 0.0;
   double authority_sigma = 0.1;  //!< s_i: the satellite's own relative 1-sigma authority error
+  /// The target's whole turn is not settled (the controller re-chooses it on a better rate estimate,
+  /// PhasingController keep_target_turn): each sample takes whichever of target - 2 pi, target, target + 2 pi its
+  /// law reaches first.
+  bool free_turn = false;
 };
 
 struct PredictionProblem {

@@ -91,12 +91,15 @@ PairMeasurement measurement_from_od_noise(double theta_rad, double theta_dot_rad
   // Floors: 1 mm and 1 um/s keep R positive for noise-free OD.
   const double sr = std::max(sigma_position_m, 1e-3);
   const double sv = std::max(sigma_velocity_m_s, 1e-6);
-  return {theta_rad, theta_dot_rad_s, std::sqrt(2.0) * sr / a_m, std::sqrt(2.0) * 3.0 * sv / a_m};
+  // The rate is the mean motion's, theta_dot = -1.5 n da / a (Kepler's third law), and one state's a carries both
+  // its radial position and its along-track velocity error (vis-viva, circular: da = 2 dr + 2 dv / n).
+  const double n = std::sqrt(astro::constants::kMuEarth / (a_m * a_m * a_m));
+  return {theta_rad, theta_dot_rad_s, std::sqrt(2.0) * sr / a_m, std::sqrt(2.0) * std::hypot(3.0 * n * sr, 3.0 * sv) / a_m};
 }
 
 PairMeasurement measurement_from_od_noise(double theta_rad, double theta_dot_rad_s, const OdNoiseModel& satellite,
                                           const OdNoiseModel& reference, double a_m) {
-  if (satellite == reference && satellite.semi_major_axis_m == 0.0) {
+  if (satellite == reference && satellite.semi_major_axis_m == 0.0 && satellite.radial_m == satellite.along_track_m) {
     return measurement_from_od_noise(theta_rad, theta_dot_rad_s, satellite.along_track_m, satellite.velocity_m_s, a_m);
   }
   if (!(a_m > 0.0)) throw InvalidArgument("relative-state filter: a must be > 0");
@@ -104,7 +107,7 @@ PairMeasurement measurement_from_od_noise(double theta_rad, double theta_dot_rad
   reference.validate();
   const double n = std::sqrt(astro::constants::kMuEarth / (a_m * a_m * a_m));
   auto rate_sigma = [&](const OdNoiseModel& m) {
-    return m.semi_major_axis_m > 0.0 ? 1.5 * n * m.semi_major_axis_m / a_m : 3.0 * std::max(m.velocity_m_s, 1e-6) / a_m;
+    return 1.5 * n * std::max(semi_major_axis_sigma_m(m, a_m), 1e-3) / a_m;
   };
   return {theta_rad, theta_dot_rad_s, std::hypot(satellite.along_track_m, reference.along_track_m) / a_m,
           std::hypot(rate_sigma(satellite), rate_sigma(reference))};

@@ -51,15 +51,18 @@ PairEstimate initial_estimate(const PairMeasurement& z);
 PairEstimate filter_pair(const PairEstimate& previous, const PairProcessModel& model, const PairMeasurement& z);
 
 /// Measurement sigmas of a pair from the per-axis OD noise of both satellites (1 sigma, position [m], velocity
-/// [m/s]) at semi-major axis a [m]: sigma_theta = sqrt(2) sigma_r / a, sigma_theta_dot = sqrt(2) 3 sigma_v / a.
+/// [m/s]) at semi-major axis a [m]: sigma_theta = sqrt(2) sigma_r / a, sigma_theta_dot = sqrt(2) 1.5 n sigma_a / a
+/// with sigma_a = hypot(2 sigma_r, 2 sigma_v / n), the semi-major axis one state implies (vis-viva on a circular
+/// orbit: its radial position and along-track velocity errors), i.e. sqrt(2) hypot(3 n sigma_r, 3 sigma_v) / a.
 PairMeasurement measurement_from_od_noise(double theta_rad, double theta_dot_rad_s, double sigma_position_m,
                                           double sigma_velocity_m_s, double a_m);
 
 /// Measurement sigmas of a pair whose two satellites have their own OD noise (a GPS satellite against a TLE
 /// reference, ...): sigma_theta^2 = (sigma_T,i^2 + sigma_T,ref^2) / a^2 from the along-track sigmas;
-/// sigma_theta_dot_i = 3 sigma_v / a per satellite, or 1.5 n sigma_a / a when its model gives sigma_a (a TLE: the
-/// mean motion error, Kepler's third law), combined in quadrature. Two equal models without sigma_a give exactly
-/// the per-axis form above.
+/// sigma_theta_dot_i = 1.5 n sigma_a / a per satellite (the mean motion error, Kepler's third law) with sigma_a its
+/// model's own (a TLE) or else semi_major_axis_sigma_m's from the radial and velocity sigmas, combined in
+/// quadrature. Two equal models without sigma_a and with equal radial and along-track sigmas give exactly the
+/// per-axis form above.
 PairMeasurement measurement_from_od_noise(double theta_rad, double theta_dot_rad_s, const OdNoiseModel& satellite,
                                           const OdNoiseModel& reference, double a_m);
 

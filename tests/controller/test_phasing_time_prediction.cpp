@@ -207,6 +207,24 @@ TEST(PhasingTimePrediction, OrderedAndDeterministicPerSeedOverRandomProblems) {
   }
 }
 
+TEST(PhasingTimePrediction, AFreeTurnTakesTheTurnEachSampleReachesFirst) {
+  // A pair from rest 10 deg behind its slot, its target on the long way (350 deg ahead). Reference: the flip-flop
+  // closed form, 2 sqrt(D / a) from rest: with free_turn (its turn unsettled, the controller's to re-choose) every
+  // sample takes the 10-deg turn back - the median is the problem with that target, 2 sqrt(10 deg / a); without it,
+  // 2 sqrt(350 deg / a). Planned times not finite: kappa 1 for both.
+  const double a = 0.02 * kDeg / (kDay * kDay);
+  PredictionProblem p = from_rest({350.0 * kDeg}, a, 2000);
+  p.pairs[0].planned_time_s = kInf;
+  PredictionOptions o;
+  o.common_authority_sigma = 0.0;
+  const PhasingTimePrediction kept = predict_phasing_time(p, o);
+  p.pairs[0].free_turn = true;
+  const PhasingTimePrediction free = predict_phasing_time(p, o);
+  EXPECT_NEAR(kept.p50_s, 2.0 * std::sqrt(350.0 * kDeg / a), 1.0);
+  EXPECT_NEAR(free.p50_s, 2.0 * std::sqrt(10.0 * kDeg / a), 1.0);
+  EXPECT_NEAR(free.p10_s, free.p90_s, 1.0);
+}
+
 TEST(PhasingTimePrediction, RefusesBadInput) {
   PredictionProblem p = from_rest({30.0 * kDeg}, kA);
   PredictionOptions o;

@@ -22,9 +22,39 @@ constexpr double kA = 6853e3;  // [m] 475 km
 TEST(RelativeStateFilter, NoiseModelOfASingleOdState) {
   const PairMeasurement z = measurement_from_od_noise(0.1, 1e-8, 10.0, 0.01, kA);
   EXPECT_NEAR(z.sigma_theta_rad, std::sqrt(2.0) * 10.0 / kA, 1e-15);
-  // 0.031 deg/day for 1 cm/s per satellite.
-  EXPECT_NEAR(z.sigma_theta_dot_rad_s / kDeg * kDay, std::sqrt(2.0) * 3.0 * 0.01 / kA / kDeg * kDay, 1e-12);
-  EXPECT_GT(z.sigma_theta_dot_rad_s / kDeg * kDay, 0.03);
+  // 10 m radial and 1 cm/s along-track per satellite: sqrt(2) hypot(3 n 10 m, 3 x 1 cm/s) / a = 0.047 deg/day.
+  const double n = std::sqrt(astro::constants::kMuEarth / (kA * kA * kA));
+  EXPECT_NEAR(z.sigma_theta_dot_rad_s, std::sqrt(2.0) * std::hypot(3.0 * n * 10.0, 3.0 * 0.01) / kA, 1e-18);
+  EXPECT_GT(z.sigma_theta_dot_rad_s / kDeg * kDay, 0.045);
+}
+
+TEST(RelativeStateFilter, TheRateSigmaOfOneStateIsTheScatterOfItsVisVivaMeanMotion) {
+  // Independent path: 20000 states of a circular orbit at kA with per-axis (ECI) Gaussian noise, 836 m and 0.16 m/s
+  // (a kilometre-level OD product), each state's a from vis-viva, 1 / a = 2 / r - v^2 / mu, and its mean motion
+  // error n(a) - n; the sample scatter against the model's per-satellite sigma (the pair's / sqrt 2). With the
+  // velocity term alone the model would say 0.40 deg/day; the radial position error makes it 2.0 deg/day (measured scatter 2.06).
+  const double mu = astro::constants::kMuEarth;
+  const double n = std::sqrt(mu / (kA * kA * kA));
+  const double sr = 836.0, sv = 0.16;
+  std::mt19937_64 rng(42);
+  std::normal_distribution<double> gauss(0.0, 1.0);
+  double sum = 0.0, sum2 = 0.0;
+  const int trials = 20000;
+  for (int k = 0; k < trials; ++k) {
+    const double x = kA + sr * gauss(rng), y = sr * gauss(rng), zz = sr * gauss(rng);
+    const double vx = sv * gauss(rng), vy = std::sqrt(mu / kA) + sv * gauss(rng), vz = sv * gauss(rng);
+    const double r = std::sqrt(x * x + y * y + zz * zz);
+    const double a = 1.0 / (2.0 / r - (vx * vx + vy * vy + vz * vz) / mu);
+    const double dn = std::sqrt(mu / (a * a * a)) - n;
+    sum += dn;
+    sum2 += dn * dn;
+  }
+  const double mean = sum / trials;
+  const double scatter = std::sqrt(sum2 / trials - mean * mean);
+  const double model = measurement_from_od_noise(0.0, 0.0, sr, sv, kA).sigma_theta_dot_rad_s / std::sqrt(2.0);
+  EXPECT_NEAR(scatter / model, 1.0, 0.03);
+  RecordProperty("scatter_deg_per_day", std::to_string(scatter / kDeg * kDay));
+  RecordProperty("model_deg_per_day", std::to_string(model / kDeg * kDay));
 }
 
 TEST(RelativeStateFilter, ExactModelAndExactMeasurementsStayExact) {
