@@ -54,7 +54,10 @@ TEST(PairMeasurement, TleSatelliteAgainstGpsReference) {
   const OdNoiseModel tle{200.0, 1000.0, 200.0, 1.0, 30.0};
   const PairMeasurement z = measurement_from_od_noise(0.0, 0.0, tle, gps, a);
   EXPECT_NEAR(z.sigma_theta_rad, std::hypot(1000.0, 10.0) / a, 1e-15);
-  EXPECT_NEAR(z.sigma_theta_dot_rad_s, std::hypot(1.5 * n * 30.0 / a, 3.0 * 0.01 / a), 1e-18);
+  // The TLE's rate from its sigma_a; the GPS fix's from the a its radial position and velocity imply (vis-viva:
+  // 2 sigma_r and 2 sigma_v / n), both through Kepler's third law, 1.5 n sigma_a / a.
+  EXPECT_NEAR(z.sigma_theta_dot_rad_s, std::hypot(1.5 * n * 30.0 / a, 1.5 * n * std::hypot(2.0 * 10.0, 2.0 * 0.01 / n) / a),
+              1e-18);
   // Symmetric, and the TLE's theta is ~100 x worse than a GPS pair's while its rate is comparable.
   const PairMeasurement swapped = measurement_from_od_noise(0.0, 0.0, gps, tle, a);
   EXPECT_DOUBLE_EQ(swapped.sigma_theta_rad, z.sigma_theta_rad);
