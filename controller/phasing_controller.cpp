@@ -250,26 +250,17 @@ std::size_t release_unreachable_turns(command_gen::PhasingProblem& pp, const std
   return moved;
 }
 
-/// turn_settled's test (PhasingController::turn_settled, 4b below) on one pair: from error e = theta - T and rate
-/// v with the law's accelerations `law`, the turn reached first among T - 2 pi, T, T + 2 pi (T itself within tie_s
-/// of the first) is the same at v - 2 sigma_v and v + 2 sigma_v.
-bool turn_is_settled(double error_rad, double rate_rad_s, double sigma_rate_rad_s, const command_gen::PairAuthority& law,
-                     double tie_s) {
-  auto first_turn = [&](double v) {
-    const double t_kept = command_gen::pair_time_optimum_s(error_rad, v, law);
-    int best = 0;
-    double t_best = t_kept;
-    for (const int k : {-1, 1}) {
-      const double t = command_gen::pair_time_optimum_s(error_rad - k * astro::constants::kTwoPi, v, law);
-      if (t < t_best) {
-        t_best = t;
-        best = k;
-      }
-    }
-    return t_kept <= t_best + tie_s ? 0 : best;
+/// turn_settled's test (PhasingController::turn_settled, 4b below) on one pair with rate v, its 1-sigma sigma_v and
+/// the law's accelerations `law`: the law stops the pair at theta + s(v), s(v) = v |v| / (2 b(v)), b the braking
+/// acceleration (forward when v < 0, backward when v > 0); settled when s(v + 2 sigma_v) - s(v - 2 sigma_v) < pi.
+bool turn_is_settled(double rate_rad_s, double sigma_rate_rad_s, const command_gen::PairAuthority& law) {
+  auto stop = [&](double v) {
+    const double brake = v < 0.0 ? law.forward_rad_s2 : law.backward_rad_s2;
+    if (!(brake > 0.0)) return std::copysign(std::numeric_limits<double>::infinity(), v);
+    return v * std::abs(v) / (2.0 * brake);
   };
   const double sigma = std::max(0.0, sigma_rate_rad_s);
-  return first_turn(rate_rad_s - 2.0 * sigma) == first_turn(rate_rad_s + 2.0 * sigma);
+  return stop(rate_rad_s + 2.0 * sigma) - stop(rate_rad_s - 2.0 * sigma) < astro::constants::kPi;
 }
 
 /// The law's accelerations (PairAuthority, times the curve factor) of a pair at its first step.
@@ -325,8 +316,7 @@ PhasingTimePrediction predict_plan(const PhasingCyclePlan& plan, const command_g
       const command_gen::PairAuthority law =
           law_authority(s.theta_ddot_rad_s2.front(), pp.reference.theta_ddot_rad_s2.front(),
                         s.drift_theta_ddot_rad_s2.empty() ? 0.0 : s.drift_theta_ddot_rad_s2.front(), options.commands.feedback);
-      pair.free_turn = !turn_is_settled(s.theta_rad - s.target_theta_rad, s.theta_dot_rad_s, std::sqrt(pair.p_vv), law,
-                                        options.turn_release_gain_s);
+      pair.free_turn = !turn_is_settled(s.theta_dot_rad_s, std::sqrt(pair.p_vv), law);
     }
     q.pairs.push_back(std::move(pair));
   }
@@ -664,18 +654,21 @@ command_gen::FeedbackAnchor PhasingController::anchor_of(const Cycle& c, const c
 }
 
 // 4b. turn_settled (keep_target_turn): the previous cycle chose its target's turn on its rate estimate; that choice
-//     is a decision worth holding only if the rate's uncertainty then could not have changed it. The law's
-//     two-satellite optimum (Appendix B's flip-flop closed form, pair_time_optimum_s, with the law's accelerations
-//     times the curve factor: PairAuthority) from the previous state to the target's turn and to the turns either
-//     side picks the turn reached first (the kept one on a near tie, within turn_release_gain_s); the turn is
-//     settled when that pick is the same at both ends of the previous filter's 2-sigma rate interval,
-//     v -/+ 2 sqrt(P_vv). A settled turn is then held whatever the
-//     allocator says later (the hysteresis keep_target_turn is for); an unsettled one is left to the allocator, on
-//     the filter's better estimate. Why: a fleet's first OD under kilometre-level noise gave rates of -4.2 and
-//     -1.3 deg/day to satellites at rest; the turns chosen on them were 8 and 1 turns back, and kept, the
-//     satellites flew away from their slots for the rest of the run (docs/HISTORY.md, session 16). The filter's
-//     covariance is the controller's own knowledge of that noise (state_filter: od_*_sigma). Without a filter (no
-//     covariance) every turn counts as settled, as before.
+//     is a decision worth holding only if the rate's uncertainty then could not have moved it. The law brakes a
+//     pair from rate v with its braking acceleration b (forward when v < 0, backward when v > 0, times the curve
+//     factor: PairAuthority), so it stops at theta + v |v| / (2 b(v)). Over the previous filter's 2-sigma rate
+//     interval the stopping point moves by
+//         spread = s(v + 2 sigma_v) - s(v - 2 sigma_v),   s(v) = v |v| / (2 b(v)),
+//     and the turn is settled when spread < pi: within half a turn every rate of the interval leads to the same or
+//     an adjacent turn (targets are a turn apart). A settled turn is then held whatever the allocator says later
+//     (the hysteresis keep_target_turn is for); an unsettled one is left to the allocator, on the filter's better
+//     estimate. Why: a fleet's first OD under kilometre-level noise gave rates of -4.2 and -0.9 deg/day to
+//     satellites at rest; the turns chosen on them were 8 and 1 turns back, and kept, the satellites flew away from
+//     their slots for the rest of the run (docs/HISTORY.md, session 16). The filter's covariance is the
+//     controller's own knowledge of that noise (state_filter: od_*_sigma). Without a filter (no covariance) every
+//     turn counts as settled, as before. (Tried and not kept: the turn the law's two-satellite optimum reaches first
+//     compared at both ends of the interval - near-ties of fast pairs flickered, each flicker re-chose the fleet's
+//     anchor, and flock2p seed 2017 ended 133 deg off: docs/HISTORY.md, session 17.)
 bool PhasingController::turn_settled(const Cycle& c, const SatelliteCommandPlan& previous,
                                      const command_gen::SwitchingFeedbackOptions& fb) const {
   if (!previous.filtered) return true;
@@ -683,9 +676,8 @@ bool PhasingController::turn_settled(const Cycle& c, const SatelliteCommandPlan&
   const std::vector<double> r = planning_authority(c, c.plan.reference_id);
   const std::vector<double> d = low_drag_drift(c, previous.id);
   if (a.empty() || r.empty()) return true;
-  return turn_is_settled(previous.theta_rad - previous.target_theta_rad, previous.theta_dot_rad_s,
-                         std::sqrt(std::max(0.0, previous.filtered->p_vv)),
-                         law_authority(a.front(), r.front(), d.empty() ? 0.0 : d.front(), fb), options_.turn_release_gain_s);
+  return turn_is_settled(previous.filtered->theta_dot_rad_s, std::sqrt(std::max(0.0, previous.filtered->p_vv)),
+                         law_authority(a.front(), r.front(), d.empty() ? 0.0 : d.front(), fb));
 }
 
 // 4. The command problem: each pair from its estimated state to its slot's target, with the planning authority,
