@@ -711,8 +711,9 @@ std::vector<int> PhasingController::command_problem(Cycle& c, const command_gen:
   }
   const bool anchored =
       options_.method == PlanningMethod::kSwitchingFeedback && options_.feedback_anchor && !options_.avoid_crossings;
+  // (without keep_target_turn every turn is the allocator's each cycle and the anchor is carried as before)
   bool targets_held = true;
-  for (std::size_t i = 0; i < sats.size(); ++i) {
+  for (std::size_t i = 0; options_.keep_target_turn && i < sats.size(); ++i) {
     if (!kept[i] && c.previous && c.previous->find(sats[i].id)) targets_held = false;
   }
   if (anchored) pp.anchor = anchor_of(c, cg, targets_held);
