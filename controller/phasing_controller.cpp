@@ -250,7 +250,7 @@ std::size_t release_unreachable_turns(command_gen::PhasingProblem& pp, const std
   return moved;
 }
 
-/// turn_settled's test (PhasingController::turn_settled, 4b below) on one pair with rate v, its 1-sigma sigma_v and
+/// The settled-turn test (keep_target_turn, 4b below) on one pair with rate v, its 1-sigma sigma_v and
 /// the law's accelerations `law`: the law stops the pair at theta + s(v), s(v) = v |v| / (2 b(v)), b the braking
 /// acceleration (forward when v < 0, backward when v > 0); settled when s(v + 2 sigma_v) - s(v - 2 sigma_v) < pi.
 bool turn_is_settled(double rate_rad_s, double sigma_rate_rad_s, const command_gen::PairAuthority& law) {
@@ -636,12 +636,7 @@ command_gen::FeedbackAnchor PhasingController::anchor_of(const Cycle& c, const c
   }
   const auto& fb = cg.feedback;
   const double r0 = pp.reference.theta_ddot_rad_s2.front();
-  auto law = [&](double a, double drift) {
-    command_gen::PairAuthority p = command_gen::pair_authority(a, r0, drift, fb);
-    p.forward_rad_s2 *= fb.curve_factor;
-    p.backward_rad_s2 *= fb.curve_factor;
-    return p;
-  };
+  auto law = [&](double a, double drift) { return law_authority(a, r0, drift, fb); };
   std::vector<command_gen::PairState> x;
   std::vector<double> targets;
   std::vector<command_gen::PairAuthority> pairs;
@@ -653,7 +648,7 @@ command_gen::FeedbackAnchor PhasingController::anchor_of(const Cycle& c, const c
   return command_gen::choose_feedback_anchor(x, targets, pairs, law(r0, 0.0));
 }
 
-// 4b. turn_settled (keep_target_turn): the previous cycle chose its target's turn on its rate estimate; that choice
+// 4b. The settled turn (keep_target_turn, turn_is_settled): the previous cycle chose its target's turn on its rate estimate; that choice
 //     is a decision worth holding only if the rate's uncertainty then could not have moved it. The law brakes a
 //     pair from rate v with its braking acceleration b (forward when v < 0, backward when v > 0, times the curve
 //     factor: PairAuthority), so it stops at theta + v |v| / (2 b(v)). Over the previous filter's 2-sigma rate
@@ -669,17 +664,6 @@ command_gen::FeedbackAnchor PhasingController::anchor_of(const Cycle& c, const c
 //     turn counts as settled, as before. (Tried and not kept: the turn the law's two-satellite optimum reaches first
 //     compared at both ends of the interval - near-ties of fast pairs flickered, each flicker re-chose the fleet's
 //     anchor, and flock2p seed 2017 ended 133 deg off: docs/HISTORY.md, session 17.)
-bool PhasingController::turn_settled(const Cycle& c, const SatelliteCommandPlan& previous,
-                                     const command_gen::SwitchingFeedbackOptions& fb) const {
-  if (!previous.filtered) return true;
-  const std::vector<double> a = planning_authority(c, previous.id);
-  const std::vector<double> r = planning_authority(c, c.plan.reference_id);
-  const std::vector<double> d = low_drag_drift(c, previous.id);
-  if (a.empty() || r.empty()) return true;
-  return turn_is_settled(previous.filtered->theta_dot_rad_s, std::sqrt(std::max(0.0, previous.filtered->p_vv)),
-                         law_authority(a.front(), r.front(), d.empty() ? 0.0 : d.front(), fb));
-}
-
 // 4. The command problem: each pair from its estimated state to its slot's target, with the planning authority,
 //    decay and modelled drift; keep_target_turn and release_unreachable_turn choose the target's whole turn.
 std::vector<int> PhasingController::command_problem(Cycle& c, const command_gen::CommandGenOptions& cg,
@@ -698,16 +682,24 @@ std::vector<int> PhasingController::command_problem(Cycle& c, const command_gen:
     const SatelliteCommandPlan* p = c.previous ? c.previous->find(a.satellite_id) : nullptr;
     // A satellite's releases are counted over the campaign, whatever happened to its slot or the reference.
     if (p) releases[i] = p->turn_releases;
+    std::vector<double> authority = planning_authority(c, sats[i].id);
+    std::vector<double> drift = low_drag_drift(c, sats[i].id);
     // (a previous plan restored without its target has NaN there: not kept; a turn chosen on a rate the filter
-    // did not know yet is not kept either: turn_settled)
+    // did not know yet is not kept either: 4b; without a filter's covariance every turn counts as settled)
+    auto settled = [&] {
+      const auto& r = pp.reference.theta_ddot_rad_s2;
+      if (!p->filtered || authority.empty() || r.empty()) return true;
+      return turn_is_settled(p->filtered->theta_dot_rad_s, std::sqrt(std::max(0.0, p->filtered->p_vv)),
+                             law_authority(authority.front(), r.front(), drift.empty() ? 0.0 : drift.front(), cg.feedback));
+    };
     if (options_.keep_target_turn && c.same_reference && p && !p->is_reference && p->slot_index == a.slot_index &&
-        std::isfinite(p->target_theta_rad) && turn_settled(c, *p, cg.feedback)) {
+        std::isfinite(p->target_theta_rad) && settled()) {
       const double delta = std::remainder(sats[i].theta_rad - p->theta_rad, astro::constants::kTwoPi);
       target = sats[i].theta_rad + (p->target_theta_rad - p->theta_rad) - delta;
       kept[i] = true;
     }
-    pp.satellites.push_back({sats[i].id, sats[i].theta_rad, sats[i].theta_dot_rad_s, target,
-                             planning_authority(c, sats[i].id), decay_rates(c, sats[i].id), low_drag_drift(c, sats[i].id)});
+    pp.satellites.push_back({sats[i].id, sats[i].theta_rad, sats[i].theta_dot_rad_s, target, std::move(authority),
+                             decay_rates(c, sats[i].id), std::move(drift)});
   }
   const bool anchored =
       options_.method == PlanningMethod::kSwitchingFeedback && options_.feedback_anchor && !options_.avoid_crossings;

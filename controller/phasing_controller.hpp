@@ -275,8 +275,6 @@ class PhasingController {
   const PhasingSatelliteConfig& config(const std::string& id) const;
   std::vector<double> planning_authority(const Cycle& c, const std::string& id) const;
   std::vector<double> low_drag_drift(const Cycle& c, const std::string& id) const;
-  bool turn_settled(const Cycle& c, const SatelliteCommandPlan& previous,
-                    const command_gen::SwitchingFeedbackOptions& fb) const;
   command_gen::DecayRates decay_rates(const Cycle& c, const std::string& id) const;
   void estimate_state(Cycle& c) const;
   bool choose_crossing_free_reference(Cycle& c) const;

@@ -179,10 +179,10 @@ TEST(PhasingController, KeepTargetTurnHoldsTheWholeTurnOfTheSlot) {
 TEST(PhasingController, ATurnChosenOnAnUnsettledRateIsNotKept) {
   // keep_target_turn holds a turn only when the previous cycle's rate estimate could not have moved it: the law's
   // stopping point over the previous filter's 2-sigma rate interval spans less than half a turn
-  // (PhasingController::turn_settled). The same previous plan as KeepTargetTurnHoldsTheWholeTurnOfTheSlot (targets a
-  // turn ahead of the allocator's) with its filter's rate sigma set to 1 deg/day - the first day's estimate under
-  // kilometre-level OD noise, against pair accelerations of a few 0.01 deg/day^2 - gives the allocator's own turn
-  // back; with the filter's own sigma (GPS-grade OD) the turn is kept (the test above).
+  // (turn_is_settled in controller/phasing_controller.cpp). The same previous plan as
+  // KeepTargetTurnHoldsTheWholeTurnOfTheSlot (targets a turn ahead of the allocator's) with its filter's rate sigma
+  // set to 1 deg/day - the first day's estimate under kilometre-level OD noise, against pair accelerations of a few
+  // 0.01 deg/day^2 - gives the allocator's own turn back; with the filter's own sigma (GPS-grade OD) the turn is kept (the test above).
   const double two_pi = 2.0 * 3.14159265358979323846;
   const Cycle first = run(false);
   ASSERT_EQ(first.plan.status, CycleStatus::kPlanned) << first.plan.message;
