@@ -78,4 +78,32 @@ double remaining_lifetime_s(double altitude_m, double decay_rate_m_s, double rat
   return rho_k / -decay_rate_m_s * inverse_density_integral(h_re, h0);
 }
 
+double altitude_after_m(double altitude_m, double decay_rate_m_s, double rate_altitude_m, double elapsed_s) {
+  if (!std::isfinite(elapsed_s) || elapsed_s < 0.0) {
+    throw InvalidArgument("altitude_after_m: elapsed time " + std::to_string(elapsed_s) + " s must be finite and >= 0");
+  }
+  // The same checks as the lifetime (one re-entry altitude below everything: only the rate and altitudes matter).
+  (void)remaining_lifetime_s(altitude_m, decay_rate_m_s, rate_altitude_m, LifetimeOptions{1.0});
+  const double h0 = std::clamp(altitude_m, 0.0, kTop);
+  if (decay_rate_m_s == 0.0 || elapsed_s == 0.0) return h0;
+  const double rho_k = table_density(std::clamp(rate_altitude_m, 0.0, kTop));
+  // Integral of 1/rho still to descend through [m^4/kg], taken band by band downwards from h0.
+  double left = elapsed_s * -decay_rate_m_s / rho_k;
+  const auto& t = astro::kValladoTable8_4;
+  double h = h0;
+  for (std::size_t j = band_of(h0);; --j) {
+    const double base = t[j].base_altitude_km * kKm;
+    const double H = t[j].scale_height_km * kKm;
+    const double rho0 = t[j].nominal_density_kg_m3;
+    const double upper = std::exp((h - base) / H);
+    const double whole = H / rho0 * (upper - 1.0);  // from h down to the band's base
+    if (left <= whole || j == 0) {
+      const double x = upper - left * rho0 / H;  // exp((h_end - base) / H)
+      return x > 0.0 ? std::max(0.0, base + H * std::log(x)) : 0.0;
+    }
+    left -= whole;
+    h = base;
+  }
+}
+
 }  // namespace dragfleet::controller

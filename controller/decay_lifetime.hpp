@@ -29,6 +29,13 @@ struct LifetimeOptions {
 double remaining_lifetime_s(double altitude_m, double decay_rate_m_s, double rate_altitude_m,
                             const LifetimeOptions& options = {});
 
+/// The altitude [m] reached after `elapsed_s` of decay from altitude_m, the inverse of remaining_lifetime_s: the h
+/// at which rho(h_k) / |k| integral_h^{h0} dh' / rho(h') = elapsed_s, solved band by band in closed form (in band j,
+/// integral_h^{y} = (H_j / rho0_j) (exp((y - b_j) / H_j) - exp((h - b_j) / H_j))). Within one band this is
+/// h = h0 + H ln(1 - |k| t / H). Floors at 0 (the table's bottom); altitude_m itself for a rate of 0.
+/// InvalidArgument as remaining_lifetime_s, and for a negative or non-finite elapsed time.
+double altitude_after_m(double altitude_m, double decay_rate_m_s, double rate_altitude_m, double elapsed_s);
+
 /// da/dt at mean duty `duty` in [0, 1] from the low- and high-drag rates [m/s].
 double decay_rate_at_duty(double da_dt_low_m_s, double da_dt_high_m_s, double duty);
 

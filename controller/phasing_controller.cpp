@@ -66,6 +66,11 @@ void PhasingControllerOptions::validate() const {
   }
   const bool feedback = method == PlanningMethod::kSwitchingFeedback;
   if (feedback) command_gen::validate(commands.feedback);  // a bad base duty fails here, not mid-cycle
+  for (const double d : duty_trade) {
+    if (!(d > 0.0 && d < 1.0)) {
+      throw InvalidArgument("controller: duty_trade has " + std::to_string(d) + " (each base duty must be in (0, 1))");
+    }
+  }
   if (feedback && release_unreachable_turn && !keep_target_turn) {
     throw InvalidArgument("controller: release_unreachable_turn needs keep_target_turn");
   }
@@ -275,16 +280,19 @@ command_gen::PairAuthority law_authority(double satellite_rad_s2, double referen
 /// The cycle's phasing-time prediction (controller/phasing_time_prediction.hpp) from its command problem: each
 /// pair's state, target and planning authority, the plan's own arrivals, the pair filter's covariance (else the
 /// fit's sigmas), the planner's law.
+/// `reference_duty`: switching feedback only, the law's base duty d0 to predict with (the duty trade); the plan's own
+/// d0 when absent.
 PhasingTimePrediction predict_plan(const PhasingCyclePlan& plan, const command_gen::PhasingProblem& pp,
                                    const std::map<std::string, estimator::PairEstimate>& filtered,
-                                   const PhasingControllerOptions& options) {
+                                   const PhasingControllerOptions& options,
+                                   std::optional<double> reference_duty = std::nullopt) {
   PredictionProblem q;
   q.step_s = options.step_s;
   q.horizon_steps = static_cast<std::size_t>(options.horizon_steps);
   q.reference_authority_rad_s2 = pp.reference.theta_ddot_rad_s2;
   q.reference_authority_sigma = options.prediction_satellite_authority_sigma;
   if (options.method == PlanningMethod::kSwitchingFeedback) {
-    q.reference_duty = options.commands.feedback.reference_duty;
+    q.reference_duty = reference_duty.value_or(options.commands.feedback.reference_duty);
     q.curve_factor = options.commands.feedback.curve_factor;
   }
   q.seed = plan.seed;
@@ -327,39 +335,117 @@ PhasingTimePrediction predict_plan(const PhasingCyclePlan& plan, const command_g
 
 /// Each satellite's remaining lifetime at the plan's mean duty (controller/decay_lifetime.hpp), the earliest, and
 /// the warning when it comes before the prediction's P90.
-void predict_lifetimes(PhasingCyclePlan& plan, const command_gen::PhasingProblem& pp, const LifetimeOptions& options) {
+/// Mean of a duty row over its first `steps` entries (all of it for steps = 0 or beyond its end), in [0, 1].
+double mean_duty(const std::vector<double>& row, std::size_t steps = 0) {
+  const std::size_t n = steps == 0 ? row.size() : std::min(steps, row.size());
+  double sum = 0.0;
+  for (std::size_t k = 0; k < n; ++k) sum += row[k];
+  return n == 0 ? 0.0 : std::clamp(sum / static_cast<double>(n), 0.0, 1.0);
+}
+
+/// One satellite's decay as the lifetime model takes it: its low/high-drag rates, its planned duty per step and
+/// the altitude it starts from (its estimated mean a minus the equatorial radius).
+struct SatelliteDecay {
+  command_gen::DecayRates rates;
+  const std::vector<double>* duties = nullptr;  //!< the plan's duty per step (null: none planned, duty 0)
+  double altitude_m = 0.0;
+  /// da/dt [m/s] (<= 0) at the planned mean duty over the first `steps` steps (0: the horizon) shifted by
+  /// duty_shift, clamped to [0, 1].
+  double rate_m_s(double duty_shift = 0.0, std::size_t steps = 0) const {
+    const double d = std::clamp((duties ? mean_duty(*duties, steps) : 0.0) + duty_shift, 0.0, 1.0);
+    return std::min(0.0, decay_rate_at_duty(rates.da_dt_low_m_s, rates.da_dt_high_m_s, d));
+  }
+};
+
+/// The altitude the decay rates were measured at: the middle of the reference's modelled mean a over the horizon.
+double decay_rate_altitude_m(const PhasingCyclePlan& plan) {
   const auto& a_ref = plan.authority.reference_a_m;
-  if (a_ref.empty()) return;
-  const double rate_altitude = 0.5 * (a_ref.front() + a_ref.back()) - astro::constants::kEarthRadius;
-  auto mean = [](const std::vector<double>& row) {
-    double sum = 0.0;
-    for (const double u : row) sum += u;
-    return row.empty() ? 0.0 : std::clamp(sum / static_cast<double>(row.size()), 0.0, 1.0);
-  };
+  return 0.5 * (a_ref.front() + a_ref.back()) - astro::constants::kEarthRadius;
+}
+
+/// plan.satellites[k]'s decay (call with a non-empty authority profile).
+SatelliteDecay satellite_decay(const PhasingCyclePlan& plan, const command_gen::PhasingProblem& pp, std::size_t k) {
+  const SatelliteCommandPlan& sp = plan.satellites[k];
+  SatelliteDecay out{pp.reference.decay, &plan.commands.reference, decay_rate_altitude_m(plan)};
+  if (!sp.is_reference) {
+    for (std::size_t i = 0; i < pp.satellites.size(); ++i) {
+      if (pp.satellites[i].id != sp.id) continue;
+      out.rates = pp.satellites[i].decay;
+      out.duties = i < plan.commands.satellites.size() ? &plan.commands.satellites[i] : nullptr;
+    }
+  }
+  for (const auto& e : plan.estimate.satellites) {
+    if (e.id == sp.id && e.mean_a_m > 0.0) out.altitude_m = e.mean_a_m - astro::constants::kEarthRadius;
+  }
+  return out;
+}
+
+void predict_lifetimes(PhasingCyclePlan& plan, const command_gen::PhasingProblem& pp, const LifetimeOptions& options) {
+  if (plan.authority.reference_a_m.empty()) return;
+  const double rate_altitude = decay_rate_altitude_m(plan);
   for (std::size_t k = 0; k < plan.satellites.size(); ++k) {
     SatelliteCommandPlan& sp = plan.satellites[k];
-    command_gen::DecayRates rates = pp.reference.decay;
-    double duty = mean(plan.commands.reference);
-    if (!sp.is_reference) {
-      for (std::size_t i = 0; i < pp.satellites.size(); ++i) {
-        if (pp.satellites[i].id != sp.id) continue;
-        rates = pp.satellites[i].decay;
-        duty = i < plan.commands.satellites.size() ? mean(plan.commands.satellites[i]) : 0.0;
-      }
-    }
-    double altitude = rate_altitude;
-    for (const auto& e : plan.estimate.satellites) {
-      if (e.id == sp.id && e.mean_a_m > 0.0) altitude = e.mean_a_m - astro::constants::kEarthRadius;
-    }
-    sp.remaining_lifetime_s = remaining_lifetime_s(
-        altitude, std::min(0.0, decay_rate_at_duty(rates.da_dt_low_m_s, rates.da_dt_high_m_s, duty)), rate_altitude,
-        options);
+    const SatelliteDecay d = satellite_decay(plan, pp, k);
+    sp.remaining_lifetime_s = remaining_lifetime_s(d.altitude_m, d.rate_m_s(), rate_altitude, options);
     if (sp.remaining_lifetime_s < plan.earliest_reentry_s) {
       plan.earliest_reentry_s = sp.remaining_lifetime_s;
       plan.earliest_reentry_id = sp.id;
     }
   }
   plan.reentry_warning = plan.earliest_reentry_s < plan.prediction.p90_s;
+}
+
+/// The phasing-time / altitude trade (PhasingCyclePlan::duty_trade): for each base duty d of options.duty_trade,
+/// the prediction with the law at d and every satellite's decay at its planned duty shifted by d - d0.
+std::vector<DutyTradeOption> trade_duties(const PhasingCyclePlan& plan, const command_gen::PhasingProblem& pp,
+                                          const std::map<std::string, estimator::PairEstimate>& filtered,
+                                          const PhasingControllerOptions& options) {
+  std::vector<DutyTradeOption> out;
+  if (options.method != PlanningMethod::kSwitchingFeedback || plan.authority.reference_a_m.empty()) return out;
+  const double d0 = options.commands.feedback.reference_duty;
+  const double rate_altitude = decay_rate_altitude_m(plan);
+  std::vector<SatelliteDecay> decays;
+  for (std::size_t k = 0; k < plan.satellites.size(); ++k) decays.push_back(satellite_decay(plan, pp, k));
+  for (const double d : options.duty_trade) {
+    const PhasingTimePrediction p = d == d0 ? plan.prediction : predict_plan(plan, pp, filtered, options, d);
+    DutyTradeOption o;
+    o.reference_duty = d;
+    o.p10_s = p.p10_s;
+    o.p50_s = p.p50_s;
+    o.p90_s = p.p90_s;
+    // The loss until the P50: at the plan's duty over that time (a manoeuvre flies more high drag than the station
+    // keeping after it), with the density level of that time - the reference's own modelled low-drag decay over it
+    // (NRLMSISE-00 with the forecast, through the altitudes it passes) against the horizon's mean the rates are
+    // scaled from, measured at the middle of that descent; the table only shapes the satellite's own extra descent.
+    // The lifetime at the horizon's mean.
+    const auto p50_steps = static_cast<std::size_t>(std::max(1.0, std::ceil(p.p50_s / options.step_s)));
+    const auto& a_ref = plan.authority.reference_a_m;
+    const std::size_t span = std::min(p50_steps, a_ref.size() - 1);
+    double span_factor = 1.0, span_altitude = rate_altitude;
+    if (span >= 1 && pp.reference.decay.da_dt_low_m_s < 0.0) {
+      span_factor = (a_ref[span] - a_ref[0]) / (static_cast<double>(span) * options.step_s) /
+                    pp.reference.decay.da_dt_low_m_s;
+      span_altitude = 0.5 * (a_ref[0] + a_ref[span]) - astro::constants::kEarthRadius;
+    }
+    for (std::size_t k = 0; k < decays.size(); ++k) {
+      const SatelliteDecay& s = decays[k];
+      const double rate = s.rate_m_s(d - d0);
+      const double loss = s.altitude_m - altitude_after_m(s.altitude_m, span_factor * s.rate_m_s(d - d0, p50_steps),
+                                                          span_altitude, p.p50_s);
+      if (loss > o.altitude_loss_m || o.altitude_loss_id.empty()) {
+        o.altitude_loss_m = loss;
+        o.altitude_loss_id = plan.satellites[k].id;
+      }
+      const double life = remaining_lifetime_s(s.altitude_m, rate, rate_altitude, options.lifetime);
+      if (life < o.earliest_reentry_s || o.earliest_reentry_id.empty()) {
+        o.earliest_reentry_s = life;
+        o.earliest_reentry_id = plan.satellites[k].id;
+      }
+    }
+    o.reentry_before_phasing = o.earliest_reentry_s < o.p90_s;
+    out.push_back(std::move(o));
+  }
+  return out;
 }
 
 }  // namespace
@@ -483,6 +569,7 @@ void PhasingController::model_authority(Cycle& c) const {
   ca.step_s = options_.step_s;
   ca.steps = options_.horizon_steps;
   ca.samples_per_orbit = options_.authority_samples_per_orbit;
+  ca.floor_altitude_m = options_.lifetime.reentry_altitude_m;
   c.plan.authority = estimator::compute_control_authority(c.reference_mean, config(c.plan.reference_id).bc_low_kg_m2,
                                                           *atmosphere_, ballistics, ca);
 }
@@ -766,6 +853,12 @@ void PhasingController::fill_plan(Cycle& c, const std::vector<int>& releases) co
   plan.status = CycleStatus::kPlanned;
   plan.message = "command generator: ";
   plan.message += cmd.status == command_gen::PlanStatus::kConverged ? "converged" : "best effort (not converged)";
+  if (plan.authority.reentry_step >= 0) {
+    plan.message += "; the reference's modelled orbit reaches the re-entry altitude (" +
+                    std::to_string(static_cast<int>(std::lround(options_.lifetime.reentry_altitude_m / 1e3))) +
+                    " km) on day " + std::to_string(plan.authority.reentry_step) +
+                    " of the horizon: its authority is held at its last value beyond";
+  }
   // Honest predictions (issue 21): the interval, and the lifetimes against it.
   try {
     plan.prediction = predict_plan(plan, c.commands, c.filtered, options_);
@@ -778,6 +871,13 @@ void PhasingController::fill_plan(Cycle& c, const std::vector<int>& releases) co
         plan.prediction.cap_s;
   }
   predict_lifetimes(plan, c.commands, options_.lifetime);
+  if (plan.prediction.samples > 0) {
+    try {
+      plan.duty_trade = trade_duties(plan, c.commands, c.filtered, options_);
+    } catch (const std::exception&) {  // the trade is advice: without it the cycle's plan stands
+      plan.duty_trade.clear();
+    }
+  }
   char buf[256];
   std::snprintf(buf, sizeof buf, "; predicted phasing time P10/P50/P90 %.1f / %.1f / %.1f days (%s)",
                 plan.prediction.p10_s / 86400.0, plan.prediction.p50_s / 86400.0, plan.prediction.p90_s / 86400.0,
@@ -790,6 +890,18 @@ void PhasingController::fill_plan(Cycle& c, const std::vector<int>& releases) co
                   plan.earliest_reentry_id.c_str(), options_.lifetime.reentry_altitude_m / 1e3,
                   plan.earliest_reentry_s / 86400.0, plan.prediction.p90_s / 86400.0);
     plan.message += buf;
+    // The trade's fastest option that phases before any re-entry, if one does.
+    const DutyTradeOption* best = nullptr;
+    for (const auto& o : plan.duty_trade) {
+      if (!o.reentry_before_phasing && (!best || o.p90_s < best->p90_s)) best = &o;
+    }
+    if (best) {
+      std::snprintf(buf, sizeof buf,
+                    "; with reference_duty %.2f: P50 %.1f days, %.1f km lost, earliest re-entry in %.1f days",
+                    best->reference_duty, best->p50_s / 86400.0, best->altitude_loss_m / 1e3,
+                    best->earliest_reentry_s / 86400.0);
+      plan.message += buf;
+    }
   }
 }
 

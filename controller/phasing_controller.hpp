@@ -161,6 +161,9 @@ struct PhasingControllerOptions {
   double prediction_satellite_authority_sigma = 0.1;  //!< each satellite's own relative authority error (1 sigma)
   /// Each satellite's remaining lifetime at its planned duty (controller/decay_lifetime.hpp): re-entry altitude.
   LifetimeOptions lifetime;
+  /// switching_feedback: the base duties d0 of the phasing-time / altitude trade served with every plan
+  /// (PhasingCyclePlan::duty_trade); each in (0, 1), the law's d0 among them or not. Empty: no trade.
+  std::vector<double> duty_trade = {0.5, 0.35, 0.25, 0.15};
   /// Refuses a value out of range and an option the method cannot honour (release_unreachable_turn without
   /// switching feedback, per_pair_arrival with it).
   void validate() const;
@@ -203,6 +206,28 @@ struct SatelliteCommandPlan {
   double remaining_lifetime_s = std::numeric_limits<double>::infinity();
 };
 
+/// One option of the phasing-time / altitude trade (issue 21, "the planner can trade phasing time for altitude"):
+/// what the fleet's campaign would cost with the switching-feedback law's base duty d0 set to reference_duty. A
+/// lower d0 brakes with less (the law's backward acceleration is c d0 r) and sinks the whole fleet more slowly (every
+/// satellite's duty is d0 plus its corrections), so the phasing time grows as the altitude loss falls.
+struct DutyTradeOption {
+  double reference_duty = 0.0;
+  /// The phasing-time prediction with this d0 (controller/phasing_time_prediction.hpp, the law's two accelerations
+  /// at d0, each pair's calibration on the plan carried over) [s from the cycle epoch].
+  double p10_s = 0.0;
+  double p50_s = 0.0;
+  double p90_s = 0.0;
+  /// The largest altitude loss [m] over the satellites until the P50, and whose: each satellite's planned mean duty
+  /// shifted by d0 - the plan's d0 (clamped to [0, 1]), its decay integrated through the lifetime model's
+  /// atmosphere (controller/decay_lifetime.hpp, altitude_after_m).
+  double altitude_loss_m = 0.0;
+  std::string altitude_loss_id;
+  /// The shortest remaining lifetime at those duties [s], whose, and whether it comes before the P90.
+  double earliest_reentry_s = std::numeric_limits<double>::infinity();
+  std::string earliest_reentry_id;
+  bool reentry_before_phasing = false;
+};
+
 struct PhasingCyclePlan {
   astro::Epoch epoch;
   CycleStatus status = CycleStatus::kFailed;
@@ -239,6 +264,9 @@ struct PhasingCyclePlan {
   double earliest_reentry_s = std::numeric_limits<double>::infinity();
   std::string earliest_reentry_id;
   bool reentry_warning = false;
+  /// switching_feedback: the phasing-time / altitude trade over PhasingControllerOptions::duty_trade (empty for the
+  /// other planners, and when the prediction failed).
+  std::vector<DutyTradeOption> duty_trade;
   const SatelliteCommandPlan* find(const std::string& id) const;
 };
 

@@ -15,6 +15,9 @@ void ControlAuthorityOptions::validate() const {
   if (!(step_s > 0.0) || !std::isfinite(step_s)) throw InvalidArgument("control authority: step_s must be > 0");
   if (steps < 1) throw InvalidArgument("control authority: steps must be >= 1");
   if (samples_per_orbit < 4) throw InvalidArgument("control authority: samples_per_orbit must be >= 4");
+  if (!(floor_altitude_m > 0.0 && floor_altitude_m < 1000e3)) {
+    throw InvalidArgument("control authority: floor_altitude_m must be in (0, 1000 km)");
+  }
 }
 
 namespace {
@@ -89,10 +92,14 @@ ControlAuthorityProfile compute_control_authority(const astro::MeanKeplerian& re
     m.raan_rad += rates.raan * options.step_s;
     m.argp_rad += rates.argp * options.step_s;
     m.M_rad = std::fmod(m.M_rad + rates.mean_anomaly * options.step_s, astro::constants::kTwoPi);
-    m.a_m += dadt_sum / options.samples_per_orbit * options.step_s;
-    if (!(m.a_m > astro::constants::kEarthRadius + 100e3)) {
-      throw NumericalError("control authority: the reference re-enters before step " + std::to_string(k + 1) +
-                           " of the horizon");
+    // Re-entry within the horizon (issue 21, "decay is an outcome"): from the step whose start would lie below the
+    // floor, a is held at its last value above it - the planner keeps planning on the fleet's last authority, and
+    // the lifetime model warns of the re-entry - rather than the whole cycle failing.
+    const double a_next = m.a_m + dadt_sum / options.samples_per_orbit * options.step_s;
+    if (a_next > astro::constants::kEarthRadius + options.floor_altitude_m) {
+      m.a_m = a_next;
+    } else if (out.reentry_step < 0) {
+      out.reentry_step = k + 1;
     }
   }
   return out;

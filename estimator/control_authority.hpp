@@ -27,6 +27,10 @@ struct ControlAuthorityOptions {
   double step_s = 86400.0;     //!< [s] Delta t of Planet Eq. 6 (one day at ~500 km)
   int steps = 200;             //!< horizon length in steps
   int samples_per_orbit = 36;  //!< density samples along one orbit per step
+  /// [m] The reference's re-entry altitude: its modelled mean a (minus the equatorial radius) decays no further
+  /// below it; the steps from there on sample the orbit at the last mean a above it (ControlAuthorityProfile::
+  /// reentry_step). The controller sets its lifetime model's re-entry altitude.
+  double floor_altitude_m = 200e3;
   void validate() const;
 };
 
@@ -39,9 +43,13 @@ struct ControlAuthorityProfile {
   std::vector<std::string> ids;               //!< satellites, in input order
   /// [rad/s^2] theta_ddot_k of each satellite (rows follow `ids`), Eq. 5 with that satellite's BC_L, BC_H.
   std::vector<std::vector<double>> theta_ddot_rad_s2;
+  /// The first step whose start the modelled reference would reach below options.floor_altitude_m (its decay is
+  /// held from there on); -1 when it stays above it over the whole horizon.
+  int reentry_step = -1;
 };
 
-/// Throws InvalidArgument for BC_H >= BC_L, non-positive BCs, or invalid options.
+/// Throws InvalidArgument for BC_H >= BC_L, non-positive BCs, or invalid options. A reference that re-enters within
+/// the horizon is not an error: see floor_altitude_m.
 ControlAuthorityProfile compute_control_authority(const astro::MeanKeplerian& reference_mean,
                                                   double reference_bc_low_kg_m2, const astro::Atmosphere& atmosphere,
                                                   const std::vector<SatelliteBallistics>& satellites,

@@ -246,6 +246,7 @@ CycleRecord run_controller_cycle(PhasingCampaignLink& link, bool in_process, con
   rec.prediction_status = controller::to_string(next.prediction.status);
   rec.earliest_reentry_days = next.earliest_reentry_s / kSecondsPerDay;
   rec.reentry_warning = next.reentry_warning;
+  rec.duty_trade = next.duty_trade;
   // Commands take effect as uploaded: from the cycle epoch on, or with uplink at contacts from the end of the
   // upload in the contact the controller chose (before it the satellite flies what it had on board; a satellite no
   // contact reached keeps all of it).
@@ -494,6 +495,7 @@ void score_predictions(SimulationResult& result) {
       s.prediction_day0_p50_days = c.day + c.predicted_p50_days;
       s.prediction_day0_p90_days = c.day + c.predicted_p90_days;
       s.prediction_day0_status = c.prediction_status;
+      s.duty_trade_day0 = c.duty_trade;
     }
     if (!day30 && c.day >= 30) {
       day30 = true;

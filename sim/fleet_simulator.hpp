@@ -50,6 +50,7 @@ struct CycleRecord {
   std::string prediction_status;
   double earliest_reentry_days = std::numeric_limits<double>::quiet_NaN();
   bool reentry_warning = false;
+  std::vector<controller::DutyTradeOption> duty_trade;  //!< the plan's trade (not a cycles.csv column)
   double cpu_s = 0.0;
   std::uint64_t seed = 0;
   std::vector<controller::PhasingSatelliteConfig> ballistics;  //!< the BCs in force after the cycle
@@ -125,6 +126,9 @@ struct SimulationSummary {
   double prediction_day30_p90_days = std::numeric_limits<double>::quiet_NaN();
   std::string prediction_day30_status;
   int cycles_reentry_warning = 0;
+  /// The first planned cycle's phasing-time / altitude trade (controller::DutyTradeOption; empty for the coupled
+  /// planners): what each base duty would cost, to score against runs flown at that duty.
+  std::vector<controller::DutyTradeOption> duty_trade_day0;
   int satellites = 0;
   int days = 0;  //!< days simulated: the distinct days of daily.csv
   unsigned long long seed = 0;

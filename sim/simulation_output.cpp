@@ -7,6 +7,7 @@
 namespace dragfleet::sim {
 
 namespace {
+constexpr double kDay = 86400.0;
 std::string num(double v) {
   char buf[40];
   std::snprintf(buf, sizeof buf, "%.9g", v);
@@ -21,6 +22,16 @@ nlohmann::json finite_or_null(double x) { return std::isfinite(x) ? nlohmann::js
 }  // namespace
 
 nlohmann::json summary_json(const SimulationSummary& s) {
+  nlohmann::json trade = nlohmann::json::array();
+  for (const auto& o : s.duty_trade_day0) {
+    trade.push_back({{"reference_duty", o.reference_duty},
+                     {"p10_days", o.p10_s / kDay},
+                     {"p50_days", o.p50_s / kDay},
+                     {"p90_days", o.p90_s / kDay},
+                     {"altitude_loss_km", o.altitude_loss_m / 1e3},
+                     {"earliest_reentry_days", finite_or_null(o.earliest_reentry_s / kDay)},
+                     {"reentry_before_phasing", o.reentry_before_phasing}});
+  }
   nlohmann::json reentries = nlohmann::json::array();
   for (const auto& r : s.reentries) {
     reentries.push_back({{"satellite", r.satellite}, {"day", r.day}, {"altitude_km", r.altitude_km}});
@@ -43,6 +54,7 @@ nlohmann::json summary_json(const SimulationSummary& s) {
           {"prediction_day30_p90_days", finite_or_null(s.prediction_day30_p90_days)},
           {"prediction_day30_status", s.prediction_day30_status},
           {"cycles_reentry_warning", s.cycles_reentry_warning},
+          {"duty_trade_day0", trade},
           {"days_phased_at_end", s.days_phased_at_end},
           {"first_phased_day", s.first_phased_day >= 0.0 ? nlohmann::json(s.first_phased_day) : nlohmann::json(nullptr)},
           {"longest_phased_days", s.longest_phased_days},

@@ -165,6 +165,19 @@ controller::PhasingCyclePlan DaemonPhasingController::run_cycle(const astro::Epo
     }
     plan.reentry_warning = lt.value("reentry_before_phasing", false);
   }
+  for (const auto& o : details.value("duty_trade", json::array())) {
+    controller::DutyTradeOption t;
+    t.reference_duty = o.at("reference_duty").get<double>();
+    t.p10_s = o.at("p10_s").get<double>();
+    t.p50_s = o.at("p50_s").get<double>();
+    t.p90_s = o.at("p90_s").get<double>();
+    t.altitude_loss_m = o.at("altitude_loss_m").get<double>();
+    t.altitude_loss_id = o.value("altitude_loss_satellite", std::string());
+    t.earliest_reentry_s = number_or(o, "earliest_reentry_s", INFINITY);
+    t.earliest_reentry_id = o.value("earliest_reentry_satellite", std::string());
+    t.reentry_before_phasing = o.value("reentry_before_phasing", false);
+    plan.duty_trade.push_back(std::move(t));
+  }
   for (const auto& b : details.value("bc_estimates", json::array())) {
     plan.ballistics.push_back({b.at("satellite").get<std::string>(), b.at("bc_low_kg_m2").get<double>(),
                                b.at("bc_high_kg_m2").get<double>()});

@@ -50,6 +50,25 @@ nlohmann::json lifetime_json(const controller::PhasingCyclePlan& plan, double re
           {"reentry_before_phasing", plan.reentry_warning}};
 }
 
+/// The phasing-time / altitude trade (controller::DutyTradeOption): one entry per base duty, every number finite
+/// (a lifetime the controller cannot bound is null).
+nlohmann::json duty_trade_json(const controller::PhasingCyclePlan& plan) {
+  auto finite = [](double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); };
+  nlohmann::json out = nlohmann::json::array();
+  for (const auto& o : plan.duty_trade) {
+    out.push_back({{"reference_duty", o.reference_duty},
+                   {"p10_s", o.p10_s},
+                   {"p50_s", o.p50_s},
+                   {"p90_s", o.p90_s},
+                   {"altitude_loss_m", o.altitude_loss_m},
+                   {"altitude_loss_satellite", o.altitude_loss_id},
+                   {"earliest_reentry_s", finite(o.earliest_reentry_s)},
+                   {"earliest_reentry_satellite", o.earliest_reentry_id},
+                   {"reentry_before_phasing", o.reentry_before_phasing}});
+  }
+  return out;
+}
+
 std::string reentry_warning(const controller::PhasingCyclePlan& plan) {
   char buf[256];
   std::snprintf(buf, sizeof buf, "re-entry before phasing: '%s' re-enters in %.1f days at its planned duty, the fleet's "
@@ -314,6 +333,7 @@ CycleOutcome PhasingCycleRunner::run(const FleetCycleRequest& request, JobContro
   }
   out.details["phasing_time_prediction"] = prediction_json(plan);
   out.details["lifetime"] = lifetime_json(plan, options.controller.lifetime.reentry_altitude_m);
+  out.details["duty_trade"] = duty_trade_json(plan);
   if (plan.reentry_warning) {
     if (!out.details.contains("warnings")) out.details["warnings"] = nlohmann::json::array();
     out.details["warnings"].push_back(reentry_warning(plan));

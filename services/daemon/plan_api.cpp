@@ -225,6 +225,8 @@ HttpResponse plan_detail_of(const storage::FleetRecord& f, const std::optional<s
     const json lifetime = details.value("lifetime", json::object());
     out["lifetime"] = lifetime.empty() ? json(nullptr) : lifetime;
     out["reentry_before_phasing"] = lifetime.value("reentry_before_phasing", false);
+    // The phasing-time / altitude trade over the law's base duty (switching feedback; empty otherwise).
+    out["duty_trade"] = details.value("duty_trade", json::array());
     out["warnings"] = details.value("warnings", json::array());
     return json_response(200, out);
   }

@@ -278,6 +278,37 @@ TEST(DecayLifetime, OverTheWholeDescentItIsTheQuadratureOfTheTablesInverseDensit
   EXPECT_DOUBLE_EQ(decay_rate_at_duty(-1.0, -3.0, 0.25), -1.5);
 }
 
+TEST(DecayLifetime, TheAltitudeAfterATimeInvertsTheLifetime) {
+  // Inside one band (the 400 km band, H = 58.515 km, rate given at the start): h(t) = h0 + H ln(1 - |k| t / H),
+  // the closed form of dh/dt = k exp(-(h - h0) / H).
+  const double H = 58.515e3, k = -2.0 / kDay;
+  const double t = 5.0 * kDay;
+  EXPECT_NEAR(altitude_after_m(420e3, k, 420e3, t), 420e3 + H * std::log(1.0 - -k * t / H), 1e-6);
+  // Across bands: the altitude after the model's own lifetime down to h1 is h1 (500 -> 260 km, five bands).
+  const double k5 = -5.0 / kDay, hk = 480e3;
+  for (const double h1 : {480e3, 451e3, 399.5e3, 300e3, 260e3}) {
+    LifetimeOptions to_h1;
+    to_h1.reentry_altitude_m = h1;
+    const double life = remaining_lifetime_s(500e3, k5, hk, to_h1);
+    EXPECT_NEAR(altitude_after_m(500e3, k5, hk, life), h1, 1e-3) << h1;
+  }
+  // An independent path: dh/dt = k rho(h) / rho(h_k) by classical RK4 on the table density (10-minute steps) over
+  // 60 days.
+  double h = 500e3;
+  const double dt = 600.0, rho_k = astro::ExponentialAtmosphere::table_density(hk);
+  auto f = [&](double x) { return k5 * astro::ExponentialAtmosphere::table_density(x) / rho_k; };
+  for (int i = 0; i < 60 * 144; ++i) {
+    const double a = f(h), b = f(h + 0.5 * dt * a), c = f(h + 0.5 * dt * b), d = f(h + dt * c);
+    h += dt / 6.0 * (a + 2.0 * b + 2.0 * c + d);
+  }
+  EXPECT_NEAR(altitude_after_m(500e3, k5, hk, 60.0 * kDay), h, 1.0);
+  RecordProperty("altitude_after_60_days_km", std::to_string(h / 1e3));
+  EXPECT_EQ(altitude_after_m(500e3, 0.0, hk, 60.0 * kDay), 500e3);
+  EXPECT_EQ(altitude_after_m(500e3, k5, hk, 1e12), 0.0);  // past the table's bottom: floored
+  EXPECT_THROW(altitude_after_m(500e3, k5, hk, -1.0), InvalidArgument);
+  EXPECT_THROW(altitude_after_m(500e3, 1e-3, hk, 1.0), InvalidArgument);
+}
+
 namespace {
 
 std::shared_ptr<const astro::SpaceWeather> cssi() {
@@ -383,4 +414,41 @@ TEST(PhasingTimePrediction, EverySatellitesLifetimeAndTheReentryWarning) {
   EXPECT_NE(low.message.find("re-entry warning"), std::string::npos) << low.message;
   RecordProperty("earliest_reentry_days_280km", std::to_string(low.earliest_reentry_s / kDay));
   RecordProperty("earliest_reentry_days_450km", std::to_string(high.earliest_reentry_s / kDay));
+}
+
+TEST(PhasingTimePrediction, TheDutyTradeReportsTimeAndAltitudeAtEachBaseDuty) {
+  // Switching feedback at 300 km (kilometres of decay per day of high drag): each base duty d of the trade predicts
+  // the campaign with the law at d. The law's own duty (0.5) reproduces the plan's prediction and lifetimes exactly.
+  // A lower d sinks every satellite more slowly, so each lifetime grows; its phasing time need not (the law's forward
+  // acceleration c (a - d r) grows as its backward c d r shrinks, and which one bounds a pair depends on its state),
+  // so the trade is reported, not assumed monotone.
+  const PhasingCyclePlan plan = cycle(300.0, 60, PlanningMethod::kSwitchingFeedback);
+  ASSERT_EQ(plan.status, CycleStatus::kPlanned) << plan.message;
+  ASSERT_EQ(plan.duty_trade.size(), 4u);
+  const DutyTradeOption& own = plan.duty_trade.front();
+  EXPECT_EQ(own.reference_duty, 0.5);
+  EXPECT_EQ(own.p10_s, plan.prediction.p10_s);
+  EXPECT_EQ(own.p50_s, plan.prediction.p50_s);
+  EXPECT_EQ(own.p90_s, plan.prediction.p90_s);
+  EXPECT_EQ(own.earliest_reentry_s, plan.earliest_reentry_s);
+  EXPECT_EQ(own.earliest_reentry_id, plan.earliest_reentry_id);
+  // Every option is a finite, ordered interval with a loss (the loss model itself:
+  // DecayLifetime.TheAltitudeAfterATimeInvertsTheLifetime).
+  for (const auto& o : plan.duty_trade) {
+    EXPECT_GT(o.altitude_loss_m, 1e3) << o.reference_duty;
+    EXPECT_LE(o.p10_s, o.p50_s);
+    EXPECT_LE(o.p50_s, o.p90_s);
+    EXPECT_EQ(o.reentry_before_phasing, o.earliest_reentry_s < o.p90_s);
+    RecordProperty("trade_d" + std::to_string(static_cast<int>(o.reference_duty * 100 + 0.5)),
+                   std::to_string(o.p50_s / kDay) + " d, " + std::to_string(o.altitude_loss_m / 1e3) + " km, re-entry " +
+                       std::to_string(o.earliest_reentry_s / kDay) + " d");
+  }
+  for (std::size_t i = 1; i < plan.duty_trade.size(); ++i) {
+    ASSERT_LT(plan.duty_trade[i].reference_duty, plan.duty_trade[i - 1].reference_duty);
+    EXPECT_GT(plan.duty_trade[i].earliest_reentry_s, plan.duty_trade[i - 1].earliest_reentry_s) << i;
+  }
+  // At this altitude the default duty is not the cheapest in altitude: a lower one loses less by the P50.
+  EXPECT_LT(plan.duty_trade[2].altitude_loss_m, own.altitude_loss_m);
+  // Not for the coupled planners.
+  EXPECT_TRUE(cycle(450.0, 30, PlanningMethod::kFractionalDuty).duty_trade.empty());
 }

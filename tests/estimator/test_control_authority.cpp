@@ -64,3 +64,32 @@ TEST(ControlAuthority, RefusesSatellitesWithoutAuthority) {
   opt.steps = 0;
   EXPECT_THROW(compute_control_authority(reference_510km(), 60.0, atm, {{"s1", 60.0, 20.0}}, opt), InvalidArgument);
 }
+
+TEST(ControlAuthority, AReferenceThatReEntersWithinTheHorizonHoldsItsLastAltitude) {
+  // Issue 21, "decay is an outcome": at 1e-12 kg/m^3 the 510 km reference loses ~75 m a day (the closed form of
+  // ConstantDensityClosedForm); with the floor 300 m below its start it crosses it during step 3 or 4. From the step
+  // it would start below the floor, its mean a is held at the last value above it (and with it q and theta_ddot, the
+  // density being constant) instead of the profile failing the cycle.
+  const ConstantDensity atm;
+  ControlAuthorityOptions opt;
+  opt.steps = 10;
+  const astro::MeanKeplerian ref = reference_510km();
+  const double h0 = ref.a_m - astro::constants::kEarthRadius;
+  const auto free = compute_control_authority(ref, 60.0, atm, {{"s1", 60.0, 20.0}}, opt);
+  EXPECT_EQ(free.reentry_step, -1);
+  opt.floor_altitude_m = h0 - 300.0;
+  const auto prof = compute_control_authority(ref, 60.0, atm, {{"s1", 60.0, 20.0}}, opt);
+  ASSERT_GE(prof.reentry_step, 1);
+  const auto k = static_cast<std::size_t>(prof.reentry_step);
+  // Until the floor the two profiles are the same computation.
+  for (std::size_t j = 0; j < k; ++j) EXPECT_EQ(prof.reference_a_m[j], free.reference_a_m[j]) << j;
+  // The step it would start below: the free profile is below the floor there, the held one is not.
+  EXPECT_LE(free.reference_a_m[k] - astro::constants::kEarthRadius, opt.floor_altitude_m);
+  for (std::size_t j = k; j < prof.reference_a_m.size(); ++j) {
+    EXPECT_EQ(prof.reference_a_m[j], prof.reference_a_m[k - 1]) << j;
+    EXPECT_GT(prof.reference_a_m[j] - astro::constants::kEarthRadius, opt.floor_altitude_m) << j;
+    EXPECT_NEAR(prof.theta_ddot_rad_s2[0][j] / prof.theta_ddot_rad_s2[0][k - 1], 1.0, 1e-3) << j;
+  }
+  opt.floor_altitude_m = 0.0;
+  EXPECT_THROW(compute_control_authority(ref, 60.0, atm, {{"s1", 60.0, 20.0}}, opt), InvalidArgument);
+}

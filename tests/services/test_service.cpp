@@ -843,6 +843,21 @@ TEST_F(ServiceTest, ThePhasingTimeRouteServesAFiniteIntervalAndTheLifetimes) {
   }
   EXPECT_EQ(t["lifetime"]["reentry_altitude_m"], 200e3);
   EXPECT_FALSE(t["reentry_before_phasing"].get<bool>());
+  // The phasing-time / altitude trade of the switching-feedback law (one entry per base duty): the law's own duty
+  // (0.5) is the interval above; every entry finite, its loss positive, its lifetime longer as the duty falls.
+  ASSERT_TRUE(t["duty_trade"].is_array()) << t.dump();
+  ASSERT_EQ(t["duty_trade"].size(), 4u) << t.dump();
+  EXPECT_EQ(t["duty_trade"][0]["reference_duty"], 0.5);
+  EXPECT_EQ(t["duty_trade"][0]["p50_s"].get<double>(), p50);
+  double previous_life = 0.0;
+  for (const auto& o : t["duty_trade"]) {
+    EXPECT_LE(o["p10_s"].get<double>(), o["p50_s"].get<double>()) << o.dump();
+    EXPECT_LE(o["p50_s"].get<double>(), o["p90_s"].get<double>()) << o.dump();
+    EXPECT_GT(o["altitude_loss_m"].get<double>(), 0.0) << o.dump();
+    ASSERT_TRUE(o["earliest_reentry_s"].is_number()) << o.dump();
+    EXPECT_GT(o["earliest_reentry_s"].get<double>(), previous_life) << o.dump();
+    previous_life = o["earliest_reentry_s"].get<double>();
+  }
   const std::string metrics = call("GET", "/metrics", "", "-").body;
   EXPECT_NE(metrics.find("dragfleet_plan_phasing_time_seconds{fleet=\"f\",quantile=\"0.5\"}"), std::string::npos);
   EXPECT_NE(metrics.find("dragfleet_plan_reentry_before_phasing{fleet=\"f\"} 0"), std::string::npos);

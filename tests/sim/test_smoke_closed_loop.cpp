@@ -108,3 +108,26 @@ TEST(ClosedLoop, AReentryEndsTheRunAsAnOutcome) {
   EXPECT_EQ(static_cast<double>(r.summary.days), std::floor(first.day) + 1.0);
   RecordProperty("reentry_day", std::to_string(first.day));
 }
+
+// A fleet that will re-enter within the controller's horizon is still a fleet to control (issue 21): at 300 km a
+// 60-day horizon outlives the reference's modelled orbit (about 1.5 km a day in low drag, 200 km within the
+// horizon), whose authority model used to throw, so that every cycle failed and the last plan flew on until the
+// fleet came down (a 420 km fleet near solar maximum lost its formation that way 77 days before its re-entry). Every
+// cycle is planned, and its message says where the model stops.
+TEST(ClosedLoop, AFleetThatReEntersWithinTheHorizonIsStillPlanned) {
+  const Scenario s = parse_scenario(R"({"epoch": "2016-06-22T00:00:00Z", "days": 6, "orbit": {"altitude_km": 300},
+      "fleet": {"satellites": 3, "bc_low_kg_m2": 60, "bc_high_kg_m2": 20},
+      "deployment": {"pattern": "uniform", "total_spread_m_s": 0.05},
+      "truth": {"atmosphere": "exponential", "space_weather": "constant"},
+      "controller": {"horizon_days": 60, "annealing_iterations": 1000}})",
+                                    "reentry-in-horizon");
+  const SimulationResult r = run_phasing_simulation(s, nullptr);
+  EXPECT_EQ(r.summary.status, "completed") << summary_json(r.summary).dump(2);
+  EXPECT_EQ(r.summary.cycles, 6);
+  EXPECT_EQ(r.summary.cycles_failed, 0) << r.cycles.front().message;
+  for (const auto& c : r.cycles) {
+    EXPECT_EQ(c.status, "planned") << c.day << ": " << c.message;
+    EXPECT_NE(c.message.find("reaches the re-entry altitude (200 km) on day"), std::string::npos) << c.message;
+    EXPECT_TRUE(std::isfinite(c.predicted_p50_days)) << c.message;
+  }
+}
