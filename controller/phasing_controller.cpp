@@ -1,6 +1,7 @@
 #include "controller/phasing_controller.hpp"
 
 #include <algorithm>
+#include <functional>
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -406,10 +407,16 @@ std::vector<DutyTradeOption> trade_duties(const PhasingCyclePlan& plan, const co
   const double rate_altitude = decay_rate_altitude_m(plan);
   std::vector<SatelliteDecay> decays;
   for (std::size_t k = 0; k < plan.satellites.size(); ++k) decays.push_back(satellite_decay(plan, pp, k));
-  for (const double d : options.duty_trade) {
+  if (options.duty_trade.empty()) return out;
+  std::vector<double> duties = options.duty_trade;
+  if (std::find(duties.begin(), duties.end(), d0) == duties.end()) duties.push_back(d0);
+  std::sort(duties.begin(), duties.end(), std::greater<>());
+  duties.erase(std::unique(duties.begin(), duties.end()), duties.end());
+  for (const double d : duties) {
     const PhasingTimePrediction p = d == d0 ? plan.prediction : predict_plan(plan, pp, filtered, options, d);
     DutyTradeOption o;
     o.reference_duty = d;
+    o.in_force = d == d0;
     o.p10_s = p.p10_s;
     o.p50_s = p.p50_s;
     o.p90_s = p.p90_s;

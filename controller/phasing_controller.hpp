@@ -162,7 +162,8 @@ struct PhasingControllerOptions {
   /// Each satellite's remaining lifetime at its planned duty (controller/decay_lifetime.hpp): re-entry altitude.
   LifetimeOptions lifetime;
   /// switching_feedback: the base duties d0 of the phasing-time / altitude trade served with every plan
-  /// (PhasingCyclePlan::duty_trade); each in (0, 1), the law's d0 among them or not. Empty: no trade.
+  /// (PhasingCyclePlan::duty_trade, highest first, with the law's own d0 added when it is not among them); each in
+  /// (0, 1). Empty: no trade.
   std::vector<double> duty_trade = {0.5, 0.35, 0.25, 0.15};
   /// Refuses a value out of range and an option the method cannot honour (release_unreachable_turn without
   /// switching feedback, per_pair_arrival with it).
@@ -212,6 +213,7 @@ struct SatelliteCommandPlan {
 /// satellite's duty is d0 plus its corrections), so the phasing time grows as the altitude loss falls.
 struct DutyTradeOption {
   double reference_duty = 0.0;
+  bool in_force = false;  //!< the law's own base duty (the plan's): its entry is the plan's prediction and lifetimes
   /// The phasing-time prediction with this d0 (controller/phasing_time_prediction.hpp, the law's two accelerations
   /// at d0, each pair's calibration on the plan carried over) [s from the cycle epoch].
   double p10_s = 0.0;

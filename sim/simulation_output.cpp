@@ -25,6 +25,7 @@ nlohmann::json summary_json(const SimulationSummary& s) {
   nlohmann::json trade = nlohmann::json::array();
   for (const auto& o : s.duty_trade_day0) {
     trade.push_back({{"reference_duty", o.reference_duty},
+                     {"in_force", o.in_force},
                      {"p10_days", o.p10_s / kDay},
                      {"p50_days", o.p50_s / kDay},
                      {"p90_days", o.p90_s / kDay},

@@ -168,6 +168,7 @@ controller::PhasingCyclePlan DaemonPhasingController::run_cycle(const astro::Epo
   for (const auto& o : details.value("duty_trade", json::array())) {
     controller::DutyTradeOption t;
     t.reference_duty = o.at("reference_duty").get<double>();
+    t.in_force = o.value("in_force", false);
     t.p10_s = o.at("p10_s").get<double>();
     t.p50_s = o.at("p50_s").get<double>();
     t.p90_s = o.at("p90_s").get<double>();

@@ -57,6 +57,7 @@ nlohmann::json duty_trade_json(const controller::PhasingCyclePlan& plan) {
   nlohmann::json out = nlohmann::json::array();
   for (const auto& o : plan.duty_trade) {
     out.push_back({{"reference_duty", o.reference_duty},
+                   {"in_force", o.in_force},
                    {"p10_s", o.p10_s},
                    {"p50_s", o.p50_s},
                    {"p90_s", o.p90_s},

@@ -292,17 +292,20 @@ TEST(DecayLifetime, TheAltitudeAfterATimeInvertsTheLifetime) {
     const double life = remaining_lifetime_s(500e3, k5, hk, to_h1);
     EXPECT_NEAR(altitude_after_m(500e3, k5, hk, life), h1, 1e-3) << h1;
   }
-  // An independent path: dh/dt = k rho(h) / rho(h_k) by classical RK4 on the table density (10-minute steps) over
-  // 60 days.
+  // An independent path: dh/dt = k rho(h) / rho(h_k) by classical RK4 on the table density (1-minute steps) over
+  // 60 days at 1 km/day (at 480 km), down through the band edge at 450 km (to 424 km).
+  const double k300 = -1000.0 / kDay;
   double h = 500e3;
-  const double dt = 600.0, rho_k = astro::ExponentialAtmosphere::table_density(hk);
-  auto f = [&](double x) { return k5 * astro::ExponentialAtmosphere::table_density(x) / rho_k; };
-  for (int i = 0; i < 60 * 144; ++i) {
+  const double dt = 60.0, rho_k = astro::ExponentialAtmosphere::table_density(hk);
+  auto f = [&](double x) { return k300 * astro::ExponentialAtmosphere::table_density(x) / rho_k; };
+  for (int i = 0; i < 60 * 1440; ++i) {
     const double a = f(h), b = f(h + 0.5 * dt * a), c = f(h + 0.5 * dt * b), d = f(h + dt * c);
     h += dt / 6.0 * (a + 2.0 * b + 2.0 * c + d);
   }
-  EXPECT_NEAR(altitude_after_m(500e3, k5, hk, 60.0 * kDay), h, 1.0);
+  EXPECT_LT(h, 450e3);
+  EXPECT_NEAR(altitude_after_m(500e3, k300, hk, 60.0 * kDay), h, 1.0);
   RecordProperty("altitude_after_60_days_km", std::to_string(h / 1e3));
+  RecordProperty("altitude_after_60_days_error_m", std::to_string(altitude_after_m(500e3, k300, hk, 60.0 * kDay) - h));
   EXPECT_EQ(altitude_after_m(500e3, 0.0, hk, 60.0 * kDay), 500e3);
   EXPECT_EQ(altitude_after_m(500e3, k5, hk, 1e12), 0.0);  // past the table's bottom: floored
   EXPECT_THROW(altitude_after_m(500e3, k5, hk, -1.0), InvalidArgument);
@@ -338,7 +341,8 @@ std::vector<estimator::SatelliteOd> deployed(const astro::Epoch& epoch, double a
   return out;
 }
 
-PhasingCyclePlan cycle(double altitude_km, int horizon_steps, PlanningMethod method, double bc_high_kg_m2 = 20.0) {
+PhasingCyclePlan cycle(double altitude_km, int horizon_steps, PlanningMethod method, double bc_high_kg_m2 = 20.0,
+                       double reference_duty = 0.5) {
   const astro::Epoch epoch = astro::Epoch::from_utc(2016, 6, 22);
   std::vector<PhasingSatelliteConfig> configs;
   for (int k = 1; k <= 4; ++k) configs.push_back({"sat-0" + std::to_string(k), 60.0, bc_high_kg_m2});
@@ -346,6 +350,7 @@ PhasingCyclePlan cycle(double altitude_km, int horizon_steps, PlanningMethod met
   opt.horizon_steps = horizon_steps;
   opt.method = method;
   opt.nominal_bound = false;
+  opt.commands.feedback.reference_duty = reference_duty;
   auto atmosphere = std::make_shared<astro::Nrlmsise00Atmosphere>(cssi());
   const PhasingController controller(configs, allocator::fixed_spacing_slots(4, 20.0 * kDeg), atmosphere, opt);
   std::mt19937_64 rng(1);
@@ -427,6 +432,8 @@ TEST(PhasingTimePrediction, TheDutyTradeReportsTimeAndAltitudeAtEachBaseDuty) {
   ASSERT_EQ(plan.duty_trade.size(), 4u);
   const DutyTradeOption& own = plan.duty_trade.front();
   EXPECT_EQ(own.reference_duty, 0.5);
+  EXPECT_TRUE(own.in_force);
+  for (std::size_t i = 1; i < plan.duty_trade.size(); ++i) EXPECT_FALSE(plan.duty_trade[i].in_force);
   EXPECT_EQ(own.p10_s, plan.prediction.p10_s);
   EXPECT_EQ(own.p50_s, plan.prediction.p50_s);
   EXPECT_EQ(own.p90_s, plan.prediction.p90_s);
@@ -449,6 +456,12 @@ TEST(PhasingTimePrediction, TheDutyTradeReportsTimeAndAltitudeAtEachBaseDuty) {
   }
   // At this altitude the default duty is not the cheapest in altitude: a lower one loses less by the P50.
   EXPECT_LT(plan.duty_trade[2].altitude_loss_m, own.altitude_loss_m);
+  // An operator's own base duty not among the trade's is added in its place, in force.
+  const PhasingCyclePlan own_duty = cycle(300.0, 60, PlanningMethod::kSwitchingFeedback, 20.0, 0.3);
+  ASSERT_EQ(own_duty.duty_trade.size(), 5u);
+  EXPECT_EQ(own_duty.duty_trade[2].reference_duty, 0.3);
+  EXPECT_TRUE(own_duty.duty_trade[2].in_force);
+  EXPECT_EQ(own_duty.duty_trade[2].p50_s, own_duty.prediction.p50_s);
   // Not for the coupled planners.
   EXPECT_TRUE(cycle(450.0, 30, PlanningMethod::kFractionalDuty).duty_trade.empty());
 }

@@ -848,6 +848,7 @@ TEST_F(ServiceTest, ThePhasingTimeRouteServesAFiniteIntervalAndTheLifetimes) {
   ASSERT_TRUE(t["duty_trade"].is_array()) << t.dump();
   ASSERT_EQ(t["duty_trade"].size(), 4u) << t.dump();
   EXPECT_EQ(t["duty_trade"][0]["reference_duty"], 0.5);
+  EXPECT_TRUE(t["duty_trade"][0]["in_force"].get<bool>());
   EXPECT_EQ(t["duty_trade"][0]["p50_s"].get<double>(), p50);
   double previous_life = 0.0;
   for (const auto& o : t["duty_trade"]) {

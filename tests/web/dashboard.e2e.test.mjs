@@ -220,6 +220,14 @@ test('fleet view: the predicted phasing time with its P10-P90 interval, its stat
   } else {
     assert.equal(warning, null, 'a re-entry warning the API does not raise');
   }
+  // The phasing-time / altitude trade (the default law: switching feedback): one row per base duty, the API's P50
+  // to the second, the duty in force marked.
+  assert.ok(Array.isArray(api_.duty_trade) && api_.duty_trade.length >= 1, JSON.stringify(api_.duty_trade));
+  const tradeP50 = await page.$$eval('[data-panel="phasing"] .duty-trade .trade-p50', (xs) => xs.map((x) => Number(x.dataset.seconds)));
+  assert.deepEqual(tradeP50, api_.duty_trade.map((o) => o.p50_s));
+  const inForce = await page.$$eval('[data-panel="phasing"] .duty-trade .trade-duty', (xs) => xs.map((x) => x.dataset.inForce === '1'));
+  assert.deepEqual(inForce, api_.duty_trade.map((o) => o.in_force));
+  assert.equal(inForce.filter(Boolean).length, 1);
   timings.demo_phasing_time = { p10_d: p10 / 86400, p50_d: p50 / 86400, p90_d: p90 / 86400, status: api_.phasing_time_status,
     reentry_before_phasing: api_.reentry_before_phasing, earliest_reentry_d: api_.lifetime && api_.lifetime.earliest_reentry_s / 86400 };
   // The history: P10/P50/P90 of every cycle plan with an interval, against its cycle epoch, as estimate-history gives them.

@@ -117,7 +117,8 @@ function phasingOf(res) {
   const d = res.data;
   return { plan_version: d.plan_version, runner: d.runner, cycle_epoch_ms: parseUtc(d.cycle_epoch), phasing_time_s: d.phasing_time_s,
     p10_s: d.phasing_time_p10_s, p50_s: d.phasing_time_p50_s, p90_s: d.phasing_time_p90_s, status: d.phasing_time_status,
-    message: d.phasing_time_message, reentry_before_phasing: Boolean(d.reentry_before_phasing), lifetime: d.lifetime || null };
+    message: d.phasing_time_message, reentry_before_phasing: Boolean(d.reentry_before_phasing), lifetime: d.lifetime || null,
+    duty_trade: Array.isArray(d.duty_trade) ? d.duty_trade : [] };
 }
 
 /// GET .../estimate-history (every cycle plan, oldest first, the latest 200) -> the interval per cycle.

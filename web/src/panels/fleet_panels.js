@@ -163,7 +163,8 @@ function dayAndDate(epochMs, s, cls) {
 /// The predicted phasing time of the plan in force with its P10-P90 interval and status, the re-entry warning, the
 /// satellites' remaining lifetimes, and the interval over the fleet's cycles (issue 21).
 /// plan: {plan_version, runner, cycle_epoch_ms, phasing_time_s, p10_s, p50_s, p90_s, status, message,
-///   reentry_before_phasing, lifetime: {remaining_lifetime_s: {sat: s|null}, earliest_reentry_s, earliest_reentry_satellite}}
+///   reentry_before_phasing, lifetime: {remaining_lifetime_s: {sat: s|null}, earliest_reentry_s, earliest_reentry_satellite},
+///   duty_trade: [{reference_duty, in_force, p10_s, p50_s, p90_s, altitude_loss_m, earliest_reentry_s, reentry_before_phasing}]}
 ///   or null (no plan: emptyText says why); history: [{version, cycle_epoch_ms, runner, p10_s, p50_s, p90_s, status}].
 export function phasingPanel({ plan, history = [], emptyText, note = '' }) {
   const title = 'Predicted phasing time (P50 with its P10-P90 interval)';
@@ -210,6 +211,23 @@ export function phasingPanel({ plan, history = [], emptyText, note = '' }) {
     body.push(el('details', {}, el('summary', {}, 'Remaining lifetime per satellite at its planned duty'),
       table(['satellite', 'remaining lifetime', 're-entry (UTC date)'], sats.map(([sat, s]) => [sat,
         finite(s) ? days(s) : 'no decay modelled', finite(s) ? formatUtcDate(epoch + s * 1000) : '-']), { class: 'lifetimes' })));
+  }
+  // The phasing-time / altitude trade over the law's base duty (switching feedback): the operator's setting
+  // reference_duty chooses.
+  const trade = (plan.duty_trade || []).filter((o) => finite(o.p50_s));
+  if (trade.length) {
+    body.push(el('details', { open: plan.reentry_before_phasing ? true : undefined },
+      el('summary', {}, 'Phasing time against altitude: the law\'s base duty (fleet setting reference_duty)'),
+      table(['base duty', 'completion (P50)', 'P10 - P90', 'altitude lost by the P50', 'earliest re-entry'],
+        trade.map((o) => [
+          el('span', { class: 'trade-duty', dataset: { duty: String(o.reference_duty), inForce: o.in_force ? '1' : '0' } },
+            `${o.reference_duty.toFixed(2)}${o.in_force ? ' (in force)' : ''}`),
+          el('span', { class: 'trade-p50', dataset: { seconds: String(o.p50_s) } }, days(o.p50_s)),
+          `${days(o.p10_s)} - ${days(o.p90_s)}`,
+          `${(o.altitude_loss_m / 1000).toFixed(1)} km`,
+          finite(o.earliest_reentry_s) ? [`day ${(o.earliest_reentry_s / 86400).toFixed(1)}`,
+            o.reentry_before_phasing ? el('strong', { class: 'trade-reentry' }, ' before phasing') : ''] : 'no decay modelled',
+        ]), { class: 'duty-trade' })));
   }
   // The interval over the cycles: does it narrow?
   const withInterval = history.map((h) => ({ ...h, interval: phasingInterval(h) })).filter((h) => h.interval && finite(h.cycle_epoch_ms));
