@@ -1,9 +1,9 @@
 #include "controller/phasing_controller.hpp"
 
 #include <algorithm>
-#include <functional>
 #include <cmath>
 #include <cstdio>
+#include <functional>
 #include <limits>
 #include <map>
 #include <random>
@@ -334,8 +334,6 @@ PhasingTimePrediction predict_plan(const PhasingCyclePlan& plan, const command_g
   return predict_phasing_time(q, po);
 }
 
-/// Each satellite's remaining lifetime at the plan's mean duty (controller/decay_lifetime.hpp), the earliest, and
-/// the warning when it comes before the prediction's P90.
 /// Mean of a duty row over its first `steps` entries (all of it for steps = 0 or beyond its end), in [0, 1].
 double mean_duty(const std::vector<double>& row, std::size_t steps = 0) {
   const std::size_t n = steps == 0 ? row.size() : std::min(steps, row.size());
@@ -381,6 +379,8 @@ SatelliteDecay satellite_decay(const PhasingCyclePlan& plan, const command_gen::
   return out;
 }
 
+/// Each satellite's remaining lifetime at the plan's mean duty (controller/decay_lifetime.hpp), the earliest, and
+/// the warning when it comes before the prediction's P90.
 void predict_lifetimes(PhasingCyclePlan& plan, const command_gen::PhasingProblem& pp, const LifetimeOptions& options) {
   if (plan.authority.reference_a_m.empty()) return;
   const double rate_altitude = decay_rate_altitude_m(plan);
@@ -396,18 +396,21 @@ void predict_lifetimes(PhasingCyclePlan& plan, const command_gen::PhasingProblem
   plan.reentry_warning = plan.earliest_reentry_s < plan.prediction.p90_s;
 }
 
-/// The phasing-time / altitude trade (PhasingCyclePlan::duty_trade): for each base duty d of options.duty_trade,
-/// the prediction with the law at d and every satellite's decay at its planned duty shifted by d - d0.
+/// The phasing-time / altitude trade (PhasingCyclePlan::duty_trade): for each base duty d of options.duty_trade and
+/// the law's own d0, highest first, the prediction with the law at d and every satellite's decay at its planned duty
+/// shifted by d - d0.
 std::vector<DutyTradeOption> trade_duties(const PhasingCyclePlan& plan, const command_gen::PhasingProblem& pp,
                                           const std::map<std::string, estimator::PairEstimate>& filtered,
                                           const PhasingControllerOptions& options) {
   std::vector<DutyTradeOption> out;
-  if (options.method != PlanningMethod::kSwitchingFeedback || plan.authority.reference_a_m.empty()) return out;
+  if (options.method != PlanningMethod::kSwitchingFeedback || options.duty_trade.empty() ||
+      plan.authority.reference_a_m.empty()) {
+    return out;
+  }
   const double d0 = options.commands.feedback.reference_duty;
   const double rate_altitude = decay_rate_altitude_m(plan);
   std::vector<SatelliteDecay> decays;
   for (std::size_t k = 0; k < plan.satellites.size(); ++k) decays.push_back(satellite_decay(plan, pp, k));
-  if (options.duty_trade.empty()) return out;
   std::vector<double> duties = options.duty_trade;
   if (std::find(duties.begin(), duties.end(), d0) == duties.end()) duties.push_back(d0);
   std::sort(duties.begin(), duties.end(), std::greater<>());
@@ -861,10 +864,12 @@ void PhasingController::fill_plan(Cycle& c, const std::vector<int>& releases) co
   plan.message = "command generator: ";
   plan.message += cmd.status == command_gen::PlanStatus::kConverged ? "converged" : "best effort (not converged)";
   if (plan.authority.reentry_step >= 0) {
-    plan.message += "; the reference's modelled orbit reaches the re-entry altitude (" +
-                    std::to_string(static_cast<int>(std::lround(options_.lifetime.reentry_altitude_m / 1e3))) +
-                    " km) on day " + std::to_string(plan.authority.reentry_step) +
-                    " of the horizon: its authority is held at its last value beyond";
+    char note[200];
+    std::snprintf(note, sizeof note,
+                  "; the reference's modelled orbit reaches the re-entry altitude (%.0f km) on day %.0f of the horizon: "
+                  "its authority is held at its last value beyond",
+                  options_.lifetime.reentry_altitude_m / 1e3, plan.authority.reentry_step * options_.step_s / 86400.0);
+    plan.message += note;
   }
   // Honest predictions (issue 21): the interval, and the lifetimes against it.
   try {
