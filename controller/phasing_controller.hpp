@@ -151,7 +151,9 @@ struct PhasingControllerOptions {
   /// fractional_duty) from `method`.
   command_gen::CommandGenOptions commands = [] {
     command_gen::CommandGenOptions o;
-    o.feedback.reference_duty = 0.5;  // the anchor's duty: both signs of authority alike (docs/validation/phasing.md)
+    // The anchor's base duty: 0.35 against 0.5 (both signs alike) over the 40-run Monte Carlo of issue 21, 39 of 40
+    // phased against 38, the same median, a lower worst ratio and 3-15 % less altitude lost (docs/validation/phasing.md).
+    o.feedback.reference_duty = 0.35;
     o.feedback.curve_factor = 0.8;
     return o;
   }();

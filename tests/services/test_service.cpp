@@ -843,13 +843,16 @@ TEST_F(ServiceTest, ThePhasingTimeRouteServesAFiniteIntervalAndTheLifetimes) {
   }
   EXPECT_EQ(t["lifetime"]["reentry_altitude_m"], 200e3);
   EXPECT_FALSE(t["reentry_before_phasing"].get<bool>());
-  // The phasing-time / altitude trade of the switching-feedback law (one entry per base duty): the law's own duty
-  // (0.5) is the interval above; every entry finite, its loss positive, its lifetime longer as the duty falls.
+  // The phasing-time / altitude trade of the switching-feedback law (one entry per base duty, highest first): the
+  // law's own duty (the default 0.35) is the interval above; every entry finite, its loss positive, its lifetime
+  // longer as the duty falls.
   ASSERT_TRUE(t["duty_trade"].is_array()) << t.dump();
   ASSERT_EQ(t["duty_trade"].size(), 4u) << t.dump();
   EXPECT_EQ(t["duty_trade"][0]["reference_duty"], 0.5);
-  EXPECT_TRUE(t["duty_trade"][0]["in_force"].get<bool>());
-  EXPECT_EQ(t["duty_trade"][0]["p50_s"].get<double>(), p50);
+  EXPECT_FALSE(t["duty_trade"][0]["in_force"].get<bool>());
+  EXPECT_EQ(t["duty_trade"][1]["reference_duty"], 0.35);
+  EXPECT_TRUE(t["duty_trade"][1]["in_force"].get<bool>());
+  EXPECT_EQ(t["duty_trade"][1]["p50_s"].get<double>(), p50);
   double previous_life = 0.0;
   for (const auto& o : t["duty_trade"]) {
     EXPECT_LE(o["p10_s"].get<double>(), o["p50_s"].get<double>()) << o.dump();
