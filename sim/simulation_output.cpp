@@ -4,10 +4,12 @@
 #include <cstdio>
 #include <sstream>
 
+#include "astro/core/constants.hpp"
+
 namespace dragfleet::sim {
 
 namespace {
-constexpr double kDay = 86400.0;
+constexpr double kDay = astro::constants::kSecondsPerDay;
 std::string num(double v) {
   char buf[40];
   std::snprintf(buf, sizeof buf, "%.9g", v);
