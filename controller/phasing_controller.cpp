@@ -285,7 +285,7 @@ command_gen::PairAuthority law_authority(double satellite_rad_s2, double referen
 /// d0 when absent.
 PhasingTimePrediction predict_plan(const PhasingCyclePlan& plan, const command_gen::PhasingProblem& pp,
                                    const std::map<std::string, estimator::PairEstimate>& filtered,
-                                   const PhasingControllerOptions& options,
+                                   const std::vector<double>& slots_rad, const PhasingControllerOptions& options,
                                    std::optional<double> reference_duty = std::nullopt) {
   PredictionProblem q;
   q.step_s = options.step_s;
@@ -297,6 +297,8 @@ PhasingTimePrediction predict_plan(const PhasingCyclePlan& plan, const command_g
     q.curve_factor = options.commands.feedback.curve_factor;
   }
   q.seed = plan.seed;
+  q.slots_rad = slots_rad;
+  q.reassignment_authority_scale = 1.0 / (1.0 - options.authority_margin);
   for (const auto& s : pp.satellites) {
     PredictionPair pair;
     pair.id = s.id;
@@ -308,6 +310,8 @@ PhasingTimePrediction predict_plan(const PhasingCyclePlan& plan, const command_g
     pair.authority_sigma = options.prediction_satellite_authority_sigma;
     const SatelliteCommandPlan* sp = plan.find(s.id);
     pair.planned_time_s = sp ? sp->phasing_time_s : std::numeric_limits<double>::infinity();
+    pair.slot_frame_theta_rad = sp ? sp->theta_rad : s.theta_rad;
+    pair.slot_frame_theta_dot_rad_s = sp ? sp->theta_dot_rad_s : s.theta_dot_rad_s;
     if (const auto f = filtered.find(s.id); f != filtered.end()) {
       pair.p_tt = f->second.p_tt;
       pair.p_tv = f->second.p_tv;
@@ -401,6 +405,7 @@ void predict_lifetimes(PhasingCyclePlan& plan, const command_gen::PhasingProblem
 /// shifted by d - d0.
 std::vector<DutyTradeOption> trade_duties(const PhasingCyclePlan& plan, const command_gen::PhasingProblem& pp,
                                           const std::map<std::string, estimator::PairEstimate>& filtered,
+                                          const std::vector<double>& slots_rad,
                                           const PhasingControllerOptions& options) {
   std::vector<DutyTradeOption> out;
   if (options.method != PlanningMethod::kSwitchingFeedback || options.duty_trade.empty() ||
@@ -416,7 +421,7 @@ std::vector<DutyTradeOption> trade_duties(const PhasingCyclePlan& plan, const co
   std::sort(duties.begin(), duties.end(), std::greater<>());
   duties.erase(std::unique(duties.begin(), duties.end()), duties.end());
   for (const double d : duties) {
-    const PhasingTimePrediction p = d == d0 ? plan.prediction : predict_plan(plan, pp, filtered, options, d);
+    const PhasingTimePrediction p = d == d0 ? plan.prediction : predict_plan(plan, pp, filtered, slots_rad, options, d);
     DutyTradeOption o;
     o.reference_duty = d;
     o.in_force = d == d0;
@@ -873,7 +878,7 @@ void PhasingController::fill_plan(Cycle& c, const std::vector<int>& releases) co
   }
   // Honest predictions (issue 21): the interval, and the lifetimes against it.
   try {
-    plan.prediction = predict_plan(plan, c.commands, c.filtered, options_);
+    plan.prediction = predict_plan(plan, c.commands, c.filtered, slots_rad_, options_);
   } catch (const std::exception& e) {  // a prediction never fails the cycle: it says so, at the cap
     plan.prediction = {};
     plan.prediction.status = PredictionStatus::kUnreachable;
@@ -885,7 +890,7 @@ void PhasingController::fill_plan(Cycle& c, const std::vector<int>& releases) co
   predict_lifetimes(plan, c.commands, options_.lifetime);
   if (plan.prediction.samples > 0) {
     try {
-      plan.duty_trade = trade_duties(plan, c.commands, c.filtered, options_);
+      plan.duty_trade = trade_duties(plan, c.commands, c.filtered, slots_rad_, options_);
     } catch (const std::exception&) {  // the trade is advice: without it the cycle's plan stands
       plan.duty_trade.clear();
     }

@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "allocator/authority_profile.hpp"
+#include "allocator/bottleneck_assignment.hpp"
 #include "allocator/flip_flop.hpp"
 #include "astro/core/constants.hpp"
 #include "astro/core/errors.hpp"
@@ -100,8 +101,13 @@ double mean_over(const allocator::AuthorityProfile& a, double t_s) {
 /// The law's time [s] from (theta, theta_dot) to (target, 0) with authority factors f_sat, f_ref; +inf when it
 /// cannot reach. The flip-flop closed form (Appendix B) with the law's two accelerations from the authorities'
 /// means over the manoeuvre: over the horizon first, then over the time found.
-double law_time(const PredictionProblem& p, const PairProfiles& prof, double theta, double theta_dot, double target,
-                double f_sat, double f_ref) {
+struct Law {
+  double reference_duty = 0.0;  //!< 0: the flip-flop of the two authorities
+  double curve_factor = 1.0;
+};
+
+double law_time(const Law& p, const PairProfiles& prof, double theta, double theta_dot, double target, double f_sat,
+                double f_ref) {
   const allocator::FlipFlopProblem ff{theta, theta_dot, target, 0.0};
   double t = 0.0;
   for (int pass = 0; pass < 2; ++pass) {
@@ -121,6 +127,59 @@ double law_time(const PredictionProblem& p, const PairProfiles& prof, double the
     if (prof.satellite.is_constant() && prof.reference.is_constant()) break;
   }
   return t;
+}
+
+/// The fleet's absolute rates for the empirical-Bayes posterior (the header's "Re-assignment"): member j < pairs is
+/// pair j's satellite, member pairs the reference (estimate 0).
+struct RatePrior {
+  std::vector<double> v;   //!< estimates [rad/s]
+  std::vector<double> s2;  //!< their noise variances [rad^2/s^2]
+  double mean = 0.0;       //!< their mean
+  double spread2 = 0.0;    //!< their sample variance S^2
+  double noise2 = 0.0;     //!< the mean noise variance
+  [[nodiscard]] double tau_hat() const { return std::sqrt(std::max(0.0, spread2 - noise2)); }
+};
+
+RatePrior rate_prior(const std::vector<PredictionPair>& pairs) {
+  RatePrior r;
+  const std::size_t n = pairs.size() + 1;
+  r.v.assign(n, 0.0);
+  r.s2.assign(n, 0.0);
+  double mean_p = 0.0;
+  for (std::size_t i = 0; i < pairs.size(); ++i) {
+    r.v[i] = pairs[i].slot_frame_theta_dot_rad_s;
+    r.s2[i] = 0.5 * pairs[i].p_vv;
+    mean_p += pairs[i].p_vv / static_cast<double>(pairs.size());
+  }
+  r.s2[n - 1] = 0.5 * mean_p;
+  for (std::size_t j = 0; j < n; ++j) {
+    r.mean += r.v[j] / static_cast<double>(n);
+    r.noise2 += r.s2[j] / static_cast<double>(n);
+  }
+  for (std::size_t j = 0; j < n; ++j) r.spread2 += (r.v[j] - r.mean) * (r.v[j] - r.mean) / static_cast<double>(n - 1);
+  return r;
+}
+
+/// One draw of the fleet's absolute rates from the posterior: tau^2 drawn first from its own posterior given the
+/// sample variance, (N - 1) S^2 / (tau^2 + mean s^2) ~ chi^2(N - 1) (a fleet of four cannot tell its spread from its
+/// noise, and one point estimate of tau would make the interval overconfident either way), then each rate from
+/// N(v_j - B_j (v_j - mean), s_j^2 (1 - B_j)) with the mean's own uncertainty (tau^2 + mean s^2) / N common to all.
+std::vector<double> draw_rates(const RatePrior& r, Normal& normal) {
+  const std::size_t n = r.v.size();
+  double chi2 = 0.0;
+  for (std::size_t k = 0; k + 1 < n; ++k) {
+    const double z = normal();
+    chi2 += z * z;
+  }
+  const double tau2 =
+      std::max(0.0, static_cast<double>(n - 1) * r.spread2 / std::max(chi2, 1e-12) - r.noise2);
+  const double common = std::sqrt((tau2 + r.noise2) / static_cast<double>(n)) * normal();
+  std::vector<double> x(n);
+  for (std::size_t j = 0; j < n; ++j) {
+    const double b = r.s2[j] > 0.0 ? r.s2[j] / (r.s2[j] + tau2) : 0.0;
+    x[j] = r.v[j] - b * (r.v[j] - r.mean) + std::sqrt(r.s2[j] * (1.0 - b)) * normal() + b * common;
+  }
+  return x;
 }
 
 /// Per pair: T = kappa L + offset (see the header).
@@ -161,6 +220,11 @@ void PredictionOptions::validate() const {
   if (!(min_factor > 0.0 && min_factor <= 1.0)) {
     throw InvalidArgument("phasing time prediction: min_factor = " + std::to_string(min_factor) + " must be in (0, 1]");
   }
+  if (!(closed_loop_factor_median > 0.0 && closed_loop_factor_median < 100.0) ||
+      !(closed_loop_factor_sigma >= 0.0 && closed_loop_factor_sigma < 10.0)) {
+    throw InvalidArgument("phasing time prediction: closed_loop_factor_median must be in (0, 100) and "
+                          "closed_loop_factor_sigma in [0, 10)");
+  }
   if (!(cap_horizons >= 1.0 && cap_horizons <= 1000.0)) {
     throw InvalidArgument("phasing time prediction: cap_horizons = " + std::to_string(cap_horizons) +
                           " must be in [1, 1000]");
@@ -185,6 +249,8 @@ PhasingTimePrediction predict_phasing_time(const PredictionProblem& p, const Pre
   out.cap_s = cap_s;
   out.samples = o.samples;
 
+  const Law law{p.reference_duty, p.curve_factor};
+  const Law flip_flop{};  // re-assignment: Planet's flip-flop of the two authorities (the oracle's costs)
   // Calibration on the plan (nominal state, authority factor 1).
   std::vector<Calibration> cal(p.pairs.size());
   std::vector<double> kappas;
@@ -196,7 +262,7 @@ PhasingTimePrediction predict_phasing_time(const PredictionProblem& p, const Pre
   }
   for (std::size_t i = 0; i < p.pairs.size(); ++i) {
     const auto& q = p.pairs[i];
-    nominal_law[i] = law_time(p, profiles[i], q.theta_rad, q.theta_dot_rad_s, q.target_theta_rad, 1.0, 1.0);
+    nominal_law[i] = law_time(law, profiles[i], q.theta_rad, q.theta_dot_rad_s, q.target_theta_rad, 1.0, 1.0);
     cal[i].reached = std::isfinite(q.planned_time_s) && q.planned_time_s >= 0.0 && q.planned_time_s <= horizon_s;
     if (!cal[i].reached || !std::isfinite(nominal_law[i])) continue;
     if (nominal_law[i] >= p.step_s) {
@@ -226,9 +292,45 @@ PhasingTimePrediction predict_phasing_time(const PredictionProblem& p, const Pre
   // Samples.
   Normal normal(p.seed);
   std::vector<double> fleet(static_cast<std::size_t>(o.samples));
+  out.reassigned = !p.slots_rad.empty() && p.slots_rad.size() >= p.pairs.size() &&
+                   std::any_of(p.pairs.begin(), p.pairs.end(), [](const PredictionPair& q) { return q.free_turn; });
+  RatePrior prior;
+  if (out.reassigned) {
+    prior = rate_prior(p.pairs);
+    out.rate_prior_sigma_rad_s = prior.tau_hat();
+  }
+  allocator::CostMatrix costs{p.pairs.size(), p.slots_rad.size(), {}};
   for (auto& fleet_time : fleet) {
     const double common = 1.0 + o.common_authority_sigma * normal();
     const double f_ref = std::max(o.min_factor, common * (1.0 + p.reference_authority_sigma * normal()));
+    if (out.reassigned) {
+      const std::size_t n = p.pairs.size();
+      const double eta = o.closed_loop_factor_median * std::exp(o.closed_loop_factor_sigma * normal());
+      const double f_common = common * p.reassignment_authority_scale;
+      const std::vector<double> x = draw_rates(prior, normal);
+      const double f_ref_model = f_ref * p.reassignment_authority_scale;
+      costs.values.assign(n * p.slots_rad.size(), kInf);
+      for (std::size_t i = 0; i < n; ++i) {
+        const auto& q = p.pairs[i];
+        const double f_sat = std::max(o.min_factor, f_common * (1.0 + q.authority_sigma * normal()));
+        const double theta = q.slot_frame_theta_rad + std::sqrt(q.p_tt) * normal();
+        const double rate = x[i] - x[n];
+        for (std::size_t j = 0; j < p.slots_rad.size(); ++j) {
+          const double slot = p.slots_rad[j];
+          const double nearest =
+              slot + astro::constants::kTwoPi * std::round((theta - slot) / astro::constants::kTwoPi);
+          double best = kInf;
+          for (const double turn : {-astro::constants::kTwoPi, 0.0, astro::constants::kTwoPi}) {
+            best = std::min(best, law_time(flip_flop, profiles[i], theta, rate, nearest + turn, f_sat, f_ref_model));
+          }
+          costs.values[i * p.slots_rad.size() + j] = std::min(best, cap_s);
+        }
+      }
+      const allocator::AssignmentSolution a = allocator::solve_lexicographic_bottleneck(costs);
+      fleet_time = a.feasible ? std::min(cap_s, eta * a.max_cost()) : cap_s;
+      if (!(fleet_time < cap_s)) ++out.capped_samples;
+      continue;
+    }
     double worst = 0.0;
     bool capped = false;
     for (std::size_t i = 0; i < p.pairs.size(); ++i) {
@@ -245,13 +347,13 @@ PhasingTimePrediction predict_phasing_time(const PredictionProblem& p, const Pre
       } else {
         theta_dot += std::sqrt(q.p_vv) * z2;
       }
-      double law = law_time(p, profiles[i], theta, theta_dot, q.target_theta_rad, f_sat, f_ref);
+      double tl = law_time(law, profiles[i], theta, theta_dot, q.target_theta_rad, f_sat, f_ref);
       if (q.free_turn) {
         for (const double turn : {-astro::constants::kTwoPi, astro::constants::kTwoPi}) {
-          law = std::min(law, law_time(p, profiles[i], theta, theta_dot, q.target_theta_rad + turn, f_sat, f_ref));
+          tl = std::min(tl, law_time(law, profiles[i], theta, theta_dot, q.target_theta_rad + turn, f_sat, f_ref));
         }
       }
-      double t = cal[i].kappa * law + cal[i].offset_s;
+      double t = cal[i].kappa * tl + cal[i].offset_s;
       if (!(t <= cap_s)) {
         t = cap_s;
         capped = true;
@@ -279,6 +381,10 @@ PhasingTimePrediction predict_phasing_time(const PredictionProblem& p, const Pre
   } else {
     out.status = PredictionStatus::kConverged;
     msg << "every pair arrives within the " << days(horizon_s) << "-day horizon";
+  }
+  if (out.reassigned) {
+    msg << "; targets re-solved in every sample (turns not settled; the fleet's rate spread "
+        << out.rate_prior_sigma_rad_s * 86400.0 * 180.0 / astro::constants::kPi << " deg/day)";
   }
   msg << "; P10-P50-P90 " << days(out.p10_s) << " / " << days(out.p50_s) << " / " << days(out.p90_s) << " days ("
       << o.samples << " samples";

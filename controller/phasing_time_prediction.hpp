@@ -37,6 +37,28 @@
 // sample quantiles (linear interpolation between order statistics, Hyndman & Fan type 7). A time beyond
 // cap_horizons x the horizon (or a law that cannot reach at all in that sample) is set to the cap and counted.
 //
+// Re-assignment (while the rates cannot settle the targets: some pair's turn is free and the slot vector is given).
+// The plan's targets were then chosen on rates the next estimates will change - at day 0 a fleet's rates come from
+// one state vector each, and with OD at 1 m/s they are wrong by degrees a day, so the day-0 plan sent pairs ten
+// turns out and its prediction was the cap (docs/HISTORY.md) - and the controller will choose again. Each sample
+// therefore draws the fleet's state and re-solves the exact assignment (allocator::solve_lexicographic_bottleneck)
+// with Planet's flip-flop times (Appendix B; the satellite's and the reference's authority, the model's - the
+// planning authority over 1 - margin - times the sample's factors) to every slot, at the nearest turn and one either
+// side: the oracle bound's costs. The fleet's time is eta x that bottleneck, eta the closed loop's time over the
+// flip-flop bound, log-normal (closed_loop_factor_median, _sigma: the Monte Carlo's phasing time over its oracle
+// bound, median 1.18 over 39 runs, log sigma 0.21; docs/VALIDATION.md).
+// The rates are drawn from a hierarchical empirical-Bayes posterior (Efron & Morris 1973; Morris 1983, "Parametric
+// empirical Bayes inference", JASA 78): every satellite's absolute rate x_j (the reference's, estimate 0, among
+// them) is its estimate with noise variance s_j^2 = p_vv,j / 2 (the pair's variance shared by its two satellites);
+// the prior is N(mean, tau^2), tau^2 drawn per sample from its posterior given the sample variance S^2,
+// (N - 1) S^2 / (tau^2 + mean s^2) ~ chi^2(N - 1) (a fleet of four cannot tell its spread from its noise, and one
+// point estimate of tau would make the interval overconfident); each rate then from N(v_j - B_j (v_j - mean),
+// s_j^2 (1 - B_j)), B_j = s_j^2 / (s_j^2 + tau^2), and the mean's own uncertainty (tau^2 + mean s^2) / N common to
+// all. A fleet released with a spread far above its OD noise keeps its estimates; one whose spread is inside the
+// noise is drawn near its common rate, as its truth is. Pair rate x_i - x_ref; angle N(theta, p_tt).
+// Measured (30 draws of the smoke family with OD up to 1 km / 1 m/s): the day-0 P10-P90 contains the actual day in
+// 27 of 29 phased runs, against 1 of 29 with the day-0 plan's targets held.
+//
 // Status: "unreachable" when some pair's law cannot reach its target at the nominal authority within the cap (the
 // quantiles are then the cap: finite, flagged); "beyond_horizon" when the plan did not bring every pair in within its
 // horizon or the P50 lies beyond it (the values are the law extended past the horizon); "converged" otherwise.
@@ -71,6 +93,10 @@ struct PredictionPair {
   /// PhasingController keep_target_turn): each sample takes whichever of target - 2 pi, target, target + 2 pi its
   /// law reaches first.
   bool free_turn = false;
+  /// The pair's angle and rate in the slots' frame (ahead of the reference, PredictionProblem::slots_rad): the
+  /// states the re-assignment samples (the plan's targets may be in the feedback anchor's frame).
+  double slot_frame_theta_rad = 0.0;
+  double slot_frame_theta_dot_rad_s = 0.0;
 };
 
 struct PredictionProblem {
@@ -84,6 +110,12 @@ struct PredictionProblem {
   double reference_duty = 0.0;
   double curve_factor = 1.0;
   std::uint64_t seed = 0;
+  /// The slot vector in the reference's frame (allocator::AllocationProblem::slots_rad). Not empty and some pair's
+  /// turn not settled (free_turn): every sample re-solves the assignment (see "Re-assignment" above).
+  std::vector<double> slots_rad;
+  /// Re-assignment: the model's authority over the planning one (1 / (1 - authority margin)): the samples' costs
+  /// are Planet's flip-flop at the model's authority, as the oracle bound's.
+  double reassignment_authority_scale = 1.0;
 };
 
 struct PredictionOptions {
@@ -91,6 +123,10 @@ struct PredictionOptions {
   double common_authority_sigma = 0.3;  //!< s_c, relative 1-sigma of the fleet-wide authority error
   double min_factor = 0.2;              //!< f_min: the authority factor's floor, in (0, 1]
   double cap_horizons = 10.0;           //!< cap on any time, in horizons (>= 1)
+  /// Re-assignment: the closed loop's time over the flip-flop bound, log-normal with this median and log sigma -
+  /// the Monte Carlo's phasing time over its oracle bound (docs/VALIDATION.md, "Monte Carlo").
+  double closed_loop_factor_median = 1.18;
+  double closed_loop_factor_sigma = 0.2;
   void validate() const;                //!< InvalidArgument naming the field
 };
 
@@ -109,6 +145,8 @@ struct PhasingTimePrediction {
   int capped_samples = 0;           //!< samples in which some pair hit the cap
   std::size_t pairs_beyond_horizon = 0;  //!< pairs the plan did not bring in within its horizon
   std::size_t pairs_unreachable = 0;     //!< pairs whose law cannot reach at the nominal authority within the cap
+  bool reassigned = false;               //!< the samples re-solved the assignment (unsettled turns)
+  double rate_prior_sigma_rad_s = 0.0;   //!< re-assignment: the fleet's rate spread tau (empirical Bayes)
 };
 
 /// The prediction (see above). InvalidArgument for a bad problem (no pairs, empty or negative authorities,

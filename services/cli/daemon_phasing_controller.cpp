@@ -156,6 +156,7 @@ controller::PhasingCyclePlan DaemonPhasingController::run_cycle(const astro::Epo
                              : st == "beyond_horizon" ? controller::PredictionStatus::kBeyondHorizon
                                                       : controller::PredictionStatus::kUnreachable;
     plan.prediction.message = pr.value("message", std::string());
+    plan.prediction.reassigned = pr.value("reassigned", false);
   }
   if (details.contains("lifetime")) {
     const json& lt = details.at("lifetime");

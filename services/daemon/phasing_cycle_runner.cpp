@@ -35,7 +35,8 @@ nlohmann::json prediction_json(const controller::PhasingCyclePlan& plan) {
           {"samples", p.samples},
           {"capped_samples", p.capped_samples},
           {"pairs_beyond_horizon", p.pairs_beyond_horizon},
-          {"pairs_unreachable", p.pairs_unreachable}};
+          {"pairs_unreachable", p.pairs_unreachable},
+          {"reassigned", p.reassigned}};
 }
 
 nlohmann::json lifetime_json(const controller::PhasingCyclePlan& plan, double reentry_altitude_m) {

@@ -9,6 +9,7 @@
 //    Simpson's rule on 1 / rho of astro::ExponentialAtmosphere::table_density over the whole descent.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <limits>
@@ -223,6 +224,102 @@ TEST(PhasingTimePrediction, AFreeTurnTakesTheTurnEachSampleReachesFirst) {
   EXPECT_NEAR(kept.p50_s, 2.0 * std::sqrt(350.0 * kDeg / a), 1.0);
   EXPECT_NEAR(free.p50_s, 2.0 * std::sqrt(10.0 * kDeg / a), 1.0);
   EXPECT_NEAR(free.p10_s, free.p90_s, 1.0);
+}
+
+namespace {
+
+/// Three pairs in the slots' frame with their turns unsettled (free_turn), slots at 5, 10 and -5 deg: the
+/// re-assignment's problem. No authority or closed-loop spread, so only the rates are drawn.
+PredictionProblem unsettled(const std::vector<double>& rates_rad_s, double p_vv) {
+  PredictionProblem p = from_rest({720.0 * kDeg, 725.0 * kDeg, 735.0 * kDeg}, kA, 2000);  // targets two turns out
+  p.slots_rad = {5.0 * kDeg, 10.0 * kDeg, -5.0 * kDeg};
+  p.reassignment_authority_scale = 1.25;
+  for (std::size_t i = 0; i < p.pairs.size(); ++i) {
+    auto& q = p.pairs[i];
+    q.planned_time_s = kInf;
+    q.free_turn = true;
+    q.theta_dot_rad_s = q.slot_frame_theta_dot_rad_s = rates_rad_s[i];
+    q.p_vv = p_vv;
+  }
+  return p;
+}
+
+PredictionOptions no_spread() {
+  PredictionOptions o;
+  o.common_authority_sigma = 0.0;
+  o.closed_loop_factor_sigma = 0.0;
+  return o;
+}
+
+}  // namespace
+
+TEST(PhasingTimePrediction, UnsettledTurnsReSolveTheAssignmentUnderTheRatesPosterior) {
+  // Rate estimates that all agree (0, as the reference's) under a 3 deg/day noise: the sample variance is no larger
+  // than the noise, every draw of the prior's spread tau is 0, every satellite is drawn at the common rate and the
+  // pairs are at rest. Reference: the bottleneck of Planet's flip-flop from rest, some pair must reach the 10-deg
+  // slot, 2 sqrt(10 deg / (1.25 a)) at the model's authority (the planning one over 1 - 0.2), times the closed
+  // loop's median factor. With the slot vector withheld, the held targets two turns out (free_turn takes one turn
+  // back: 360 deg and more) give 2 sqrt(>= 360 deg / a).
+  const double noise = std::pow(3.0 * kDeg / kDay, 2);
+  PredictionProblem p = unsettled({0.0, 0.0, 0.0}, noise);
+  const PredictionOptions o = no_spread();
+  const PhasingTimePrediction r = predict_phasing_time(p, o);
+  const double bottleneck = 2.0 * std::sqrt(10.0 * kDeg / (1.25 * kA));
+  EXPECT_TRUE(r.reassigned);
+  EXPECT_EQ(r.rate_prior_sigma_rad_s, 0.0);
+  EXPECT_NEAR(r.p10_s / (o.closed_loop_factor_median * bottleneck), 1.0, 1e-9);
+  EXPECT_NEAR(r.p90_s / (o.closed_loop_factor_median * bottleneck), 1.0, 1e-9);
+  EXPECT_NE(r.message.find("re-solved"), std::string::npos) << r.message;
+  p.slots_rad.clear();
+  const PhasingTimePrediction held = predict_phasing_time(p, o);
+  EXPECT_FALSE(held.reassigned);
+  EXPECT_GT(held.p50_s, 2.0 * std::sqrt(360.0 * kDeg / kA) * 0.999);
+  RecordProperty("reassigned_vs_held_p50_days", std::to_string(r.p50_s / kDay) + " " + std::to_string(held.p50_s / kDay));
+}
+
+TEST(PhasingTimePrediction, AFleetSpreadFarAboveItsNoiseKeepsItsRatesInTheReAssignment) {
+  // Rates of +-0.3 deg/day known to 1e-4 deg/day: tau >> s, B ~ 0, the posterior is the estimates. Reference: an
+  // independent brute force - every permutation of the three pairs over the three slots, each pair's Planet
+  // flip-flop (allocator::solve_flip_flop_closed_form) to the slot at the nearest turn and one either side, the
+  // smallest maximum - against the sampled prediction's (Hopcroft-Karp bottleneck) median.
+  const double r = 0.3 * kDeg / kDay;
+  const std::vector<double> rates{r, -r, 0.5 * r};
+  const PredictionProblem p = unsettled(rates, std::pow(1e-4 * kDeg / kDay, 2));
+  const PredictionOptions o = no_spread();
+  const PhasingTimePrediction got = predict_phasing_time(p, o);
+  ASSERT_TRUE(got.reassigned);
+  // the sample sd of {r, -r, r/2, 0} (the reference's 0 among them): sqrt(2.1875 / 3) r
+  EXPECT_NEAR(got.rate_prior_sigma_rad_s / r, std::sqrt(2.1875 / 3.0), 1e-3);
+  const double a = 1.25 * kA;
+  auto cost = [&](std::size_t i, std::size_t j) {
+    double best = kInf;
+    const double slot = p.slots_rad[j];
+    const double nearest = slot + 2.0 * M_PI * std::round((0.0 - slot) / (2.0 * M_PI));
+    for (const double turn : {-2.0 * M_PI, 0.0, 2.0 * M_PI}) {
+      const auto s = allocator::solve_flip_flop_closed_form({0.0, rates[i], nearest + turn, 0.0}, a, a);
+      if (s.status == allocator::FlipFlopStatus::kSolved) best = std::min(best, s.total_s);
+    }
+    return best;
+  };
+  std::vector<std::size_t> perm{0, 1, 2};
+  double best = kInf;
+  do {
+    best = std::min(best, std::max({cost(0, perm[0]), cost(1, perm[1]), cost(2, perm[2])}));
+  } while (std::next_permutation(perm.begin(), perm.end()));
+  EXPECT_NEAR(got.p50_s / (o.closed_loop_factor_median * best), 1.0, 1e-3);
+}
+
+TEST(PhasingTimePrediction, SettledTurnsKeepThePlansTargetsWhateverTheSlots) {
+  // No free turn: the slot vector changes nothing, to the bit.
+  PredictionProblem p = unsettled({0.0, 0.0, 0.0}, 1e-20);
+  for (auto& q : p.pairs) q.free_turn = false;
+  const PhasingTimePrediction with_slots = predict_phasing_time(p);
+  p.slots_rad.clear();
+  const PhasingTimePrediction without = predict_phasing_time(p);
+  EXPECT_FALSE(with_slots.reassigned);
+  EXPECT_EQ(with_slots.p10_s, without.p10_s);
+  EXPECT_EQ(with_slots.p50_s, without.p50_s);
+  EXPECT_EQ(with_slots.p90_s, without.p90_s);
 }
 
 TEST(PhasingTimePrediction, RefusesBadInput) {
