@@ -26,33 +26,13 @@ double anchored_time_optimum_s(const PairState& x, double target_rad, const Feed
                              x.theta_dot_rad_s + anchor.reference_rate_rad_s, authority);
 }
 
-FeedbackAnchor choose_feedback_anchor(const std::vector<PairState>& initial, const std::vector<double>& targets_rad,
-                                      const std::vector<PairAuthority>& pairs, const PairAuthority& reference) {
-  const std::size_t n = initial.size();
-  if (targets_rad.size() != n || pairs.size() != n) {
-    throw InvalidArgument("choose_feedback_anchor: " + std::to_string(n) + " states, " +
-                          std::to_string(targets_rad.size()) + " targets and " + std::to_string(pairs.size()) +
-                          " authorities");
-  }
-  // The anchor's search box: the reference's error and rate in the frame shift every pair's by the same amount,
-  // so the min-max lies where the shifted errors (and rates) straddle 0 - between minus the largest and minus the
-  // smallest of the pairs' own (the reference's 0 among them).
-  double e_lo = 0.0, e_hi = 0.0, v_lo = 0.0, v_hi = 0.0;
-  for (std::size_t i = 0; i < n; ++i) {
-    const double e = initial[i].theta_rad - targets_rad[i];
-    e_lo = std::min(e_lo, -e);
-    e_hi = std::max(e_hi, -e);
-    v_lo = std::min(v_lo, -initial[i].theta_dot_rad_s);
-    v_hi = std::max(v_hi, -initial[i].theta_dot_rad_s);
-  }
-  auto worst = [&](double e_ref, double v_ref) {
-    double t = pair_time_optimum_s(e_ref, v_ref, reference);
-    for (std::size_t i = 0; i < n; ++i) {
-      if (!(pairs[i].forward_rad_s2 > 0.0) || !(pairs[i].backward_rad_s2 > 0.0)) continue;
-      t = std::max(t, anchored_time_optimum_s(initial[i], targets_rad[i], {e_ref, v_ref}, pairs[i]));
-    }
-    return t;
-  };
+namespace {
+
+/// The min-max search of the anchor over a box: a 41 x 41 grid, then a pattern search around its best node in the
+/// eight directions (a min-max has ridges along which the axes alone stall), halving the steps when none improves.
+/// `worst(e, v)` is the objective; the search starts from (0, 0).
+template <class Worst>
+FeedbackAnchor minimise_over_box(double e_lo, double e_hi, double v_lo, double v_hi, const Worst& worst) {
   FeedbackAnchor best;
   double best_t = worst(0.0, 0.0);
   constexpr int kGrid = 40;  // 41 x 41 candidates over the box
@@ -67,8 +47,6 @@ FeedbackAnchor choose_feedback_anchor(const std::vector<PairState>& initial, con
       }
     }
   }
-  // Pattern search around the best node in the eight directions (a min-max has ridges along which the axes alone
-  // stall), halving the steps when none improves.
   double se = de, sv = dv;
   for (int it = 0; it < 80 && (se > 0.0 || sv > 0.0); ++it) {
     bool moved = false;
@@ -87,6 +65,111 @@ FeedbackAnchor choose_feedback_anchor(const std::vector<PairState>& initial, con
     }
   }
   return best;
+}
+
+void check_sizes(std::size_t n, std::size_t targets, std::size_t pairs, const std::string& who) {
+  if (targets != n || pairs != n) {
+    std::string msg = who;
+    msg += ": " + std::to_string(n) + " states, " + std::to_string(targets) + " targets and " +
+           std::to_string(pairs) + " authorities";
+    throw InvalidArgument(msg);
+  }
+}
+
+bool usable(const PairAuthority& a) { return a.forward_rad_s2 > 0.0 && a.backward_rad_s2 > 0.0; }
+
+constexpr double kTurn = 6.283185307179586476925286766559;
+
+/// The smallest time over the turns of a target: error e (to the turn k0 nearest), k0 + k for |k| <= kTurnsEitherSide.
+double over_turns(double error_rad, double rate_rad_s, const PairAuthority& authority) {
+  const double k0 = std::round(error_rad / kTurn);
+  double t = std::numeric_limits<double>::infinity();
+  for (int k = -kTurnsEitherSide; k <= kTurnsEitherSide; ++k) {
+    t = std::min(t, pair_time_optimum_s(error_rad - (k0 + k) * kTurn, rate_rad_s, authority));
+  }
+  return t;
+}
+
+}  // namespace
+
+FeedbackAnchor choose_feedback_anchor(const std::vector<PairState>& initial, const std::vector<double>& targets_rad,
+                                      const std::vector<PairAuthority>& pairs, const PairAuthority& reference) {
+  const std::size_t n = initial.size();
+  check_sizes(n, targets_rad.size(), pairs.size(), "choose_feedback_anchor");
+  // The anchor's search box: the reference's error and rate in the frame shift every pair's by the same amount,
+  // so the min-max lies where the shifted errors (and rates) straddle 0 - between minus the largest and minus the
+  // smallest of the pairs' own (the reference's 0 among them).
+  double e_lo = 0.0, e_hi = 0.0, v_lo = 0.0, v_hi = 0.0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const double e = initial[i].theta_rad - targets_rad[i];
+    e_lo = std::min(e_lo, -e);
+    e_hi = std::max(e_hi, -e);
+    v_lo = std::min(v_lo, -initial[i].theta_dot_rad_s);
+    v_hi = std::max(v_hi, -initial[i].theta_dot_rad_s);
+  }
+  auto worst = [&](double e_ref, double v_ref) {
+    double t = pair_time_optimum_s(e_ref, v_ref, reference);
+    for (std::size_t i = 0; i < n; ++i) {
+      if (!usable(pairs[i])) continue;
+      t = std::max(t, anchored_time_optimum_s(initial[i], targets_rad[i], {e_ref, v_ref}, pairs[i]));
+    }
+    return t;
+  };
+  return minimise_over_box(e_lo, e_hi, v_lo, v_hi, worst);
+}
+
+double turn_reached_first(const PairState& x, double target_rad, const FeedbackAnchor& anchor,
+                          const PairAuthority& authority) {
+  const double k0 = std::round((x.theta_rad - target_rad + anchor.reference_error_rad) / kTurn);
+  double t_best = std::numeric_limits<double>::infinity(), best = target_rad;
+  for (int k = -kTurnsEitherSide; k <= kTurnsEitherSide; ++k) {
+    const double target = target_rad + (k0 + k) * kTurn;
+    const double t = anchored_time_optimum_s(x, target, anchor, authority);
+    if (t < t_best) {
+      t_best = t;
+      best = target;
+    }
+  }
+  return best;
+}
+
+FeedbackAnchor choose_feedback_anchor_and_turns(const std::vector<PairState>& initial, std::vector<double>& targets_rad,
+                                                const std::vector<PairAuthority>& pairs, const PairAuthority& reference) {
+  const std::size_t n = initial.size();
+  check_sizes(n, targets_rad.size(), pairs.size(), "choose_feedback_anchor_and_turns");
+  double v_lo = 0.0, v_hi = 0.0;
+  for (std::size_t i = 0; i < n; ++i) {
+    v_lo = std::min(v_lo, -initial[i].theta_dot_rad_s);
+    v_hi = std::max(v_hi, -initial[i].theta_dot_rad_s);
+  }
+  auto worst = [&](double e_ref, double v_ref) {
+    double t = over_turns(e_ref, v_ref, reference);
+    for (std::size_t i = 0; i < n; ++i) {
+      if (!usable(pairs[i])) continue;
+      t = std::max(t, over_turns(initial[i].theta_rad - targets_rad[i] + e_ref,
+                                 initial[i].theta_dot_rad_s + v_ref, pairs[i]));
+    }
+    return t;
+  };
+  FeedbackAnchor a = minimise_over_box(-0.5 * kTurn, 0.5 * kTurn, v_lo, v_hi, worst);
+  // The reference's own error at the turn it reaches first (its target is the frame's origin).
+  {
+    const double k0 = std::round(a.reference_error_rad / kTurn);
+    double t_best = std::numeric_limits<double>::infinity(), e_best = a.reference_error_rad;
+    for (int k = -kTurnsEitherSide; k <= kTurnsEitherSide; ++k) {
+      const double e = a.reference_error_rad - (k0 + k) * kTurn;
+      const double t = pair_time_optimum_s(e, a.reference_rate_rad_s, reference);
+      if (t < t_best) {
+        t_best = t;
+        e_best = e;
+      }
+    }
+    a.reference_error_rad = e_best;
+  }
+  for (std::size_t i = 0; i < n; ++i) {
+    if (usable(pairs[i])) targets_rad[i] = turn_reached_first(initial[i], targets_rad[i], a, pairs[i]);
+  }
+  return a;
 }
 
 CommandSchedule anchored_feedback_schedule(const CoupledDynamics& dyn, const std::vector<PairState>& initial,

@@ -46,6 +46,21 @@ struct FeedbackAnchor {
 FeedbackAnchor choose_feedback_anchor(const std::vector<PairState>& initial, const std::vector<double>& targets_rad,
                                       const std::vector<PairAuthority>& pairs, const PairAuthority& reference);
 
+/// choose_feedback_anchor with every target's whole turn free, the reference's among them: the min-max over the anchor
+/// of the reference's and every pair's optimum, each term at the turn it reaches first (within kTurnsEitherSide of
+/// its error in turns). Since a whole turn of the anchor's error is a whole turn of every target, the error is
+/// searched over [-pi, pi] and the rate as choose_feedback_anchor's. `targets_rad`: in, each slot's point on the
+/// unwrapped scale; out, at the turn reached first in the returned frame (a pair with no authority in one direction
+/// keeps its target).
+FeedbackAnchor choose_feedback_anchor_and_turns(const std::vector<PairState>& initial, std::vector<double>& targets_rad,
+                                                const std::vector<PairAuthority>& pairs, const PairAuthority& reference);
+
+/// The target's whole turn a pair reaches first in an anchor's frame: target + 2 pi k, k within kTurnsEitherSide of
+/// the pair's error there in turns (the law's stopping distance from a few deg/day is a few turns).
+inline constexpr int kTurnsEitherSide = 3;
+double turn_reached_first(const PairState& x, double target_rad, const FeedbackAnchor& anchor,
+                          const PairAuthority& authority);
+
 /// The two-satellite time optimum [s] from (e, v) to (0, 0) with accelerations in [-backward, +forward] (the
 /// flip-flop closed form); +inf when an acceleration is not positive.
 double pair_time_optimum_s(double error_rad, double rate_rad_s, const PairAuthority& authority);

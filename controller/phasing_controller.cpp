@@ -714,8 +714,9 @@ void PhasingController::allocate_slots(Cycle& c, std::mt19937_64& rng) const {
 //     the reference's 0 among them - is taken out of the anchor as the fleet's mean, so that the fleet's mean state
 //     in the anchor frame is the one the plan predicted and the model's errors show only in the pairs' differences.
 command_gen::FeedbackAnchor PhasingController::anchor_of(const Cycle& c, const command_gen::CommandGenOptions& cg,
-                                                          bool targets_held) const {
+                                                          bool targets_held, bool* carried) const {
   const command_gen::PhasingProblem& pp = c.commands;
+  if (carried) *carried = false;
   if (const PhasingCyclePlan* p = c.same_reference && targets_held ? c.previous : nullptr; p) {
     const double elapsed_s = c.epoch - p->epoch;
     const auto k = static_cast<std::size_t>(std::max(0.0, std::round(elapsed_s / p->step_s)));
@@ -733,6 +734,7 @@ command_gen::FeedbackAnchor PhasingController::anchor_of(const Cycle& c, const c
         ++members;
       }
       const double n = static_cast<double>(members);
+      if (carried) *carried = true;
       return {p->anchor_error_rad[k] - d_theta / n, p->anchor_rate_rad_s[k] - d_rate / n};
     }
   }
@@ -748,6 +750,69 @@ command_gen::FeedbackAnchor PhasingController::anchor_of(const Cycle& c, const c
     pairs.push_back(law(s.theta_ddot_rad_s2.front(), s.drift_theta_ddot_rad_s2.empty() ? 0.0 : s.drift_theta_ddot_rad_s2.front()));
   }
   return command_gen::choose_feedback_anchor(x, targets, pairs, law(r0, 0.0));
+}
+
+// 4c. A fresh anchor and the targets' whole turns, chosen together. The allocator chose each target's turn in the
+//     reference's frame (the reference at its base duty, the pair with the law's accelerations); the anchor's
+//     min-max then moves the frame over those fixed targets, and where the fleet has a group drifting fast against
+//     the reference the optimum can lie whole turns away: flock3p's second group, -3 to -5 deg/day with turns 2-5
+//     back, drew the anchor to -660 deg at +1.6 deg/day during commissioning, where the reference was 1.8 turns
+//     behind its own slot and flew full high drag to chase it - widening the gap it was meant to close - and the
+//     first group had to stop from +1.6 to +3 deg/day on the weakest acceleration, c d0 r (docs/HISTORY.md,
+//     session 19). So a fresh anchor is chosen again with every target's turn free
+//     (command_gen::choose_feedback_anchor_and_turns: the same min-max, each term at the turn it reaches first), and
+//     taken with those turns when that lowers the min-max; each slot stays the allocator's.
+// A carried anchor and a target the allocator chose afresh (a satellite joining the fleet, or one that changed slot):
+// the allocator chose its turn in the reference's frame, and the carried frame can be turns away from it (flock3p's
+// commissioning carried an anchor at -660 deg and +1.6 deg/day, and a joining satellite drifting at -4.2 deg/day got
+// a target 800 deg out in it, more than two turns beyond where it could stop); the turn is taken again in the frame.
+void PhasingController::wrap_new_targets_to_anchor(Cycle& c, const command_gen::CommandGenOptions& cg,
+                                                   const std::vector<bool>& kept) const {
+  command_gen::PhasingProblem& pp = c.commands;
+  if (!pp.anchor || pp.reference.theta_ddot_rad_s2.empty()) return;
+  const double r0 = pp.reference.theta_ddot_rad_s2.front();
+  for (std::size_t i = 0; i < pp.satellites.size(); ++i) {
+    auto& s = pp.satellites[i];
+    if (kept[i] || s.theta_ddot_rad_s2.empty()) continue;
+    const command_gen::PairAuthority pa = law_authority(
+        s.theta_ddot_rad_s2.front(), r0, s.drift_theta_ddot_rad_s2.empty() ? 0.0 : s.drift_theta_ddot_rad_s2.front(),
+        cg.feedback);
+    if (!(pa.forward_rad_s2 > 0.0) || !(pa.backward_rad_s2 > 0.0)) continue;
+    s.target_theta_rad = command_gen::turn_reached_first({s.theta_rad, s.theta_dot_rad_s}, s.target_theta_rad, *pp.anchor, pa);
+  }
+}
+
+void PhasingController::settle_anchor_frame(Cycle& c, const command_gen::CommandGenOptions& cg) const {
+  command_gen::PhasingProblem& pp = c.commands;
+  if (!pp.anchor || pp.satellites.empty() || pp.reference.theta_ddot_rad_s2.empty()) return;
+  const double r0 = pp.reference.theta_ddot_rad_s2.front();
+  const command_gen::PairAuthority reference = law_authority(r0, r0, 0.0, cg.feedback);
+  std::vector<command_gen::PairState> x;
+  std::vector<command_gen::PairAuthority> pairs;
+  std::vector<double> targets;
+  for (const auto& s : pp.satellites) {
+    x.push_back({s.theta_rad, s.theta_dot_rad_s});
+    pairs.push_back(law_authority(s.theta_ddot_rad_s2.front(), r0,
+                                  s.drift_theta_ddot_rad_s2.empty() ? 0.0 : s.drift_theta_ddot_rad_s2.front(), cg.feedback));
+    targets.push_back(s.target_theta_rad);
+  }
+  auto usable = [](const command_gen::PairAuthority& a) { return a.forward_rad_s2 > 0.0 && a.backward_rad_s2 > 0.0; };
+  auto worst = [&](const command_gen::FeedbackAnchor& a, const std::vector<double>& t) {
+    double w = command_gen::pair_time_optimum_s(a.reference_error_rad, a.reference_rate_rad_s, reference);
+    for (std::size_t i = 0; i < x.size(); ++i) {
+      if (usable(pairs[i])) w = std::max(w, command_gen::anchored_time_optimum_s(x[i], t[i], a, pairs[i]));
+    }
+    return w;
+  };
+  const double fixed = worst(*pp.anchor, targets);
+  if (!usable(reference)) return;
+  std::vector<double> turned = targets;
+  const command_gen::FeedbackAnchor joint = command_gen::choose_feedback_anchor_and_turns(x, turned, pairs, reference);
+  if (!(worst(joint, turned) < fixed * (1.0 - 1e-9))) return;
+  const command_gen::FeedbackAnchor& anchor = joint;
+  targets = std::move(turned);
+  pp.anchor = anchor;
+  for (std::size_t i = 0; i < x.size(); ++i) pp.satellites[i].target_theta_rad = targets[i];
 }
 
 // 4b. The settled turn (keep_target_turn, turn_is_settled): the previous cycle chose its target's turn on its rate estimate; that choice
@@ -810,7 +875,15 @@ std::vector<int> PhasingController::command_problem(Cycle& c, const command_gen:
   for (std::size_t i = 0; options_.keep_target_turn && i < sats.size(); ++i) {
     if (!kept[i] && c.previous && c.previous->find(sats[i].id)) targets_held = false;
   }
-  if (anchored) pp.anchor = anchor_of(c, cg, targets_held);
+  if (anchored) {
+    bool carried = false;
+    pp.anchor = anchor_of(c, cg, targets_held, &carried);
+    if (carried) {
+      wrap_new_targets_to_anchor(c, cg, kept);
+    } else {
+      settle_anchor_frame(c, cg);
+    }
+  }
   // (avoid_crossings: no release - a turn further passes every satellite on the way)
   if (options_.method == PlanningMethod::kSwitchingFeedback && options_.release_unreachable_turn &&
       !options_.avoid_crossings) {
@@ -819,7 +892,10 @@ std::vector<int> PhasingController::command_problem(Cycle& c, const command_gen:
     const std::size_t moved =
         release_unreachable_turns(pp, kept, releases, options_.max_turn_releases, c.model_authority(c.plan.reference_id),
                                   estimated, cg, options_.turn_release_gain_s, rng);
-    if (anchored && moved > 0) pp.anchor = anchor_of(c, cg, false);
+    if (anchored && moved > 0) {
+      pp.anchor = anchor_of(c, cg, false);
+      settle_anchor_frame(c, cg);
+    }
   }
   return releases;
 }

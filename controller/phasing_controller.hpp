@@ -314,7 +314,9 @@ class PhasingController {
   void filter_pairs(Cycle& c) const;
   void allocate_slots(Cycle& c, std::mt19937_64& rng) const;
   command_gen::FeedbackAnchor anchor_of(const Cycle& c, const command_gen::CommandGenOptions& cg,
-                                        bool targets_held) const;
+                                        bool targets_held, bool* carried = nullptr) const;
+  void settle_anchor_frame(Cycle& c, const command_gen::CommandGenOptions& cg) const;
+  void wrap_new_targets_to_anchor(Cycle& c, const command_gen::CommandGenOptions& cg, const std::vector<bool>& kept) const;
   std::vector<int> command_problem(Cycle& c, const command_gen::CommandGenOptions& cg, const std::mt19937_64& rng) const;
   void fill_plan(Cycle& c, const std::vector<int>& releases) const;
 

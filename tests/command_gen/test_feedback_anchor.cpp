@@ -14,6 +14,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "command_gen/phasing_command_generator.hpp"
 #include "tests/allocator/planet_like_fleet.hpp"
@@ -83,6 +84,85 @@ TEST(FeedbackAnchor, NoAnchorOfAnIndependentGridBeatsTheChosenOne) {
   }
   EXPECT_LE(best, grid_best * (1.0 + 1e-3));
   EXPECT_LT(best, bottleneck(x, targets, pairs, ref, {}));  // better than the reference fixed
+}
+
+// The bottleneck with every member's turn free (the reference's among them), each at its best of 13 turns.
+double free_turn_bottleneck(const std::vector<PairState>& x, const std::vector<double>& t,
+                            const std::vector<PairAuthority>& p, const PairAuthority& ref, const FeedbackAnchor& a) {
+  auto best = [](double e, double v, const PairAuthority& pa) {
+    double w = std::numeric_limits<double>::infinity();
+    for (int k = -6; k <= 6; ++k) w = std::min(w, pair_time_optimum_s(e + k * 2.0 * M_PI, v, pa));
+    return w;
+  };
+  double worst = best(a.reference_error_rad, a.reference_rate_rad_s, ref);
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    worst = std::max(worst, best(x[i].theta_rad - t[i] + a.reference_error_rad,
+                                 x[i].theta_dot_rad_s + a.reference_rate_rad_s, p[i]));
+  }
+  return worst;
+}
+
+TEST(FeedbackAnchor, WithTheTurnsFreeTheAnchorAndTheTurnsAreChosenTogether) {
+  // Two groups as flock3p's: three satellites near the reference, three drifting back at 1.5-2.5 deg/day, every
+  // target several turns from where the pair could stop (as turns chosen in another frame are). The law's
+  // accelerations of d0 = 0.35 and c = 0.8 (forward 0.52 a, backward 0.28 a). References: an independent grid
+  // over the anchor (1 deg x 1/100 of the rate box) of the bottleneck with every turn free (13 turns each) may not
+  // beat the chosen frame; every returned target is its slot at the turn its pair reaches first there; and the
+  // fixed-target optimum (choose_feedback_anchor on the given turns) is no better.
+  SwitchingFeedbackOptions o;
+  o.reference_duty = 0.35;
+  o.curve_factor = 0.8;
+  const double a = 0.0105 * kDegPerDay2;
+  auto law = [&](double sat) {
+    PairAuthority pa = pair_authority(sat, a, 0.0, o);
+    pa.forward_rad_s2 *= o.curve_factor;
+    pa.backward_rad_s2 *= o.curve_factor;
+    return pa;
+  };
+  const PairAuthority ref = law(a);
+  const std::vector<PairState> x{{10.0 * kDeg, 0.0},
+                                 {20.0 * kDeg, -0.05 * kDeg / kDay},
+                                 {30.0 * kDeg, 0.02 * kDeg / kDay},
+                                 {100.0 * kDeg, -1.5 * kDeg / kDay},
+                                 {150.0 * kDeg, -2.0 * kDeg / kDay},
+                                 {200.0 * kDeg, -2.5 * kDeg / kDay}};
+  std::vector<double> targets;
+  std::vector<double> slots;
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    slots.push_back(static_cast<double>(i + 1) * 60.0 * kDeg);
+    targets.push_back(slots.back() + (i < 3 ? 0.0 : -4.0 * 2.0 * M_PI));  // the drifting group's four turns back
+  }
+  const std::vector<PairAuthority> pairs{law(a), law(0.95 * a), law(1.05 * a), law(a), law(0.9 * a), law(1.1 * a)};
+  const FeedbackAnchor fixed = choose_feedback_anchor(x, targets, pairs, ref);
+  std::vector<double> turned = targets;
+  const FeedbackAnchor joint = choose_feedback_anchor_and_turns(x, turned, pairs, ref);
+  const double got = bottleneck(x, turned, pairs, ref, joint);
+  EXPECT_NEAR(got / free_turn_bottleneck(x, turned, pairs, ref, joint), 1.0, 1e-12);
+  double v_lo = 0.0, v_hi = 0.0;
+  for (const auto& s : x) {
+    v_lo = std::min(v_lo, -s.theta_dot_rad_s);
+    v_hi = std::max(v_hi, -s.theta_dot_rad_s);
+  }
+  double grid_best = std::numeric_limits<double>::infinity();
+  for (int e = -180; e <= 180; ++e) {
+    for (int v = 0; v <= 100; ++v) {
+      grid_best = std::min(grid_best, free_turn_bottleneck(x, targets, pairs, ref,
+                                                           {e * kDeg, v_lo + v * (v_hi - v_lo) / 100.0}));
+    }
+  }
+  EXPECT_LE(got, grid_best * (1.0 + 1e-3));
+  EXPECT_LT(got, 0.8 * bottleneck(x, targets, pairs, ref, fixed));
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    const double turns = (turned[i] - slots[i]) / (2.0 * M_PI);
+    EXPECT_NEAR(turns, std::round(turns), 1e-9) << i;  // the slot, at some turn
+    for (int k = -6; k <= 6; ++k) {
+      EXPECT_LE(anchored_time_optimum_s(x[i], turned[i], joint, pairs[i]),
+                anchored_time_optimum_s(x[i], turned[i] + k * 2.0 * M_PI, joint, pairs[i]) * (1.0 + 1e-12))
+          << i << " " << k;
+    }
+  }
+  RecordProperty("joint_vs_fixed_days", std::to_string(got / kDay) + " " +
+                                            std::to_string(bottleneck(x, targets, pairs, ref, fixed) / kDay));
 }
 
 TEST(FeedbackAnchor, PhysicalStatesAreTheFrameStatesLessTheReferencesAndEveryPairArrives) {
