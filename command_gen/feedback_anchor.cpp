@@ -108,14 +108,20 @@ FeedbackAnchor choose_feedback_anchor(const std::vector<PairState>& initial, con
     v_hi = std::max(v_hi, -initial[i].theta_dot_rad_s);
   }
   auto worst = [&](double e_ref, double v_ref) {
-    double t = pair_time_optimum_s(e_ref, v_ref, reference);
-    for (std::size_t i = 0; i < n; ++i) {
-      if (!usable(pairs[i])) continue;
-      t = std::max(t, anchored_time_optimum_s(initial[i], targets_rad[i], {e_ref, v_ref}, pairs[i]));
-    }
-    return t;
+    return anchor_bottleneck_s(initial, targets_rad, pairs, reference, {e_ref, v_ref});
   };
   return minimise_over_box(e_lo, e_hi, v_lo, v_hi, worst);
+}
+
+double anchor_bottleneck_s(const std::vector<PairState>& initial, const std::vector<double>& targets_rad,
+                           const std::vector<PairAuthority>& pairs, const PairAuthority& reference,
+                           const FeedbackAnchor& anchor) {
+  double t = pair_time_optimum_s(anchor.reference_error_rad, anchor.reference_rate_rad_s, reference);
+  for (std::size_t i = 0; i < initial.size(); ++i) {
+    if (!usable(pairs[i])) continue;
+    t = std::max(t, anchored_time_optimum_s(initial[i], targets_rad[i], anchor, pairs[i]));
+  }
+  return t;
 }
 
 double turn_reached_first(const PairState& x, double target_rad, const FeedbackAnchor& anchor,
@@ -152,20 +158,9 @@ FeedbackAnchor choose_feedback_anchor_and_turns(const std::vector<PairState>& in
     return t;
   };
   FeedbackAnchor a = minimise_over_box(-0.5 * kTurn, 0.5 * kTurn, v_lo, v_hi, worst);
-  // The reference's own error at the turn it reaches first (its target is the frame's origin).
-  {
-    const double k0 = std::round(a.reference_error_rad / kTurn);
-    double t_best = std::numeric_limits<double>::infinity(), e_best = a.reference_error_rad;
-    for (int k = -kTurnsEitherSide; k <= kTurnsEitherSide; ++k) {
-      const double e = a.reference_error_rad - (k0 + k) * kTurn;
-      const double t = pair_time_optimum_s(e, a.reference_rate_rad_s, reference);
-      if (t < t_best) {
-        t_best = t;
-        e_best = e;
-      }
-    }
-    a.reference_error_rad = e_best;
-  }
+  // The reference's own error at the turn it reaches first: the reference is the pair at (0, 0) with target -e in
+  // the frame of (0, v), so its wrapped target gives the wrapped error.
+  a.reference_error_rad = -turn_reached_first({0.0, 0.0}, -a.reference_error_rad, {0.0, a.reference_rate_rad_s}, reference);
   for (std::size_t i = 0; i < n; ++i) {
     if (usable(pairs[i])) targets_rad[i] = turn_reached_first(initial[i], targets_rad[i], a, pairs[i]);
   }

@@ -46,6 +46,12 @@ struct FeedbackAnchor {
 FeedbackAnchor choose_feedback_anchor(const std::vector<PairState>& initial, const std::vector<double>& targets_rad,
                                       const std::vector<PairAuthority>& pairs, const PairAuthority& reference);
 
+/// The min-max choose_feedback_anchor minimises, at one anchor: the largest of the reference's optimum (its target the
+/// frame's origin) and every usable pair's anchored optimum to its target.
+double anchor_bottleneck_s(const std::vector<PairState>& initial, const std::vector<double>& targets_rad,
+                           const std::vector<PairAuthority>& pairs, const PairAuthority& reference,
+                           const FeedbackAnchor& anchor);
+
 /// choose_feedback_anchor with every target's whole turn free, the reference's among them: the min-max over the anchor
 /// of the reference's and every pair's optimum, each term at the turn it reaches first (within kTurnsEitherSide of
 /// its error in turns). Since a whole turn of the anchor's error is a whole turn of every target, the error is

@@ -796,23 +796,13 @@ void PhasingController::settle_anchor_frame(Cycle& c, const command_gen::Command
                                   s.drift_theta_ddot_rad_s2.empty() ? 0.0 : s.drift_theta_ddot_rad_s2.front(), cg.feedback));
     targets.push_back(s.target_theta_rad);
   }
-  auto usable = [](const command_gen::PairAuthority& a) { return a.forward_rad_s2 > 0.0 && a.backward_rad_s2 > 0.0; };
-  auto worst = [&](const command_gen::FeedbackAnchor& a, const std::vector<double>& t) {
-    double w = command_gen::pair_time_optimum_s(a.reference_error_rad, a.reference_rate_rad_s, reference);
-    for (std::size_t i = 0; i < x.size(); ++i) {
-      if (usable(pairs[i])) w = std::max(w, command_gen::anchored_time_optimum_s(x[i], t[i], a, pairs[i]));
-    }
-    return w;
-  };
-  const double fixed = worst(*pp.anchor, targets);
-  if (!usable(reference)) return;
+  if (!(reference.forward_rad_s2 > 0.0) || !(reference.backward_rad_s2 > 0.0)) return;
+  const double fixed = command_gen::anchor_bottleneck_s(x, targets, pairs, reference, *pp.anchor);
   std::vector<double> turned = targets;
   const command_gen::FeedbackAnchor joint = command_gen::choose_feedback_anchor_and_turns(x, turned, pairs, reference);
-  if (!(worst(joint, turned) < fixed * (1.0 - 1e-9))) return;
-  const command_gen::FeedbackAnchor& anchor = joint;
-  targets = std::move(turned);
-  pp.anchor = anchor;
-  for (std::size_t i = 0; i < x.size(); ++i) pp.satellites[i].target_theta_rad = targets[i];
+  if (!(command_gen::anchor_bottleneck_s(x, turned, pairs, reference, joint) < fixed * (1.0 - 1e-9))) return;
+  pp.anchor = joint;
+  for (std::size_t i = 0; i < x.size(); ++i) pp.satellites[i].target_theta_rad = turned[i];
 }
 
 // 4b. The settled turn (keep_target_turn, turn_is_settled): the previous cycle chose its target's turn on its rate estimate; that choice
