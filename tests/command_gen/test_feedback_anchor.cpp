@@ -28,13 +28,19 @@ using testing::kDegPerDay2;
 
 constexpr double kA = 0.05 * kDegPerDay2;  // a Dove's authority at ~400 km
 
-// The bottleneck of an anchor, evaluated here pair by pair with the closed form.
+// The bottleneck of an anchor, evaluated here pair by pair with the closed form; with `turns` > 0 every member's
+// target (the reference's too) at its best of the 2 turns + 1 around the given one.
 double bottleneck(const std::vector<PairState>& x, const std::vector<double>& t, const std::vector<PairAuthority>& p,
-                  const PairAuthority& ref, const FeedbackAnchor& a) {
-  double worst = pair_time_optimum_s(a.reference_error_rad, a.reference_rate_rad_s, ref);
+                  const PairAuthority& ref, const FeedbackAnchor& a, int turns = 0) {
+  auto best = [&](double e, double v, const PairAuthority& pa) {
+    double w = std::numeric_limits<double>::infinity();
+    for (int k = -turns; k <= turns; ++k) w = std::min(w, pair_time_optimum_s(e + k * 2.0 * M_PI, v, pa));
+    return w;
+  };
+  double worst = best(a.reference_error_rad, a.reference_rate_rad_s, ref);
   for (std::size_t i = 0; i < x.size(); ++i) {
-    worst = std::max(worst, pair_time_optimum_s(x[i].theta_rad - t[i] + a.reference_error_rad,
-                                                x[i].theta_dot_rad_s + a.reference_rate_rad_s, p[i]));
+    worst = std::max(worst, best(x[i].theta_rad - t[i] + a.reference_error_rad,
+                                 x[i].theta_dot_rad_s + a.reference_rate_rad_s, p[i]));
   }
   return worst;
 }
@@ -86,22 +92,6 @@ TEST(FeedbackAnchor, NoAnchorOfAnIndependentGridBeatsTheChosenOne) {
   EXPECT_LT(best, bottleneck(x, targets, pairs, ref, {}));  // better than the reference fixed
 }
 
-// The bottleneck with every member's turn free (the reference's among them), each at its best of 13 turns.
-double free_turn_bottleneck(const std::vector<PairState>& x, const std::vector<double>& t,
-                            const std::vector<PairAuthority>& p, const PairAuthority& ref, const FeedbackAnchor& a) {
-  auto best = [](double e, double v, const PairAuthority& pa) {
-    double w = std::numeric_limits<double>::infinity();
-    for (int k = -6; k <= 6; ++k) w = std::min(w, pair_time_optimum_s(e + k * 2.0 * M_PI, v, pa));
-    return w;
-  };
-  double worst = best(a.reference_error_rad, a.reference_rate_rad_s, ref);
-  for (std::size_t i = 0; i < x.size(); ++i) {
-    worst = std::max(worst, best(x[i].theta_rad - t[i] + a.reference_error_rad,
-                                 x[i].theta_dot_rad_s + a.reference_rate_rad_s, p[i]));
-  }
-  return worst;
-}
-
 TEST(FeedbackAnchor, WithTheTurnsFreeTheAnchorAndTheTurnsAreChosenTogether) {
   // Two groups as flock3p's: three satellites near the reference, three drifting back at 1.5-2.5 deg/day, every
   // target several turns from where the pair could stop (as turns chosen in another frame are). The law's
@@ -137,7 +127,7 @@ TEST(FeedbackAnchor, WithTheTurnsFreeTheAnchorAndTheTurnsAreChosenTogether) {
   std::vector<double> turned = targets;
   const FeedbackAnchor joint = choose_feedback_anchor_and_turns(x, turned, pairs, ref);
   const double got = bottleneck(x, turned, pairs, ref, joint);
-  EXPECT_NEAR(got / free_turn_bottleneck(x, turned, pairs, ref, joint), 1.0, 1e-12);
+  EXPECT_NEAR(got / bottleneck(x, turned, pairs, ref, joint, 6), 1.0, 1e-12);
   double v_lo = 0.0, v_hi = 0.0;
   for (const auto& s : x) {
     v_lo = std::min(v_lo, -s.theta_dot_rad_s);
@@ -146,8 +136,7 @@ TEST(FeedbackAnchor, WithTheTurnsFreeTheAnchorAndTheTurnsAreChosenTogether) {
   double grid_best = std::numeric_limits<double>::infinity();
   for (int e = -180; e <= 180; ++e) {
     for (int v = 0; v <= 100; ++v) {
-      grid_best = std::min(grid_best, free_turn_bottleneck(x, targets, pairs, ref,
-                                                           {e * kDeg, v_lo + v * (v_hi - v_lo) / 100.0}));
+      grid_best = std::min(grid_best, bottleneck(x, targets, pairs, ref, {e * kDeg, v_lo + v * (v_hi - v_lo) / 100.0}, 6));
     }
   }
   EXPECT_LE(got, grid_best * (1.0 + 1e-3));
