@@ -278,6 +278,30 @@ command_gen::PairAuthority law_authority(double satellite_rad_s2, double referen
   return pa;
 }
 
+/// The anchor's min-max problem of a command problem: each pair's state, target and law accelerations at the first
+/// step (a pair without a profile has none: skipped by the min-max), and the reference's own (choose_feedback_anchor).
+struct AnchorProblem {
+  std::vector<command_gen::PairState> x;
+  std::vector<double> targets;
+  std::vector<command_gen::PairAuthority> pairs;
+  command_gen::PairAuthority reference;
+};
+
+AnchorProblem anchor_problem(const command_gen::PhasingProblem& pp, const command_gen::SwitchingFeedbackOptions& fb) {
+  const double r0 = pp.reference.theta_ddot_rad_s2.front();
+  AnchorProblem out;
+  out.reference = law_authority(r0, r0, 0.0, fb);
+  for (const auto& s : pp.satellites) {
+    out.x.push_back({s.theta_rad, s.theta_dot_rad_s});
+    out.targets.push_back(s.target_theta_rad);
+    out.pairs.push_back(s.theta_ddot_rad_s2.empty()
+                            ? command_gen::PairAuthority{0.0, 0.0}
+                            : law_authority(s.theta_ddot_rad_s2.front(), r0,
+                                            s.drift_theta_ddot_rad_s2.empty() ? 0.0 : s.drift_theta_ddot_rad_s2.front(), fb));
+  }
+  return out;
+}
+
 /// The cycle's phasing-time prediction (controller/phasing_time_prediction.hpp) from its command problem: each
 /// pair's state, target and planning authority, the plan's own arrivals, the pair filter's covariance (else the
 /// fit's sigmas), the planner's law.
@@ -738,18 +762,8 @@ command_gen::FeedbackAnchor PhasingController::anchor_of(const Cycle& c, const c
       return {p->anchor_error_rad[k] - d_theta / n, p->anchor_rate_rad_s[k] - d_rate / n};
     }
   }
-  const auto& fb = cg.feedback;
-  const double r0 = pp.reference.theta_ddot_rad_s2.front();
-  auto law = [&](double a, double drift) { return law_authority(a, r0, drift, fb); };
-  std::vector<command_gen::PairState> x;
-  std::vector<double> targets;
-  std::vector<command_gen::PairAuthority> pairs;
-  for (const auto& s : pp.satellites) {
-    x.push_back({s.theta_rad, s.theta_dot_rad_s});
-    targets.push_back(s.target_theta_rad);
-    pairs.push_back(law(s.theta_ddot_rad_s2.front(), s.drift_theta_ddot_rad_s2.empty() ? 0.0 : s.drift_theta_ddot_rad_s2.front()));
-  }
-  return command_gen::choose_feedback_anchor(x, targets, pairs, law(r0, 0.0));
+  const AnchorProblem ap = anchor_problem(pp, cg.feedback);
+  return command_gen::choose_feedback_anchor(ap.x, ap.targets, ap.pairs, ap.reference);
 }
 
 // 4c. A fresh anchor and the targets' whole turns, chosen together. The allocator chose each target's turn in the
@@ -770,39 +784,26 @@ void PhasingController::wrap_new_targets_to_anchor(Cycle& c, const command_gen::
                                                    const std::vector<bool>& kept) const {
   command_gen::PhasingProblem& pp = c.commands;
   if (!pp.anchor || pp.reference.theta_ddot_rad_s2.empty()) return;
-  const double r0 = pp.reference.theta_ddot_rad_s2.front();
+  const AnchorProblem ap = anchor_problem(pp, cg.feedback);
   for (std::size_t i = 0; i < pp.satellites.size(); ++i) {
-    auto& s = pp.satellites[i];
-    if (kept[i] || s.theta_ddot_rad_s2.empty()) continue;
-    const command_gen::PairAuthority pa = law_authority(
-        s.theta_ddot_rad_s2.front(), r0, s.drift_theta_ddot_rad_s2.empty() ? 0.0 : s.drift_theta_ddot_rad_s2.front(),
-        cg.feedback);
-    if (!(pa.forward_rad_s2 > 0.0) || !(pa.backward_rad_s2 > 0.0)) continue;
-    s.target_theta_rad = command_gen::turn_reached_first({s.theta_rad, s.theta_dot_rad_s}, s.target_theta_rad, *pp.anchor, pa);
+    const command_gen::PairAuthority& pa = ap.pairs[i];
+    if (kept[i] || !(pa.forward_rad_s2 > 0.0) || !(pa.backward_rad_s2 > 0.0)) continue;
+    pp.satellites[i].target_theta_rad = command_gen::turn_reached_first(ap.x[i], ap.targets[i], *pp.anchor, pa);
   }
 }
 
 void PhasingController::settle_anchor_frame(Cycle& c, const command_gen::CommandGenOptions& cg) const {
   command_gen::PhasingProblem& pp = c.commands;
   if (!pp.anchor || pp.satellites.empty() || pp.reference.theta_ddot_rad_s2.empty()) return;
-  const double r0 = pp.reference.theta_ddot_rad_s2.front();
-  const command_gen::PairAuthority reference = law_authority(r0, r0, 0.0, cg.feedback);
-  std::vector<command_gen::PairState> x;
-  std::vector<command_gen::PairAuthority> pairs;
-  std::vector<double> targets;
-  for (const auto& s : pp.satellites) {
-    x.push_back({s.theta_rad, s.theta_dot_rad_s});
-    pairs.push_back(law_authority(s.theta_ddot_rad_s2.front(), r0,
-                                  s.drift_theta_ddot_rad_s2.empty() ? 0.0 : s.drift_theta_ddot_rad_s2.front(), cg.feedback));
-    targets.push_back(s.target_theta_rad);
-  }
-  if (!(reference.forward_rad_s2 > 0.0) || !(reference.backward_rad_s2 > 0.0)) return;
-  const double fixed = command_gen::anchor_bottleneck_s(x, targets, pairs, reference, *pp.anchor);
-  std::vector<double> turned = targets;
-  const command_gen::FeedbackAnchor joint = command_gen::choose_feedback_anchor_and_turns(x, turned, pairs, reference);
-  if (!(command_gen::anchor_bottleneck_s(x, turned, pairs, reference, joint) < fixed * (1.0 - 1e-9))) return;
+  const AnchorProblem ap = anchor_problem(pp, cg.feedback);
+  if (!(ap.reference.forward_rad_s2 > 0.0) || !(ap.reference.backward_rad_s2 > 0.0)) return;
+  const double fixed = command_gen::anchor_bottleneck_s(ap.x, ap.targets, ap.pairs, ap.reference, *pp.anchor);
+  std::vector<double> turned = ap.targets;
+  const command_gen::FeedbackAnchor joint =
+      command_gen::choose_feedback_anchor_and_turns(ap.x, turned, ap.pairs, ap.reference);
+  if (!(command_gen::anchor_bottleneck_s(ap.x, turned, ap.pairs, ap.reference, joint) < fixed * (1.0 - 1e-9))) return;
   pp.anchor = joint;
-  for (std::size_t i = 0; i < x.size(); ++i) pp.satellites[i].target_theta_rad = turned[i];
+  for (std::size_t i = 0; i < turned.size(); ++i) pp.satellites[i].target_theta_rad = turned[i];
 }
 
 // 4b. The settled turn (keep_target_turn, turn_is_settled): the previous cycle chose its target's turn on its rate estimate; that choice
