@@ -156,4 +156,17 @@ FleetTrajectory CoupledDynamics::propagate(const std::vector<PairState>& initial
   return out;
 }
 
+CoupledDynamics CoupledDynamics::with_authority_scale(double g) const {
+  if (!(g > 0.0) || !std::isfinite(g)) {
+    throw InvalidArgument("with_authority_scale: g = " + std::to_string(g) + " must be finite and > 0");
+  }
+  std::vector<std::vector<double>> sat = sat_authority_;
+  for (auto& row : sat) {
+    for (double& x : row) x *= g;
+  }
+  std::vector<double> ref = ref_authority_;
+  for (double& x : ref) x *= g;
+  return CoupledDynamics(step_s_, steps_, std::move(sat), std::move(ref), discretisation_, drift_);
+}
+
 }  // namespace dragfleet::command_gen

@@ -91,6 +91,10 @@ class CoupledDynamics {
   /// drift's sum_k d_i,k (position_gain(k, end_step), rate_gain()) with drift rows (O(1): prefix sums).
   [[nodiscard]] PairState free_state(std::size_t sat, const PairState& initial, std::size_t end_step) const;
 
+  /// The same dynamics with every authority (the satellites' and the reference's) times g > 0 and the drift as it
+  /// is: the fleet flown on g times the modelled authority (the closed loop's rollout on the authority it sees).
+  [[nodiscard]] CoupledDynamics with_authority_scale(double g) const;
+
   /// Steps every pair through Eq. 6 with the given duty fractions (sizes checked: steps entries per row,
   /// satellite_count() rows) and returns all step-boundary states.
   [[nodiscard]] FleetTrajectory propagate(const std::vector<PairState>& initial, const CommandSchedule& commands) const;

@@ -1,6 +1,7 @@
 #include "command_gen/feedback_anchor.hpp"
 
 #include <algorithm>
+#include <optional>
 #include <cmath>
 #include <limits>
 #include <string>
@@ -167,21 +168,13 @@ FeedbackAnchor choose_feedback_anchor_and_turns(const std::vector<PairState>& in
   return a;
 }
 
-CommandSchedule anchored_feedback_schedule(const CoupledDynamics& dyn, const std::vector<PairState>& initial,
-                                           const std::vector<double>& targets_rad, const FeedbackAnchor& anchor,
-                                           const SwitchingFeedbackOptions& options,
-                                           std::vector<PairState>* anchor_track) {
-  if (options.keep_order_gap_rad > 0.0) {
-    throw InvalidArgument("anchored_feedback_schedule: keep_order_gap_rad must be 0 (no keep-order guard with the anchor)");
-  }
+namespace {
+
+/// The anchor frame's dynamics: the satellites as they are, the reference as pair n (authority r_k, no drift), the
+/// anchor (authority r_k, duty d0) in the reference's place.
+CoupledDynamics anchor_frame(const CoupledDynamics& dyn) {
   const std::size_t n = dyn.satellite_count();
   const std::size_t steps = dyn.steps();
-  if (initial.size() != n || targets_rad.size() != n) {
-    throw InvalidArgument("anchored_feedback_schedule: " + std::to_string(initial.size()) + " states and " +
-                          std::to_string(targets_rad.size()) + " targets for " + std::to_string(n) + " satellites");
-  }
-  // The frame's dynamics: the satellites as they are, the reference as pair n (authority r_k, no drift), the
-  // anchor (authority r_k, duty d0) in the reference's place.
   std::vector<std::vector<double>> authority(n + 1, std::vector<double>(steps));
   std::vector<double> reference(steps);
   std::vector<std::vector<double>> drift;
@@ -194,8 +187,27 @@ CommandSchedule anchored_feedback_schedule(const CoupledDynamics& dyn, const std
       if (!drift.empty()) drift[i][k] = dyn.satellite_drift(i, k);
     }
   }
-  const CoupledDynamics frame(dyn.step_s(), steps, std::move(authority), std::move(reference), dyn.discretisation(),
-                              std::move(drift));
+  return CoupledDynamics(dyn.step_s(), steps, std::move(authority), std::move(reference), dyn.discretisation(),
+                         std::move(drift));
+}
+
+}  // namespace
+
+CommandSchedule anchored_feedback_schedule(const CoupledDynamics& dyn, const std::vector<PairState>& initial,
+                                           const std::vector<double>& targets_rad, const FeedbackAnchor& anchor,
+                                           const SwitchingFeedbackOptions& options,
+                                           std::vector<PairState>* anchor_track, const CoupledDynamics* flown) {
+  if (options.keep_order_gap_rad > 0.0) {
+    throw InvalidArgument("anchored_feedback_schedule: keep_order_gap_rad must be 0 (no keep-order guard with the anchor)");
+  }
+  const std::size_t n = dyn.satellite_count();
+  if (initial.size() != n || targets_rad.size() != n) {
+    throw InvalidArgument("anchored_feedback_schedule: " + std::to_string(initial.size()) + " states and " +
+                          std::to_string(targets_rad.size()) + " targets for " + std::to_string(n) + " satellites");
+  }
+  const CoupledDynamics frame = anchor_frame(dyn);
+  const std::optional<CoupledDynamics> flown_frame =
+      flown ? std::optional<CoupledDynamics>(anchor_frame(*flown)) : std::nullopt;
   std::vector<PairState> x0;
   x0.reserve(n + 1);
   for (const PairState& s : initial) {
@@ -204,8 +216,8 @@ CommandSchedule anchored_feedback_schedule(const CoupledDynamics& dyn, const std
   x0.push_back({anchor.reference_error_rad, anchor.reference_rate_rad_s});
   std::vector<double> targets = targets_rad;
   targets.push_back(0.0);
-  CommandSchedule in_frame = feedback_schedule(frame, x0, targets, options);
-  if (anchor_track) *anchor_track = frame.propagate(x0, in_frame).pairs[n];
+  CommandSchedule in_frame = feedback_schedule(frame, x0, targets, options, flown_frame ? &*flown_frame : nullptr);
+  if (anchor_track) *anchor_track = (flown_frame ? *flown_frame : frame).propagate(x0, in_frame).pairs[n];
   CommandSchedule out;
   out.reference = std::move(in_frame.satellites[n]);
   in_frame.satellites.pop_back();

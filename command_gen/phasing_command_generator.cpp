@@ -325,6 +325,19 @@ PhasingPlan switching_feedback_plan(const PlanInputs& in, std::mt19937_64& rng) 
   plan.lower_bound_s = bound.lower_bound_s;
   plan.coupled_lower_bound_s = plan.lower_bound_s;  // the pairs do not share commands
   const bool all_reached = fill_satellite_plans(in, bound.per_pair, plan);
+  if (in.problem.flown_authority_scale > 0.0) {
+    // The rollout: the same law, its curve and duties from the rows, the fleet stepped on the scaled authority.
+    const CoupledDynamics flown = in.dynamics.with_authority_scale(in.problem.flown_authority_scale);
+    const CommandSchedule rolled =
+        in.problem.anchor ? anchored_feedback_schedule(in.dynamics, in.initial, in.targets, *in.problem.anchor,
+                                                       in.options.feedback, nullptr, &flown)
+                          : feedback_schedule(in.dynamics, in.initial, in.targets, in.options.feedback, &flown);
+    const FleetTrajectory states = flown.propagate(in.initial, rolled);
+    for (std::size_t i = 0; i < in.pairs(); ++i) {
+      const std::size_t arrival = arrival_step(states.pairs[i], in.targets[i], in.options.station_keeping);
+      plan.satellites[i].closed_loop_time_s = arrival <= horizon ? static_cast<double>(arrival) * dt : kInf;
+    }
+  }
   plan.phasing_steps = std::isfinite(plan.fleet_phasing_time_s)
                            ? static_cast<std::size_t>(std::lround(plan.fleet_phasing_time_s / dt))
                            : horizon + 1;

@@ -35,6 +35,7 @@
 // (high-drag time; altitude lost when da/dt in low and high drag are given).
 #include <cstddef>
 #include <cstdint>
+#include <limits>
 #include <optional>
 #include <random>
 #include <string>
@@ -76,6 +77,10 @@ struct PhasingProblem {
   /// switching_feedback only: steer the reference too, against the fleet's anchor (command_gen/feedback_anchor.hpp);
   /// absent: the reference flies the base duty.
   std::optional<FeedbackAnchor> anchor;
+  /// switching_feedback only, > 0: also roll the law out on this many times the rows' authority (what the
+  /// satellites are expected to get: the closed loop's estimate over the planning authority) - the plan itself
+  /// stays on the rows; each satellite's arrival in that rollout is SatellitePlan::closed_loop_time_s.
+  double flown_authority_scale = 0.0;
 };
 
 enum class InitialSchedule {
@@ -159,6 +164,9 @@ struct SatellitePlan {
   double phasing_time_s = 0.0;          //!< first t_k from which the pair stays inside its box to the horizon
   bool reached = false;
   DecayCost decay;
+  /// PhasingProblem::flown_authority_scale > 0: the pair's arrival in the law's rollout on that authority (+inf
+  /// when it does not arrive within the horizon); NaN when no rollout was asked for.
+  double closed_loop_time_s = std::numeric_limits<double>::quiet_NaN();
 };
 
 struct PhasingPlan {

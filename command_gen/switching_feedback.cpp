@@ -139,9 +139,14 @@ void keep_order(const std::vector<PairState>& x, const std::vector<double>& targ
 }  // namespace
 
 CommandSchedule feedback_schedule(const CoupledDynamics& dyn, const std::vector<PairState>& initial,
-                                  const std::vector<double>& targets_rad, const SwitchingFeedbackOptions& o) {
+                                  const std::vector<double>& targets_rad, const SwitchingFeedbackOptions& o,
+                                  const CoupledDynamics* flown) {
   validate(o);
   const std::size_t n = dyn.satellite_count();
+  if (flown && (flown->satellite_count() != n || flown->steps() != dyn.steps() || flown->step_s() != dyn.step_s())) {
+    throw InvalidArgument("feedback_schedule: the flown dynamics must have the planning dynamics' shape");
+  }
+  const CoupledDynamics& step_by = flown ? *flown : dyn;
   if (initial.size() != n || targets_rad.size() != n) {
     throw InvalidArgument("feedback_schedule: " + std::to_string(initial.size()) + " states and " +
                           std::to_string(targets_rad.size()) + " targets for " + std::to_string(n) + " satellites");
@@ -192,10 +197,10 @@ CommandSchedule feedback_schedule(const CoupledDynamics& dyn, const std::vector<
     for (std::size_t i = 0; i < n; ++i) {
       out.satellites[i][k] = u[i];
       // One step of Eq. 6 (the dynamics' own discretisation: position gain of a step over itself).
-      const double accel = dyn.satellite_authority(i, k) * u[i] - dyn.reference_authority(k) * o.reference_duty +
-                           dyn.satellite_drift(i, k);
-      x[i].theta_rad += dt * x[i].theta_dot_rad_s + accel * dyn.position_gain(k, k + 1);
-      x[i].theta_dot_rad_s += accel * dyn.rate_gain();
+      const double accel = step_by.satellite_authority(i, k) * u[i] - step_by.reference_authority(k) * o.reference_duty +
+                           step_by.satellite_drift(i, k);
+      x[i].theta_rad += dt * x[i].theta_dot_rad_s + accel * step_by.position_gain(k, k + 1);
+      x[i].theta_dot_rad_s += accel * step_by.rate_gain();
     }
   }
   return out;

@@ -77,7 +77,10 @@ double feedback_duty(const PairState& x, double target_rad, double satellite_aut
 /// through the dynamics' own map of Eq. 6 with the duty of its state at the step's start). The curve at step k
 /// assumes each acceleration's mean over the next T steps, T the time a stop at the step's own acceleration would
 /// take (once refined with that mean; the last value held past the horizon).
+/// `flown` (optional, the same shape): the law still draws its curve and duties from `dynamics`, but each pair is
+/// stepped through `flown` - the closed loop flown on an authority other than the one it plans with.
 CommandSchedule feedback_schedule(const CoupledDynamics& dynamics, const std::vector<PairState>& initial,
-                                  const std::vector<double>& targets_rad, const SwitchingFeedbackOptions& options);
+                                  const std::vector<double>& targets_rad, const SwitchingFeedbackOptions& options,
+                                  const CoupledDynamics* flown = nullptr);
 
 }  // namespace dragfleet::command_gen

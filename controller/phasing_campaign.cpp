@@ -96,6 +96,7 @@ PhasingCyclePlan memory_of(const PhasingCyclePlan& plan) {
     k.target_theta_rad = s.target_theta_rad;
     k.turn_releases = s.turn_releases;
     k.filtered = s.filtered;
+    k.authority_scale = s.authority_scale;
     if (s.filtered) {  // the filter's prediction: only read with a filtered state, at the elapsed step
       k.predicted_theta_rad = head(s.predicted_theta_rad);
       k.predicted_theta_dot_rad_s = head(s.predicted_theta_dot_rad_s);

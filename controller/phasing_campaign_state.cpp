@@ -1,5 +1,6 @@
 #include "controller/phasing_campaign_state.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -106,6 +107,16 @@ json satellite_json(const SatelliteCommandPlan& s) {
     const auto& f = *s.filtered;
     j["filtered"] = numbers_json({f.theta_rad, f.theta_dot_rad_s, f.p_tt, f.p_tv, f.p_vv});
   }
+  if (s.authority_scale) {
+    const auto& a = *s.authority_scale;
+    std::vector<double> v(a.x.begin(), a.x.end());
+    v.insert(v.end(), a.p.begin(), a.p.end());
+    v.push_back(a.satellite_authority_rad_s2);
+    v.push_back(a.reference_authority_rad_s2);
+    v.push_back(a.satellite_inverse_bc_delta_m2_kg);
+    v.push_back(a.reference_inverse_bc_delta_m2_kg);
+    j["authority_scale"] = numbers_json(v);
+  }
   return j;
 }
 
@@ -126,6 +137,20 @@ SatelliteCommandPlan satellite_of(const json& j, const std::string& path) {
     const auto f = numbers_at(j, "filtered", path);
     if (f.size() != 5) bad(path + ".filtered", "must hold 5 numbers");
     s.filtered = estimator::PairEstimate{f[0], f[1], f[2], f[3], f[4]};
+  }
+  if (j.contains("authority_scale")) {  // absent in a state written before it existed: the filter starts afresh
+    const auto a = numbers_at(j, "authority_scale", path);
+    if (a.size() != 34) {
+      bad(path + ".authority_scale", "must hold 34 numbers (state, covariance, two authorities, two 1/BC differences)");
+    }
+    estimator::AuthorityScaleEstimate e;
+    std::copy(a.begin(), a.begin() + 5, e.x.begin());
+    std::copy(a.begin() + 5, a.begin() + 30, e.p.begin());
+    e.satellite_authority_rad_s2 = a[30];
+    e.reference_authority_rad_s2 = a[31];
+    e.satellite_inverse_bc_delta_m2_kg = a[32];
+    e.reference_inverse_bc_delta_m2_kg = a[33];
+    s.authority_scale = e;
   }
   return s;
 }

@@ -14,6 +14,7 @@
 #include "astro/elements/brouwer_lyddane.hpp"
 #include "allocator/crossing_free_assignment.hpp"
 #include "astro/forces/ballistic_drag_force.hpp"
+#include "estimator/authority_scale_filter.hpp"
 #include "estimator/relative_angle.hpp"
 #include "controller/numerical_trajectory_source.hpp"
 #include "controller/model_factory.hpp"
@@ -323,6 +324,13 @@ PhasingTimePrediction predict_plan(const PhasingCyclePlan& plan, const command_g
   q.seed = plan.seed;
   q.slots_rad = slots_rad;
   q.reassignment_authority_scale = 1.0 / (1.0 - options.authority_margin);
+  // The law's rollout on the authority the closed loop sees (PhasingProblem::flown_authority_scale), when there is
+  // one: each pair calibrated on it and the samples centred on that authority.
+  const bool rollout = pp.flown_authority_scale > 0.0 &&
+                       std::all_of(plan.satellites.begin(), plan.satellites.end(), [](const SatelliteCommandPlan& s) {
+                         return s.is_reference || !std::isnan(s.closed_loop_time_s);
+                       });
+  if (rollout) q.authority_factor = pp.flown_authority_scale;
   for (const auto& s : pp.satellites) {
     PredictionPair pair;
     pair.id = s.id;
@@ -333,7 +341,8 @@ PhasingTimePrediction predict_plan(const PhasingCyclePlan& plan, const command_g
     pair.authority_rad_s2 = s.theta_ddot_rad_s2;
     pair.authority_sigma = options.prediction_satellite_authority_sigma;
     const SatelliteCommandPlan* sp = plan.find(s.id);
-    pair.planned_time_s = sp ? sp->phasing_time_s : std::numeric_limits<double>::infinity();
+    pair.planned_time_s = sp ? (rollout ? sp->closed_loop_time_s : sp->phasing_time_s)
+                             : std::numeric_limits<double>::infinity();
     pair.slot_frame_theta_rad = sp ? sp->theta_rad : s.theta_rad;
     pair.slot_frame_theta_dot_rad_s = sp ? sp->theta_dot_rad_s : s.theta_dot_rad_s;
     if (const auto f = filtered.find(s.id); f != filtered.end()) {
@@ -357,6 +366,9 @@ PhasingTimePrediction predict_plan(const PhasingCyclePlan& plan, const command_g
     }
     q.pairs.push_back(std::move(pair));
   }
+  // (the spread stays the authority's whole uncertainty, not the measured scale's sigma: the closed loop leaves
+  // its rollout by +-25 % at day 30, and an interval from the scale's 3-7 % alone contained the actual day in 8 of
+  // 29 family runs against 22 of 29 with it; docs/HISTORY.md, session 20)
   PredictionOptions po = options.prediction;
   po.common_authority_sigma = options.state_filter.authority_uncertainty;
   return predict_phasing_time(q, po);
@@ -498,6 +510,8 @@ struct PhasingController::Cycle {
   astro::MeanKeplerian reference_mean;
   bool same_reference = false;  //!< the previous plan continues this one (filter, slot hysteresis, target turn)
   std::map<std::string, estimator::PairEstimate> filtered;
+  std::map<std::string, estimator::AuthorityScaleEstimate> authority_scale;  //!< per pair (state filter on)
+  FleetAuthorityScale fleet_scale;                                          //!< ... over the fleet
   allocator::AllocationProblem allocation;  //!< the slot problem (non-reference satellites, planning authority)
   std::vector<std::string> non_reference;
   command_gen::PhasingProblem commands;
@@ -512,6 +526,50 @@ struct PhasingController::Cycle {
     throw Error("no authority profile for '" + id + "'");
   }
 };
+
+FleetAuthorityScale fleet_authority_scale(const std::vector<estimator::AuthorityScaleEstimate>& pairs) {
+  FleetAuthorityScale out;
+  double w_sum = 0.0, ws_sum = 0.0, v_sum = 0.0;
+  std::vector<double> s;
+  for (const auto& e : pairs) {
+    const double v = e.satellite_scale_sigma() * e.satellite_scale_sigma();
+    if (!(v > 0.0) || !std::isfinite(e.satellite_scale())) continue;
+    w_sum += 1.0 / v;
+    ws_sum += e.satellite_scale() / v;
+    v_sum += v;
+    s.push_back(e.satellite_scale());
+  }
+  out.pairs = s.size();
+  if (s.empty()) return out;
+  out.scale = ws_sum / w_sum;
+  out.sigma = 1.0 / std::sqrt(w_sum);
+  if (s.size() > 1) {
+    double ss = 0.0;
+    for (double x : s) ss += (x - out.scale) * (x - out.scale);
+    out.spread = std::sqrt(std::max(0.0, ss / static_cast<double>(s.size() - 1) - v_sum / static_cast<double>(s.size())));
+  }
+  return out;
+}
+
+/// The authority-scale filter's prior on a pair's free relative acceleration d, as a fraction of the satellite's
+/// authority: a 10 % scatter of BC_L (the BC estimator's pooled prior sigma) moves a Dove pair with BC_L / BC_H = 3
+/// by 0.1 / (3 - 1) = 5 % of its authority in low drag; twice that as 1 sigma.
+constexpr double kFreeAccelPriorFraction = 0.1;
+/// The fleet's authority scale counts as measured once its sigma is below this fraction of its prior's (the pairs'
+/// priors combined): the data, not the count of pairs, must have narrowed it.
+constexpr double kMeasuredScaleFraction = 0.5;
+
+/// The duty row satellite `id` flew under `plan` (its commands, rows in the order of its non-reference satellites),
+/// or nullptr.
+static const std::vector<double>* command_row(const PhasingCyclePlan& plan, const std::string& id) {
+  std::size_t row = 0;
+  for (const auto& s : plan.satellites) {
+    if (s.is_reference) continue;
+    if (s.id == id) return row < plan.commands.satellites.size() ? &plan.commands.satellites[row] : nullptr;
+    ++row;
+  }
+  return nullptr;
+}
 
 /// The planning authority: the model's, less the margin, times the satellite's high-drag availability.
 std::vector<double> PhasingController::planning_authority(const Cycle& c, const std::string& id) const {
@@ -628,6 +686,7 @@ void PhasingController::filter_pairs(Cycle& c) const {
     const estimator::PairMeasurement z = estimator::measurement_from_od_noise(
         s.theta_rad, s.theta_dot_rad_s, options_.od_noise_of(s.id, s.od_source), reference_noise, c.reference_mean.a_m);
     estimator::PairEstimate e = estimator::initial_estimate(z);
+    std::optional<estimator::AuthorityScaleEstimate> seen;
     const SatelliteCommandPlan* p = previous ? previous->find(s.id) : nullptr;
     if (p && p->filtered && k < p->predicted_theta_rad.size() && k < p->predicted_theta_dot_rad_s.size() &&
         std::abs(elapsed_s - static_cast<double>(k) * previous->step_s) < 1.0) {
@@ -648,12 +707,59 @@ void PhasingController::filter_pairs(Cycle& c) const {
       m.authority_uncertainty = sf.authority_uncertainty;
       m.accel_sigma_rad_s2 = sf.accel_sigma_fraction * c.model_authority(s.id).front();
       e = estimator::filter_pair(*p->filtered, m, z);
+      if (p->authority_scale) {
+        // The satellite's and the reference's commands over the interval, each at the model's authority the scales
+        // refer to: Eq. 6's effect of a duty u_j held over step j on the state at step k (zero-order hold),
+        // dtheta = a u_j dt^2 (k - j - 1/2), dtheta_dot = a u_j dt.
+        const std::vector<double>* u_sat = command_row(*previous, s.id);
+        const std::vector<double>& u_ref = previous->commands.reference;
+        if (u_sat && u_sat->size() >= k && u_ref.size() >= k) {
+          const auto& prior = *p->authority_scale;
+          estimator::AuthorityScaleProcess sm;
+          sm.interval_s = elapsed_s;
+          for (std::size_t j = 0; j < k; ++j) {
+            const double lever = ds * ds * (static_cast<double>(k - j) - 0.5);
+            sm.satellite_theta_rad += prior.satellite_authority_rad_s2 * (*u_sat)[j] * lever;
+            sm.satellite_theta_dot_rad_s += prior.satellite_authority_rad_s2 * (*u_sat)[j] * ds;
+            sm.reference_theta_rad += prior.reference_authority_rad_s2 * u_ref[j] * lever;
+            sm.reference_theta_dot_rad_s += prior.reference_authority_rad_s2 * u_ref[j] * ds;
+          }
+          sm.drift_theta_rad = drift_theta;
+          sm.drift_theta_dot_rad_s = drift_rate;
+          sm.accel_sigma_rad_s2 = m.accel_sigma_rad_s2;
+          sm.scale_walk_sigma_per_day = sf.authority_scale_walk_per_day;
+          sm.fluctuation_sigma = sf.authority_uncertainty;
+          seen = estimator::filter_authority_scale(prior, sm, z);
+        }
+      }
     }
+    // The authority the closed loop sees (estimator/authority_scale_filter.hpp), carried to this cycle's BCs.
+    const auto inverse_bc_delta = [&](const std::string& id) {
+      const auto& cfg = config(id);
+      return 1.0 / cfg.bc_high_kg_m2 - 1.0 / cfg.bc_low_kg_m2;
+    };
+    const double delta_sat = inverse_bc_delta(s.id), delta_ref = inverse_bc_delta(c.plan.reference_id);
+    if (!seen) {
+      estimator::AuthorityScalePriors priors;
+      priors.scale_sigma = sf.authority_uncertainty;
+      priors.free_accel_sigma_rad_s2 = kFreeAccelPriorFraction * c.model_authority(s.id).front();
+      seen = estimator::initial_authority_scale(z, priors);
+      seen->satellite_inverse_bc_delta_m2_kg = delta_sat;
+      seen->reference_inverse_bc_delta_m2_kg = delta_ref;
+    } else if (delta_sat > 0.0 && delta_ref > 0.0) {
+      seen = estimator::rescale(*seen, delta_sat, delta_ref);
+    }
+    seen->satellite_authority_rad_s2 = c.model_authority(s.id).front();
+    seen->reference_authority_rad_s2 = c.model_authority(c.plan.reference_id).front();
+    c.authority_scale[s.id] = *seen;
     s.theta_rad = estimator::wrap_to_two_pi(e.theta_rad);
     s.theta_dot_rad_s = e.theta_dot_rad_s;
     e.theta_rad = s.theta_rad;
     c.filtered[s.id] = e;
   }
+  std::vector<estimator::AuthorityScaleEstimate> scales;
+  for (const auto& [id, e] : c.authority_scale) scales.push_back(e);
+  c.fleet_scale = fleet_authority_scale(scales);
 }
 
 // 3. Slot allocation (exact by default) with hysteresis against the previous assignment.
@@ -888,6 +994,14 @@ std::vector<int> PhasingController::command_problem(Cycle& c, const command_gen:
       settle_anchor_frame(c, cg);
     }
   }
+  // The rollout for the prediction: the law flown on the authority the closed loop sees, over the planning one -
+  // once the fleet's scale is measured (its sigma below half that of its pairs' priors combined, u / sqrt(n);
+  // before, the plan's own arrivals stand).
+  if (options_.method == PlanningMethod::kSwitchingFeedback && c.fleet_scale.pairs > 0 &&
+      c.fleet_scale.sigma < kMeasuredScaleFraction * options_.state_filter.authority_uncertainty /
+                                std::sqrt(static_cast<double>(c.fleet_scale.pairs))) {
+    pp.flown_authority_scale = std::clamp(c.fleet_scale.scale / (1.0 - options_.authority_margin), 0.2, 3.0);
+  }
   return releases;
 }
 
@@ -913,6 +1027,7 @@ void PhasingController::fill_plan(Cycle& c, const std::vector<int>& releases) co
     out.is_reference = is_ref;
     out.target_theta_rad = sp.target_theta_rad;
     out.phasing_time_s = sp.phasing_time_s;
+    out.closed_loop_time_s = sp.closed_loop_time_s;
     out.flip_flop_time_s = sp.flip_flop_time_s;
     out.altitude_lost_m = sp.decay.altitude_lost_m;
     out.schedule = to_schedule(sp.windows, c.epoch, period / options_.partial_duty_pulses_per_orbit);
@@ -930,8 +1045,10 @@ void PhasingController::fill_plan(Cycle& c, const std::vector<int>& releases) co
     s.drift_theta_ddot_rad_s2 = c.commands.satellites[i].drift_theta_ddot_rad_s2;
     s.turn_releases = releases[i];
     if (const auto f = c.filtered.find(s.id); f != c.filtered.end()) s.filtered = f->second;
+    if (const auto f = c.authority_scale.find(s.id); f != c.authority_scale.end()) s.authority_scale = f->second;
     plan.satellites.push_back(std::move(s));
   }
+  plan.authority_scale = c.fleet_scale;
   plan.status = CycleStatus::kPlanned;
   plan.message = "command generator: ";
   plan.message += cmd.status == command_gen::PlanStatus::kConverged ? "converged" : "best effort (not converged)";
@@ -1005,7 +1122,7 @@ PhasingCyclePlan PhasingController::run_cycle(const astro::Epoch& epoch, const s
         return plan;
       }
     }
-    Cycle c{epoch, od, previous, plan, {}, false, {}, {}, {}, {}, {}, {}};
+    Cycle c{epoch, od, previous, plan, {}, false, {}, {}, {}, {}, {}, {}, {}, {}};
     estimate_state(c);
     model_authority(c);
     if (options_.avoid_crossings && !previous && choose_crossing_free_reference(c)) {

@@ -18,6 +18,7 @@
 #include "command_gen/phasing_command_generator.hpp"
 #include "estimator/control_authority.hpp"
 #include "estimator/relative_state_estimator.hpp"
+#include "estimator/authority_scale_filter.hpp"
 #include "estimator/relative_state_filter.hpp"
 #include "controller/close_approach_screen.hpp"
 #include "controller/high_drag_schedule.hpp"
@@ -88,6 +89,10 @@ struct PhasingControllerOptions {
     double od_velocity_sigma_m_s = 0.01;
     double authority_uncertainty = 0.3;     //!< 1-sigma relative error of the modelled authority
     double accel_sigma_fraction = 0.05;     //!< unmodelled relative acceleration, as a fraction of the authority
+    /// The authority-scale filter's random walk: 1-sigma change of the persistent true-over-model authority per
+    /// day (the model's bias drifts with the solar cycle; 0.002 / sqrt(day) allows 0.02 over 100 days). Its
+    /// fluctuation about that bias from cycle to cycle is authority_uncertainty.
+    double authority_scale_walk_per_day = 0.002;
   } state_filter;
   /// OD noise by source and per satellite (estimator/od_noise_model.hpp, defaults documented there): the pair
   /// filter's measurement model and the BC estimator's weights, so that a fleet may mix GPS and TLE satellites.
@@ -188,6 +193,9 @@ struct SatelliteCommandPlan {
   double theta_dot_rad_s = 0.0;
   double target_theta_rad = 0.0;
   double phasing_time_s = 0.0;    //!< predicted by the coupled plan
+  /// switching_feedback with the authority scale known: the arrival of the law's rollout on the authority the
+  /// closed loop sees (command_gen SatellitePlan::closed_loop_time_s); NaN otherwise.
+  double closed_loop_time_s = std::numeric_limits<double>::quiet_NaN();
   double flip_flop_time_s = 0.0;  //!< two-satellite optimum of its pair (lower bound)
   double altitude_lost_m = 0.0;   //!< predicted over the plan
   HighDragSchedule schedule;      //!< windows at UTC epochs
@@ -195,6 +203,8 @@ struct SatelliteCommandPlan {
   std::vector<double> predicted_theta_dot_rad_s;
   std::vector<double> drift_theta_ddot_rad_s2;  //!< model_low_drag_differential: the pair's modelled drift per step
   std::optional<estimator::PairEstimate> filtered;  //!< state_filter: the filtered state and its covariance
+  /// state_filter: the authority the closed loop sees for this pair (estimator/authority_scale_filter.hpp)
+  std::optional<estimator::AuthorityScaleEstimate> authority_scale;
   int turn_releases = 0;  //!< release_unreachable_turn: how often this satellite's turn has been given up so far
   /// Uplink at contacts (PhasingCampaignOptions::uplink, controller/uplink_plan.hpp): the contact the new commands
   /// go up at; `schedule` is then what the satellite flies - the on-board commands until uplink->effective, the
@@ -208,6 +218,19 @@ struct SatelliteCommandPlan {
   /// (controller/decay_lifetime.hpp); +inf when the controller models no decay.
   double remaining_lifetime_s = std::numeric_limits<double>::infinity();
 };
+
+/// The fleet's true-over-model authority (estimator/authority_scale_filter.hpp) from its satellites' scales s_i
+/// (each pair's s_sat; the reference's own, seen by every pair, is left out) with variances v_i:
+/// scale = sum(s_i / v_i) / sum(1 / v_i), sigma = sum(1 / v_i)^-1/2 (a common bias, the density model's),
+/// spread = the satellites' own scatter about it beyond their variances (their BCs'):
+/// sqrt(max(0, sum (s_i - scale)^2 / (n - 1) - mean v_i)).
+struct FleetAuthorityScale {
+  double scale = 1.0;
+  double sigma = std::numeric_limits<double>::quiet_NaN();  //!< NaN: no pair estimate
+  double spread = 0.0;
+  std::size_t pairs = 0;
+};
+FleetAuthorityScale fleet_authority_scale(const std::vector<estimator::AuthorityScaleEstimate>& pairs);
 
 /// One option of the phasing-time / altitude trade (issue 21, "the planner can trade phasing time for altitude"):
 /// what the fleet's campaign would cost with the switching-feedback law's base duty d0 set to reference_duty. A
@@ -263,6 +286,9 @@ struct PhasingCyclePlan {
   /// finite whenever the pairs have authority, also for a plan the command generator did not converge
   /// (fleet_phasing_time_s is then +inf); filled for planned cycles.
   PhasingTimePrediction prediction;
+  /// The authority the closed loop sees, over the fleet (state_filter on): the pairs' scales
+  /// (SatelliteCommandPlan::authority_scale) combined by inverse variance.
+  FleetAuthorityScale authority_scale;
   /// The earliest remaining lifetime over the satellites and whose; reentry_warning when it is shorter than the
   /// prediction's P90 (the fleet would re-enter before it is phased; the warning is also in `message`).
   double earliest_reentry_s = std::numeric_limits<double>::infinity();

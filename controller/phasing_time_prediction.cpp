@@ -248,6 +248,7 @@ PhasingTimePrediction predict_phasing_time(const PredictionProblem& p, const Pre
   PhasingTimePrediction out;
   out.cap_s = cap_s;
   out.samples = o.samples;
+  out.authority_factor = p.authority_factor;
 
   const Law law{p.reference_duty, p.curve_factor};
   const Law flip_flop{};  // re-assignment: Planet's flip-flop of the two authorities (the oracle's costs)
@@ -262,7 +263,8 @@ PhasingTimePrediction predict_phasing_time(const PredictionProblem& p, const Pre
   }
   for (std::size_t i = 0; i < p.pairs.size(); ++i) {
     const auto& q = p.pairs[i];
-    nominal_law[i] = law_time(law, profiles[i], q.theta_rad, q.theta_dot_rad_s, q.target_theta_rad, 1.0, 1.0);
+    nominal_law[i] = law_time(law, profiles[i], q.theta_rad, q.theta_dot_rad_s, q.target_theta_rad, p.authority_factor,
+                              p.authority_factor);
     cal[i].reached = std::isfinite(q.planned_time_s) && q.planned_time_s >= 0.0 && q.planned_time_s <= horizon_s;
     if (!cal[i].reached || !std::isfinite(nominal_law[i])) continue;
     if (nominal_law[i] >= p.step_s) {
@@ -302,13 +304,15 @@ PhasingTimePrediction predict_phasing_time(const PredictionProblem& p, const Pre
   allocator::CostMatrix costs{p.pairs.size(), p.slots_rad.size(), {}};
   for (auto& fleet_time : fleet) {
     const double common = 1.0 + o.common_authority_sigma * normal();
-    const double f_ref = std::max(o.min_factor, common * (1.0 + p.reference_authority_sigma * normal()));
+    // (the re-assignment keeps its own centre, the model's authority: its factor eta is the closed loop's over it)
+    const double f_ref_own = std::max(o.min_factor, common * (1.0 + p.reference_authority_sigma * normal()));
+    const double f_ref = p.authority_factor * f_ref_own;
     if (out.reassigned) {
       const std::size_t n = p.pairs.size();
       const double eta = o.closed_loop_factor_median * std::exp(o.closed_loop_factor_sigma * normal());
       const double f_common = common * p.reassignment_authority_scale;
       const std::vector<double> x = draw_rates(prior, normal);
-      const double f_ref_model = f_ref * p.reassignment_authority_scale;
+      const double f_ref_model = f_ref_own * p.reassignment_authority_scale;
       costs.values.assign(n * p.slots_rad.size(), kInf);
       for (std::size_t i = 0; i < n; ++i) {
         const auto& q = p.pairs[i];
@@ -335,7 +339,7 @@ PhasingTimePrediction predict_phasing_time(const PredictionProblem& p, const Pre
     bool capped = false;
     for (std::size_t i = 0; i < p.pairs.size(); ++i) {
       const auto& q = p.pairs[i];
-      const double f_sat = std::max(o.min_factor, common * (1.0 + q.authority_sigma * normal()));
+      const double f_sat = p.authority_factor * std::max(o.min_factor, common * (1.0 + q.authority_sigma * normal()));
       const double z1 = normal(), z2 = normal();
       double theta = q.theta_rad, theta_dot = q.theta_dot_rad_s;
       if (q.p_tt > 0.0) {

@@ -23,6 +23,14 @@
 // and for a pair it does not bring in the median kappa of the others (clamped to [0.5, 4]; 1 if none reached). At the
 // nominal state and authority the prediction therefore reproduces the plan's own arrival for every pair that
 // arrives, and extends the law beyond the horizon, with the last authority held, for every pair that does not.
+// Once the closed loop has measured the authority it gets (controller PhasingCyclePlan::authority_scale,
+// estimator/authority_scale_filter.hpp: true over modelled, from the commands flown), planned_time_s is instead the
+// arrival of the law's rollout on that authority - the same law, its curve and duties drawn from the planning
+// authority, the fleet stepped on g = scale / (1 - margin) times it (command_gen PhasingProblem::
+// flown_authority_scale) - and authority_factor = g: L_i is taken at g, so kappa_i = T_rollout,i / L_i(g), and the
+// samples' factors are centred on g (their spread unchanged: the closed loop leaves its rollout by more than the
+// scale's own sigma). A fleet whose true authority is short of its model is then predicted on the authority it
+// flies, not on the one it plans with.
 //
 // Uncertainty. N samples (default 128; the generator seeded from the cycle's seed, Box-Muller normals, so the
 // sequence is the same on every platform) of
@@ -86,7 +94,8 @@ struct PredictionPair {
   double p_tv = 0.0;
   double p_vv = 0.0;
   std::vector<double> authority_rad_s2;  //!< the satellite's planning authority per step (Eq. 5, margin included)
-  /// The plan's own arrival from the cycle epoch [s]; not finite when the plan does not bring the pair in.
+  /// The plan's own arrival from the cycle epoch [s] (or its rollout's on the measured authority: authority_factor);
+  /// not finite when it does not bring the pair in within the horizon.
   double planned_time_s = 0.0;
   double authority_sigma = 0.1;  //!< s_i: the satellite's own relative 1-sigma authority error
   /// The target's whole turn is not settled (the controller re-chooses it on a better rate estimate,
@@ -116,6 +125,11 @@ struct PredictionProblem {
   /// Re-assignment: the model's authority over the planning one (1 / (1 - authority margin)): the samples' costs
   /// are Planet's flip-flop at the model's authority, as the oracle bound's.
   double reassignment_authority_scale = 1.0;
+  /// The authority the satellites are expected to get over the planning one (the closed loop's estimate, g): the
+  /// law's nominal time is taken at it and the samples' factors are centred on it. With planned_time_s from the
+  /// law's rollout on that authority, the calibration kappa = T_rollout / L(g) reproduces the rollout at the
+  /// nominal state. 1 = the plan's own authority.
+  double authority_factor = 1.0;
 };
 
 struct PredictionOptions {
@@ -147,6 +161,7 @@ struct PhasingTimePrediction {
   std::size_t pairs_unreachable = 0;     //!< pairs whose law cannot reach at the nominal authority within the cap
   bool reassigned = false;               //!< the samples re-solved the assignment (unsettled turns)
   double rate_prior_sigma_rad_s = 0.0;   //!< re-assignment: the fleet's rate spread tau (empirical Bayes)
+  double authority_factor = 1.0;         //!< PredictionProblem::authority_factor: the authority predicted with
 };
 
 /// The prediction (see above). InvalidArgument for a bad problem (no pairs, empty or negative authorities,

@@ -244,6 +244,10 @@ CycleRecord run_controller_cycle(PhasingCampaignLink& link, bool in_process, con
   rec.predicted_p50_days = next.prediction.p50_s / kSecondsPerDay;
   rec.predicted_p90_days = next.prediction.p90_s / kSecondsPerDay;
   rec.prediction_status = controller::to_string(next.prediction.status);
+  if (next.authority_scale.pairs > 0) {
+    rec.authority_scale = next.authority_scale.scale;
+    rec.authority_scale_sigma = next.authority_scale.sigma;
+  }
   rec.earliest_reentry_days = next.earliest_reentry_s / kSecondsPerDay;
   rec.reentry_warning = next.reentry_warning;
   rec.duty_trade = next.duty_trade;

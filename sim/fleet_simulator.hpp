@@ -48,6 +48,9 @@ struct CycleRecord {
   double predicted_p50_days = std::numeric_limits<double>::quiet_NaN();
   double predicted_p90_days = std::numeric_limits<double>::quiet_NaN();
   std::string prediction_status;
+  /// The fleet's true-over-model authority the closed loop sees (controller::FleetAuthorityScale), NaN without.
+  double authority_scale = std::numeric_limits<double>::quiet_NaN();
+  double authority_scale_sigma = std::numeric_limits<double>::quiet_NaN();
   double earliest_reentry_days = std::numeric_limits<double>::quiet_NaN();
   bool reentry_warning = false;
   std::vector<controller::DutyTradeOption> duty_trade;  //!< the plan's trade (not a cycles.csv column)

@@ -99,12 +99,14 @@ std::string cycles_csv(const SimulationResult& r) {
   std::ostringstream out;
   // The interval columns (issue 21) come after the message so that readers by position keep working.
   out << "day,status,reference,predicted_phasing_days,lower_bound_days,cpu_s,seed,message,predicted_p10_days,"
-         "predicted_p50_days,predicted_p90_days,prediction_status,earliest_reentry_days,reentry_warning\n";
+         "predicted_p50_days,predicted_p90_days,prediction_status,earliest_reentry_days,reentry_warning,authority_scale,"
+         "authority_scale_sigma\n";
   for (const auto& c : r.cycles) {
     out << c.day << ',' << c.status << ',' << c.reference_id << ',' << num(c.predicted_phasing_days) << ','
         << num(c.lower_bound_days) << ',' << num(c.cpu_s) << ',' << c.seed << ',' << csv_text(c.message) << ','
         << num(c.predicted_p10_days) << ',' << num(c.predicted_p50_days) << ',' << num(c.predicted_p90_days) << ','
-        << c.prediction_status << ',' << num(c.earliest_reentry_days) << ',' << (c.reentry_warning ? 1 : 0) << '\n';
+        << c.prediction_status << ',' << num(c.earliest_reentry_days) << ',' << (c.reentry_warning ? 1 : 0) << ','
+        << num(c.authority_scale) << ',' << num(c.authority_scale_sigma) << '\n';
   }
   return out.str();
 }

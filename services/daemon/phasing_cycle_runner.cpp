@@ -36,7 +36,28 @@ nlohmann::json prediction_json(const controller::PhasingCyclePlan& plan) {
           {"capped_samples", p.capped_samples},
           {"pairs_beyond_horizon", p.pairs_beyond_horizon},
           {"pairs_unreachable", p.pairs_unreachable},
-          {"reassigned", p.reassigned}};
+          {"reassigned", p.reassigned},
+          {"authority_factor", p.authority_factor}};
+}
+
+/// The authority the closed loop sees (controller::FleetAuthorityScale and each pair's estimate,
+/// estimator/authority_scale_filter.hpp): true over modelled, with sigmas; null where nothing is estimated.
+nlohmann::json authority_scale_json(const controller::PhasingCyclePlan& plan) {
+  auto finite = [](double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); };
+  const auto& f = plan.authority_scale;
+  nlohmann::json satellites = nlohmann::json::object();
+  for (const auto& s : plan.satellites) {
+    if (!s.authority_scale) continue;
+    satellites[s.id] = {{"scale", finite(s.authority_scale->satellite_scale())},
+                        {"sigma", finite(s.authority_scale->satellite_scale_sigma())},
+                        {"reference_scale", finite(s.authority_scale->reference_scale())},
+                        {"reference_sigma", finite(s.authority_scale->reference_scale_sigma())}};
+  }
+  return {{"scale", f.pairs > 0 ? finite(f.scale) : nlohmann::json(nullptr)},
+          {"sigma", finite(f.sigma)},
+          {"spread", f.pairs > 0 ? finite(f.spread) : nlohmann::json(nullptr)},
+          {"pairs", f.pairs},
+          {"satellites", satellites}};
 }
 
 nlohmann::json lifetime_json(const controller::PhasingCyclePlan& plan, double reentry_altitude_m) {
@@ -334,6 +355,7 @@ CycleOutcome PhasingCycleRunner::run(const FleetCycleRequest& request, JobContro
     }
   }
   out.details["phasing_time_prediction"] = prediction_json(plan);
+  out.details["authority_scale"] = authority_scale_json(plan);
   out.details["lifetime"] = lifetime_json(plan, options.controller.lifetime.reentry_altitude_m);
   out.details["duty_trade"] = duty_trade_json(plan);
   if (plan.reentry_warning) {

@@ -222,6 +222,8 @@ HttpResponse plan_detail_of(const storage::FleetRecord& f, const std::optional<s
     }
     out["phasing_time_status"] = prediction.value("status", json(nullptr));
     out["phasing_time_message"] = prediction.value("message", json(nullptr));
+    // The authority the closed loop has measured (true over modelled), which the interval is predicted on.
+    out["authority_scale"] = details.value("authority_scale", json(nullptr));
     const json lifetime = details.value("lifetime", json::object());
     out["lifetime"] = lifetime.empty() ? json(nullptr) : lifetime;
     out["reentry_before_phasing"] = lifetime.value("reentry_before_phasing", false);
@@ -238,6 +240,9 @@ HttpResponse plan_detail_of(const storage::FleetRecord& f, const std::optional<s
   }
   out[key] = details.at(key);
   if (key == "control_authority" && details.contains("bc_estimates")) out["bc_estimates"] = details.at("bc_estimates");
+  if (key == "control_authority" && details.contains("authority_scale")) {
+    out["authority_scale"] = details.at("authority_scale");
+  }
   return json_response(200, out);
 }
 

@@ -15,7 +15,9 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <tuple>
 
+#include "astro/core/errors.hpp"
 #include "command_gen/phasing_command_generator.hpp"
 #include "tests/allocator/planet_like_fleet.hpp"
 
@@ -192,19 +194,14 @@ TEST(FeedbackAnchor, PhysicalStatesAreTheFrameStatesLessTheReferencesAndEveryPai
   EXPECT_TRUE(std::any_of(u.reference.begin(), u.reference.end(), [&](double d) { return std::abs(d - 0.5) > 0.1; }));
 }
 
-TEST(FeedbackAnchor, TheAnchoredLineArrivesFasterThanTheReferenceFixed) {
-  // smoke's geometry in the model: three satellites sent 5, 10, 15 deg ahead.
-  const std::size_t steps = 150;
-  const std::size_t n = 3;
-  const CoupledDynamics dyn(kDay, steps, std::vector<std::vector<double>>(n, std::vector<double>(steps, kA)),
-                            std::vector<double>(steps, kA));
-  const std::vector<PairState> x0(n, PairState{0.0, 0.0});
-  const std::vector<double> targets{5 * kDeg, 10 * kDeg, 15 * kDeg};
-  SwitchingFeedbackOptions o;
-  o.reference_duty = 0.5;
-  o.approach_distance_rad = 0.5 * kDeg;
-  auto arrival = [&](const CommandSchedule& u) {
-    const FleetTrajectory t = dyn.propagate(x0, u);
+/// smoke's geometry in the model: three satellites at rest sent 5, 10, 15 deg ahead, every authority kA.
+struct SmokeLine {
+  explicit SmokeLine(std::size_t horizon)
+      : steps(horizon),
+        dyn(kDay, horizon, std::vector<std::vector<double>>(n, std::vector<double>(horizon, kA)),
+            std::vector<double>(horizon, kA)) {}
+  /// One step past the last at which some pair is more than 0.25 deg from its target [days].
+  [[nodiscard]] double arrival(const FleetTrajectory& t) const {
     std::size_t last_out = 0;
     for (std::size_t i = 0; i < n; ++i) {
       for (std::size_t k = 0; k <= steps; ++k) {
@@ -212,15 +209,57 @@ TEST(FeedbackAnchor, TheAnchoredLineArrivesFasterThanTheReferenceFixed) {
       }
     }
     return static_cast<double>(last_out);
-  };
+  }
+  static constexpr std::size_t n = 3;
+  std::size_t steps;
+  CoupledDynamics dyn;
+  std::vector<PairState> x0 = std::vector<PairState>(n, PairState{0.0, 0.0});
+  std::vector<double> targets{5 * kDeg, 10 * kDeg, 15 * kDeg};
+};
+
+TEST(FeedbackAnchor, TheAnchoredLineArrivesFasterThanTheReferenceFixed) {
+  const SmokeLine line(150);
+  SwitchingFeedbackOptions o;
+  o.reference_duty = 0.5;
+  o.approach_distance_rad = 0.5 * kDeg;
   const PairAuthority law = pair_authority(kA, kA, 0.0, o);
-  const FeedbackAnchor anchor = choose_feedback_anchor(x0, targets, std::vector<PairAuthority>(n, law), law);
-  const double anchored = arrival(anchored_feedback_schedule(dyn, x0, targets, anchor, o));
-  const double fixed = arrival(feedback_schedule(dyn, x0, targets, o));
+  const FeedbackAnchor anchor =
+      choose_feedback_anchor(line.x0, line.targets, std::vector<PairAuthority>(SmokeLine::n, law), law);
+  const double anchored =
+      line.arrival(line.dyn.propagate(line.x0, anchored_feedback_schedule(line.dyn, line.x0, line.targets, anchor, o)));
+  const double fixed = line.arrival(line.dyn.propagate(line.x0, feedback_schedule(line.dyn, line.x0, line.targets, o)));
   // The optimum with the full authority (the flip-flop oracle of the farthest pair): 2 sqrt(15 deg / a).
   const double oracle_days = 2.0 * std::sqrt(15 * kDeg / kA) / kDay;
   EXPECT_LT(anchored, 0.8 * fixed) << anchored << " vs " << fixed;
   EXPECT_LT(anchored, 1.5 * oracle_days) << anchored << " vs the oracle " << oracle_days;
+}
+
+TEST(FeedbackAnchor, TheRolloutOnAnotherAuthorityIsThePlanAtOneAndSlowerBelowTheCurvesShare) {
+  // The law's rollout (feedback_schedule / anchored_feedback_schedule with `flown`): its curve and duties drawn
+  // from the planning dynamics, the fleet stepped on g times their authority. References: at g = 1 it is the plan
+  // itself, to the bit, with and without the anchor; a stronger truth (g = 1.25: the planning margin's) only slides
+  // along the same curve, so the fleet arrives no later; one weaker than the curve assumes (g = 0.7 < c = 0.8)
+  // cannot follow the curve, and the pairs overshoot and come back, so it arrives later - but still arrives.
+  const SmokeLine line(200);
+  const auto& [steps, dyn, x0, targets] = std::tie(line.steps, line.dyn, line.x0, line.targets);
+  SwitchingFeedbackOptions o;
+  o.reference_duty = 0.35;
+  o.approach_distance_rad = 0.5 * kDeg;
+  const PairAuthority law = pair_authority(kA, kA, 0.0, o);
+  const FeedbackAnchor anchor = choose_feedback_anchor(x0, targets, std::vector<PairAuthority>(SmokeLine::n, law), law);
+  const CoupledDynamics same = dyn.with_authority_scale(1.0);
+  EXPECT_EQ(anchored_feedback_schedule(dyn, x0, targets, anchor, o, nullptr, &same).satellites,
+            anchored_feedback_schedule(dyn, x0, targets, anchor, o).satellites);
+  EXPECT_EQ(feedback_schedule(dyn, x0, targets, o, &same).satellites, feedback_schedule(dyn, x0, targets, o).satellites);
+  auto arrival = [&](double g) {
+    const CoupledDynamics flown = dyn.with_authority_scale(g);
+    return line.arrival(flown.propagate(x0, anchored_feedback_schedule(dyn, x0, targets, anchor, o, nullptr, &flown)));
+  };
+  const double nominal = arrival(1.0), strong = arrival(1.25), weak = arrival(0.7);
+  EXPECT_LE(strong, nominal);
+  EXPECT_GT(weak, nominal);
+  EXPECT_LT(weak, static_cast<double>(steps)) << "the weak fleet must still arrive within the horizon";
+  EXPECT_THROW(dyn.with_authority_scale(0.0), InvalidArgument);
 }
 
 TEST(SwitchingFeedbackApproach, TheLineMeetsTheCurveAtTheApproachDistance) {

@@ -163,6 +163,13 @@ TEST(PhasingCampaign, TheFleetsAnchorIsCarriedThroughTheStateAndMovesTheReferenc
   // The memory holds the anchor over the filter's span; the reference does not fly the base duty throughout.
   EXPECT_EQ(plan->anchor_error_rad.size(), kFilterMemorySteps + 1);
   EXPECT_EQ(plan->anchor_rate_rad_s.size(), kFilterMemorySteps + 1);
+  // The authority-scale filter is carried through the state too (the JSON above compared whole), and nine cycles of
+  // commands have narrowed every satellite's scale below its prior (the state filter's authority uncertainty).
+  for (const auto& s : plan->satellites) {
+    if (s.is_reference) continue;
+    ASSERT_TRUE(s.authority_scale.has_value()) << s.id;
+    EXPECT_LT(s.authority_scale->satellite_scale_sigma(), o.controller.state_filter.authority_uncertainty) << s.id;
+  }
   const auto& ref = plan->commands.reference;
   EXPECT_TRUE(std::any_of(ref.begin(), ref.end(), [&](double d) {
     return std::abs(d - o.controller.commands.feedback.reference_duty) > 0.05;

@@ -833,6 +833,14 @@ TEST_F(ServiceTest, ThePhasingTimeRouteServesAFiniteIntervalAndTheLifetimes) {
   EXPECT_GT(p50, 20.0 * 86400.0);
   EXPECT_EQ(t["phasing_time_status"], "beyond_horizon") << t.dump();
   EXPECT_TRUE(t["phasing_time_message"].is_string());
+  // The authority the closed loop sees (estimator/authority_scale_filter.hpp): on the first cycle nothing is
+  // measured yet, every pair at its prior (scale 1, sigma the state filter's authority uncertainty 0.3), the
+  // fleet's sigma the priors combined, 0.3 / sqrt(2).
+  ASSERT_TRUE(t["authority_scale"].is_object()) << t.dump();
+  EXPECT_EQ(t["authority_scale"]["pairs"], 2) << t.dump();
+  EXPECT_DOUBLE_EQ(t["authority_scale"]["scale"].get<double>(), 1.0);
+  EXPECT_NEAR(t["authority_scale"]["sigma"].get<double>(), 0.3 / std::sqrt(2.0), 1e-12);
+  EXPECT_EQ(t["authority_scale"]["satellites"].size(), 2u) << t.dump();
   ASSERT_TRUE(t["lifetime"].is_object()) << t.dump();
   EXPECT_EQ(t["lifetime"]["remaining_lifetime_s"].size(), 3u);
   for (const auto& [sat, life] : t["lifetime"]["remaining_lifetime_s"].items()) {
