@@ -170,6 +170,15 @@ TEST(PhasingCampaign, TheFleetsAnchorIsCarriedThroughTheStateAndMovesTheReferenc
     ASSERT_TRUE(s.authority_scale.has_value()) << s.id;
     EXPECT_LT(s.authority_scale->satellite_scale_sigma(), o.controller.state_filter.authority_uncertainty) << s.id;
   }
+  // A state whose authority scale is cut short is refused with its path, not read as a prior.
+  json doc = campaign_state_to_json(state);
+  doc["plan_in_force"]["satellites"][1]["authority_scale"] = json::array({1.0, 2.0, 3.0});
+  try {
+    (void)campaign_state_from_json(doc);
+    FAIL() << "accepted an authority scale of 3 numbers";
+  } catch (const OptionsError& e) {
+    EXPECT_NE(std::string(e.what()).find("plan_in_force.satellites[1].authority_scale"), std::string::npos) << e.what();
+  }
   const auto& ref = plan->commands.reference;
   EXPECT_TRUE(std::any_of(ref.begin(), ref.end(), [&](double d) {
     return std::abs(d - o.controller.commands.feedback.reference_duty) > 0.05;
