@@ -1,9 +1,9 @@
 #include "command_gen/feedback_anchor.hpp"
 
 #include <algorithm>
-#include <optional>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <string>
 
 #include "allocator/flip_flop.hpp"

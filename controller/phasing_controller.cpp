@@ -681,6 +681,7 @@ void PhasingController::filter_pairs(Cycle& c) const {
   for (const auto& s : c.plan.estimate.satellites) {
     if (s.id == c.plan.reference_id) reference_noise = options_.od_noise_of(s.id, s.od_source);
   }
+  const double model_r = c.model_authority(c.plan.reference_id).front();  // the authority-scale filter's reference
   for (auto& s : c.plan.estimate.satellites) {
     if (s.id == c.plan.reference_id) continue;
     const estimator::PairMeasurement z = estimator::measurement_from_od_noise(
@@ -739,18 +740,19 @@ void PhasingController::filter_pairs(Cycle& c) const {
       return 1.0 / cfg.bc_high_kg_m2 - 1.0 / cfg.bc_low_kg_m2;
     };
     const double delta_sat = inverse_bc_delta(s.id), delta_ref = inverse_bc_delta(c.plan.reference_id);
+    const double model_a = c.model_authority(s.id).front();
     if (!seen) {
       estimator::AuthorityScalePriors priors;
       priors.scale_sigma = sf.authority_uncertainty;
-      priors.free_accel_sigma_rad_s2 = kFreeAccelPriorFraction * c.model_authority(s.id).front();
+      priors.free_accel_sigma_rad_s2 = kFreeAccelPriorFraction * model_a;
       seen = estimator::initial_authority_scale(z, priors);
       seen->satellite_inverse_bc_delta_m2_kg = delta_sat;
       seen->reference_inverse_bc_delta_m2_kg = delta_ref;
     } else if (delta_sat > 0.0 && delta_ref > 0.0) {
       seen = estimator::rescale(*seen, delta_sat, delta_ref);
     }
-    seen->satellite_authority_rad_s2 = c.model_authority(s.id).front();
-    seen->reference_authority_rad_s2 = c.model_authority(c.plan.reference_id).front();
+    seen->satellite_authority_rad_s2 = model_a;
+    seen->reference_authority_rad_s2 = model_r;
     c.authority_scale[s.id] = *seen;
     s.theta_rad = estimator::wrap_to_two_pi(e.theta_rad);
     s.theta_dot_rad_s = e.theta_dot_rad_s;

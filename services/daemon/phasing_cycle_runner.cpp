@@ -18,6 +18,9 @@
 namespace dragfleet::service {
 
 namespace {
+
+/// A number as JSON, null when it is not finite (a bound the controller cannot give).
+nlohmann::json finite(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
 constexpr double kDeg = astro::constants::kDegToRad;
 constexpr double kDay = astro::constants::kSecondsPerDay;
 
@@ -43,7 +46,6 @@ nlohmann::json prediction_json(const controller::PhasingCyclePlan& plan) {
 /// The authority the closed loop sees (controller::FleetAuthorityScale and each pair's estimate,
 /// estimator/authority_scale_filter.hpp): true over modelled, with sigmas; null where nothing is estimated.
 nlohmann::json authority_scale_json(const controller::PhasingCyclePlan& plan) {
-  auto finite = [](double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); };
   const auto& f = plan.authority_scale;
   nlohmann::json satellites = nlohmann::json::object();
   for (const auto& s : plan.satellites) {
@@ -61,7 +63,6 @@ nlohmann::json authority_scale_json(const controller::PhasingCyclePlan& plan) {
 }
 
 nlohmann::json lifetime_json(const controller::PhasingCyclePlan& plan, double reentry_altitude_m) {
-  auto finite = [](double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); };
   nlohmann::json satellites = nlohmann::json::object();
   for (const auto& s : plan.satellites) satellites[s.id] = finite(s.remaining_lifetime_s);
   return {{"reentry_altitude_m", reentry_altitude_m},
@@ -75,7 +76,6 @@ nlohmann::json lifetime_json(const controller::PhasingCyclePlan& plan, double re
 /// The phasing-time / altitude trade (controller::DutyTradeOption): one entry per base duty, every number finite
 /// (a lifetime the controller cannot bound is null).
 nlohmann::json duty_trade_json(const controller::PhasingCyclePlan& plan) {
-  auto finite = [](double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); };
   nlohmann::json out = nlohmann::json::array();
   for (const auto& o : plan.duty_trade) {
     out.push_back({{"reference_duty", o.reference_duty},
