@@ -331,6 +331,7 @@ PhasingTimePrediction predict_plan(const PhasingCyclePlan& plan, const command_g
                          return s.is_reference || !std::isnan(s.closed_loop_time_s);
                        });
   if (rollout) q.authority_factor = pp.flown_authority_scale;
+  q.flip_flop_authority_factor = rollout ? pp.flown_authority_scale : q.reassignment_authority_scale;
   for (const auto& s : pp.satellites) {
     PredictionPair pair;
     pair.id = s.id;

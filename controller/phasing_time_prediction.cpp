@@ -5,6 +5,8 @@
 #include <limits>
 #include <random>
 #include <sstream>
+#include <string>
+#include <utility>
 
 #include "allocator/authority_profile.hpp"
 #include "allocator/bottleneck_assignment.hpp"
@@ -68,6 +70,14 @@ void validate(const PredictionProblem& p) {
   }
   if (!(p.reference_authority_sigma >= 0.0 && p.reference_authority_sigma < 10.0)) {
     throw InvalidArgument("phasing time prediction: reference_authority_sigma must be in [0, 10)");
+  }
+  for (const auto& [value, name] : {std::pair{p.authority_factor, "authority_factor"},
+                                     std::pair{p.flip_flop_authority_factor, "flip_flop_authority_factor"},
+                                     std::pair{p.reassignment_authority_scale, "reassignment_authority_scale"}}) {
+    if (!(value > 0.0 && value < 100.0)) {
+      throw InvalidArgument(std::string("phasing time prediction: ") + name + " = " + std::to_string(value) +
+                            " must be in (0, 100)");
+    }
   }
   check_profile(p.reference_authority_rad_s2, "reference_authority_rad_s2");
   for (std::size_t i = 0; i < p.pairs.size(); ++i) {
@@ -225,6 +235,11 @@ void PredictionOptions::validate() const {
     throw InvalidArgument("phasing time prediction: closed_loop_factor_median must be in (0, 100) and "
                           "closed_loop_factor_sigma in [0, 10)");
   }
+  if (!(beyond_horizon_factor_median > 0.0 && beyond_horizon_factor_median < 100.0) ||
+      !(beyond_horizon_factor_sigma >= 0.0 && beyond_horizon_factor_sigma < 10.0)) {
+    throw InvalidArgument("phasing time prediction: beyond_horizon_factor_median must be in (0, 100) and "
+                          "beyond_horizon_factor_sigma in [0, 10)");
+  }
   if (!(cap_horizons >= 1.0 && cap_horizons <= 1000.0)) {
     throw InvalidArgument("phasing time prediction: cap_horizons = " + std::to_string(cap_horizons) +
                           " must be in [1, 1000]");
@@ -254,7 +269,6 @@ PhasingTimePrediction predict_phasing_time(const PredictionProblem& p, const Pre
   const Law flip_flop{};  // re-assignment: Planet's flip-flop of the two authorities (the oracle's costs)
   // Calibration on the plan (nominal state, authority factor 1).
   std::vector<Calibration> cal(p.pairs.size());
-  std::vector<double> kappas;
   std::vector<double> nominal_law(p.pairs.size());
   std::vector<PairProfiles> profiles;
   const allocator::AuthorityProfile reference(p.step_s, p.reference_authority_rad_s2, "reference_authority_rad_s2");
@@ -269,23 +283,20 @@ PhasingTimePrediction predict_phasing_time(const PredictionProblem& p, const Pre
     if (!cal[i].reached || !std::isfinite(nominal_law[i])) continue;
     if (nominal_law[i] >= p.step_s) {
       cal[i].kappa = q.planned_time_s / nominal_law[i];
-      kappas.push_back(cal[i].kappa);
     } else {
       cal[i].offset_s = q.planned_time_s - nominal_law[i];
     }
   }
-  double fleet_kappa = 1.0;
-  if (!kappas.empty()) {
-    std::vector<double> k = kappas;
-    std::sort(k.begin(), k.end());
-    fleet_kappa = std::clamp(sample_quantile(k, 0.5), 0.5, 4.0);
-  }
   for (std::size_t i = 0; i < p.pairs.size(); ++i) {
-    if (!cal[i].reached) {
-      cal[i].kappa = fleet_kappa;
-      ++out.pairs_beyond_horizon;
-    }
-    const double t = cal[i].kappa * nominal_law[i] + cal[i].offset_s;
+    const auto& q = p.pairs[i];
+    if (!cal[i].reached) ++out.pairs_beyond_horizon;
+    // (a pair the plan does not bring in: the closed loop's factor over Planet's flip-flop, as the re-assignment's)
+    const double t = cal[i].reached
+                         ? cal[i].kappa * nominal_law[i] + cal[i].offset_s
+                         : o.beyond_horizon_factor_median * law_time(flip_flop, profiles[i], q.theta_rad,
+                                                                  q.theta_dot_rad_s, q.target_theta_rad,
+                                                                  p.flip_flop_authority_factor,
+                                                                  p.flip_flop_authority_factor);
     cal[i].nominal_s = std::isfinite(t) ? std::max(0.0, t) : kInf;
     if (!(cal[i].nominal_s <= cap_s)) ++out.pairs_unreachable;
     out.nominal_s = std::max(out.nominal_s, std::min(cal[i].nominal_s, cap_s));
@@ -337,9 +348,14 @@ PhasingTimePrediction predict_phasing_time(const PredictionProblem& p, const Pre
     }
     double worst = 0.0;
     bool capped = false;
+    // (drawn only when some pair is beyond the horizon: a converged plan's samples stay as they were)
+    const double eta = out.pairs_beyond_horizon > 0
+                           ? o.beyond_horizon_factor_median * std::exp(o.beyond_horizon_factor_sigma * normal())
+                           : o.beyond_horizon_factor_median;
     for (std::size_t i = 0; i < p.pairs.size(); ++i) {
       const auto& q = p.pairs[i];
-      const double f_sat = p.authority_factor * std::max(o.min_factor, common * (1.0 + q.authority_sigma * normal()));
+      const double f_own = std::max(o.min_factor, common * (1.0 + q.authority_sigma * normal()));
+      const double f_sat = p.authority_factor * f_own;
       const double z1 = normal(), z2 = normal();
       double theta = q.theta_rad, theta_dot = q.theta_dot_rad_s;
       if (q.p_tt > 0.0) {
@@ -351,13 +367,18 @@ PhasingTimePrediction predict_phasing_time(const PredictionProblem& p, const Pre
       } else {
         theta_dot += std::sqrt(q.p_vv) * z2;
       }
-      double tl = law_time(law, profiles[i], theta, theta_dot, q.target_theta_rad, f_sat, f_ref);
+      // A pair the plan brings in: its calibrated law. One it does not: eta x Planet's flip-flop at the authority
+      // the closed loop is expected to get (the header's "Beyond the horizon").
+      const Law& pair_law = cal[i].reached ? law : flip_flop;
+      const double fs = cal[i].reached ? f_sat : p.flip_flop_authority_factor * f_own;
+      const double fr = cal[i].reached ? f_ref : p.flip_flop_authority_factor * f_ref_own;
+      double tl = law_time(pair_law, profiles[i], theta, theta_dot, q.target_theta_rad, fs, fr);
       if (q.free_turn) {
         for (const double turn : {-astro::constants::kTwoPi, astro::constants::kTwoPi}) {
-          tl = std::min(tl, law_time(law, profiles[i], theta, theta_dot, q.target_theta_rad + turn, f_sat, f_ref));
+          tl = std::min(tl, law_time(pair_law, profiles[i], theta, theta_dot, q.target_theta_rad + turn, fs, fr));
         }
       }
-      double t = cal[i].kappa * tl + cal[i].offset_s;
+      double t = cal[i].reached ? cal[i].kappa * tl + cal[i].offset_s : eta * tl;
       if (!(t <= cap_s)) {
         t = cap_s;
         capped = true;
@@ -381,7 +402,7 @@ PhasingTimePrediction predict_phasing_time(const PredictionProblem& p, const Pre
   } else if (out.pairs_beyond_horizon > 0 || out.p50_s > horizon_s) {
     out.status = PredictionStatus::kBeyondHorizon;
     msg << out.pairs_beyond_horizon << " of " << p.pairs.size() << " pairs not brought in within the "
-        << days(horizon_s) << "-day horizon; their times extend the law past it with the last authority held";
+        << days(horizon_s) << "-day horizon; their times are the closed loop's factor over Planet's flip-flop, the last authority held";
   } else {
     out.status = PredictionStatus::kConverged;
     msg << "every pair arrives within the " << days(horizon_s) << "-day horizon";

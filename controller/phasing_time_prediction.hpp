@@ -19,10 +19,19 @@
 //     the allocator charges for it (controller/phasing_controller.cpp, allocate_slots).
 // The planner is slower than the flip-flop (the coupling through the reference, the curve's linear zone, the
 // arrival margin), so each pair's law time is calibrated on the plan itself: kappa_i = T_plan,i / L_i(nominal) for a
-// pair the plan brings in within its horizon (an additive offset T_plan,i - L_i instead when L_i is under one step),
-// and for a pair it does not bring in the median kappa of the others (clamped to [0.5, 4]; 1 if none reached). At the
-// nominal state and authority the prediction therefore reproduces the plan's own arrival for every pair that
-// arrives, and extends the law beyond the horizon, with the last authority held, for every pair that does not.
+// pair the plan brings in within its horizon (an additive offset T_plan,i - L_i instead when L_i is under one step).
+// At the nominal state and authority the prediction therefore reproduces the plan's own arrival for every pair that
+// arrives.
+// Beyond the horizon. A pair the plan does not bring in within its horizon is not on the law at all: the closed
+// loop re-plans it every cycle and the feedback anchor moves the reference for it, so it arrives well before its own
+// law would (the family's day-30 P50 on the law with the reached pairs' kappa: 1.57 x the actual day in run 10,
+// docs/HISTORY.md session 21). Its time is eta_bh x Planet's flip-flop of its full authority and the reference's
+// (Appendix B, the oracle bound's costs; the last authority held), taken at flip_flop_authority_factor - the
+// authority the closed loop measures once it has (authority_factor), the model's before - with eta_bh log-normal
+// (beyond_horizon_factor_median 1.37, _sigma 0.18: the closed loop's remaining time over that flip-flop at day 30
+// in the 13 training draws of the Monte Carlo that were beyond their horizon then; the held-out draws'
+// figure is in docs/validation/phasing.md). It is above the whole campaign's 1.18 over its oracle bound: the first
+// weeks of a campaign fly near the optimum, the settling at the end does not.
 // Once the closed loop has measured the authority it gets (controller PhasingCyclePlan::authority_scale,
 // estimator/authority_scale_filter.hpp: true over modelled, from the commands flown), planned_time_s is instead the
 // arrival of the law's rollout on that authority - the same law, its curve and duties drawn from the planning
@@ -39,8 +48,9 @@
 //     and z_i each satellite's own (its BC estimate; default 0.1, the BC estimator's pooled prior sigma);
 //   - the initial state: (theta_i, theta_dot_i) ~ N(estimate, P_i), P_i the pair filter's covariance when there is
 //     one, else the fit's sigmas (estimator/relative_state_estimator), uncorrelated;
-// each pair's time T_i = kappa_i L_i(sample) - for a pair whose turn is not settled (free_turn: the controller
-// re-chooses it once its rate is known) L_i is that of the turn the sample reaches first - and the fleet's time
+// each pair's time T_i = kappa_i L_i(sample) (eta_bh times its flip-flop beyond the horizon, eta_bh drawn once per
+// sample) - for a pair whose turn is not settled (free_turn: the controller re-chooses it once its rate is known)
+// L_i is that of the turn the sample reaches first - and the fleet's time
 // max_i T_i per sample; the quantiles are the
 // sample quantiles (linear interpolation between order statistics, Hyndman & Fan type 7). A time beyond
 // cap_horizons x the horizon (or a law that cannot reach at all in that sample) is set to the cap and counted.
@@ -69,7 +79,7 @@
 //
 // Status: "unreachable" when some pair's law cannot reach its target at the nominal authority within the cap (the
 // quantiles are then the cap: finite, flagged); "beyond_horizon" when the plan did not bring every pair in within its
-// horizon or the P50 lies beyond it (the values are the law extended past the horizon); "converged" otherwise.
+// horizon or the P50 lies beyond it (see "Beyond the horizon"); "converged" otherwise.
 // Limitations (stated, not modelled): a true authority above the planned one is assumed to speed a pair up like the
 // flip-flop does (a replanning controller uses most of it, a switching curve only part); the authority's change with
 // the solar cycle beyond the horizon is not modelled (held); commissioning still to come is not modelled; the
@@ -130,6 +140,10 @@ struct PredictionProblem {
   /// law's rollout on that authority, the calibration kappa = T_rollout / L(g) reproduces the rollout at the
   /// nominal state. 1 = the plan's own authority.
   double authority_factor = 1.0;
+  /// A pair the plan does not bring in within its horizon: the authority over the planning one its flip-flop is
+  /// taken at - the closed loop's measured one (authority_factor) when there is one, the model's
+  /// (reassignment_authority_scale) otherwise.
+  double flip_flop_authority_factor = 1.0;
 };
 
 struct PredictionOptions {
@@ -141,6 +155,12 @@ struct PredictionOptions {
   /// the Monte Carlo's phasing time over its oracle bound (docs/VALIDATION.md, "Monte Carlo").
   double closed_loop_factor_median = 1.18;
   double closed_loop_factor_sigma = 0.2;
+  /// A pair the plan does not bring in within its horizon: the closed loop's remaining time over the pair's
+  /// flip-flop at the authority it is expected to get (PredictionProblem::flip_flop_authority_factor), log-normal
+  /// with this median and log sigma - measured on the Monte Carlo's training draws (the header's "Beyond the
+  /// horizon"; docs/validation/phasing.md).
+  double beyond_horizon_factor_median = 1.37;
+  double beyond_horizon_factor_sigma = 0.18;
   void validate() const;                //!< InvalidArgument naming the field
 };
 

@@ -157,6 +157,15 @@ controller::PhasingCyclePlan DaemonPhasingController::run_cycle(const astro::Epo
                                                       : controller::PredictionStatus::kUnreachable;
     plan.prediction.message = pr.value("message", std::string());
     plan.prediction.reassigned = pr.value("reassigned", false);
+    plan.prediction.authority_factor = number_or(pr, "authority_factor", 1.0);
+  }
+  // The authority the closed loop sees (cycles.csv authority_scale, authority_scale_sigma).
+  if (details.contains("authority_scale") && details.at("authority_scale").is_object()) {
+    const json& a = details.at("authority_scale");
+    plan.authority_scale.pairs = a.value("pairs", std::size_t{0});
+    plan.authority_scale.scale = number_or(a, "scale", 1.0);
+    plan.authority_scale.sigma = number_or(a, "sigma", NAN);
+    plan.authority_scale.spread = number_or(a, "spread", 0.0);
   }
   if (details.contains("lifetime")) {
     const json& lt = details.at("lifetime");

@@ -126,9 +126,11 @@ TEST(PhasingTimePrediction, TheMeanAuthorityClosedFormAgainstAlgorithm1OnAVaryin
         p.pairs[0].authority_rad_s2.push_back(kA * (1.3 - 0.6 * k / 199.0));
       }
       p.pairs[0].theta_dot_rad_s = rate;
-      p.pairs[0].planned_time_s = kInf;
+      p.pairs[0].planned_time_s = kInf;  // beyond the horizon: the flip-flop times a factor, here 1
       PredictionOptions o;
       o.common_authority_sigma = 0.0;
+      o.beyond_horizon_factor_median = 1.0;
+      o.beyond_horizon_factor_sigma = 0.0;
       const PhasingTimePrediction r = predict_phasing_time(p, o);
       const allocator::FlipFlopSolution ls = allocator::solve_flip_flop_line_search(
           {0.0, rate, d_deg * kDeg, 0.0}, allocator::AuthorityProfile(kDay, p.pairs[0].authority_rad_s2),
@@ -142,24 +144,46 @@ TEST(PhasingTimePrediction, TheMeanAuthorityClosedFormAgainstAlgorithm1OnAVaryin
 }
 
 TEST(PhasingTimePrediction, APlanThatDidNotConvergeGetsAFiniteIntervalBeyondItsHorizon) {
-  // A 150 deg target with a 100-day horizon: the flip-flop needs 2 sqrt(150 / 0.2) = 54.8 days... at a tenth of the
-  // authority 173 days; the plan says inf (not reached).
+  // A 150 deg target with a 100-day horizon at a tenth of the authority: the flip-flop needs
+  // 2 sqrt(150 / 0.02) = 173 days; the plan says inf (not reached). That pair's time is the closed loop's factor over
+  // the flip-flop (beyond_horizon_factor_median) at the authority the closed loop is expected to get
+  // (flip_flop_authority_factor, here 0.8), not the reached pair's calibration (kappa 1.2).
   PredictionProblem p = from_rest({150.0 * kDeg, 10.0 * kDeg}, 0.1 * kA, 100);
   p.pairs[0].planned_time_s = kInf;
-  p.pairs[1].planned_time_s *= 1.2;  // reached, kappa 1.2, which the other pair inherits
+  p.pairs[1].planned_time_s *= 1.2;  // reached, kappa 1.2
+  p.flip_flop_authority_factor = 0.8;
   p.pairs[0].p_tt = std::pow(0.5 * kDeg, 2);
   p.pairs[0].p_vv = std::pow(0.01 * kDeg / kDay, 2);
   p.pairs[0].p_tv = 0.3 * std::sqrt(p.pairs[0].p_tt * p.pairs[0].p_vv);
   p.pairs[0].authority_sigma = 0.1;
-  const PhasingTimePrediction r = predict_phasing_time(p);
+  const PredictionOptions o;
+  const double flip_flop = 2.0 * std::sqrt(150.0 * kDeg / (0.8 * 0.1 * kA));
+  const PhasingTimePrediction r = predict_phasing_time(p, o);
   EXPECT_EQ(r.status, PredictionStatus::kBeyondHorizon) << r.message;
   EXPECT_EQ(r.pairs_beyond_horizon, 1u);
   for (const double v : {r.p10_s, r.p50_s, r.p90_s, r.nominal_s}) EXPECT_TRUE(std::isfinite(v));
   EXPECT_LE(r.p10_s, r.p50_s);
   EXPECT_LE(r.p50_s, r.p90_s);
-  EXPECT_NEAR(r.nominal_s / (1.2 * 2.0 * std::sqrt(150.0 * kDeg / (0.1 * kA))), 1.0, 1e-6);
+  EXPECT_NEAR(r.nominal_s / (o.beyond_horizon_factor_median * flip_flop), 1.0, 1e-6);
   EXPECT_GT(r.p50_s, 100.0 * kDay);
   EXPECT_NE(r.message.find("beyond") == std::string::npos ? r.message.find("horizon") : 0u, std::string::npos);
+
+  // Without any spread every sample is that nominal; the factor's own log sigma then spreads it log-normally:
+  // P90 / P10 = exp(2 z90 sigma) (the authority and the state held).
+  p.pairs[0].p_tt = p.pairs[0].p_vv = p.pairs[0].p_tv = 0.0;
+  p.pairs[0].authority_sigma = 0.0;
+  PredictionOptions still = o;
+  still.common_authority_sigma = 0.0;
+  still.beyond_horizon_factor_sigma = 0.0;
+  const PhasingTimePrediction r0 = predict_phasing_time(p, still);
+  EXPECT_NEAR(r0.p10_s / r0.nominal_s, 1.0, 1e-9);
+  EXPECT_NEAR(r0.p90_s / r0.nominal_s, 1.0, 1e-9);
+  PredictionOptions spread = still;
+  spread.samples = 20000;
+  spread.beyond_horizon_factor_sigma = 0.18;
+  const PhasingTimePrediction r1 = predict_phasing_time(p, spread);
+  EXPECT_NEAR(r1.p50_s / r1.nominal_s, 1.0, 0.01);
+  EXPECT_NEAR(r1.p90_s / r1.p10_s, std::exp(2.0 * kZ90 * 0.18), 0.02);
 }
 
 TEST(PhasingTimePrediction, NoAuthorityIsUnreachableAtTheCapNeverInfinite) {
@@ -212,12 +236,14 @@ TEST(PhasingTimePrediction, AFreeTurnTakesTheTurnEachSampleReachesFirst) {
   // A pair from rest 10 deg behind its slot, its target on the long way (350 deg ahead). Reference: the flip-flop
   // closed form, 2 sqrt(D / a) from rest: with free_turn (its turn unsettled, the controller's to re-choose) every
   // sample takes the 10-deg turn back - the median is the problem with that target, 2 sqrt(10 deg / a); without it,
-  // 2 sqrt(350 deg / a). Planned times not finite: kappa 1 for both.
+  // 2 sqrt(350 deg / a). Planned times not finite: beyond the horizon, the flip-flop times a factor, here 1.
   const double a = 0.02 * kDeg / (kDay * kDay);
   PredictionProblem p = from_rest({350.0 * kDeg}, a, 2000);
   p.pairs[0].planned_time_s = kInf;
   PredictionOptions o;
   o.common_authority_sigma = 0.0;
+  o.beyond_horizon_factor_median = 1.0;
+  o.beyond_horizon_factor_sigma = 0.0;
   const PhasingTimePrediction kept = predict_phasing_time(p, o);
   p.pairs[0].free_turn = true;
   const PhasingTimePrediction free = predict_phasing_time(p, o);
@@ -335,6 +361,18 @@ TEST(PhasingTimePrediction, RefusesBadInput) {
   p = from_rest({30.0 * kDeg}, kA);
   p.reference_duty = 1.0;
   EXPECT_THROW(predict_phasing_time(p), InvalidArgument);
+  p = from_rest({30.0 * kDeg}, kA);
+  p.flip_flop_authority_factor = 0.0;
+  EXPECT_THROW(predict_phasing_time(p), InvalidArgument);
+  p.flip_flop_authority_factor = std::nan("");
+  EXPECT_THROW(predict_phasing_time(p), InvalidArgument);
+  p = from_rest({30.0 * kDeg}, kA);
+  o = PredictionOptions{};
+  o.beyond_horizon_factor_median = 0.0;
+  EXPECT_THROW(predict_phasing_time(p, o), InvalidArgument);
+  o = PredictionOptions{};
+  o.beyond_horizon_factor_sigma = -0.1;
+  EXPECT_THROW(predict_phasing_time(p, o), InvalidArgument);
 }
 
 TEST(DecayLifetime, InsideOneBandItIsTheExponentialClosedForm) {
