@@ -35,6 +35,13 @@ struct PhasingCampaignOptions {
     return o;
   }();
   std::string atmosphere = "nrlmsise00";  //!< the controller's density model (controller/model_factory.hpp spec)
+  /// The space weather the controller plans with beyond its cycle epoch: "file" - the space-weather file as it
+  /// stands, for every epoch (in real time its own predictions past its last observation; in a replay of a past
+  /// campaign its observations, a perfect forecast); "persistence" - the file up to the cycle epoch and, where it
+  /// holds observations beyond, persistence of what was known then (astro/spaceweather/issued_space_weather.hpp).
+  /// In real time the two are the same. Read by whoever builds the campaign's atmosphere each cycle (dragfleetd's
+  /// phasing runner, the simulator's in-process link).
+  std::string space_weather_forecast = "file";
   std::uint64_t seed = 1;                 //!< campaign seed (cycle_seed)
   double slot_tolerance_rad = 0.5 * 3.14159265358979323846 / 180.0;  //!< phased: |theta - slot| below this ...
   double rate_tolerance_rad_s = 0.05 * 3.14159265358979323846 / 180.0 / 86400.0;  //!< ... and |theta_dot| below

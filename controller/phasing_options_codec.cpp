@@ -73,6 +73,10 @@ void read_models(JsonObjectReader& r, PhasingCampaignOptions& o) {
   } catch (const InvalidArgument& e) {
     r.fail("atmosphere", e.what());
   }
+  o.space_weather_forecast = r.string("space_weather_forecast", o.space_weather_forecast);
+  if (o.space_weather_forecast != "file" && o.space_weather_forecast != "persistence") {
+    r.fail("space_weather_forecast", "'" + o.space_weather_forecast + "' is not one of file, persistence");
+  }
 }
 
 void read_ballistics(JsonObjectReader& r, PhasingCampaignOptions& o) {
@@ -228,6 +232,7 @@ json encode_phasing_options(const PhasingCampaignOptions& o) {
   json j = {
       {"gravity", c.gravity},
       {"atmosphere", o.atmosphere},
+      {"space_weather_forecast", o.space_weather_forecast},
       {"seed", o.seed},
       {"horizon_days", c.horizon_steps},
       {"annealing_iterations", c.commands.annealing.k_max},

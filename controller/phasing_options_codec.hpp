@@ -17,6 +17,7 @@
 //   partial_duty_pulses_per_orbit, state_filter, state_filter_authority_uncertainty,
 //   state_filter_accel_sigma_fraction, od_position_sigma_m, od_velocity_sigma_m_s,
 //   bc_estimation, bc_window_days, bc_weighted_pooling, bc_prior_relative_sigma,
+//   space_weather_forecast ("file" | "persistence"; PhasingCampaignOptions),
 //   avoid_crossings, close_approach_threshold_m (1000), close_approach_span_days (2; 0 = no screening), close_approach_sample_step_s.
 //   uplink_at_contacts, uplink_latency_min, uplink_duration_s, uplink_search_hours, uplink_sample_step_s,
 //   blackout_rules (["no_high_drag_in_eclipse" | "no_high_drag_in_sunlight"], default none),

@@ -11,13 +11,23 @@ InProcessPhasingCampaign::InProcessPhasingCampaign(std::shared_ptr<const astro::
 void InProcessPhasingCampaign::configure(const std::vector<controller::PhasingSatelliteConfig>& fleet,
                                          const std::vector<double>& slots_rad,
                                          const controller::PhasingCampaignOptions& options) {
+  // space_weather_forecast "persistence": the controller plans with the space weather as known at its cycle
+  // (astro/spaceweather/issued_space_weather.hpp), as dragfleetd does with the same setting; "file": the history the
+  // truth flies, for every epoch (a perfect forecast).
+  known_ = space_weather_ && options.space_weather_forecast == "persistence"
+               ? std::make_shared<astro::IssuedSpaceWeather>(space_weather_)
+               : nullptr;
   campaign_ = std::make_unique<controller::PhasingCampaign>(
-      fleet, slots_rad, controller::make_atmosphere(options.atmosphere, space_weather_), options);
+      fleet, slots_rad,
+      controller::make_atmosphere(options.atmosphere,
+                                  known_ ? std::shared_ptr<const astro::SpaceWeather>(known_) : space_weather_),
+      options);
 }
 
 controller::PhasingCyclePlan InProcessPhasingCampaign::run_cycle(const astro::Epoch& epoch,
                                                                  const std::vector<estimator::SatelliteOd>& od) {
   if (!campaign_) throw InvalidArgument("in-process campaign: run_cycle before configure");
+  if (known_) known_->reissue(epoch);
   return campaign_->run_cycle(epoch, od);
 }
 

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "astro/spaceweather/issued_space_weather.hpp"
 #include "astro/spaceweather/space_weather.hpp"
 #include "controller/phasing_campaign.hpp"
 #include "estimator/relative_state_estimator.hpp"
@@ -42,6 +43,8 @@ class InProcessPhasingCampaign final : public PhasingCampaignLink {
 
  private:
   std::shared_ptr<const astro::SpaceWeather> space_weather_;
+  /// The history as known at each cycle's epoch (reissued before every cycle), null without a history.
+  std::shared_ptr<astro::IssuedSpaceWeather> known_;
   std::unique_ptr<controller::PhasingCampaign> campaign_;
 };
 

@@ -1,3 +1,3 @@
 dragfleet_library(dragfleet_astro_spaceweather
-  SOURCES constant_space_weather.cpp cssi_space_weather_table.cpp cssi_space_weather.cpp
+  SOURCES constant_space_weather.cpp cssi_space_weather_table.cpp cssi_space_weather.cpp issued_space_weather.cpp
   PUBLIC_LINKS dragfleet_astro_time)

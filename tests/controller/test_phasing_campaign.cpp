@@ -385,7 +385,8 @@ TEST(CampaignState, MalformedDocumentsAreRefusedWithThePath) {
 
 /// Options with every key away from its default (switching feedback, so its keys are in the encoding).
 json non_default_settings() {
-  return {{"gravity", "zonal:4"}, {"atmosphere", "exponential:1.5"}, {"seed", 99}, {"horizon_days", 321},
+  return {{"gravity", "zonal:4"}, {"atmosphere", "exponential:1.5"}, {"space_weather_forecast", "persistence"},
+          {"seed", 99}, {"horizon_days", 321},
           {"annealing_iterations", 12345}, {"max_od_age_days", 2.0}, {"fit_sample_step_s", 120.0},
           {"slot_tolerance_deg", 0.75}, {"rate_tolerance_deg_per_day", 0.125}, {"planner", "switching_feedback"},
           {"reference_duty", 0.25}, {"feedback_curve_factor", 0.875}, {"release_unreachable_turn", false},
@@ -495,6 +496,8 @@ TEST(PhasingOptionsCodec, UnknownMistypedAndMisplacedKeysAreRefusedWithTheirPath
   refused({{"planner", "annealed_windows"}, {"feedback_anchor", "fleet"}}, "feedback_anchor");  // nor an anchor
   refused({{"gravity", "egm2008"}}, "gravity");
   refused({{"atmosphere", "exponential:-1"}}, "atmosphere");
+  refused({{"space_weather_forecast", "oracle"}}, "space_weather_forecast");
+  refused({{"space_weather_forecast", true}}, "space_weather_forecast");
   refused({{"plan_continuity", true}}, "plan_continuity");  // removed: measured worse
   refused({{"joint_turns", true}}, "joint_turns");
   refused({{"blackout_rules", {"eclipse_only"}}}, "blackout_rules");

@@ -87,8 +87,10 @@ std::string cycles_without_cpu(const sim::SimulationResult& r) {
 }
 
 /// In process and through the daemon (with kills every `kill_every` cycles): every output equal.
-void expect_parity(const std::string& scenario, int kill_every, int expected_restarts) {
-  const sim::Scenario s = sim::test_support::bundled_scenario(scenario);
+void expect_parity(const std::string& scenario, int kill_every, int expected_restarts,
+                   const std::string& space_weather_forecast = "file") {
+  sim::Scenario s = sim::test_support::bundled_scenario(scenario);
+  s.campaign.space_weather_forecast = space_weather_forecast;
   const sim::SimulationResult in_process = sim::run_phasing_simulation(s, sim::test_support::cssi());
   Daemon daemon;
   RestartingLink link(daemon, kill_every);
@@ -147,6 +149,12 @@ void expect_parity(const std::string& scenario, int kill_every, int expected_res
 TEST(DaemonParity, SmokeThroughTheDaemonIsTheInProcessRun) { expect_parity("smoke", 0, 0); }
 
 TEST(DaemonParity, BcLessonThroughTheDaemonIsTheInProcessRun) { expect_parity("bc-lesson", 0, 0); }
+
+// space_weather_forecast "persistence": the daemon issues the space weather as known at each cycle's epoch from its
+// own file, as the in-process link does from the truth's history (astro/spaceweather/issued_space_weather.hpp).
+TEST(DaemonParity, SmokeWithThePersistenceForecastThroughTheDaemonIsTheInProcessRun) {
+  expect_parity("smoke", 0, 0, "persistence");
+}
 
 // Issue 23: smoke-tle's TLE-like OD posted marked tle (od_source), stored so, and read back by each cycle as TLE
 // states, so the daemon's controller weighs them with the TLE noise model exactly as the in-process campaign does.

@@ -7,7 +7,10 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <memory>
+#include <string>
 
+#include "astro/spaceweather/space_weather.hpp"
 #include "scenario_loader.hpp"
 #include "sim/fleet_simulator.hpp"
 #include "sim/simulation_output.hpp"
@@ -48,6 +51,58 @@ TEST(SmokeClosedLoop, SameSeedSameResult) {
   EXPECT_EQ(strip_cpu(summary_json(a.summary)), strip_cpu(summary_json(b.summary)));
   const SimulationResult c = run_phasing_simulation(s, test_support::cssi(), 4, 100);
   EXPECT_NE(daily_csv(a), daily_csv(c));
+}
+
+namespace {
+
+/// The shipped history with the flux doubled from `cut` on (a storm the controller cannot have seen coming).
+class FluxDoubledAfter final : public astro::SpaceWeather {
+ public:
+  FluxDoubledAfter(std::shared_ptr<const astro::SpaceWeather> base, const astro::Epoch& cut)
+      : base_(std::move(base)), cut_(cut) {}
+  astro::SpaceWeatherIndices at(const astro::Epoch& epoch) const override {
+    astro::SpaceWeatherIndices s = base_->at(epoch);
+    if (epoch >= cut_) {
+      s.f107_prev_day_sfu *= 2.0;
+      s.f107a_81d_sfu *= 2.0;
+    }
+    return s;
+  }
+
+ private:
+  std::shared_ptr<const astro::SpaceWeather> base_;
+  astro::Epoch cut_;
+};
+
+std::string cycles_text(const SimulationResult& r) {
+  std::string out;
+  for (const auto& c : r.cycles) {
+    out += std::to_string(c.day) + "," + c.message + "," + std::to_string(c.predicted_p50_days) + "," +
+           std::to_string(c.predicted_p90_days) + "\n";
+  }
+  return out;
+}
+
+}  // namespace
+
+// space_weather_forecast "persistence": the controller plans with the space weather known at its cycle
+// (astro/spaceweather/issued_space_weather.hpp), as dragfleetd does in real time. A history equal to the shipped one
+// up to day 1.5 and doubled after it gives the same plans on days 0 and 1 - their commands, predictions and
+// messages - while the truth flies each history (day 2 differs). With "file" (the default) the controller reads the
+// storm in its horizon and its plans differ.
+TEST(SmokeClosedLoop, WithPersistenceTheControllerDoesNotSeeTheSpaceWeatherAfterItsCycle) {
+  Scenario s = test_support::bundled_scenario("smoke");
+  const auto storm = std::make_shared<const FluxDoubledAfter>(test_support::cssi(), s.epoch + 1.5 * 86400.0);
+  s.campaign.space_weather_forecast = "persistence";
+  const SimulationResult a = run_phasing_simulation(s, test_support::cssi(), 2);
+  const SimulationResult b = run_phasing_simulation(s, storm, 2);
+  ASSERT_EQ(a.cycles.size(), 2u);
+  EXPECT_EQ(cycles_text(a), cycles_text(b));
+  EXPECT_EQ(commands_csv(a), commands_csv(b));
+  EXPECT_NE(daily_csv(a), daily_csv(b));  // the truth flew the storm from day 1.5
+  s.campaign.space_weather_forecast = "file";
+  EXPECT_NE(cycles_text(run_phasing_simulation(s, test_support::cssi(), 2)),
+            cycles_text(run_phasing_simulation(s, storm, 2)));
 }
 
 TEST(BallisticCoefficientEstimation, PreventsTheOvershootOfFlock2p) {
