@@ -402,7 +402,8 @@ PhasingTimePrediction predict_phasing_time(const PredictionProblem& p, const Pre
   } else if (out.pairs_beyond_horizon > 0 || out.p50_s > horizon_s) {
     out.status = PredictionStatus::kBeyondHorizon;
     msg << out.pairs_beyond_horizon << " of " << p.pairs.size() << " pairs not brought in within the "
-        << days(horizon_s) << "-day horizon; their times are the closed loop's factor over Planet's flip-flop, the last authority held";
+        << days(horizon_s)
+        << "-day horizon; their times are the closed loop's factor over Planet's flip-flop, the last authority held";
   } else {
     out.status = PredictionStatus::kConverged;
     msg << "every pair arrives within the " << days(horizon_s) << "-day horizon";

@@ -62,7 +62,9 @@ void IssuedSpaceWeather::reissue(const Epoch& issued) {
 }
 
 SpaceWeatherIndices IssuedSpaceWeather::at(const Epoch& epoch) const {
-  if (!is_issued_) throw InvalidArgument("issued space weather: read before it was issued (reissue at the cycle epoch)");
+  if (!is_issued_) {
+    throw InvalidArgument("issued space weather: read before it was issued (reissue at the cycle epoch)");
+  }
   SpaceWeatherIndices s = history_->at(epoch);
   if (epoch <= issued_ || s.source != SpaceWeatherSource::kObserved) return s;
   return persistence_;

@@ -11,9 +11,8 @@
 //   - where the history holds an observation (a replay: the file was written after t0), persistence of what was
 //     known at t0: F10.7 and F10.7A = the mean of the 81 daily F10.7 observed up to t0 (the previous-day fluxes of
 //     the 81 days ending on t0's day), Ap and every 3-hourly ap = the mean daily Ap of the 27 complete days before
-//     t0's day (one solar rotation). Persistence of the 81-day mean is the reference forecast the solar-flux
-//     prediction methods are scored against (e.g. NOAA SWPC's 27-day outlook, whose skill is quoted against it);
-//     source = kHeldLastValue.
+//     t0's day (one solar rotation). Persistence is the no-skill baseline of forecasting: it knows neither the
+//     solar cycle's trend nor the coming rotation's active regions nor the storms; source = kHeldLastValue.
 // At or before t0 the history's indices unchanged, bit for bit. Days before the history's first record are skipped
 // in the means (all of them: the history's indices at t0).
 #include <memory>
