@@ -689,6 +689,7 @@ void PhasingController::filter_pairs(Cycle& c) const {
         s.theta_rad, s.theta_dot_rad_s, options_.od_noise_of(s.id, s.od_source), reference_noise, c.reference_mean.a_m);
     estimator::PairEstimate e = estimator::initial_estimate(z);
     std::optional<estimator::AuthorityScaleEstimate> seen;
+    const double model_a = c.model_authority(s.id).front();
     const SatelliteCommandPlan* p = previous ? previous->find(s.id) : nullptr;
     if (p && p->filtered && k < p->predicted_theta_rad.size() && k < p->predicted_theta_dot_rad_s.size() &&
         std::abs(elapsed_s - static_cast<double>(k) * previous->step_s) < 1.0) {
@@ -707,7 +708,7 @@ void PhasingController::filter_pairs(Cycle& c) const {
           (p->predicted_theta_rad[k] - p->theta_rad - elapsed_s * p->theta_dot_rad_s - drift_theta) * scale + drift_theta;
       m.commanded_theta_dot_rad_s = (p->predicted_theta_dot_rad_s[k] - p->theta_dot_rad_s - drift_rate) * scale + drift_rate;
       m.authority_uncertainty = sf.authority_uncertainty;
-      m.accel_sigma_rad_s2 = sf.accel_sigma_fraction * c.model_authority(s.id).front();
+      m.accel_sigma_rad_s2 = sf.accel_sigma_fraction * model_a;
       e = estimator::filter_pair(*p->filtered, m, z);
       if (p->authority_scale) {
         // The satellite's and the reference's commands over the interval, each at the model's authority the scales
@@ -741,7 +742,6 @@ void PhasingController::filter_pairs(Cycle& c) const {
       return 1.0 / cfg.bc_high_kg_m2 - 1.0 / cfg.bc_low_kg_m2;
     };
     const double delta_sat = inverse_bc_delta(s.id), delta_ref = inverse_bc_delta(c.plan.reference_id);
-    const double model_a = c.model_authority(s.id).front();
     if (!seen) {
       estimator::AuthorityScalePriors priors;
       priors.scale_sigma = sf.authority_uncertainty;

@@ -35,22 +35,19 @@ void IssuedSpaceWeather::reissue(const Epoch& issued) {
   const SpaceWeatherIndices now = history_->at(issued);  // DataUnavailable before the first record
   issued_ = issued;
   // F10.7: the previous-day flux of each of the 81 days ending on t0's day - the daily fluxes observed to t0.
-  double flux = 0.0;
-  int flux_days = 0;
+  // Ap: the daily Ap of the 27 complete days before t0's day. One pass back from t0, up to the first record.
+  static_assert(kApDays < kFluxDays);
+  double flux = 0.0, ap = 0.0;
+  int flux_days = 0, ap_days = 0;
   for (int k = 0; k < kFluxDays; ++k) {
     SpaceWeatherIndices d;
     if (!indices_at(*history_, issued - k * kDay, d)) break;
     flux += d.f107_prev_day_sfu;
     ++flux_days;
-  }
-  // Ap: the 27 complete days before t0's day.
-  double ap = 0.0;
-  int ap_days = 0;
-  for (int k = 1; k <= kApDays; ++k) {
-    SpaceWeatherIndices d;
-    if (!indices_at(*history_, issued - k * kDay, d)) break;
-    ap += d.ap_daily;
-    ++ap_days;
+    if (k >= 1 && k <= kApDays) {
+      ap += d.ap_daily;
+      ++ap_days;
+    }
   }
   SpaceWeatherIndices p = now;
   p.f107_prev_day_sfu = p.f107a_81d_sfu = flux_days > 0 ? flux / flux_days : now.f107_prev_day_sfu;

@@ -5,8 +5,6 @@
 // bit for bit as without kills. Reference: the in-process run of the same scenario and seed (an independent code
 // path only in the transport: JSON over HTTP, SQLite, the command store).
 #include <gtest/gtest.h>
-#include <cmath>
-#include <cstdio>
 
 #include <memory>
 
@@ -68,22 +66,11 @@ nlohmann::json without_cpu(const sim::SimulationSummary& s) {
   return j;
 }
 
-/// Every cycles.csv column but cpu_s: the interval and the authority the closed loop sees included (the daemon
-/// serves them in the plan's details, the against-run reads them back).
-std::string cycles_without_cpu(const sim::SimulationResult& r) {
-  const auto num = [](double v) {
-    char b[32];
-    std::snprintf(b, sizeof b, "%.12g", std::isnan(v) ? 0.0 : v);
-    return std::string(std::isnan(v) ? "nan" : b);
-  };
-  std::string out;
-  for (const auto& c : r.cycles) {
-    out += std::to_string(c.day) + "," + c.status + "," + c.reference_id + "," + std::to_string(c.seed) + "," +
-           c.message + "," + num(c.predicted_p10_days) + "," + num(c.predicted_p50_days) + "," +
-           num(c.predicted_p90_days) + "," + c.prediction_status + "," + num(c.authority_scale) + "," +
-           num(c.authority_scale_sigma) + "," + num(c.earliest_reentry_days) + "\n";
-  }
-  return out;
+/// Every cycles.csv column but cpu_s (the interval, the authority the closed loop sees and the re-entry included:
+/// the daemon serves them in the plan's details, the against-run reads them back).
+std::string cycles_without_cpu(sim::SimulationResult r) {
+  for (auto& c : r.cycles) c.cpu_s = 0.0;
+  return sim::cycles_csv(r);
 }
 
 /// In process and through the daemon (with kills every `kill_every` cycles): every output equal.

@@ -74,13 +74,10 @@ class FluxDoubledAfter final : public astro::SpaceWeather {
   astro::Epoch cut_;
 };
 
-std::string cycles_text(const SimulationResult& r) {
-  std::string out;
-  for (const auto& c : r.cycles) {
-    out += std::to_string(c.day) + "," + c.message + "," + std::to_string(c.predicted_p50_days) + "," +
-           std::to_string(c.predicted_p90_days) + "\n";
-  }
-  return out;
+/// cycles.csv without its CPU times.
+std::string cycles_text(SimulationResult r) {
+  for (auto& c : r.cycles) c.cpu_s = 0.0;
+  return cycles_csv(r);
 }
 
 }  // namespace
