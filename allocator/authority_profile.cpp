@@ -20,6 +20,7 @@ AuthorityProfile AuthorityProfile::constant(double value_rad_s2) {
   p.values_ = {value_rad_s2};
   p.v_prefix_ = {0.0};
   p.w_prefix_ = {0.0};
+  p.mean_ = value_rad_s2;
   return p;
 }
 
@@ -43,10 +44,7 @@ AuthorityProfile::AuthorityProfile(double step_s, std::vector<double> values_rad
     v_prefix_[k + 1] = v_prefix_[k] + a * step_s_;
     w_prefix_[k + 1] = w_prefix_[k] + v_prefix_[k] * step_s_ + 0.5 * a * step_s_ * step_s_;
   }
-}
-
-double AuthorityProfile::mean() const {
-  return std::accumulate(values_.begin(), values_.end(), 0.0) / static_cast<double>(values_.size());
+  mean_ = std::accumulate(values_.begin(), values_.end(), 0.0) / static_cast<double>(values_.size());
 }
 
 double AuthorityProfile::value_at(double t_s) const {

@@ -29,7 +29,7 @@ class AuthorityProfile {
   [[nodiscard]] double step_s() const { return step_s_; }
   [[nodiscard]] const std::vector<double>& values() const { return values_; }
   /// Mean of the tabulated values [rad/s^2] (the constant value for a constant profile).
-  [[nodiscard]] double mean() const;
+  [[nodiscard]] double mean() const { return mean_; }
   /// The value held after the tabulated span [rad/s^2].
   [[nodiscard]] double held_value() const { return values_.back(); }
 
@@ -49,6 +49,7 @@ class AuthorityProfile {
   std::vector<double> values_;
   std::vector<double> v_prefix_;  // V at k step_s, k = 0..K
   std::vector<double> w_prefix_;  // W at k step_s, k = 0..K
+  double mean_ = 0.0;             // of values_, summed once at construction (the phasing-time sampler asks often)
 };
 
 }  // namespace dragfleet::allocator

@@ -5,6 +5,7 @@
 #include <exception>
 
 #include "astro/core/constants.hpp"
+#include "astro/core/parallel_for.hpp"
 #include "astro/elements/brouwer_lyddane.hpp"
 
 namespace dragfleet::controller {
@@ -112,9 +113,9 @@ std::vector<double> pair_distance_lower_bounds(const std::vector<ApproachBoundSa
   const astro::Epoch t0 = satellites.front().state.epoch;
   const double span_s = to - t0;
   if (!(span_s >= 0.0)) return out;
-  std::vector<Satellite> prepared;
-  prepared.reserve(n);
-  for (const auto& s : satellites) prepared.push_back(prepare(s, t0, atmosphere, span_s));
+  // Each satellite's orbit bound on two threads (its density samples are most of the cost), kept per index.
+  std::vector<Satellite> prepared(n);
+  astro::parallel_for(n, [&](std::size_t i) { prepared[i] = prepare(satellites[i], t0, atmosphere, span_s); });
   for (std::size_t i = 0; i < n; ++i) {
     for (std::size_t j = i + 1; j < n; ++j) {
       out[i * n + j] = pair_bound(prepared[i], prepared[j], satellites[j].state.r_eci_m, span_s);

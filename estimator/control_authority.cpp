@@ -4,6 +4,7 @@
 
 #include "astro/core/constants.hpp"
 #include "astro/core/errors.hpp"
+#include "astro/core/parallel_for.hpp"
 #include "astro/elements/brouwer_lyddane.hpp"
 #include "astro/elements/nonsingular_conversion.hpp"
 #include "astro/frames/frames.hpp"
@@ -60,14 +61,20 @@ ControlAuthorityProfile compute_control_authority(const astro::MeanKeplerian& re
   for (const auto& s : satellites) out.ids.push_back(s.id);
   out.theta_ddot_rad_s2.assign(satellites.size(), std::vector<double>(static_cast<std::size_t>(options.steps), 0.0));
 
+  struct OrbitSample {
+    double q = 0.0;     // [Pa] 1/2 rho v_rel^2
+    double dadt = 0.0;  // [m/s] Gauss's da/dt of the reference in low drag
+  };
+  std::vector<OrbitSample> samples(static_cast<std::size_t>(options.samples_per_orbit));
   astro::MeanKeplerian m = reference_mean;
   for (int k = 0; k < options.steps; ++k) {
     const astro::Epoch t_k = reference_mean.epoch + k * options.step_s;
     const SecularRates rates = secular_rates(m);
     const double period = astro::constants::kTwoPi / std::sqrt(mu / (m.a_m * m.a_m * m.a_m));
-    double q_sum = 0.0, dadt_sum = 0.0;
-    for (int j = 0; j < options.samples_per_orbit; ++j) {
-      const double dt = period * j / options.samples_per_orbit;
+    // The samples of one orbit on two threads (astro/core/parallel_for.hpp), summed in sample order afterwards so
+    // that the profile does not depend on the interleaving.
+    astro::parallel_for(samples.size(), [&](std::size_t j) {
+      const double dt = period * static_cast<double>(j) / options.samples_per_orbit;
       astro::MeanKeplerian mj = m;
       mj.epoch = t_k + dt;
       mj.raan_rad += rates.raan * dt;
@@ -76,9 +83,14 @@ ControlAuthorityProfile compute_control_authority(const astro::MeanKeplerian& re
       const astro::CartesianState s = astro::mean_to_cartesian(mj);
       const astro::Vec3 v_rel = astro::velocity_relative_to_atmosphere_eci(s.r_eci_m, s.v_eci_m_s);
       const double rho = atmosphere.density(s.epoch, s.r_eci_m);
-      q_sum += 0.5 * rho * v_rel.squaredNorm();
+      samples[j].q = 0.5 * rho * v_rel.squaredNorm();
       // Gauss: da/dt = -(a^2/mu) rho |v_rel| (v . v_rel) / BC for the reference in low drag.
-      dadt_sum += -(m.a_m * m.a_m / mu) * rho * v_rel.norm() * s.v_eci_m_s.dot(v_rel) / reference_bc_low_kg_m2;
+      samples[j].dadt = -(m.a_m * m.a_m / mu) * rho * v_rel.norm() * s.v_eci_m_s.dot(v_rel) / reference_bc_low_kg_m2;
+    });
+    double q_sum = 0.0, dadt_sum = 0.0;
+    for (const OrbitSample& x : samples) {
+      q_sum += x.q;
+      dadt_sum += x.dadt;
     }
     const double q = q_sum / options.samples_per_orbit;
     out.q_ref_pa.push_back(q);

@@ -5,6 +5,7 @@
 
 #include "astro/core/constants.hpp"
 #include "astro/core/errors.hpp"
+#include "astro/core/parallel_for.hpp"
 #include "astro/elements/energy_mean_semi_major_axis.hpp"
 #include "astro/frames/earth_orientation.hpp"
 #include "estimator/linear_fit.hpp"
@@ -80,8 +81,11 @@ RelativeStateEstimate estimate_relative_state(const std::vector<SatelliteOd>& fl
   out.reference_mean_radius_m = mean_radius[ref];
   std::vector<double> t(epochs.size());
   for (std::size_t k = 0; k < epochs.size(); ++k) t[k] = epochs[k] - cycle_epoch;
-  for (std::size_t i = 0; i < fleet.size(); ++i) {
-    SatelliteRelativeState s;
+  // Each satellite's mean a and relative state from its own track (and the reference's) on two threads; the
+  // results are kept per index, so the estimate does not depend on the interleaving.
+  out.satellites.resize(fleet.size());
+  astro::parallel_for(fleet.size(), [&](std::size_t i) {
+    SatelliteRelativeState& s = out.satellites[i];
     // Brouwer mean a of every sample from the energy integral under the Earth's zonal field J2..J8 (removes the
     // zonal short-period terms, ~10 km from J2 and ~60 m from J3: flat to 2 mm over a day of J2..J8 at 400 km,
     // where the first-order map leaves 97 m), then a line over the span (averages what the tesseral harmonics
@@ -117,8 +121,7 @@ RelativeStateEstimate estimate_relative_state(const std::vector<SatelliteOd>& fl
       s.theta_dot_sigma_rad_s = fit.slope_sigma;
       s.residual_rms_rad = fit.residual_rms;
     }
-    out.satellites.push_back(s);
-  }
+  });
   return out;
 }
 

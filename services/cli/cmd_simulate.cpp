@@ -10,6 +10,7 @@
 #include <iostream>
 #include <map>
 
+#include "astro/core/parallel_for.hpp"
 #include "astro/spaceweather/cssi_space_weather.hpp"
 #include "controller/formation_maneuver_state.hpp"
 #include "planner3d/maneuver_request.hpp"
@@ -38,6 +39,7 @@ struct SimulateArgs {
   std::string against, fleet;  //!< --against URL: the cycles are dragfleetd's, over its API
   DaemonOptions daemon;
   std::string space_weather = std::string(DRAGFLEET_DATA_DIR) + "/spaceweather/SpaceWeather-All-v1.2.txt";
+  unsigned threads = 2;  //!< astro::set_max_threads: the same results with 1 or 2
 };
 
 std::string scenario_path(const std::string& name_or_file) {
@@ -159,6 +161,7 @@ void run_formation(const SimulateArgs& args, const std::string& path, const std:
 }
 
 void run(const SimulateArgs& args) {
+  astro::set_max_threads(args.threads);
   const std::string path = scenario_path(args.scenario);
   const std::string text = read_file("--scenario", path);
   int days = 0;
@@ -217,6 +220,9 @@ void register_simulate(CLI::App& app) {
   sub->add_option("--days", args->days, "Simulated days (default: the scenario's)");
   sub->add_option("--seed", args->seed, "Random seed (default: the scenario's)");
   sub->add_option("--space-weather", args->space_weather, "CSSI space-weather file");
+  sub->add_option("--threads", args->threads,
+                  "Threads of the propagations and fits, 1 or 2 (default 2; the results do not depend on it)")
+      ->check(CLI::Range(1, 2));
   sub->add_option("--against", args->against,
                   "Close the loop through a running dragfleetd (http://HOST:PORT): post OD, run its cycles, fly the "
                   "commands downloaded from it");

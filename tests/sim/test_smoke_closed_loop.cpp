@@ -10,6 +10,8 @@
 #include <memory>
 #include <string>
 
+#include "astro/core/errors.hpp"
+#include "astro/core/parallel_for.hpp"
 #include "astro/spaceweather/space_weather.hpp"
 #include "scenario_loader.hpp"
 #include "sim/fleet_simulator.hpp"
@@ -51,6 +53,20 @@ TEST(SmokeClosedLoop, SameSeedSameResult) {
   EXPECT_EQ(strip_cpu(summary_json(a.summary)), strip_cpu(summary_json(b.summary)));
   const SimulationResult c = run_phasing_simulation(s, test_support::cssi(), 4, 100);
   EXPECT_NE(daily_csv(a), daily_csv(c));
+}
+
+TEST(SmokeClosedLoop, OneThreadOrTwoGiveTheSameResult) {
+  // astro::parallel_for keeps results per index (the truth, the OD fits, the authority profile's samples, the
+  // screening's bounds), so `simulate --threads 1` (montecarlo's runs when they fill the cores) is the same run.
+  const Scenario s = test_support::bundled_scenario("smoke");
+  const SimulationResult two = run_phasing_simulation(s, test_support::cssi(), 6, 7);
+  astro::set_max_threads(1);
+  const SimulationResult one = run_phasing_simulation(s, test_support::cssi(), 6, 7);
+  astro::set_max_threads(2);
+  EXPECT_EQ(daily_csv(one), daily_csv(two));
+  EXPECT_EQ(commands_csv(one), commands_csv(two));
+  EXPECT_THROW(astro::set_max_threads(3), InvalidArgument);
+  EXPECT_EQ(astro::max_threads(), 2u);
 }
 
 namespace {

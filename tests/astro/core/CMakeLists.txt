@@ -1,0 +1,1 @@
+dragfleet_test(test_astro_core SOURCES test_parallel_for.cpp LINKS dragfleet_astro_core)
