@@ -188,6 +188,8 @@ PhasingCyclePlan PhasingCampaign::run_cycle(const astro::Epoch& epoch, const std
   if (!state_.full_fleet_epoch && od.size() == fleet_.size()) state_.full_fleet_epoch = epoch;
   state_.plan_in_force = memory_of(plan);
   state_.plan_q_ref_pa = plan.authority.q_ref_pa.empty() ? 0.0 : plan.authority.q_ref_pa.front();
+  state_.plan_reference_mean = plan.authority.q_ref_pa.empty() ? std::nullopt
+                                                               : std::optional(plan.authority.reference_mean);
   ++state_.cycles_planned;
   plan.ballistics = ballistics();
   return plan;
@@ -197,7 +199,15 @@ PhasingCyclePlan PhasingCampaign::run_cycle(const astro::Epoch& epoch, const std
 // of its OD) against the modelled drag integral of the commands it was given since its previous record; a batch
 // fit over the window updates the BCs the next cycle plans with.
 void PhasingCampaign::update_ballistics(const PhasingCyclePlan& plan) {
-  const double q_prev = state_.plan_in_force ? state_.plan_q_ref_pa : 0.0;
+  // The drag the arcs met: the plan in force's first orbit again, with the space weather as known at this cycle
+  // (observed over the arc where the forecast is reissued each cycle). With the plan's own forecast instead, the BC
+  // estimates absorbed each day's forecast error: under a persistence forecast they wandered by +-40 % and most
+  // plans did not converge (docs/validation/phasing.md).
+  double q_prev = 0.0;
+  if (state_.plan_in_force) {
+    q_prev = state_.plan_reference_mean ? controller_.hindcast_q_ref_pa(*state_.plan_reference_mean)
+                                        : state_.plan_q_ref_pa;
+  }
   estimator::FleetBallisticEstimator estimator(ballistic_options(plan.estimate.reference_mean_radius_m,
                                                                  plan.estimate.satellites),
                                                state_.bc_histories);

@@ -75,7 +75,11 @@ struct PhasingCampaignState {
   /// The plan in force, reduced to what the next cycle reads (memory_of): reference, epoch, step, arrival step,
   /// command rows, and per satellite its slot, state, target, turn releases, filter memory and modelled drift.
   std::optional<PhasingCyclePlan> plan_in_force;
-  double plan_q_ref_pa = 0.0;  //!< the plan in force's dynamic pressure at its epoch (the BC arcs' drag model)
+  double plan_q_ref_pa = 0.0;  //!< the plan in force's dynamic pressure at its epoch, as forecast then
+  /// The reference's mean elements the plan in force's authority profile started from: the next cycle samples that
+  /// orbit again with the space weather as then known (the BC arcs' drag model; PhasingController::
+  /// hindcast_q_ref_pa). Absent (a state written before it was kept): plan_q_ref_pa.
+  std::optional<astro::MeanKeplerian> plan_reference_mean;
   /// Current BC estimates per satellite (absent: the prior).
   std::map<std::string, PhasingSatelliteConfig> ballistics;
   std::map<std::string, estimator::BallisticArcHistory> bc_histories;
@@ -122,6 +126,7 @@ class PhasingCampaign {
   const PhasingCampaignState& state() const { return state_; }
   const PhasingCampaignOptions& options() const { return options_; }
   const std::vector<PhasingSatelliteConfig>& fleet() const { return fleet_; }
+  const PhasingController& controller() const { return controller_; }
   /// The BCs in force for every satellite of the fleet (estimate or prior).
   std::vector<PhasingSatelliteConfig> ballistics() const;
 

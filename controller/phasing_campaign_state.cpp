@@ -91,6 +91,31 @@ astro::Epoch epoch_of(const json& v, const std::string& path) {
   }
 }
 
+json mean_elements_json(const astro::MeanKeplerian& m) {
+  return {{"epoch", epoch_json(m.epoch)},     {"a_m", number_json(m.a_m)},
+          {"e", number_json(m.e)},            {"i_rad", number_json(m.i_rad)},
+          {"raan_rad", number_json(m.raan_rad)}, {"argp_rad", number_json(m.argp_rad)},
+          {"M_rad", number_json(m.M_rad)},    {"mu_m3_s2", number_json(m.mu_m3_s2)}};
+}
+
+astro::MeanKeplerian mean_elements_of(const json& j, const std::string& path) {
+  if (!j.is_object()) bad(path, "must be an object");
+  astro::MeanKeplerian m;
+  m.epoch = epoch_of(member(j, "epoch", path), path + ".epoch");
+  m.a_m = number_at(j, "a_m", path);
+  m.e = number_at(j, "e", path);
+  m.i_rad = number_at(j, "i_rad", path);
+  m.raan_rad = number_at(j, "raan_rad", path);
+  m.argp_rad = number_at(j, "argp_rad", path);
+  m.M_rad = number_at(j, "M_rad", path);
+  m.mu_m3_s2 = number_at(j, "mu_m3_s2", path);
+  if (!(m.a_m > 0.0) || !(m.e >= 0.0 && m.e < 1.0) || !(m.mu_m3_s2 > 0.0) || !std::isfinite(m.i_rad) ||
+      !std::isfinite(m.raan_rad) || !std::isfinite(m.argp_rad) || !std::isfinite(m.M_rad)) {
+    bad(path, "must be an elliptic orbit (a > 0, 0 <= e < 1, mu > 0, finite angles)");
+  }
+  return m;
+}
+
 json satellite_json(const SatelliteCommandPlan& s) {
   json j = {{"id", s.id},
             {"is_reference", s.is_reference},
@@ -265,6 +290,8 @@ json campaign_state_to_json(const PhasingCampaignState& state) {
   return {{"version", kCampaignStateVersion},
           {"plan_in_force", state.plan_in_force ? plan_json(*state.plan_in_force) : json(nullptr)},
           {"plan_q_ref_pa", number_json(state.plan_q_ref_pa)},
+          {"plan_reference_mean",
+           state.plan_reference_mean ? mean_elements_json(*state.plan_reference_mean) : json(nullptr)},
           {"ballistics", ballistics},
           {"bc_histories", histories},
           {"commanded", commanded},
@@ -284,6 +311,12 @@ PhasingCampaignState campaign_state_from_json(const json& doc) {
   PhasingCampaignState s;
   if (const json& p = member(doc, "plan_in_force", root); !p.is_null()) s.plan_in_force = plan_of(p, root + ".plan_in_force");
   s.plan_q_ref_pa = number_at(doc, "plan_q_ref_pa", root);
+  // (absent in a state written before the BC arcs' drag was sampled again at the next cycle: plan_q_ref_pa)
+  if (doc.contains("plan_reference_mean")) {
+    if (const json& m = member(doc, "plan_reference_mean", root); !m.is_null()) {
+      s.plan_reference_mean = mean_elements_of(m, root + ".plan_reference_mean");
+    }
+  }
   for (const auto& [id, b] : member(doc, "ballistics", root).items()) {
     const std::string path = root + ".ballistics." + id;
     s.ballistics[id] = {id, number_at(b, "bc_low_kg_m2", path), number_at(b, "bc_high_kg_m2", path)};

@@ -672,6 +672,16 @@ void PhasingController::model_authority(Cycle& c) const {
                                                           *atmosphere_, ballistics, ca);
 }
 
+double PhasingController::hindcast_q_ref_pa(const astro::MeanKeplerian& reference_mean) const {
+  estimator::ControlAuthorityOptions ca;
+  ca.step_s = options_.step_s;
+  ca.steps = 1;
+  ca.samples_per_orbit = options_.authority_samples_per_orbit;
+  ca.floor_altitude_m = options_.lifetime.reentry_altitude_m;
+  // The reference's BC only sets the modelled decay to the next step, which one step does not use.
+  return estimator::compute_control_authority(reference_mean, 1.0, *atmosphere_, {}, ca).q_ref_pa.front();
+}
+
 // 2b. Filter the pairs' states with the model of the commands flown since the previous plan.
 void PhasingController::filter_pairs(Cycle& c) const {
   const auto& sf = options_.state_filter;

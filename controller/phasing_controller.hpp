@@ -322,6 +322,12 @@ class PhasingController {
   const std::shared_ptr<const astro::GravityModel>& gravity() const { return gravity_; }
   const std::shared_ptr<const astro::Atmosphere>& atmosphere() const { return atmosphere_; }
 
+  /// Step 0 of a plan's control-authority profile sampled again - the same orbit of `reference_mean` (a profile's
+  /// ControlAuthorityProfile::reference_mean), the same samples - with the space weather of the atmosphere as it
+  /// stands now [Pa]. A later cycle's model of the drag the satellites met since that plan: where the space weather
+  /// is reissued each cycle, the indices observed since, not the forecast the plan was made with.
+  double hindcast_q_ref_pa(const astro::MeanKeplerian& reference_mean) const;
+
   /// One cycle at `epoch` from the latest OD of the satellites under control (a subset of the configured ones:
   /// satellites not yet commissioned are simply absent). The reference is the previous plan's, or the lowest
   /// orbit on the first cycle. Never throws for operational failures: the status says what happened.

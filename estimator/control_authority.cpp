@@ -56,6 +56,7 @@ ControlAuthorityProfile compute_control_authority(const astro::MeanKeplerian& re
   const double mu = reference_mean.mu_m3_s2;
   ControlAuthorityProfile out;
   out.epoch = reference_mean.epoch;
+  out.reference_mean = reference_mean;
   out.step_s = options.step_s;
   out.reference_mean_a_m = reference_mean.a_m;
   for (const auto& s : satellites) out.ids.push_back(s.id);

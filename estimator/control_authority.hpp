@@ -36,6 +36,9 @@ struct ControlAuthorityOptions {
 
 struct ControlAuthorityProfile {
   astro::Epoch epoch;                         //!< start of step 0
+  /// The reference's mean elements at `epoch` the profile started from: a later cycle samples step 0 again with
+  /// the space weather as then observed (PhasingController::hindcast_q_ref_pa).
+  astro::MeanKeplerian reference_mean;
   double step_s = 0.0;
   double reference_mean_a_m = 0.0;            //!< a_ref of Eq. 5 (at epoch)
   std::vector<double> q_ref_pa;               //!< [Pa] Eq. 2 per step

@@ -144,6 +144,34 @@ TEST(PhasingCampaign, AStateRestoredFromJsonAfterEveryCyclePlansBitForBitAsTheCa
   for (const auto& [id, h] : state.bc_histories) EXPECT_LE(h.epochs.size(), 31u) << id;
 }
 
+TEST(PhasingCampaign, TheBcArcsDragIsSampledAgainFromTheReferenceOrbitTheStateCarries) {
+  PhasingCampaignState state;
+  expect_restored_plans_bit_for_bit(mini_options(), state);  // the elements round-trip through the JSON to the bit
+  ASSERT_TRUE(state.plan_reference_mean.has_value());
+  ASSERT_TRUE(state.plan_in_force.has_value());
+  EXPECT_EQ(state.plan_reference_mean->epoch, state.plan_in_force->epoch);
+  // With the same space weather the hindcast is the plan's own step 0, bit for bit (the file forecast's runs do
+  // not change).
+  MiniFleet fleet;
+  PhasingCampaign campaign(fleet.priors, allocator::fixed_spacing_slots(3, 15.0 * kDeg), fleet.atmosphere,
+                           mini_options());
+  const PhasingCyclePlan plan = campaign.run_cycle(kEpoch, fleet.od());
+  ASSERT_EQ(plan.status, CycleStatus::kPlanned) << plan.message;
+  EXPECT_EQ(campaign.controller().hindcast_q_ref_pa(plan.authority.reference_mean), plan.authority.q_ref_pa.front());
+  // A state written before the elements were kept reads (the arcs then take plan_q_ref_pa); a broken one is refused.
+  json doc = campaign_state_to_json(state);
+  doc.erase("plan_reference_mean");
+  EXPECT_FALSE(campaign_state_from_json(doc).plan_reference_mean.has_value());
+  doc = campaign_state_to_json(state);
+  doc["plan_reference_mean"]["e"] = 1.5;
+  try {
+    (void)campaign_state_from_json(doc);
+    FAIL() << "accepted e = 1.5";
+  } catch (const OptionsError& e) {
+    EXPECT_NE(std::string(e.what()).find("plan_reference_mean"), std::string::npos) << e.what();
+  }
+}
+
 TEST(PhasingCampaign, TheFleetsAnchorIsCarriedThroughTheStateAndMovesTheReference) {
   PhasingCampaignOptions o = mini_options();
   o.controller.method = PlanningMethod::kSwitchingFeedback;

@@ -118,6 +118,31 @@ TEST(SmokeClosedLoop, WithPersistenceTheControllerDoesNotSeeTheSpaceWeatherAfter
             cycles_text(run_phasing_simulation(s, storm, 2)));
 }
 
+TEST(SmokeClosedLoop, WithPersistenceTheBcEstimatesAreThoseOfTheObservedSpaceWeather) {
+  // Each BC arc's modelled drag is the plan in force's first orbit sampled again at the next cycle, with the space
+  // weather as then known - observed over the arc - not the forecast the plan was made with. Under a persistence
+  // forecast the estimates then follow those of the run with the truth's own record (measured: within 4.5 % over
+  // days 3-29, where the two campaigns fly slightly different commands); with the plan's forecast they ran up to
+  // 48 % apart, absorbing each day's forecast error.
+  Scenario s = test_support::bundled_scenario("smoke");
+  const SimulationResult file = run_phasing_simulation(s, test_support::cssi());
+  s.campaign.space_weather_forecast = "persistence";
+  const SimulationResult persistence = run_phasing_simulation(s, test_support::cssi());
+  ASSERT_EQ(file.daily.size(), persistence.daily.size());
+  double worst = 0.0;
+  for (std::size_t k = 0; k < file.daily.size(); ++k) {
+    const DailyRecord& a = file.daily[k];
+    const DailyRecord& b = persistence.daily[k];
+    ASSERT_EQ(a.id, b.id);
+    if (a.day < 3 || a.day >= 30) continue;  // past 30 days the two campaigns' commands part
+    worst = std::max({worst, std::abs(b.bc_low_estimate_kg_m2 / a.bc_low_estimate_kg_m2 - 1.0),
+                      std::abs(b.bc_high_estimate_kg_m2 / a.bc_high_estimate_kg_m2 - 1.0)});
+  }
+  RecordProperty("worst_relative_bc_difference", std::to_string(worst));
+  EXPECT_LT(worst, 0.10);
+  EXPECT_TRUE(persistence.summary.phased);
+}
+
 TEST(BallisticCoefficientEstimation, PreventsTheOvershootOfFlock2p) {
   Scenario s = test_support::bundled_scenario("bc-lesson");
   s.campaign.bc_estimation = false;
