@@ -198,15 +198,22 @@ PhasingCyclePlan PhasingCampaign::run_cycle(const astro::Epoch& epoch, const std
 // Planet's re-estimation: each satellite's numerically averaged mean a at this cycle (from the controller's own fit
 // of its OD) against the modelled drag integral of the commands it was given since its previous record; a batch
 // fit over the window updates the BCs the next cycle plans with.
-void PhasingCampaign::update_ballistics(const PhasingCyclePlan& plan) {
+void PhasingCampaign::update_ballistics(PhasingCyclePlan& plan) {
   // The drag the arcs met: the plan in force's first orbit again, with the space weather as known at this cycle
   // (observed over the arc where the forecast is reissued each cycle). With the plan's own forecast instead, the BC
   // estimates absorbed each day's forecast error: under a persistence forecast they wandered by +-40 % and most
   // plans did not converge (docs/validation/phasing.md).
   double q_prev = 0.0;
   if (state_.plan_in_force) {
-    q_prev = state_.plan_reference_mean ? controller_.hindcast_q_ref_pa(*state_.plan_reference_mean)
-                                        : state_.plan_q_ref_pa;
+    q_prev = state_.plan_q_ref_pa;
+    if (state_.plan_reference_mean) {
+      try {
+        q_prev = controller_.hindcast_q_ref_pa(*state_.plan_reference_mean);
+      } catch (const Error& e) {
+        // (a space-weather source that no longer covers the arc): the plan's own forecast, said in the message
+        plan.message += std::string("; BC arcs on the previous plan's forecast: ") + e.what();
+      }
+    }
   }
   estimator::FleetBallisticEstimator estimator(ballistic_options(plan.estimate.reference_mean_radius_m,
                                                                  plan.estimate.satellites),

@@ -131,7 +131,7 @@ class PhasingCampaign {
   std::vector<PhasingSatelliteConfig> ballistics() const;
 
  private:
-  void update_ballistics(const PhasingCyclePlan& plan);
+  void update_ballistics(PhasingCyclePlan& plan);  // says in plan.message when the arcs' drag fell back
   /// Each satellite's trajectory flying the new plan, for the uplink's contact search and the blackout rules (empty
   /// when neither needs them); `error` says why a prediction failed.
   std::vector<SampledTrajectory> predict_tracks(const PhasingCyclePlan& plan,

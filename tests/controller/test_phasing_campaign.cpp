@@ -172,6 +172,36 @@ TEST(PhasingCampaign, TheBcArcsDragIsSampledAgainFromTheReferenceOrbitTheStateCa
   }
 }
 
+/// The exponential model, refusing epochs before `from` (a space-weather source that no longer covers them).
+class AtmosphereFrom final : public astro::Atmosphere {
+ public:
+  explicit AtmosphereFrom(std::shared_ptr<const astro::Atmosphere> base) : base_(std::move(base)) {}
+  astro::AtmosphereSample sample(const astro::Epoch& epoch, const astro::Vec3& r) const override {
+    if (epoch < from) throw DataUnavailable("no space weather before the cut");
+    return base_->sample(epoch, r);
+  }
+  astro::Epoch from = kEpoch - 100.0 * kDay;
+
+ private:
+  std::shared_ptr<const astro::Atmosphere> base_;
+};
+
+TEST(PhasingCampaign, BcArcsWhoseSpaceWeatherIsGoneTakeThePreviousPlansForecastAndSaySo) {
+  MiniFleet fleet;
+  const auto atmosphere = std::make_shared<AtmosphereFrom>(fleet.atmosphere);
+  PhasingCampaign campaign(fleet.priors, allocator::fixed_spacing_slots(3, 15.0 * kDeg), atmosphere, mini_options());
+  const PhasingCyclePlan first = campaign.run_cycle(kEpoch, fleet.od());
+  ASSERT_EQ(first.status, CycleStatus::kPlanned) << first.message;
+  fleet.fly(first, kEpoch);
+  atmosphere->from = kEpoch + 0.5 * kDay;  // the previous plan's first orbit is no longer covered
+  const PhasingCyclePlan second = campaign.run_cycle(kEpoch + kDay, fleet.od());
+  EXPECT_EQ(second.status, CycleStatus::kPlanned) << second.message;
+  EXPECT_NE(second.message.find("BC arcs on the previous plan's forecast: no space weather before the cut"),
+            std::string::npos)
+      << second.message;
+  EXPECT_EQ(first.message.find("BC arcs"), std::string::npos) << first.message;
+}
+
 TEST(PhasingCampaign, TheFleetsAnchorIsCarriedThroughTheStateAndMovesTheReference) {
   PhasingCampaignOptions o = mini_options();
   o.controller.method = PlanningMethod::kSwitchingFeedback;
