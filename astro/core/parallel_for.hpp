@@ -21,7 +21,7 @@ namespace detail {
 
 class HelperThread {
  public:
-  /// The process's helper, started on first use; nullptr on a one-core machine.
+  /// The process's helper, started on first use; nullptr on a one-core machine or after set_max_threads(1).
   static HelperThread* instance();
   /// Hands task(context) to the helper if it is idle. Returns the ticket to wait for, or 0 when it was busy.
   std::uint64_t try_run(void (*task)(void*), void* context);
