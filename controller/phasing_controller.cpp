@@ -663,23 +663,24 @@ void PhasingController::model_authority(Cycle& c) const {
     const auto& cfg = config(s.id);
     ballistics.push_back({s.id, cfg.bc_low_kg_m2, cfg.bc_high_kg_m2});
   }
+  c.plan.authority = estimator::compute_control_authority(c.reference_mean, config(c.plan.reference_id).bc_low_kg_m2,
+                                                          *atmosphere_, ballistics,
+                                                          authority_options(options_.horizon_steps));
+}
+
+estimator::ControlAuthorityOptions PhasingController::authority_options(int steps) const {
   estimator::ControlAuthorityOptions ca;
   ca.step_s = options_.step_s;
-  ca.steps = options_.horizon_steps;
+  ca.steps = steps;
   ca.samples_per_orbit = options_.authority_samples_per_orbit;
   ca.floor_altitude_m = options_.lifetime.reentry_altitude_m;
-  c.plan.authority = estimator::compute_control_authority(c.reference_mean, config(c.plan.reference_id).bc_low_kg_m2,
-                                                          *atmosphere_, ballistics, ca);
+  return ca;
 }
 
 double PhasingController::hindcast_q_ref_pa(const astro::MeanKeplerian& reference_mean) const {
-  estimator::ControlAuthorityOptions ca;
-  ca.step_s = options_.step_s;
-  ca.steps = 1;
-  ca.samples_per_orbit = options_.authority_samples_per_orbit;
-  ca.floor_altitude_m = options_.lifetime.reentry_altitude_m;
   // The reference's BC only sets the modelled decay to the next step, which one step does not use.
-  return estimator::compute_control_authority(reference_mean, 1.0, *atmosphere_, {}, ca).q_ref_pa.front();
+  return estimator::compute_control_authority(reference_mean, 1.0, *atmosphere_, {}, authority_options(1))
+      .q_ref_pa.front();
 }
 
 // 2b. Filter the pairs' states with the model of the commands flown since the previous plan.

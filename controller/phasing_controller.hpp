@@ -343,6 +343,8 @@ class PhasingController {
   void estimate_state(Cycle& c) const;
   bool choose_crossing_free_reference(Cycle& c) const;
   void model_authority(Cycle& c) const;
+  /// The control-authority profile's settings over `steps` steps (the plan's horizon, or the hindcast's one step).
+  estimator::ControlAuthorityOptions authority_options(int steps) const;
   void filter_pairs(Cycle& c) const;
   void allocate_slots(Cycle& c, std::mt19937_64& rng) const;
   command_gen::FeedbackAnchor anchor_of(const Cycle& c, const command_gen::CommandGenOptions& cg,
