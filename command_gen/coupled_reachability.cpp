@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
 #include <limits>
 #include <string>
 
@@ -250,7 +251,8 @@ std::vector<std::uint8_t> single_window(const CoupledDynamics& dynamics, const s
   }
   std::size_t best_s = 0;
   std::size_t best_e = 0;
-  double best = (x_rad / tol_theta_rad) * (x_rad / tol_theta_rad) + (v_rad_s / tol_rate_rad_s) * (v_rad_s / tol_rate_rad_s);
+  double best =
+      (x_rad / tol_theta_rad) * (x_rad / tol_theta_rad) + (v_rad_s / tol_rate_rad_s) * (v_rad_s / tol_rate_rad_s);
   for (std::size_t s = 0; s < n_steps; ++s) {
     // Window [s, e): the rate sum closest to v, and its neighbour.
     const double want = rate[s] + v_rad_s;
@@ -417,7 +419,8 @@ std::vector<std::vector<std::uint8_t>> coupled_window_schedule(const CoupledDyna
   double best_score = std::numeric_limits<double>::infinity();
   for (int cand = 0; cand < 9; ++cand) {
     const double aim_rate = w.w_rate_rad_s + d_rate * static_cast<double>(cand % 3 == 0 ? 0 : (cand % 3 == 1 ? -1 : 1));
-    const double aim_theta = w.w_theta_rad + d_theta * static_cast<double>(cand / 3 == 0 ? 0 : (cand / 3 == 1 ? -1 : 1));
+    const double aim_theta =
+        w.w_theta_rad + d_theta * static_cast<double>(cand / 3 == 0 ? 0 : (cand / 3 == 1 ? -1 : 1));
     std::vector<std::vector<std::uint8_t>> u(n + 1);
     u[0] = fit_row(dyn, ref_auth, n_star, aim_theta, std::max(0.0, aim_rate), tol_theta, tol_rate);
     // The contribution the whole-step reference row actually makes.
@@ -522,8 +525,8 @@ std::vector<double> duty_window(const CoupledDynamics& dynamics, const std::vect
   };
   // Bisection on the rate already accumulated before the block start (monotone in sigma, and free of the flat
   // stretches of zero-authority steps).
-  double lo = 0.0;            // earliest block: largest position
-  double hi = r_sigma_max;    // latest block: smallest position
+  double lo = 0.0;          // earliest block: largest position
+  double hi = r_sigma_max;  // latest block: smallest position
   if (position_of(lo) <= x_rad) {
     hi = lo;
   } else if (position_of(hi) >= x_rad) {
@@ -536,6 +539,99 @@ std::vector<double> duty_window(const CoupledDynamics& dynamics, const std::vect
   }
   const auto [sigma, tau] = block(0.5 * (lo + hi));
   return block_duties(n_steps, sigma, tau);
+}
+
+namespace {
+
+// Pair i's binary row with its arrival at step m < n_star against the reference's row u_ref (n_star entries): the
+// head [0, m) fitted (fit_row) to put the pair on its target with zero rate at m, then the tail [m, n_star) fitted to
+// hold it there: it realises what the reference's tail (and the drift) take away by n_star (fit_row on the tail
+// alone: the gains of Eq. 6 depend only on the steps to the end). Matching both the rate and the position sum of the
+// reference's tail window puts the satellite's window about where the reference's is, so the pair also stays near
+// its slot in between. (Mirroring u_ref instead left the pair the difference of the two authorities over the
+// reference's window: 5-3400 times the box at n_star in the test of refit_for_arrival_steps.)
+struct ArrivalFit {
+  const CoupledDynamics& dyn;
+  std::size_t i;
+  std::size_t n_star;
+  PairState x0;
+  double target;
+  double tol_theta;
+  double tol_rate;
+  const std::vector<std::uint8_t>& u_ref;
+  std::vector<double> ref_auth;
+  std::vector<double> sat_auth;
+
+  ArrivalFit(const CoupledDynamics& d, std::size_t pair, std::size_t steps, const PairState& initial, double t,
+             double tt, double tr, const std::vector<std::uint8_t>& reference_row)
+      : dyn(d), i(pair), n_star(steps), x0(initial), target(t), tol_theta(tt), tol_rate(tr), u_ref(reference_row),
+        ref_auth(steps), sat_auth(steps) {
+    for (std::size_t k = 0; k < steps; ++k) {
+      ref_auth[k] = d.reference_authority(k);
+      sat_auth[k] = d.satellite_authority(pair, k);
+    }
+  }
+
+  // The pair's errors at step `at` under `row`, normalised by the tolerances (Eq. 6 superposition: free + S_i - W).
+  [[nodiscard]] PairState error_at(const std::vector<std::uint8_t>& row, std::size_t at) const {
+    const PairState f = dyn.free_state(i, x0, at);
+    const PairState s = row_contribution(dyn, row, sat_auth, at);
+    const PairState w = row_contribution(dyn, u_ref, ref_auth, at);
+    return {(f.theta_rad + s.theta_rad - w.theta_rad - target) / tol_theta,
+            (f.theta_dot_rad_s + s.theta_dot_rad_s - w.theta_dot_rad_s) / tol_rate};
+  }
+  // The pair's share of the annealer's cost with its arrival at m: the squared normalised errors at m and n_star.
+  [[nodiscard]] double cost(const std::vector<std::uint8_t>& row, std::size_t m) const {
+    const PairState a = error_at(row, m);
+    const PairState b = error_at(row, n_star);
+    return a.theta_rad * a.theta_rad + a.theta_dot_rad_s * a.theta_dot_rad_s + b.theta_rad * b.theta_rad +
+           b.theta_dot_rad_s * b.theta_dot_rad_s;
+  }
+  [[nodiscard]] std::vector<std::uint8_t> row(std::size_t m) const {
+    const PairState f = dyn.free_state(i, x0, m);
+    const PairState w = row_contribution(dyn, u_ref, ref_auth, m);
+    const std::vector<double> head_auth(sat_auth.begin(), sat_auth.begin() + static_cast<std::ptrdiff_t>(m));
+    std::vector<std::uint8_t> out = fit_row(dyn, head_auth, m, target - f.theta_rad + w.theta_rad,
+                                            -f.theta_dot_rad_s + w.theta_dot_rad_s, tol_theta, tol_rate);
+    out.resize(n_star, 0);
+    const PairState e = error_at(out, n_star);
+    const std::vector<double> tail_auth(sat_auth.begin() + static_cast<std::ptrdiff_t>(m), sat_auth.end());
+    const std::vector<std::uint8_t> tail =
+        fit_row(dyn, tail_auth, n_star - m, -e.theta_rad * tol_theta, -e.theta_dot_rad_s * tol_rate, tol_theta,
+                tol_rate);
+    for (std::size_t k = m; k < n_star; ++k) out[k] = tail[k - m];
+    return out;
+  }
+};
+
+}  // namespace
+
+std::size_t refit_for_arrival_steps(const CoupledDynamics& dyn, std::size_t n_star, const std::vector<PairState>& x0,
+                                    const std::vector<double>& targets, double tol_theta, double tol_rate,
+                                    const std::vector<std::size_t>& arrival_steps,
+                                    std::vector<std::vector<std::uint8_t>>& u) {
+  if (u.size() != x0.size() + 1 || targets.size() != x0.size() || arrival_steps.size() != x0.size()) {
+    throw InvalidArgument("refit_for_arrival_steps: " + std::to_string(u.size()) + " rows, " +
+                          std::to_string(x0.size()) + " states, " + std::to_string(targets.size()) + " targets and " +
+                          std::to_string(arrival_steps.size()) + " arrival steps");
+  }
+  if (n_star == 0 || n_star > dyn.steps()) {
+    throw InvalidArgument("refit_for_arrival_steps: n_star = " + std::to_string(n_star) + " must be in [1, " +
+                          std::to_string(dyn.steps()) + "]");
+  }
+  for (auto& row : u) row.resize(n_star, 0);
+  std::size_t replaced = 0;
+  for (std::size_t i = 0; i < x0.size(); ++i) {
+    const std::size_t m = arrival_steps[i];
+    if (m == 0 || m >= n_star) continue;
+    const ArrivalFit fit(dyn, i, n_star, x0[i], targets[i], tol_theta, tol_rate, u[0]);
+    std::vector<std::uint8_t> row = fit.row(m);
+    if (fit.cost(row, m) < fit.cost(u[1 + i], m)) {
+      u[1 + i] = std::move(row);
+      ++replaced;
+    }
+  }
+  return replaced;
 }
 
 namespace {

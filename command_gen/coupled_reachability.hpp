@@ -74,6 +74,22 @@ std::vector<std::vector<std::uint8_t>> coupled_window_schedule(const CoupledDyna
                                                                double tol_theta_rad, double tol_rate_rad_s,
                                                                double bias = -1.0);
 
+/// Per-pair arrival for a binary schedule u (rows as coupled_window_schedule returns them at n_star): satellite i's
+/// row is refitted to put its pair on its target at its own arrival step arrival_steps[i] < n_star against the
+/// reference's row u[0] (fit_row over [0, arrival_steps[i])), then to hold it there to n_star (fit_row over the
+/// rest: what the reference's later window and the drift take away by n_star). The refit is kept when it lowers the
+/// pair's share of the annealer's cost (command_gen/command_annealer.hpp: the normalised squared errors at its
+/// arrival step and at n_star). Returns the number of rows replaced; the reference's row is not changed.
+/// Why: coupled_window_schedule aims every pair at n_star alone, so with per-pair arrival the annealing began each
+/// day with the early pairs outside their boxes at their own steps; on flock2p (annealed windows, 300000
+/// iterations) 140 / 334 of 560 daily plans of seeds 2016 / 2017 then ended best effort, 106 / 117 with the refit
+/// (docs/HISTORY.md, Planet's method).
+std::size_t refit_for_arrival_steps(const CoupledDynamics& dynamics, std::size_t n_star,
+                                    const std::vector<PairState>& initial, const std::vector<double>& targets_rad,
+                                    double tol_theta_rad, double tol_rate_rad_s,
+                                    const std::vector<std::size_t>& arrival_steps,
+                                    std::vector<std::vector<std::uint8_t>>& u);
+
 /// Duty fractions in [0, 1] of ONE contiguous block with fractional ends, [sigma, tau] in step units (step k is
 /// covered by the fraction of [k, k + 1] inside the block; under Eq. 6 a duty d on step k contributes d a_k g_k),
 /// whose contribution sum_k a_k d_k g_k is (x_rad, v_rad_s) exactly whenever (x, v) is in the row's relaxed
@@ -86,9 +102,10 @@ std::vector<double> duty_window(const CoupledDynamics& dynamics, const std::vect
 /// Duty schedule for the final state at n_steps with fractional commands: the common contribution W of
 /// find_common_contribution (tol_theta_rad as given, a zero rate tolerance since the rows' rate sums are exact;
 /// bias as there; the least-gap W when nothing is feasible) realised
-/// EXACTLY - no rounding to whole steps, hence no annealing: the reference by one duty_window; a satellite that needs at
-/// least the reference's row flies that row (mirror) plus one block in the spare duty, the others one duty_window. Rows: 0 = reference,
-/// 1 + i = satellite i. With W feasible every pair is at its target within the tolerances at n_steps (to rounding).
+/// EXACTLY - no rounding to whole steps, hence no annealing: the reference by one duty_window; a satellite that needs
+/// at least the reference's row flies that row (mirror) plus one block in the spare duty, the others one duty_window.
+/// Rows: 0 = reference, 1 + i = satellite i. With W feasible every pair is at its target within the tolerances at
+/// n_steps (to rounding).
 std::vector<std::vector<double>> coupled_duty_schedule(const CoupledDynamics& dynamics, std::size_t n_steps,
                                                        const std::vector<PairState>& initial,
                                                        const std::vector<double>& targets_rad, double tol_theta_rad,
@@ -104,8 +121,8 @@ std::vector<std::vector<double>> coupled_duty_schedule(const CoupledDynamics& dy
 /// flock3p's slowest satellites then flew 0-15 % high drag when they needed 100 % (docs/HISTORY.md). Measured in
 /// that closed loop it did not make them commit: their own plans are drift-then-brake and were re-timed every day.
 std::vector<std::size_t> advance_arrivals(const CoupledDynamics& dynamics, std::size_t n_star,
-                                          const std::vector<PairState>& initial,
-                                          const std::vector<double>& targets_rad, double tol_theta_rad,
-                                          double tol_rate_rad_s, std::vector<std::vector<double>>& rows);
+                                          const std::vector<PairState>& initial, const std::vector<double>& targets_rad,
+                                          double tol_theta_rad, double tol_rate_rad_s,
+                                          std::vector<std::vector<double>>& rows);
 
 }  // namespace dragfleet::command_gen

@@ -311,8 +311,9 @@ PhasingPlan switching_feedback_plan(const PlanInputs& in, std::mt19937_64& rng) 
                                              0.0, in.options.feedback);
     bound.lower_bound_s = pair_time_optimum_s(anchor.reference_error_rad, anchor.reference_rate_rad_s, ref);
     for (std::size_t i = 0; i < in.pairs(); ++i) {
-      const PairAuthority own = pair_authority(in.dynamics.satellite_authority(i, 0), in.dynamics.reference_authority(0),
-                                               in.dynamics.satellite_drift(i, 0), in.options.feedback);
+      const PairAuthority own =
+          pair_authority(in.dynamics.satellite_authority(i, 0), in.dynamics.reference_authority(0),
+                         in.dynamics.satellite_drift(i, 0), in.options.feedback);
       const double t = anchored_time_optimum_s(in.initial[i], in.targets[i], anchor, own);
       bound.per_pair[i].total_s = t;
       if (std::isfinite(t)) bound.lower_bound_s = std::max(bound.lower_bound_s, t);
@@ -355,35 +356,46 @@ struct PhasingSegment {
   std::vector<std::vector<double>> duties;
 };
 
-// per_pair_arrival: pair i's own arrival step for a fleet arrival at n_final, its flip-flop optimum delayed as the
-// fleet is by the coupling (N - N_lb) plus a slack of 10 % of N:
-//   N_i = clamp(ceil(T_ff,i / dt + (N - N_lb) + 0.1 N), 1, N)    (N_i = N when T_ff,i is unknown).
-// Empty (every pair at n_final) without per_pair_arrival.
+// per_pair_arrival: pair i's own arrival step for a fleet arrival at n_final, its flip-flop optimum plus a slack of
+// 10 % of N:
+//   N_i = clamp(ceil(T_ff,i / dt + 0.1 N), 1, N)    (N_i = N when T_ff,i is unknown).
+// Not delayed by the coupling (N - N_lb): that delay, renewed by every daily replan, left each pair ~100 days of
+// room on flock2p to pass its slot by 40-50 deg and come back (annealed windows, seeds 2016 / 2017: day 500 / 499,
+// worst overshoots 44 / 42 deg; without it day 335 / 329, 4.1 / 0.8 deg, docs/HISTORY.md). A pair the shared
+// reference cannot serve by N_i leaves the plan best effort (the lowest-cost schedule, its status says so), which
+// still drives it towards its slot. Empty (every pair at n_final) without per_pair_arrival.
 std::vector<std::size_t> per_pair_arrival_steps(const PlanInputs& in, const FlipFlopBound& bound,
-                                                std::size_t flip_flop_steps, std::size_t n_final) {
+                                                std::size_t n_final) {
   std::vector<std::size_t> arrivals;
   if (!in.options.per_pair_arrival || in.pairs() == 0) return arrivals;
-  const double coupling_delay_and_slack =
-      static_cast<double>(n_final) - static_cast<double>(flip_flop_steps) + 0.1 * static_cast<double>(n_final);
+  const double slack = 0.1 * static_cast<double>(n_final);
   for (const allocator::FlipFlopSolution& own : bound.per_pair) {
     const bool known = own.status != allocator::FlipFlopStatus::kUnreachable && std::isfinite(own.total_s);
     const double steps =
-        known ? std::ceil(own.total_s / in.step_s() + coupling_delay_and_slack - 1e-9) : static_cast<double>(n_final);
+        known ? std::ceil(own.total_s / in.step_s() + slack - 1e-9) : static_cast<double>(n_final);
     arrivals.push_back(std::clamp<std::size_t>(static_cast<std::size_t>(std::max(1.0, steps)), 1, n_final));
   }
   return arrivals;
 }
 
 // The annealing's initial schedule at N* = n_star (CommandGenOptions::initial): the coupled windows of the present
-// state at every attempt; otherwise, at the first attempt, Planet's two published guesses ("the superposition of
+// state at every attempt, with per-pair arrival each early pair's row refitted to its own step N_i
+// (refit_for_arrival_steps); otherwise, at the first attempt, Planet's two published guesses ("the superposition of
 // commands from flip-flop solutions to each reference-satellite sub-problem, or alternatively from the commands of the
 // last time the controller was run", Foster et al., Command Generator), and at later ones the previous attempt's
 // schedule, resized.
 std::vector<Row> initial_schedule(const PlanInputs& in, const FlipFlopBound& bound, std::size_t attempt,
-                                  std::size_t n_star, std::vector<Row> previous_attempt) {
+                                  std::size_t n_star, const std::vector<std::size_t>& arrivals,
+                                  std::vector<Row> previous_attempt) {
   const CommandGenOptions& o = in.options;
   if (o.initial == InitialSchedule::kCoupledWindows) {
-    return coupled_window_schedule(in.dynamics, n_star, in.initial, in.targets, in.tol_theta_rad, in.tol_rate_rad_s);
+    std::vector<Row> rows =
+        coupled_window_schedule(in.dynamics, n_star, in.initial, in.targets, in.tol_theta_rad, in.tol_rate_rad_s);
+    if (!arrivals.empty()) {
+      refit_for_arrival_steps(in.dynamics, n_star, in.initial, in.targets, in.tol_theta_rad, in.tol_rate_rad_s,
+                              arrivals, rows);
+    }
+    return rows;
   }
   if (attempt > 0) return resized(std::move(previous_attempt), n_star);  // warm start from the previous attempt
   if (o.initial == InitialSchedule::kPreviousPlan) return from_previous(o.previous, in.pairs(), n_star);
@@ -406,7 +418,7 @@ void load_coupled_windows_if_cheaper(const PlanInputs& in, std::size_t n_star, c
 // search on N*: from n_start (the larger of the flip-flop and coupled bounds) N* grows by
 // max(1, growth_per_attempt x n_start) steps per attempt until every pair ends inside its arrival box, for at most
 // max_attempts attempts and up to the horizon. The iterations, attempts and final cost go into `plan`.
-PhasingSegment annealed_phasing(const PlanInputs& in, const FlipFlopBound& bound, std::size_t flip_flop_steps,
+PhasingSegment annealed_phasing(const PlanInputs& in, const FlipFlopBound& bound,
                                 std::size_t n_start, std::mt19937_64& rng, PhasingPlan& plan) {
   const CommandGenOptions& o = in.options;
   const std::size_t growth =
@@ -419,10 +431,10 @@ PhasingSegment annealed_phasing(const PlanInputs& in, const FlipFlopBound& bound
       if (n_star >= in.horizon()) break;
       n_star = std::min(in.horizon(), n_star + growth);
     }
-    const std::vector<std::size_t> arrivals = per_pair_arrival_steps(in, bound, flip_flop_steps, n_star);
+    const std::vector<std::size_t> arrivals = per_pair_arrival_steps(in, bound, n_star);
     CommandAnnealer annealer(in.dynamics, n_star, in.initial, in.targets, in.tol_theta_rad, in.tol_rate_rad_s,
                              o.annealing, arrivals);
-    annealer.load(initial_schedule(in, bound, attempt, n_star, std::move(schedule)));
+    annealer.load(initial_schedule(in, bound, attempt, n_star, arrivals, std::move(schedule)));
     if (o.initial == InitialSchedule::kPreviousPlan && !annealer.feasible()) {
       load_coupled_windows_if_cheaper(in, n_star, arrivals, annealer);
     }
@@ -618,7 +630,7 @@ PhasingPlan coupled_plan(const PlanInputs& in, std::mt19937_64& rng) {
     phasing = fractional_phasing(in, coupled_steps, plan);
   } else {
     const std::size_t n_start = std::clamp<std::size_t>(std::max(flip_flop_steps, coupled_steps), 1, horizon);
-    phasing = annealed_phasing(in, bound, flip_flop_steps, n_start, plan_rng, plan);
+    phasing = annealed_phasing(in, bound, n_start, plan_rng, plan);
   }
   plan.phasing_steps = phasing.steps;
   plan.commands = full_schedule(in, phasing, plan_rng);
@@ -679,9 +691,9 @@ void validate(const PhasingProblem& problem, const CommandGenOptions& o) {
       throw InvalidArgument(f + ".id = \"" + s.id + "\" is empty or a duplicate (reference included)");
     }
     if (!std::isfinite(s.theta_rad) || !std::isfinite(s.theta_dot_rad_s) || !std::isfinite(s.target_theta_rad)) {
-      throw InvalidArgument(f + ": theta_rad = " + std::to_string(s.theta_rad) + ", theta_dot_rad_s = " +
-                            std::to_string(s.theta_dot_rad_s) + ", target_theta_rad = " +
-                            std::to_string(s.target_theta_rad) + " must be finite");
+      throw InvalidArgument(f + ": theta_rad = " + std::to_string(s.theta_rad) +
+                            ", theta_dot_rad_s = " + std::to_string(s.theta_dot_rad_s) +
+                            ", target_theta_rad = " + std::to_string(s.target_theta_rad) + " must be finite");
     }
     expand_authority(s.theta_ddot_rad_s2, 1, f + ".theta_ddot_rad_s2");
     expand_drift(s.drift_theta_ddot_rad_s2, 1, f + ".drift_theta_ddot_rad_s2");

@@ -101,9 +101,11 @@ struct CommandGenOptions {
   StationKeepingOptions station_keeping;
   InitialSchedule initial = InitialSchedule::kCoupledWindows;
   CommandSchedule previous;          //!< kPreviousPlan: duty >= 0.5 counts as high drag; padded/truncated
-  /// Each pair must be inside its box already at its own arrival step N_i = ceil(T_ff,i / dt) + (N* - N_lb) + 0.1 N*
-  /// <= N* (its flip-flop time, delayed as the fleet is by the coupling, with a slack), and still at N* (it holds by
-  /// mirroring the reference): a pair off the critical path cannot drift past its slot and plan to come back by N*.
+  /// Each pair must be inside its box already at its own arrival step N_i = ceil(T_ff,i / dt + 0.1 N*) <= N* (its
+  /// flip-flop time with a slack), and still at N* (it holds, flying about where the reference flies): a pair off
+  /// the critical path cannot drift past its slot and plan to come back by N*. The annealing starts from the
+  /// coupled windows with each such pair's row refitted to its N_i (coupled_reachability.hpp,
+  /// refit_for_arrival_steps).
   /// Open loop the annealer often ends best effort with it (the per-pair boxes are harder to meet); in closed loop it
   /// is what made flock2p phase without mismatch (day 333 vs never) and brought the 40 %-shortfall run from a 90-115
   /// deg to a 16 deg final slot error in 420 days (docs/HISTORY.md). With fractional_duty: every pair arrives

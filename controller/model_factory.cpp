@@ -90,14 +90,37 @@ std::shared_ptr<const astro::Atmosphere> make_atmosphere(std::string_view spec,
   return std::make_shared<astro::ExponentialAtmosphere>(exponential_scale(spec));
 }
 
+void check_space_weather_forecast(std::string_view forecast) {
+  if (forecast != "file" && forecast != "persistence") {
+    throw InvalidArgument("space-weather forecast '" + std::string(forecast) + "' is not one of file, persistence");
+  }
+}
+
+PlanningSpaceWeather make_planning_space_weather(std::string_view forecast,
+                                                 std::shared_ptr<const astro::SpaceWeather> history,
+                                                 const astro::Epoch* issue_epoch) {
+  check_space_weather_forecast(forecast);
+  PlanningSpaceWeather out;
+  if (forecast == "persistence" && history) {
+    out.issued = issue_epoch ? std::make_shared<astro::IssuedSpaceWeather>(std::move(history), *issue_epoch)
+                             : std::make_shared<astro::IssuedSpaceWeather>(std::move(history));
+    out.weather = out.issued;
+  } else {
+    out.weather = std::move(history);
+  }
+  return out;
+}
+
 std::string exponential_atmosphere_spec(double scale) {
   char buf[48];
   std::snprintf(buf, sizeof buf, "exponential:%.17g", scale);
   return buf;
 }
 
-std::shared_ptr<const astro::EarthOrientation> make_earth_orientation(std::string_view eop_text, std::string source_name) {
-  auto table = std::make_shared<const astro::EopTable>(astro::EopTable::parse_iers_finals(eop_text, std::move(source_name)));
+std::shared_ptr<const astro::EarthOrientation> make_earth_orientation(std::string_view eop_text,
+                                                                      std::string source_name) {
+  auto table =
+      std::make_shared<const astro::EopTable>(astro::EopTable::parse_iers_finals(eop_text, std::move(source_name)));
   return std::make_shared<const astro::EarthOrientation>(std::move(table), astro::EopFallback::kZero);
 }
 

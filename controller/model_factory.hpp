@@ -8,6 +8,7 @@
 #include "astro/atmosphere/atmosphere.hpp"
 #include "astro/frames/earth_orientation.hpp"
 #include "astro/gravity/gravity_model.hpp"
+#include "astro/spaceweather/issued_space_weather.hpp"
 #include "astro/spaceweather/space_weather.hpp"
 
 namespace dragfleet::controller {
@@ -26,10 +27,30 @@ void check_atmosphere_spec(std::string_view spec);
 /// "exponential:S" with S printed to round-trip exactly.
 std::string exponential_atmosphere_spec(double scale);
 
+/// The space weather the controller plans with, by the `space_weather_forecast` setting (the truth and the
+/// estimator's history are always `history` itself):
+///   "file"         `history` for every epoch (a replay: a perfect forecast; in real time the file's own
+///                  predictions past its observations);
+///   "persistence"  the space weather as known at an issue epoch (astro/spaceweather/issued_space_weather.hpp):
+///                  observed up to it, then held.
+/// `issued` (persistence only) is the handle that re-issues it at each cycle; null for "file".
+struct PlanningSpaceWeather {
+  std::shared_ptr<const astro::SpaceWeather> weather;
+  std::shared_ptr<astro::IssuedSpaceWeather> issued;
+};
+/// Null `history` (a model without space weather) gives a null weather for either name. `issue_epoch` null:
+/// persistence not issued yet (reissue before the first use). Throws InvalidArgument for an unknown name.
+PlanningSpaceWeather make_planning_space_weather(std::string_view forecast,
+                                                 std::shared_ptr<const astro::SpaceWeather> history,
+                                                 const astro::Epoch* issue_epoch = nullptr);
+/// Throws as make_planning_space_weather would for an unknown name, without building anything.
+void check_space_weather_forecast(std::string_view forecast);
+
 /// The Earth orientation model of an IERS finals2000A file's text (the IERS 2010 CIO theory; outside the file's span
 /// the EOP are taken as zero, EopFallback::kZero, which the model's description and values_at().from_data say).
 /// Throws ParseError naming `source_name` for a malformed file.
-std::shared_ptr<const astro::EarthOrientation> make_earth_orientation(std::string_view eop_text, std::string source_name);
+std::shared_ptr<const astro::EarthOrientation> make_earth_orientation(std::string_view eop_text,
+                                                                      std::string source_name);
 
 /// Where the bundled EOP file lives under a data directory: DATA_DIR/iers/finals.all.iau2000.txt.
 std::string default_eop_file(const std::string& data_dir);

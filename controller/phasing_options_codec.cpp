@@ -74,7 +74,9 @@ void read_models(JsonObjectReader& r, PhasingCampaignOptions& o) {
     r.fail("atmosphere", e.what());
   }
   o.space_weather_forecast = r.string("space_weather_forecast", o.space_weather_forecast);
-  if (o.space_weather_forecast != "file" && o.space_weather_forecast != "persistence") {
+  try {
+    check_space_weather_forecast(o.space_weather_forecast);
+  } catch (const InvalidArgument&) {
     r.fail("space_weather_forecast", "'" + o.space_weather_forecast + "' is not one of file, persistence");
   }
 }

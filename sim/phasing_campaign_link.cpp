@@ -14,14 +14,11 @@ void InProcessPhasingCampaign::configure(const std::vector<controller::PhasingSa
   // space_weather_forecast "persistence": the controller plans with the space weather as known at its cycle
   // (astro/spaceweather/issued_space_weather.hpp), as dragfleetd does with the same setting; "file": the history the
   // truth flies, for every epoch (a perfect forecast).
-  known_ = space_weather_ && options.space_weather_forecast == "persistence"
-               ? std::make_shared<astro::IssuedSpaceWeather>(space_weather_)
-               : nullptr;
+  const controller::PlanningSpaceWeather known =
+      controller::make_planning_space_weather(options.space_weather_forecast, space_weather_);
+  known_ = known.issued;
   campaign_ = std::make_unique<controller::PhasingCampaign>(
-      fleet, slots_rad,
-      controller::make_atmosphere(options.atmosphere,
-                                  known_ ? std::shared_ptr<const astro::SpaceWeather>(known_) : space_weather_),
-      options);
+      fleet, slots_rad, controller::make_atmosphere(options.atmosphere, known.weather), options);
 }
 
 controller::PhasingCyclePlan InProcessPhasingCampaign::run_cycle(const astro::Epoch& epoch,

@@ -10,7 +10,6 @@
 #include "allocator/slot_vector.hpp"
 #include "astro/core/constants.hpp"
 #include "astro/core/errors.hpp"
-#include "astro/spaceweather/issued_space_weather.hpp"
 #include "controller/model_factory.hpp"
 #include "controller/phasing_campaign.hpp"
 #include "controller/phasing_campaign_state.hpp"
@@ -315,18 +314,13 @@ CycleOutcome PhasingCycleRunner::run(const FleetCycleRequest& request, JobContro
       reset_reason = e.what();
     }
   }
-  // space_weather_forecast "persistence": the space weather as known at the cycle epoch
-  // (astro/spaceweather/issued_space_weather.hpp) - in real time the file's own predictions past its observations,
-  // in a replay of a past campaign never what was observed after the cycle; "file": the file for every epoch.
-  std::shared_ptr<const astro::SpaceWeather> known;
-  if (options.atmosphere == "nrlmsise00") {
-    known = space_weather_.get();
-    if (options.space_weather_forecast == "persistence") {
-      known = std::make_shared<astro::IssuedSpaceWeather>(known, request.cycle_epoch);
-    }
-  }
+  // The space weather the plan is made with (controller/model_factory.hpp): the file, or persistence issued at
+  // the cycle epoch - in a replay of a past campaign never what was observed after the cycle.
+  const controller::PlanningSpaceWeather known = controller::make_planning_space_weather(
+      options.space_weather_forecast, options.atmosphere == "nrlmsise00" ? space_weather_.get() : nullptr,
+      &request.cycle_epoch);
   controller::PhasingCampaign campaign(priors, slot_vector(request.slots, fleet_config.size()),
-                                       controller::make_atmosphere(options.atmosphere, known), options,
+                                       controller::make_atmosphere(options.atmosphere, known.weather), options,
                                        std::move(state));
   control.report_progress({{"stage", "planning"}, {"satellites", request.od.size()}});
   const controller::PhasingCyclePlan plan = campaign.run_cycle(request.cycle_epoch, request.od);

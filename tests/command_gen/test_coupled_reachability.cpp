@@ -2,8 +2,6 @@
 // Foster et al. (Planet) Eq. 6). References: exhaustive search over every binary schedule of tiny fleets
 // (independent code path), the two-satellite flip-flop (Appendix B closed form), and the definition of the
 // relaxed reachable set.
-#include "command_gen/coupled_reachability.hpp"
-
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -14,6 +12,8 @@
 
 #include "allocator/authority_profile.hpp"
 #include "allocator/flip_flop.hpp"
+#include "command_gen/command_annealer.hpp"
+#include "command_gen/coupled_reachability.hpp"
 #include "tests/allocator/planet_like_fleet.hpp"
 
 namespace dragfleet::command_gen {
@@ -328,6 +328,85 @@ TEST(CoupledReachability, AdvancedArrivalsAreEachPairsOwnCoastThenBrakeTime) {
     }
   }
   EXPECT_GE(earlier, x0.size() / 2);  // most pairs no longer wait for the slowest
+}
+
+TEST(CoupledReachability, RefitRowsArriveAtTheirOwnStepsAndLowerTheAnnealersCost) {
+  // The fleet of the test above, with whole-step (binary) rows: coupled_window_schedule aims every pair at N*, so
+  // a pair whose own manoeuvre ends long before N* is far outside its box at its own arrival step N_i (the
+  // annealer's per-pair checkpoint). refit_for_arrival_steps must put those pairs inside their boxes at N_i, as an
+  // independent step-by-step pass through Eq. 6 sees it, and lower the annealer's cost J (command_annealer.hpp,
+  // evaluated by the annealer itself).
+  const auto fleet = testing::deployed_fleet(12, 0.5, 5.0, 7);
+  const double r = fleet.reference_authority_rad_s2;
+  const std::size_t n_max = 400;
+  std::vector<std::vector<double>> a;
+  std::vector<PairState> x0;
+  std::vector<double> targets;
+  std::vector<double> own_s;
+  for (std::size_t i = 0; i < fleet.satellites.size(); ++i) {
+    const auto& s = fleet.satellites[i];
+    const double rate = -(0.1 + 0.1 * static_cast<double>(i)) * kDegPerDay;
+    const double rest = s.theta_rad - rate * rate / (2.0 * s.authority_rad_s2);
+    const double slot = rest + rate * (10.0 + 10.0 * static_cast<double>(i)) * kDay;
+    const allocator::AuthorityProfile prof(kDay, {s.authority_rad_s2}, "a");
+    const allocator::FlipFlopSolution own = allocator::solve_coast_then_brake_to_slot(s.theta_rad, rate, slot, prof);
+    ASSERT_EQ(own.status, allocator::FlipFlopStatus::kSolved) << i;
+    a.emplace_back(n_max, s.authority_rad_s2);
+    x0.push_back({s.theta_rad, rate});
+    targets.push_back(own.theta_target_rad);
+    own_s.push_back(own.total_s);
+  }
+  const double longest = *std::max_element(own_s.begin(), own_s.end());
+  const auto n_star = static_cast<std::size_t>(std::ceil(longest / kDay)) + 2;
+  const CoupledDynamics dyn(kDay, n_max, a, std::vector<double>(n_max, r));
+  const double tol_theta = 0.5 * kDeg;
+  const double tol_rate = 0.05 * kDegPerDay;
+  std::vector<std::size_t> arrival(x0.size());
+  for (std::size_t i = 0; i < x0.size(); ++i) {
+    // Its own manoeuvre plus 10 % of N* (the slack of the command generator's per_pair_arrival_steps).
+    arrival[i] = std::min(n_star, static_cast<std::size_t>(std::ceil(own_s[i] / kDay + 0.1 * n_star)));
+  }
+  const auto plain = coupled_window_schedule(dyn, n_star, x0, targets, tol_theta, tol_rate);
+  auto refit = plain;
+  const std::size_t replaced = refit_for_arrival_steps(dyn, n_star, x0, targets, tol_theta, tol_rate, arrival, refit);
+
+  auto as_duties = [](const std::vector<std::uint8_t>& row) { return std::vector<double>(row.begin(), row.end()); };
+  // Pair i's normalised squared errors at step k (the annealer's cost terms), by a step-by-step pass of its own.
+  auto error_at = [&](const std::vector<std::vector<std::uint8_t>>& u, std::size_t i, std::size_t k) {
+    std::vector<PairState> traj;
+    integrate_pair(x0[i], as_duties(u[1 + i]), as_duties(u[0]), a[i], r, n_star, traj);
+    const double et = (traj[k].theta_rad - targets[i]) / tol_theta;
+    const double er = traj[k].theta_dot_rad_s / tol_rate;
+    return et * et + er * er;
+  };
+  std::size_t early = 0, plain_inside = 0, refit_inside = 0;
+  double plain_cost = 0.0, refit_cost = 0.0;
+  for (std::size_t i = 0; i < x0.size(); ++i) {
+    plain_cost += error_at(plain, i, arrival[i]) + error_at(plain, i, n_star);
+    refit_cost += error_at(refit, i, arrival[i]) + error_at(refit, i, n_star);
+    // A refitted pair is no worse at its two checkpoints together; the rows not refitted are unchanged.
+    EXPECT_LE(error_at(refit, i, arrival[i]) + error_at(refit, i, n_star),
+              error_at(plain, i, arrival[i]) + error_at(plain, i, n_star) + 1e-12)
+        << i;
+    if (arrival[i] + 20 >= n_star) continue;
+    ++early;
+    // Inside the box: both normalised errors <= 1 (the sum of squares <= 1 is sufficient).
+    plain_inside += error_at(plain, i, arrival[i]) <= 1.0 ? 1 : 0;
+    refit_inside += error_at(refit, i, arrival[i]) <= 1.0 ? 1 : 0;
+  }
+  ASSERT_GE(early, x0.size() / 2);
+  // Measured: 5 of 7 early pairs inside at N_i before, 6 of 7 after; the pairs' cost 10 times lower.
+  EXPECT_GT(refit_inside, plain_inside);
+  EXPECT_GE(replaced, early / 2);
+  EXPECT_LT(refit_cost, 0.2 * plain_cost);
+  EXPECT_EQ(refit[0], plain[0]);  // the reference's row is the coupled one
+
+  AnnealingSettings settings;
+  CommandAnnealer with_plain(dyn, n_star, x0, targets, tol_theta, tol_rate, settings, arrival);
+  with_plain.load(plain);
+  CommandAnnealer with_refit(dyn, n_star, x0, targets, tol_theta, tol_rate, settings, arrival);
+  with_refit.load(refit);
+  EXPECT_LT(with_refit.cost(), 0.2 * with_plain.cost());
 }
 
 }  // namespace

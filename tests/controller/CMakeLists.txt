@@ -1,7 +1,8 @@
-# controller/ tests: the phasing cycle and campaign, the options codec, the fit propagator, the high-drag schedule.
+# controller/ tests: the phasing cycle and campaign, the options codec, the fit propagator, the high-drag schedule,
+# the model factory's planning space weather.
 dragfleet_test(test_controller
   SOURCES test_high_drag_schedule.cpp test_numerical_trajectory_source.cpp test_phasing_controller.cpp
-          test_phasing_campaign.cpp
+          test_phasing_campaign.cpp test_model_factory.cpp
   LINKS dragfleet_controller)
 # The LQR rendezvous cycle of Mazal et al. (the daemon's and the simulator's), its JSON state and options codec.
 dragfleet_test(test_controller_lqr

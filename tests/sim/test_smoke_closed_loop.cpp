@@ -159,6 +159,30 @@ TEST(BallisticCoefficientEstimation, PreventsTheOvershootOfFlock2p) {
   EXPECT_TRUE(on.summary.phased);
 }
 
+// Planet's method (Foster et al. Algorithms 2-3: binary high-drag windows by simulated annealing, replanned every
+// cycle; planner "annealed_windows", with per-pair arrival by default) on smoke and on Planet's lesson, bc-lesson (a
+// 50 % authority shortfall the BC estimation must absorb, Fig. 11-12): both phase, near the oracle's exact-assignment
+// bound, without passing a slot by more than its tolerance. Measured: smoke day 25 (1.06 x the oracle), bc-lesson day
+// 37 (1.05 x), overshoots 0.2-0.3 deg.
+TEST(PlanetsMethod, AnnealedWindowsPhaseSmokeAndTheBcLesson) {
+  for (const char* name : {"smoke", "bc-lesson"}) {
+    nlohmann::json j =
+        nlohmann::json::parse(test_support::read_text(std::string(DRAGFLEET_SOURCE_DIR) + "/sim/scenarios/" + name + ".json"));
+    j["controller"]["planner"] = "annealed_windows";
+    const Scenario s = parse_scenario(j.dump(), name);
+    ASSERT_EQ(s.campaign.controller.method, controller::PlanningMethod::kAnnealedWindows);
+    ASSERT_TRUE(s.campaign.controller.commands.per_pair_arrival);
+    const SimulationResult r = run_phasing_simulation(s, test_support::cssi());
+    const auto& sum = r.summary;
+    EXPECT_TRUE(sum.phased) << name << summary_json(sum).dump(2);
+    EXPECT_GE(sum.days_phased_at_end, 5.0) << name;
+    EXPECT_LE(sum.phasing_time_days, 1.3 * sum.oracle_lower_bound_days) << name;
+    EXPECT_LT(sum.max_overshoot_deg, s.campaign.slot_tolerance_rad * kRadToDeg) << name;
+    EXPECT_EQ(sum.cycles_failed, 0) << name;
+    RecordProperty(std::string(name) + "_phasing_time_days", std::to_string(sum.phasing_time_days));
+  }
+}
+
 // The sin-105 spread in miniature (12 satellites from one point at 475 km, strong authority: one day of high drag
 // moves the relative rate by ~0.27 deg/day against a 0.05 deg/day box), with fractional duties and the cycle-to-cycle
 // state filter, reaches every slot to 0.1 deg. Without the filter the single-OD rate noise (~0.03 deg/day, Eq. of
