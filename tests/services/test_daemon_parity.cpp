@@ -74,9 +74,16 @@ std::string cycles_without_cpu(sim::SimulationResult r) {
 }
 
 /// In process and through the daemon (with kills every `kill_every` cycles): every output equal.
+/// `planner` (empty: the scenario's) is set in the scenario's controller block before it is read.
 void expect_parity(const std::string& scenario, int kill_every, int expected_restarts,
-                   const std::string& space_weather_forecast = "file") {
+                   const std::string& space_weather_forecast = "file", const std::string& planner = "") {
   sim::Scenario s = sim::test_support::bundled_scenario(scenario);
+  if (!planner.empty()) {
+    nlohmann::json j = nlohmann::json::parse(
+        sim::test_support::read_text(std::string(DRAGFLEET_SOURCE_DIR) + "/sim/scenarios/" + scenario + ".json"));
+    j["controller"]["planner"] = planner;
+    s = sim::parse_scenario(j.dump(), scenario);
+  }
   s.campaign.space_weather_forecast = space_weather_forecast;
   const sim::SimulationResult in_process = sim::run_phasing_simulation(s, sim::test_support::cssi());
   Daemon daemon;
@@ -156,6 +163,12 @@ TEST(DaemonParity, SmokeUplinkThroughTheDaemonIsTheInProcessRun) { expect_parity
 // stored campaign state carries each satellite's high-drag availability to the next cycle, so the next plan is
 // planned with the same share of the authority as in process.
 TEST(DaemonParity, SmokeEclipseThroughTheDaemonIsTheInProcessRun) { expect_parity("smoke-eclipse", 0, 0); }
+
+// Issue 21: Planet's method (planner annealed_windows: the annealer's seeds, per-pair arrival, station keeping) in
+// the daemon, killed every eight cycles: the stored campaign carries everything the next annealing needs.
+TEST(DaemonParity, BcLessonWithPlanetsMethodAndKillsEveryEightCyclesEndsAsInProcess) {
+  expect_parity("bc-lesson", 8, 7, "file", "annealed_windows");  // 60 cycles: kills before cycles 8, 16, ..., 56
+}
 
 TEST(DaemonParity, BcLessonWithTheDaemonKilledEverySevenCyclesEndsAsWithoutKills) {
   expect_parity("bc-lesson", 7, 8);  // 60 cycles: kills before cycles 7, 14, ..., 56
