@@ -276,19 +276,22 @@ TEST(CoupledReachability, DutyScheduleReachesEverySlotAtTheCoupledBound) {
   }
 }
 
-TEST(CoupledReachability, AdvancedArrivalsAreEachPairsOwnCoastThenBrakeTime) {
-  // A fleet that falls behind its reference (Planet's convention: the reference in the lowest orbit), each pair
-  // aimed at the slot it reaches with its own authority (drift, then brake: allocator::
-  // solve_coast_then_brake_to_slot, continuous time, an independent code path). At N* = the longest such manoeuvre
-  // the least reference contribution is W = 0; advance_arrivals must then bring every pair to its target at its
-  // OWN manoeuvre time (to the step), and the independent Eq. 6 pass below must see it stay there to N*.
-  const auto fleet = testing::deployed_fleet(12, 0.5, 5.0, 7);
-  const double r = fleet.reference_authority_rad_s2;
-  const std::size_t n_max = 400;
+// A fleet that falls behind its reference (Planet's convention: the reference in the lowest orbit), each pair aimed
+// at the slot it reaches with its own authority (drift, then brake: allocator::solve_coast_then_brake_to_slot,
+// continuous time, an independent code path); own_s: that manoeuvre's time per pair (empty if one was not solved).
+struct CoastThenBrakeFleet {
+  double r = 0.0;
+  std::size_t n_max = 400;
   std::vector<std::vector<double>> a;
   std::vector<PairState> x0;
   std::vector<double> targets;
   std::vector<double> own_s;
+};
+
+CoastThenBrakeFleet coast_then_brake_fleet() {
+  const auto fleet = testing::deployed_fleet(12, 0.5, 5.0, 7);
+  CoastThenBrakeFleet f;
+  f.r = fleet.reference_authority_rad_s2;
   for (std::size_t i = 0; i < fleet.satellites.size(); ++i) {
     const auto& s = fleet.satellites[i];
     // Rates -0.1 .. -1.2 deg/day; the slot 10 + 10 i days of drift behind the angle where braking at once ends.
@@ -297,12 +300,22 @@ TEST(CoupledReachability, AdvancedArrivalsAreEachPairsOwnCoastThenBrakeTime) {
     const double slot = rest + rate * (10.0 + 10.0 * static_cast<double>(i)) * kDay;
     const allocator::AuthorityProfile prof(kDay, {s.authority_rad_s2}, "a");
     const allocator::FlipFlopSolution own = allocator::solve_coast_then_brake_to_slot(s.theta_rad, rate, slot, prof);
-    ASSERT_EQ(own.status, allocator::FlipFlopStatus::kSolved) << i;
-    a.emplace_back(n_max, s.authority_rad_s2);
-    x0.push_back({s.theta_rad, rate});
-    targets.push_back(own.theta_target_rad);
-    own_s.push_back(own.total_s);
+    if (own.status != allocator::FlipFlopStatus::kSolved) return {};
+    f.a.emplace_back(f.n_max, s.authority_rad_s2);
+    f.x0.push_back({s.theta_rad, rate});
+    f.targets.push_back(own.theta_target_rad);
+    f.own_s.push_back(own.total_s);
   }
+  return f;
+}
+
+TEST(CoupledReachability, AdvancedArrivalsAreEachPairsOwnCoastThenBrakeTime) {
+  // coast_then_brake_fleet. At N* = the longest such manoeuvre the least reference contribution is W = 0;
+  // advance_arrivals must then bring every pair to its target at its OWN manoeuvre time (to the step), and the
+  // independent Eq. 6 pass below must see it stay there to N*.
+  const CoastThenBrakeFleet f = coast_then_brake_fleet();
+  ASSERT_FALSE(f.own_s.empty());
+  const auto& [r, n_max, a, x0, targets, own_s] = f;
   const double longest = *std::max_element(own_s.begin(), own_s.end());
   const auto n_star = static_cast<std::size_t>(std::ceil(longest / kDay)) + 2;
   ASSERT_LE(n_star, n_max);
@@ -331,31 +344,14 @@ TEST(CoupledReachability, AdvancedArrivalsAreEachPairsOwnCoastThenBrakeTime) {
 }
 
 TEST(CoupledReachability, RefitRowsArriveAtTheirOwnStepsAndLowerTheAnnealersCost) {
-  // The fleet of the test above, with whole-step (binary) rows: coupled_window_schedule aims every pair at N*, so
+  // coast_then_brake_fleet, with whole-step (binary) rows: coupled_window_schedule aims every pair at N*, so
   // a pair whose own manoeuvre ends long before N* is far outside its box at its own arrival step N_i (the
   // annealer's per-pair checkpoint). refit_for_arrival_steps must put those pairs inside their boxes at N_i, as an
   // independent step-by-step pass through Eq. 6 sees it, and lower the annealer's cost J (command_annealer.hpp,
   // evaluated by the annealer itself).
-  const auto fleet = testing::deployed_fleet(12, 0.5, 5.0, 7);
-  const double r = fleet.reference_authority_rad_s2;
-  const std::size_t n_max = 400;
-  std::vector<std::vector<double>> a;
-  std::vector<PairState> x0;
-  std::vector<double> targets;
-  std::vector<double> own_s;
-  for (std::size_t i = 0; i < fleet.satellites.size(); ++i) {
-    const auto& s = fleet.satellites[i];
-    const double rate = -(0.1 + 0.1 * static_cast<double>(i)) * kDegPerDay;
-    const double rest = s.theta_rad - rate * rate / (2.0 * s.authority_rad_s2);
-    const double slot = rest + rate * (10.0 + 10.0 * static_cast<double>(i)) * kDay;
-    const allocator::AuthorityProfile prof(kDay, {s.authority_rad_s2}, "a");
-    const allocator::FlipFlopSolution own = allocator::solve_coast_then_brake_to_slot(s.theta_rad, rate, slot, prof);
-    ASSERT_EQ(own.status, allocator::FlipFlopStatus::kSolved) << i;
-    a.emplace_back(n_max, s.authority_rad_s2);
-    x0.push_back({s.theta_rad, rate});
-    targets.push_back(own.theta_target_rad);
-    own_s.push_back(own.total_s);
-  }
+  const CoastThenBrakeFleet f = coast_then_brake_fleet();
+  ASSERT_FALSE(f.own_s.empty());
+  const auto& [r, n_max, a, x0, targets, own_s] = f;
   const double longest = *std::max_element(own_s.begin(), own_s.end());
   const auto n_star = static_cast<std::size_t>(std::ceil(longest / kDay)) + 2;
   const CoupledDynamics dyn(kDay, n_max, a, std::vector<double>(n_max, r));

@@ -32,6 +32,16 @@ TEST(FullScenarios, Flock2pPhasesUnderMismatchAndStaysPhased) {
   EXPECT_LE(r.summary.final_max_slot_error_deg, 0.5);  // documented: 0.18 deg (tolerance 1 deg)
 }
 
+// Planet's method on flock2p (issue 21; documented for the scenario's seed 2016: day 335, 1.45 x the oracle 231.2 days,
+// worst overshoot 4.1 deg).
+TEST(FullScenarios, Flock2pWithPlanetsMethodPhasesUnderMismatch) {
+  const auto r = run_and_record("flock2p-annealed");
+  EXPECT_TRUE(r.summary.phased) << summary_json(r.summary).dump(2);
+  EXPECT_GE(r.summary.days_phased_at_end, 30.0);
+  EXPECT_LE(r.summary.phasing_time_days, 2.0 * r.summary.oracle_lower_bound_days);
+  EXPECT_LE(r.summary.final_max_slot_error_deg, 1.0);
+}
+
 TEST(FullScenarios, Flock3pPhasesThroughStationKeeping) {
   const auto r = run_and_record("flock3p");
   EXPECT_TRUE(r.summary.phased) << summary_json(r.summary).dump(2);
