@@ -81,9 +81,9 @@ std::vector<std::vector<std::uint8_t>> coupled_window_schedule(const CoupledDyna
 /// pair's share of the annealer's cost (command_gen/command_annealer.hpp: the normalised squared errors at its
 /// arrival step and at n_star). Returns the number of rows replaced; the reference's row is not changed.
 /// Why: coupled_window_schedule aims every pair at n_star alone, so with per-pair arrival the annealing began each
-/// day with the early pairs outside their boxes at their own steps; on flock2p (annealed windows, 300000
-/// iterations) 140 / 334 of 560 daily plans of seeds 2016 / 2017 then ended best effort, 106 / 117 with the refit
-/// (docs/HISTORY.md, Planet's method).
+/// day with the early pairs outside their boxes at their own steps. In closed loop (annealed windows, 300000
+/// iterations) the refit brings flock2p seeds 2016 / 2017 in at day 335 / 329 instead of 346 / 335 and smoke at
+/// day 25 instead of 28 (docs/HISTORY.md, Planet's method).
 std::size_t refit_for_arrival_steps(const CoupledDynamics& dynamics, std::size_t n_star,
                                     const std::vector<PairState>& initial, const std::vector<double>& targets_rad,
                                     double tol_theta_rad, double tol_rate_rad_s,

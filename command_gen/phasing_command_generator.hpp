@@ -108,7 +108,8 @@ struct CommandGenOptions {
   /// refit_for_arrival_steps).
   /// Open loop the annealer often ends best effort with it (the per-pair boxes are harder to meet); in closed loop it
   /// is what made flock2p phase without mismatch (day 333 vs never) and brought the 40 %-shortfall run from a 90-115
-  /// deg to a 16 deg final slot error in 420 days (docs/HISTORY.md). With fractional_duty: every pair arrives
+  /// deg to a 16 deg final slot error in 420 days; with the N_i above, 9 of 10 flock2p seeds phase (median 1.54 x
+  /// the oracle; docs/validation/phasing.md, Planet's method in the closed loop). With fractional_duty: every pair arrives
   /// at the earliest step the reference's row of the exact plan allows and then mirrors the reference
   /// (command_gen/coupled_reachability.hpp, advance_arrivals), instead of spending its slack drifting first.
   /// Off by default.
