@@ -559,17 +559,15 @@ struct ArrivalFit {
   double tol_theta;
   double tol_rate;
   const std::vector<std::uint8_t>& u_ref;
-  std::vector<double> ref_auth;
+  const std::vector<double>& ref_auth;  // r_k over [0, n_star), shared by every pair
   std::vector<double> sat_auth;
 
   ArrivalFit(const CoupledDynamics& d, std::size_t pair, std::size_t steps, const PairState& initial, double t,
-             double tt, double tr, const std::vector<std::uint8_t>& reference_row)
+             double tt, double tr, const std::vector<std::uint8_t>& reference_row,
+             const std::vector<double>& reference_authority)
       : dyn(d), i(pair), n_star(steps), x0(initial), target(t), tol_theta(tt), tol_rate(tr), u_ref(reference_row),
-        ref_auth(steps), sat_auth(steps) {
-    for (std::size_t k = 0; k < steps; ++k) {
-      ref_auth[k] = d.reference_authority(k);
-      sat_auth[k] = d.satellite_authority(pair, k);
-    }
+        ref_auth(reference_authority), sat_auth(steps) {
+    for (std::size_t k = 0; k < steps; ++k) sat_auth[k] = d.satellite_authority(pair, k);
   }
 
   // The pair's errors at step `at` under `row`, normalised by the tolerances (Eq. 6 superposition: free + S_i - W).
@@ -620,11 +618,13 @@ std::size_t refit_for_arrival_steps(const CoupledDynamics& dyn, std::size_t n_st
                           std::to_string(dyn.steps()) + "]");
   }
   for (auto& row : u) row.resize(n_star, 0);
+  std::vector<double> ref_auth(n_star);
+  for (std::size_t k = 0; k < n_star; ++k) ref_auth[k] = dyn.reference_authority(k);
   std::size_t replaced = 0;
   for (std::size_t i = 0; i < x0.size(); ++i) {
     const std::size_t m = arrival_steps[i];
     if (m == 0 || m >= n_star) continue;
-    const ArrivalFit fit(dyn, i, n_star, x0[i], targets[i], tol_theta, tol_rate, u[0]);
+    const ArrivalFit fit(dyn, i, n_star, x0[i], targets[i], tol_theta, tol_rate, u[0], ref_auth);
     std::vector<std::uint8_t> row = fit.row(m);
     if (fit.cost(row, m) < fit.cost(u[1 + i], m)) {
       u[1 + i] = std::move(row);

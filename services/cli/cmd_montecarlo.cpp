@@ -5,11 +5,11 @@
 // std::mt19937_64 seeded with B + k (the keys in the order given; integers with
 // std::uniform_int_distribution<long long>, reals with std::uniform_real_distribution<double>; od_noise
 // log-uniform), and written into the run's scenario.json. Writes DIR/runs.csv (one row per run, a failed run
-// included with the last line of its stderr),
-// DIR/summary.json and DIR/report.html, which are always computed from the rows of runs.csv, so `--merge DIR1 DIR2 ...
-// --out DIR` (split outputs, e.g. Slurm array tasks) recomputes them identically. T is 1 when J runs of two threads
-// would be more threads than the cores (the results do not depend on it). The exit code is 0 once every row is written,
-// failed runs included (their status is in the rows and summary.json).
+// included with the last line of its stderr), DIR/summary.json and DIR/report.html, which are always computed from
+// the rows of runs.csv, so `--merge DIR1 DIR2 ... --out DIR` (split outputs, e.g. Slurm array tasks) recomputes them
+// identically. T is 1 when J runs of two threads would be more threads than the cores (the results do not depend on
+// it). The exit code is 0 once every row is written, failed runs included (their status is in the rows and
+// summary.json).
 #include <fcntl.h>
 #include <spawn.h>
 #include <sys/wait.h>
