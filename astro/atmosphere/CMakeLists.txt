@@ -15,6 +15,7 @@ add_custom_command(
 set(DRAGFLEET_ASTRO_ATMOSPHERE_SOURCES
   nrlmsise00.cpp
   nrlmsise00_harmonics.cpp
+  nrlmsise00_expansion_avx2.cpp
   nrlmsise00_profiles.cpp
   nrlmsise00_thermosphere.cpp
   nrlmsise00_lower_atmosphere.cpp
@@ -28,3 +29,12 @@ dragfleet_library(dragfleet_astro_atmosphere
   SOURCES ${DRAGFLEET_ASTRO_ATMOSPHERE_SOURCES}
   PUBLIC_LINKS dragfleet_astro_frames
   PRIVATE_LINKS dragfleet_astro_elements)
+
+# The GLOBE7 quad kernel in one 256-bit register where the processor has AVX2 (chosen at run time in
+# nrlmsise00_harmonics.cpp). Only this file: no FMA, so that every lane keeps the scalar expansion's roundings.
+if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64|amd64")
+  set_source_files_properties(nrlmsise00_expansion_avx2.cpp PROPERTIES COMPILE_OPTIONS "-mavx2;-mno-fma")
+  # The portable copy's lambdas pass 256-bit vectors by value: inlined, internal linkage, so the calling convention
+  # GCC notes there (-Wpsabi: it differs with and without AVX) is never crossed.
+  set_source_files_properties(nrlmsise00_harmonics.cpp PROPERTIES COMPILE_OPTIONS "-Wno-psabi")
+endif()

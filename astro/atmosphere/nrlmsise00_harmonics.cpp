@@ -1,4 +1,5 @@
 #include "astro/atmosphere/nrlmsise00_harmonics.hpp"
+#include "astro/atmosphere/nrlmsise00_expansion_kernel.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -76,12 +77,9 @@ PreparedTables build_tables() {
   for (std::size_t i = 0; i < kPma.size(); ++i) tables.middle_atmosphere[i] = prepare_lower(kPma[i]);
   // Indices of kPd rows (nrlmsise00_thermosphere.cpp): He 0, O 1, N2 2, T_lb 3, O2 4, Ar 5, H 6, N 7, anomalous O 8.
   const auto& d = tables.density;
-  tables.pairs[kPairTinfGradient] = make_thermosphere_pair(tables.t_inf, tables.gradient);
-  tables.pairs[kPairTlbN2] = make_thermosphere_pair(d[3], d[2]);
-  tables.pairs[kPairHeO] = make_thermosphere_pair(d[0], d[1]);
-  tables.pairs[kPairO2Ar] = make_thermosphere_pair(d[4], d[5]);
-  tables.pairs[kPairHN] = make_thermosphere_pair(d[6], d[7]);
-  tables.pairs[kPairHotO] = make_thermosphere_pair(d[8], d[8]);
+  tables.quads[kQuadTemperaturesN2] = make_thermosphere_quad(tables.t_inf, tables.gradient, d[3], d[2]);
+  tables.quads[kQuadHeOO2Ar] = make_thermosphere_quad(d[0], d[1], d[4], d[5]);
+  tables.quads[kQuadHNHotO] = make_thermosphere_quad(d[6], d[7], d[8], d[8]);
   return tables;
 }
 
@@ -103,8 +101,9 @@ SwitchFactors switch_factors(const Nrlmsise00Flags& flags) {
   }
   sw.ap_history = flags.uses_ap_history();
   for (std::size_t k = 0; k < sw.main.size(); ++k) {
-    sw.abs_main_lanes[k] = Lanes2{std::abs(sw.main[k]), std::abs(sw.main[k])};
-    sw.cross_lanes[k] = Lanes2{sw.cross[k], sw.cross[k]};
+    const double m = std::abs(sw.main[k]), c = sw.cross[k];
+    sw.abs_main_lanes[k] = Lanes4{m, m, m, m};
+    sw.cross_lanes[k] = Lanes4{c, c, c, c};
   }
   return sw;
 }
@@ -232,182 +231,91 @@ double geomagnetic_activity(const ThermosphereTable& table, const Harmonics& h, 
   return weighted / normalisation;
 }
 
-ThermospherePair make_thermosphere_pair(const ThermosphereTable& a, const ThermosphereTable& b) {
-  ThermospherePair t;
-  t.a = a;
-  t.b = b;
-  for (std::size_t i = 0; i < t.p.size(); ++i) t.p[i] = Lanes2{(*a.p)[i], (*b.p)[i]};
-  const auto pair = [&](Phase ThermosphereTable::*m) {
-    return PhasePair{Lanes2{(a.*m).c, (b.*m).c}, Lanes2{(a.*m).s, (b.*m).s}};
+ThermosphereQuad make_thermosphere_quad(const ThermosphereTable& a, const ThermosphereTable& b,
+                                        const ThermosphereTable& c, const ThermosphereTable& d) {
+  ThermosphereQuad t;
+  t.tables = {a, b, c, d};
+  for (std::size_t i = 0; i < 150; ++i) t.p[i] = Lanes4{(*a.p)[i], (*b.p)[i], (*c.p)[i], (*d.p)[i]};
+  for (std::size_t k = 0; k < 4; ++k) t.history_terms[k] = (*t.tables[k].p)[51] != 0.0;
+  const auto quad = [&](Phase ThermosphereTable::*m) {
+    return PhaseQuad{Lanes4{(a.*m).c, (b.*m).c, (c.*m).c, (d.*m).c}, Lanes4{(a.*m).s, (b.*m).s, (c.*m).s, (d.*m).s}};
   };
-  t.annual_asym = pair(&ThermosphereTable::annual_asym);
-  t.semiannual_sym = pair(&ThermosphereTable::semiannual_sym);
-  t.annual_sym = pair(&ThermosphereTable::annual_sym);
-  t.semiannual_asym = pair(&ThermosphereTable::semiannual_asym);
-  t.ut = pair(&ThermosphereTable::ut);
-  t.ut_longitude = pair(&ThermosphereTable::ut_longitude);
-  t.daily_ap_lst = pair(&ThermosphereTable::daily_ap_lst);
-  t.daily_ap_lon = pair(&ThermosphereTable::daily_ap_lon);
-  t.daily_ap_lon_annual = pair(&ThermosphereTable::daily_ap_lon_annual);
-  t.daily_ap_ut = pair(&ThermosphereTable::daily_ap_ut);
-  t.history_ap_lst = pair(&ThermosphereTable::history_ap_lst);
-  t.history_ap_lon = pair(&ThermosphereTable::history_ap_lon);
-  t.history_ap_lon_annual = pair(&ThermosphereTable::history_ap_lon_annual);
-  t.history_ap_ut = pair(&ThermosphereTable::history_ap_ut);
+  t.annual_asym = quad(&ThermosphereTable::annual_asym);
+  t.semiannual_sym = quad(&ThermosphereTable::semiannual_sym);
+  t.annual_sym = quad(&ThermosphereTable::annual_sym);
+  t.semiannual_asym = quad(&ThermosphereTable::semiannual_asym);
+  t.ut = quad(&ThermosphereTable::ut);
+  t.ut_longitude = quad(&ThermosphereTable::ut_longitude);
+  t.daily_ap_lst = quad(&ThermosphereTable::daily_ap_lst);
+  t.daily_ap_lon = quad(&ThermosphereTable::daily_ap_lon);
+  t.daily_ap_lon_annual = quad(&ThermosphereTable::daily_ap_lon_annual);
+  t.daily_ap_ut = quad(&ThermosphereTable::daily_ap_ut);
+  t.history_ap_lst = quad(&ThermosphereTable::history_ap_lst);
+  t.history_ap_lon = quad(&ThermosphereTable::history_ap_lon);
+  t.history_ap_lon_annual = quad(&ThermosphereTable::history_ap_lon_annual);
+  t.history_ap_ut = quad(&ThermosphereTable::history_ap_ut);
   return t;
 }
 
-namespace {
-
-// Two tables in the two lanes of one SSE2 register. Every operation below is the scalar expansion's, in its
-// order, done on both lanes (a scalar operand is the same in both): each lane is the scalar result to the bit.
-using Pair = Lanes2;
-using PairMask = long long __attribute__((vector_size(16)));
-
-}  // namespace
-
 HarmonicsLanes harmonics_lanes(const Harmonics& h) {
-  const auto both = [](double v) { return Lanes2{v, v}; };
+  // (each lane set in place: a lambda returning the 256-bit vector would change its calling convention with AVX)
+  const auto all = [](Lanes4& lanes, double v) { lanes = Lanes4{v, v, v, v}; };
   HarmonicsLanes l;
-  l.p10 = both(h.p10), l.p20 = both(h.p20), l.p30 = both(h.p30), l.p40 = both(h.p40), l.p50 = both(h.p50);
-  l.p60 = both(h.p60);
-  l.p11 = both(h.p11), l.p21 = both(h.p21), l.p31 = both(h.p31), l.p41 = both(h.p41), l.p51 = both(h.p51);
-  l.p61 = both(h.p61);
-  l.p22 = both(h.p22), l.p32 = both(h.p32), l.p42 = both(h.p42), l.p52 = both(h.p52), l.p62 = both(h.p62);
-  l.p72 = both(h.p72);
-  l.p33 = both(h.p33), l.p43 = both(h.p43), l.p63 = both(h.p63);
-  l.cos_lst1 = both(h.cos_lst1), l.sin_lst1 = both(h.sin_lst1), l.cos_lst2 = both(h.cos_lst2);
-  l.sin_lst2 = both(h.sin_lst2), l.cos_lst3 = both(h.cos_lst3), l.sin_lst3 = both(h.sin_lst3);
-  l.cos_doy1 = both(h.cos_doy1), l.sin_doy1 = both(h.sin_doy1), l.cos_doy2 = both(h.cos_doy2);
-  l.sin_doy2 = both(h.sin_doy2);
-  l.cos_lon1 = both(h.cos_lon1), l.sin_lon1 = both(h.sin_lon1);
-  l.cos_ut = both(h.cos_ut), l.sin_ut = both(h.sin_ut);
-  l.cos_ut_lon2 = both(h.cos_ut_lon2), l.sin_ut_lon2 = both(h.sin_ut_lon2);
-  l.df = both(h.df), l.dfa = both(h.dfa);
+  all(l.p10, h.p10); all(l.p20, h.p20); all(l.p30, h.p30); all(l.p40, h.p40); all(l.p50, h.p50); all(l.p60, h.p60);
+  all(l.p11, h.p11); all(l.p21, h.p21); all(l.p31, h.p31); all(l.p41, h.p41); all(l.p51, h.p51); all(l.p61, h.p61);
+  all(l.p22, h.p22); all(l.p32, h.p32); all(l.p42, h.p42); all(l.p52, h.p52); all(l.p62, h.p62); all(l.p72, h.p72);
+  all(l.p33, h.p33); all(l.p43, h.p43); all(l.p63, h.p63); all(l.cos_lst1, h.cos_lst1); all(l.sin_lst1, h.sin_lst1);
+  all(l.cos_lst2, h.cos_lst2); all(l.sin_lst2, h.sin_lst2); all(l.cos_lst3, h.cos_lst3); all(l.sin_lst3, h.sin_lst3);
+  all(l.cos_doy1, h.cos_doy1); all(l.sin_doy1, h.sin_doy1); all(l.cos_doy2, h.cos_doy2); all(l.sin_doy2, h.sin_doy2);
+  all(l.cos_lon1, h.cos_lon1); all(l.sin_lon1, h.sin_lon1); all(l.cos_ut, h.cos_ut); all(l.sin_ut, h.sin_ut);
+  all(l.cos_ut_lon2, h.cos_ut_lon2); all(l.sin_ut_lon2, h.sin_ut_lon2); all(l.df, h.df); all(l.dfa, h.dfa);
   return l;
 }
 
-std::array<double, 2> thermosphere_expansion_pair(const ThermospherePair& tables, const Harmonics& h,
+// The AVX2 build of the kernel (nrlmsise00_expansion_avx2.cpp).
+void expansion_quad_avx2(const ThermosphereQuad& tables, const HarmonicsLanes& lanes, const double* main,
+                         const Lanes4* cross, const Lanes4* abs_main, bool history, const Lanes4& activity,
+                         double* out);
+
+namespace {
+
+Lanes4 quad_activity(const ThermosphereQuad& tables, const Harmonics& h, const SwitchFactors& sw) {
+  return Lanes4{geomagnetic_activity(tables.tables[0], h, sw), geomagnetic_activity(tables.tables[1], h, sw),
+                geomagnetic_activity(tables.tables[2], h, sw), geomagnetic_activity(tables.tables[3], h, sw)};
+}
+
+}  // namespace
+
+std::array<double, 4> thermosphere_expansion_quad_portable(const ThermosphereQuad& tables, const Harmonics& h,
+                                                           const HarmonicsLanes& lanes, const SwitchFactors& sw) {
+  const Lanes4 activity = quad_activity(tables, h, sw);
+  std::array<double, 4> out{};
+  expansion_quad_kernel(tables, lanes, sw.main.data(), sw.cross_lanes.data(), sw.abs_main_lanes.data(), sw.ap_history,
+                        activity, out.data());
+  return out;
+}
+
+bool thermosphere_expansion_uses_avx2() {
+#if defined(__x86_64__) || defined(__i386__)
+  static const bool avx2 = __builtin_cpu_supports("avx2");
+  return avx2;
+#else
+  return false;
+#endif
+}
+
+std::array<double, 4> thermosphere_expansion_quad(const ThermosphereQuad& tables, const Harmonics& h,
                                                   const HarmonicsLanes& lanes, const SwitchFactors& sw) {
-  const ThermosphereTable& table_a = tables.a;
-  const ThermosphereTable& table_b = tables.b;
-  const ThermosphereExpansion& pa = *table_a.p;
-  const ThermosphereExpansion& pb = *table_b.p;
-  const auto p = [&](std::size_t i) { return tables.p[i]; };
-  const auto cos_minus = [&](Lanes2 cos_x, Lanes2 sin_x, PhasePair ThermospherePair::*m) {
-    return cos_x * (tables.*m).c + sin_x * (tables.*m).s;
-  };
-  const auto& main = sw.main;
-  const auto& cross = sw.cross_lanes;
-
-  // Seasonal phases: cos(DR (day - p13)), cos(2 DR (day - p17)), cos(DR (day - p31)), cos(2 DR (day - p38)).
-  const Pair cd14 = cos_minus(lanes.cos_doy1, lanes.sin_doy1, &ThermospherePair::annual_asym);
-  const Pair cd18 = cos_minus(lanes.cos_doy2, lanes.sin_doy2, &ThermospherePair::semiannual_sym);
-  const Pair cd32 = cos_minus(lanes.cos_doy1, lanes.sin_doy1, &ThermospherePair::annual_sym);
-  const Pair cd39 = cos_minus(lanes.cos_doy2, lanes.sin_doy2, &ThermospherePair::semiannual_asym);
-  const Lanes2 df = lanes.df, dfa = lanes.dfa;
-  const Pair annual_cross = cd14 * cross[5];  // asymmetrical annual modulation of other terms
-
-  std::array<Pair, 14> t{};
-  // F10.7 effect on the mean, and the F10.7 multipliers of the asymmetrical annual (f1) and tidal (f2) terms.
-  t[0] = p(19) * df * (1.0 + p(59) * dfa) + p(20) * df * df + p(21) * dfa + p(29) * dfa * dfa;
-  const Pair f1 = 1.0 + (p(47) * dfa + p(19) * df + p(20) * df * df) * cross[1];
-  const Pair f2 = 1.0 + (p(49) * dfa + p(19) * df + p(20) * df * df) * cross[1];
-  // Time independent.
-  t[1] = (p(1) * lanes.p20 + p(2) * lanes.p40 + p(22) * lanes.p60) + p(14) * lanes.p20 * dfa * cross[1] + p(26) * lanes.p10;
-  t[2] = p(18) * cd32;                                // symmetrical annual
-  t[3] = (p(15) + p(16) * lanes.p20) * cd18;              // symmetrical semiannual
-  t[4] = f1 * (p(9) * lanes.p10 + p(10) * lanes.p30) * cd14;  // asymmetrical annual
-  t[5] = p(37) * lanes.p10 * cd39;                        // asymmetrical semiannual
-  if (main[7] != 0.0) {                               // diurnal
-    const Pair a = p(3) * lanes.p11 + p(4) * lanes.p31 + p(27) * lanes.p51 + p(11) * lanes.p21 * annual_cross;
-    const Pair b = p(6) * lanes.p11 + p(7) * lanes.p31 + p(28) * lanes.p51 + p(12) * lanes.p21 * annual_cross;
-    t[6] = f2 * (a * lanes.cos_lst1 + b * lanes.sin_lst1);
-  }
-  if (main[8] != 0.0) {  // semidiurnal
-    const Pair a = p(5) * lanes.p22 + p(41) * lanes.p42 + (p(23) * lanes.p32 + p(35) * lanes.p52) * annual_cross;
-    const Pair b = p(8) * lanes.p22 + p(42) * lanes.p42 + (p(33) * lanes.p32 + p(36) * lanes.p52) * annual_cross;
-    t[7] = f2 * (a * lanes.cos_lst2 + b * lanes.sin_lst2);
-  }
-  if (main[14] != 0.0) {  // terdiurnal
-    const Pair a = p(39) * lanes.p33 + (p(93) * lanes.p43 + p(46) * lanes.p63) * annual_cross;
-    const Pair b = p(40) * lanes.p33 + (p(94) * lanes.p43 + p(48) * lanes.p63) * annual_cross;
-    t[13] = f2 * (a * lanes.sin_lst3 + b * lanes.cos_lst3);
-  }
-
-  // Magnetic activity, from the daily Ap or from the ap history. In ap-history mode a table without decay
-  // constant p[51] has no activity terms: its lane is left at zero, as the scalar expansion leaves them.
-  const Pair activity{geomagnetic_activity(table_a, h, sw), geomagnetic_activity(table_b, h, sw)};
-  const bool history = sw.ap_history;
-  const bool history_a = history && pa[51] != 0.0;
-  const bool history_b = history && pb[51] != 0.0;
-  const PairMask keep = history ? PairMask{history_a ? -1LL : 0LL, history_b ? -1LL : 0LL} : PairMask{-1LL, -1LL};
-  const auto kept = [&](Pair v) {
-    PairMask bits;
-    __builtin_memcpy(&bits, &v, sizeof bits);
-    bits &= keep;
-    __builtin_memcpy(&v, &bits, sizeof v);
-    return v;
-  };
-  const bool any_terms = !history || history_a || history_b;
-  if (main[9] != 0.0 && any_terms) {
-    if (history) {
-      t[8] = kept(activity * (p(50) + p(96) * lanes.p20 + p(54) * lanes.p40 +
-                              (p(125) * lanes.p10 + p(126) * lanes.p30 + p(127) * lanes.p50) * annual_cross +
-                              (p(128) * lanes.p11 + p(129) * lanes.p31 + p(130) * lanes.p51) * cross[7] *
-                                  cos_minus(lanes.cos_lst1, lanes.sin_lst1, &ThermospherePair::history_ap_lst)));
-    } else {
-      t[8] = activity * (p(32) + p(45) * lanes.p20 + p(34) * lanes.p40 +
-                         (p(100) * lanes.p10 + p(101) * lanes.p30 + p(102) * lanes.p50) * annual_cross +
-                         (p(121) * lanes.p11 + p(122) * lanes.p31 + p(123) * lanes.p51) * cross[7] *
-                             cos_minus(lanes.cos_lst1, lanes.sin_lst1, &ThermospherePair::daily_ap_lst));
-    }
-  }
-
-  if (main[10] != 0.0) {
-    if (main[11] != 0.0) {  // longitudinal
-      const Pair a = p(64) * lanes.p21 + p(65) * lanes.p41 + p(66) * lanes.p61 + p(103) * lanes.p11 + p(104) * lanes.p31 +
-                     p(105) * lanes.p51 + (p(109) * lanes.p11 + p(110) * lanes.p31 + p(111) * lanes.p51) * annual_cross;
-      const Pair b = p(90) * lanes.p21 + p(91) * lanes.p41 + p(92) * lanes.p61 + p(106) * lanes.p11 + p(107) * lanes.p31 +
-                     p(108) * lanes.p51 + (p(112) * lanes.p11 + p(113) * lanes.p31 + p(114) * lanes.p51) * annual_cross;
-      t[10] = (1.0 + p(80) * dfa * cross[1]) * (a * lanes.cos_lon1 + b * lanes.sin_lon1);
-    }
-    if (main[12] != 0.0) {  // UT and mixed UT/longitude
-      t[11] = (1.0 + p(95) * lanes.p10) * (1.0 + p(81) * dfa * cross[1]) * (1.0 + p(119) * lanes.p10 * annual_cross) *
-              ((p(68) * lanes.p10 + p(69) * lanes.p30 + p(70) * lanes.p50) * cos_minus(lanes.cos_ut, lanes.sin_ut, &ThermospherePair::ut));
-      t[11] += cross[11] * (p(76) * lanes.p32 + p(77) * lanes.p52 + p(78) * lanes.p72) *
-               cos_minus(lanes.cos_ut_lon2, lanes.sin_ut_lon2, &ThermospherePair::ut_longitude) *
-               (1.0 + p(137) * dfa * cross[1]);
-    }
-    if (main[13] != 0.0 && any_terms) {  // mixed magnetic activity / UT / longitude
-      if (history) {
-        t[12] = kept(activity * cross[11] * (1.0 + p(132) * lanes.p10) *
-                         ((p(52) * lanes.p21 + p(98) * lanes.p41 + p(67) * lanes.p61) *
-                          cos_minus(lanes.cos_lon1, lanes.sin_lon1, &ThermospherePair::history_ap_lon)) +
-                     activity * cross[11] * annual_cross * (p(133) * lanes.p11 + p(134) * lanes.p31 + p(135) * lanes.p51) *
-                         cos_minus(lanes.cos_lon1, lanes.sin_lon1, &ThermospherePair::history_ap_lon_annual) +
-                     activity * cross[12] * (p(55) * lanes.p10 + p(56) * lanes.p30 + p(57) * lanes.p50) *
-                         cos_minus(lanes.cos_ut, lanes.sin_ut, &ThermospherePair::history_ap_ut));
-      } else {
-        t[12] = activity * cross[11] * (1.0 + p(120) * lanes.p10) *
-                    ((p(60) * lanes.p21 + p(61) * lanes.p41 + p(62) * lanes.p61) *
-                     cos_minus(lanes.cos_lon1, lanes.sin_lon1, &ThermospherePair::daily_ap_lon)) +
-                activity * cross[11] * annual_cross * (p(115) * lanes.p11 + p(116) * lanes.p31 + p(117) * lanes.p51) *
-                    cos_minus(lanes.cos_lon1, lanes.sin_lon1, &ThermospherePair::daily_ap_lon_annual) +
-                activity * cross[12] * (p(83) * lanes.p10 + p(84) * lanes.p30 + p(85) * lanes.p50) *
-                    cos_minus(lanes.cos_ut, lanes.sin_ut, &ThermospherePair::daily_ap_ut);
-      }
-    }
-  }
-
-  // G(L) = p[30] + sum_i |main switch i+1| t_i (coefficients 82, 89, 99, 139-149 are not used by this version).
-  Pair g = p(30);
-  for (std::size_t i = 0; i < t.size(); ++i) g += sw.abs_main_lanes[i + 1] * t[i];
-  return {g[0], g[1]};
+  if (!thermosphere_expansion_uses_avx2()) return thermosphere_expansion_quad_portable(tables, h, lanes, sw);
+  const Lanes4 activity = quad_activity(tables, h, sw);
+  std::array<double, 4> out{};
+  expansion_quad_avx2(tables, lanes, sw.main.data(), sw.cross_lanes.data(), sw.abs_main_lanes.data(), sw.ap_history,
+                      activity, out.data());
+  return out;
 }
 
 double thermosphere_expansion(const ThermosphereTable& table, const Harmonics& h, const SwitchFactors& sw) {
-  return thermosphere_expansion_pair(make_thermosphere_pair(table, table), h, harmonics_lanes(h), sw)[0];
+  return thermosphere_expansion_quad(make_thermosphere_quad(table, table, table, table), h, harmonics_lanes(h), sw)[0];
 }
 
 double lower_atmosphere_expansion(const LowerAtmosphereTable& table, const Harmonics& h, const SwitchFactors& sw,

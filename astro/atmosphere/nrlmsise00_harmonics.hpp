@@ -24,16 +24,17 @@ inline constexpr double kSecondToRad = 7.2722e-5;  //!< SR = 2 pi / 86400 [rad/s
 
 /// Switch factors as the expansions use them (TSELEC): main[i] is 1 for switch value 1, 0 for 0 and 2, and -1 for
 /// switch 9 = -1; cross[i] is 1 for values 1 and 2 (and switch 9 = -1), else 0.
-/// Two doubles in the two lanes of one SSE2 register (GCC/Clang vector extension).
-using Lanes2 = double __attribute__((vector_size(16)));
+/// Four doubles in the four lanes of one AVX register (GCC/Clang vector extension; without AVX the compiler does
+/// each operation as two SSE2 ones). Passed by reference only: by value their calling convention depends on AVX.
+using Lanes4 = double __attribute__((vector_size(32)));
 
 struct SwitchFactors {
   std::array<double, Nrlmsise00Flags::kSwitchCount + 1> main{};
   std::array<double, Nrlmsise00Flags::kSwitchCount + 1> cross{};
   bool ap_history = false;  //!< switch 9 = -1
-  // The same in both lanes, for thermosphere_expansion_pair.
-  std::array<Lanes2, Nrlmsise00Flags::kSwitchCount + 1> abs_main_lanes{};  //!< |main[i]|
-  std::array<Lanes2, Nrlmsise00Flags::kSwitchCount + 1> cross_lanes{};
+  // The same in every lane, for thermosphere_expansion_quad.
+  std::array<Lanes4, Nrlmsise00Flags::kSwitchCount + 1> abs_main_lanes{};  //!< |main[i]|
+  std::array<Lanes4, Nrlmsise00Flags::kSwitchCount + 1> cross_lanes{};
 };
 SwitchFactors switch_factors(const Nrlmsise00Flags& flags);
 
@@ -88,24 +89,26 @@ struct LowerAtmosphereTable {
 inline constexpr int kMaxApShapes = 11;
 
 
-/// cos and sin of one phase parameter of two tables (lane k: table k).
-struct PhasePair {
-  Lanes2 c;
-  Lanes2 s;
+/// cos and sin of one phase parameter of four tables (lane k: table k).
+struct PhaseQuad {
+  Lanes4 c;
+  Lanes4 s;
 };
 
-/// Two thermosphere tables side by side, coefficients interleaved, for thermosphere_expansion_pair.
-struct ThermospherePair {
-  ThermosphereTable a;  //!< lane 0 (a copy: its activity shape and coefficient table)
-  ThermosphereTable b;  //!< lane 1
-  std::array<Lanes2, 150> p{};
-  PhasePair annual_asym, semiannual_sym, annual_sym, semiannual_asym, ut, ut_longitude, daily_ap_lst, daily_ap_lon,
+/// Four thermosphere tables side by side, coefficients interleaved, for thermosphere_expansion_quad.
+struct ThermosphereQuad {
+  std::array<ThermosphereTable, 4> tables;  //!< lane k (copies: activity shape and coefficient table)
+  Lanes4 p[150];                            //!< p[i] of each table
+  PhaseQuad annual_asym, semiannual_sym, annual_sym, semiannual_asym, ut, ut_longitude, daily_ap_lst, daily_ap_lon,
       daily_ap_lon_annual, daily_ap_ut, history_ap_lst, history_ap_lon, history_ap_lon_annual, history_ap_ut;
+  /// In ap-history mode a table without decay constant p[51] has no activity terms (the scalar GLOBE7 skips them).
+  bool history_terms[4] = {false, false, false, false};
 };
-ThermospherePair make_thermosphere_pair(const ThermosphereTable& a, const ThermosphereTable& b);
+ThermosphereQuad make_thermosphere_quad(const ThermosphereTable& a, const ThermosphereTable& b,
+                                        const ThermosphereTable& c, const ThermosphereTable& d);
 
-/// The pairs thermosphere() evaluates.
-enum ThermospherePairIndex { kPairTinfGradient = 0, kPairTlbN2, kPairHeO, kPairO2Ar, kPairHN, kPairHotO, kPairCount };
+/// The quads thermosphere() evaluates: (T_inf, gradient, T_lb, N2), (He, O, O2, Ar), (H, N, anomalous O, -).
+enum ThermosphereQuadIndex { kQuadTemperaturesN2 = 0, kQuadHeOO2Ar, kQuadHNHotO, kQuadCount };
 
 /// Every expansion of the model, prepared once from the generated coefficient tables.
 struct PreparedTables {
@@ -116,7 +119,7 @@ struct PreparedTables {
   std::array<LowerAtmosphereTable, 10> middle_atmosphere;  //!< kPma
   std::array<ApShape, kMaxApShapes> ap_shapes{};           //!< distinct magnetic-activity shapes among the 11 tables
   int ap_shape_count = 0;
-  std::array<ThermospherePair, kPairCount> pairs;          //!< T_inf & gradient, T_lb & N2, He & O, O2 & Ar, H & N, O*
+  std::array<ThermosphereQuad, kQuadCount> quads;          //!< ThermosphereQuadIndex
 };
 const PreparedTables& prepared_tables();
 
@@ -141,18 +144,18 @@ struct Harmonics {
   std::array<std::array<double, 6>, kMaxApShapes> history_g0{};
 };
 
-/// The terms of Harmonics that GLOBE7 uses, each in both lanes (built once per call for the pair expansions).
+/// The terms of Harmonics that GLOBE7 uses, each in every lane (built once per call for the quad expansions).
 struct HarmonicsLanes {
-  Lanes2 p10, p20, p30, p40, p50, p60;
-  Lanes2 p11, p21, p31, p41, p51, p61;
-  Lanes2 p22, p32, p42, p52, p62, p72;
-  Lanes2 p33, p43, p63;
-  Lanes2 cos_lst1, sin_lst1, cos_lst2, sin_lst2, cos_lst3, sin_lst3;
-  Lanes2 cos_doy1, sin_doy1, cos_doy2, sin_doy2;
-  Lanes2 cos_lon1, sin_lon1;
-  Lanes2 cos_ut, sin_ut;
-  Lanes2 cos_ut_lon2, sin_ut_lon2;
-  Lanes2 df, dfa;
+  Lanes4 p10, p20, p30, p40, p50, p60;
+  Lanes4 p11, p21, p31, p41, p51, p61;
+  Lanes4 p22, p32, p42, p52, p62, p72;
+  Lanes4 p33, p43, p63;
+  Lanes4 cos_lst1, sin_lst1, cos_lst2, sin_lst2, cos_lst3, sin_lst3;
+  Lanes4 cos_doy1, sin_doy1, cos_doy2, sin_doy2;
+  Lanes4 cos_lon1, sin_lon1;
+  Lanes4 cos_ut, sin_ut;
+  Lanes4 cos_ut_lon2, sin_ut_lon2;
+  Lanes4 df, dfa;
 };
 HarmonicsLanes harmonics_lanes(const Harmonics& h);
 
@@ -173,9 +176,15 @@ double geomagnetic_activity(const ThermosphereTable& table, const Harmonics& h, 
 
 /// GLOBE7: G(L) of a thermosphere table (the relative variation; the caller multiplies by the table's mean).
 double thermosphere_expansion(const ThermosphereTable& table, const Harmonics& h, const SwitchFactors& sw);
-/// GLOBE7 of two tables at once (two SIMD lanes; each value is that of thermosphere_expansion to the bit).
-std::array<double, 2> thermosphere_expansion_pair(const ThermospherePair& tables, const Harmonics& h,
+/// GLOBE7 of four tables at once (four SIMD lanes; each value is that of thermosphere_expansion to the bit): AVX2
+/// where the processor has it (nrlmsise00_expansion_avx2.cpp), else the same code on SSE2.
+std::array<double, 4> thermosphere_expansion_quad(const ThermosphereQuad& tables, const Harmonics& h,
                                                   const HarmonicsLanes& lanes, const SwitchFactors& sw);
+/// The same always on the portable build (for the check that the AVX2 build gives the same bits).
+std::array<double, 4> thermosphere_expansion_quad_portable(const ThermosphereQuad& tables, const Harmonics& h,
+                                                           const HarmonicsLanes& lanes, const SwitchFactors& sw);
+/// Whether thermosphere_expansion_quad runs the AVX2 build on this processor.
+bool thermosphere_expansion_uses_avx2();
 
 /// GLOB7S: G(L) of a lower-atmosphere table. `activity` is the magnetic-activity function of the thermosphere's
 /// T_lb table (kPd row 3), which the model carries over to these expansions.

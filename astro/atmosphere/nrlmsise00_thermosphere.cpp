@@ -89,24 +89,25 @@ ThermosphereResult thermosphere(double z, const ModelContext& ctx, ThermosphereS
   const bool all_species = scope == ThermosphereScope::kAllSpecies;
   ThermosphereResult out;
 
-  // G(L) of the tables this altitude needs, two at a time (thermosphere_expansion_pair: the values of the scalar
-  // expansion to the bit): T_inf and the gradient, T_lb and N2, He and O, O2 and Ar, H and N, anomalous O.
+  // G(L) of the tables this altitude needs, four at a time (thermosphere_expansion_quad: the values of the scalar
+  // expansion to the bit): T_inf, the gradient, T_lb and N2; He, O, O2 and Ar; H, N and anomalous O. T_inf and the
+  // gradient are only read where they vary (above z_a, above 72.5 km), H, N and O* only for all species.
   const HarmonicsLanes lanes = harmonics_lanes(h);
-  const auto g_pair = [&](ThermospherePairIndex pair) {
-    return thermosphere_expansion_pair(tables.pairs[pair], h, lanes, switches);
+  const auto g_quad = [&](ThermosphereQuadIndex quad) {
+    return thermosphere_expansion_quad(tables.quads[quad], h, lanes, switches);
   };
   const bool t_inf_varies = z > bates_junction_km();
   const bool gradient_varies = z > kMesosphereTopKm;
-  std::array<double, 2> g_temperature{};
-  if (t_inf_varies || gradient_varies) g_temperature = g_pair(kPairTinfGradient);
-  const std::array<double, 2> g_tlb_n2 = g_pair(kPairTlbN2);
-  const std::array<double, 2> g_he_o = g_pair(kPairHeO);
-  const std::array<double, 2> g_o2_ar = g_pair(kPairO2Ar);
-  std::array<double, 2> g_h_n{}, g_hot_o{};
-  if (all_species) {
-    g_h_n = g_pair(kPairHN);
-    g_hot_o = g_pair(kPairHotO);
-  }
+  const std::array<double, 4> g_temperatures_n2 = g_quad(kQuadTemperaturesN2);
+  const std::array<double, 4> g_he_o_o2_ar = g_quad(kQuadHeOO2Ar);
+  std::array<double, 4> g_h_n_hot_o{};
+  if (all_species) g_h_n_hot_o = g_quad(kQuadHNHotO);
+  const std::array<double, 2> g_temperature{g_temperatures_n2[0], g_temperatures_n2[1]};
+  const std::array<double, 2> g_tlb_n2{g_temperatures_n2[2], g_temperatures_n2[3]};
+  const std::array<double, 2> g_he_o{g_he_o_o2_ar[0], g_he_o_o2_ar[1]};
+  const std::array<double, 2> g_o2_ar{g_he_o_o2_ar[2], g_he_o_o2_ar[3]};
+  const std::array<double, 2> g_h_n{g_h_n_hot_o[0], g_h_n_hot_o[1]};
+  const std::array<double, 1> g_hot_o{g_h_n_hot_o[2]};
 
   // Exospheric temperature, T_lb and the gradient at z_lb; the variations of T_inf do not matter below z_a and
   // those of the gradient not below 72.5 km.
