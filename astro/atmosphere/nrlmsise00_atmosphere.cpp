@@ -23,8 +23,7 @@ Nrlmsise00Atmosphere::Nrlmsise00Atmosphere(std::shared_ptr<const SpaceWeather> s
 Nrlmsise00Input Nrlmsise00Atmosphere::model_input(const Epoch& epoch, const Vec3& r_eci_m) const {
   const Geodetic geodetic = ecef_to_geodetic(eci_to_ecef_position(r_eci_m, epoch, *earth_));
   Nrlmsise00Input in;
-  in.day_of_year = epoch.day_of_year_utc();
-  in.ut_seconds = epoch.seconds_of_day_utc();
+  epoch.utc_day_of_year_and_seconds(in.day_of_year, in.ut_seconds);
   in.altitude_km = geodetic.altitude_m / 1000.0;
   in.latitude_deg = geodetic.latitude_rad * constants::kRadToDeg;
   in.longitude_deg = geodetic.longitude_rad * constants::kRadToDeg;

@@ -1,6 +1,7 @@
 #include "astro/time/epoch.hpp"
 
 #include <algorithm>
+#include <limits>
 #include <charconv>
 #include <cmath>
 #include <cstdio>
@@ -59,10 +60,19 @@ const std::vector<LeapStep>& leap_steps() {
 /// Number of leap steps that have started at the TAI second tai_whole_s (tai_start <= tai_whole_s): the table is
 /// sorted, so a binary search (every density evaluation converts its epoch to UTC).
 std::size_t steps_started_by(std::int64_t tai_whole_s) {
+  // This thread's last answer holds for the TAI seconds between the two steps around it (several calls per
+  // right-hand side of a propagation, all in the same interval).
+  thread_local std::int64_t memo_from = 1, memo_to = 0;  // empty until the first search
+  thread_local std::size_t memo_k = 0;
+  if (memo_from <= tai_whole_s && tai_whole_s < memo_to) return memo_k;
   const auto& steps = leap_steps();
   const auto it = std::upper_bound(steps.begin(), steps.end(), tai_whole_s,
                                    [](std::int64_t t, const LeapStep& e) { return t < e.tai_start; });
-  return static_cast<std::size_t>(it - steps.begin());
+  const auto k = static_cast<std::size_t>(it - steps.begin());
+  memo_from = k == 0 ? std::numeric_limits<std::int64_t>::min() : steps[k - 1].tai_start;
+  memo_to = k == steps.size() ? std::numeric_limits<std::int64_t>::max() : steps[k].tai_start;
+  memo_k = k;
+  return k;
 }
 
 int tai_minus_utc_on_utc_day(std::int64_t utc_day) {
@@ -348,6 +358,21 @@ int Epoch::day_of_year_utc() const {
   int year = 0, month = 0, day_of_month = 0;
   civil_from_days(day, year, month, day_of_month);
   return static_cast<int>(day - days_from_civil(year, 1, 1)) + 1;
+}
+
+void Epoch::utc_day_of_year_and_seconds(int& day_of_year, double& seconds_of_day) const {
+  std::int64_t day = 0;
+  seconds_of_day = utc_day_and_seconds(day);
+  // The day of year of this thread's last UTC day is kept (day_of_year_utc's arithmetic, once a day).
+  thread_local std::int64_t memo_day = std::numeric_limits<std::int64_t>::min();
+  thread_local int memo_day_of_year = 0;
+  if (day != memo_day) {
+    int year = 0, month = 0, day_of_month = 0;
+    civil_from_days(day, year, month, day_of_month);
+    memo_day_of_year = static_cast<int>(day - days_from_civil(year, 1, 1)) + 1;
+    memo_day = day;
+  }
+  day_of_year = memo_day_of_year;
 }
 
 double Epoch::seconds_of_day_utc() const {

@@ -77,6 +77,8 @@ class Epoch {
 
   int day_of_year_utc() const;        //!< 1..366
   double seconds_of_day_utc() const;  //!< [s] 0..86401
+  /// Both at once (one calendar split instead of two: every density evaluation needs them), the same values.
+  void utc_day_of_year_and_seconds(int& day_of_year, double& seconds_of_day) const;
 
   /// Seconds from `other` to this epoch (TAI, exact to the stored resolution).
   double operator-(const Epoch& other) const;

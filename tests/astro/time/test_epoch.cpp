@@ -119,12 +119,43 @@ TEST(Epoch, MjdAndSecondsOfDayAreTheCalendarFieldsToTheBit) {
     const auto t = e.to_calendar(TimeScale::kUtc);
     ASSERT_EQ(e.mjd_utc(), reference_mjd(e)) << e.to_iso8601_utc(6);
     ASSERT_EQ(e.seconds_of_day_utc(), t.hour * 3600.0 + t.minute * 60.0 + t.second) << e.to_iso8601_utc(6);
+    // The combined form the density model calls (its day of year kept per thread): the same two values.
+    int day_of_year = 0;
+    double seconds_of_day = 0.0;
+    e.utc_day_of_year_and_seconds(day_of_year, seconds_of_day);
+    ASSERT_EQ(day_of_year, static_cast<int>(dragfleet::astro::days_from_civil(t.year, t.month, t.day) -
+                                            dragfleet::astro::days_from_civil(t.year, 1, 1)) + 1)
+        << e.to_iso8601_utc(6);
+    ASSERT_EQ(day_of_year, e.day_of_year_utc());
+    ASSERT_EQ(seconds_of_day, e.seconds_of_day_utc());
     ++checked;
   }
   EXPECT_GT(checked, 20000u);
   const Epoch leap = Epoch::from_utc(2016, 12, 31, 23, 59, 60.25);
   EXPECT_EQ(leap.mjd_utc(), reference_mjd(leap));
   EXPECT_DOUBLE_EQ(leap.seconds_of_day_utc(), 86400.25);
+  int day_of_year = 0;
+  double seconds_of_day = 0.0;
+  leap.utc_day_of_year_and_seconds(day_of_year, seconds_of_day);
+  EXPECT_EQ(day_of_year, 366);
+  EXPECT_DOUBLE_EQ(seconds_of_day, 86400.25);
+}
+
+TEST(Epoch, TheLeapSecondLookupKeptPerThreadFollowsEveryJump) {
+  // The thread's last leap-second interval is reused (epoch.cpp, steps_started_by): epochs taken in turn on either
+  // side of steps, and on the leap second itself, must each get Bulletin C's value.
+  const Epoch a = Epoch::from_utc(2016, 12, 31, 23, 59, 59.5);
+  const Epoch leap = Epoch::parse_iso8601("2016-12-31T23:59:60.5Z");
+  const Epoch b = Epoch::from_utc(2017, 1, 1, 0, 0, 0.5);
+  const Epoch early = Epoch::from_utc(1972, 6, 30, 12);
+  for (int k = 0; k < 3; ++k) {
+    EXPECT_DOUBLE_EQ(a.tai_minus_utc(), 36.0);
+    EXPECT_DOUBLE_EQ(b.tai_minus_utc(), 37.0);
+    EXPECT_EQ(leap.to_iso8601_utc(1), "2016-12-31T23:59:60.5Z");
+    EXPECT_DOUBLE_EQ(early.tai_minus_utc(), 10.0);
+    EXPECT_DOUBLE_EQ(leap.seconds_of_day_utc(), 86400.5);
+    EXPECT_DOUBLE_EQ(b.seconds_of_day_utc(), 0.5);
+  }
 }
 
 // The integer TAI nanoseconds the daemon stores and serves (storage/epoch_codec) and the blackout cuts lie on: a
