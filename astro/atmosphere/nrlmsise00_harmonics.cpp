@@ -279,20 +279,24 @@ void expansion_quad_avx2(const ThermosphereQuad& tables, const HarmonicsLanes& l
 
 namespace {
 
-Lanes4 quad_activity(const ThermosphereQuad& tables, const Harmonics& h, const SwitchFactors& sw) {
-  return Lanes4{geomagnetic_activity(tables.tables[0], h, sw), geomagnetic_activity(tables.tables[1], h, sw),
-                geomagnetic_activity(tables.tables[2], h, sw), geomagnetic_activity(tables.tables[3], h, sw)};
+using QuadKernel = void (*)(const ThermosphereQuad&, const HarmonicsLanes&, const double*, const Lanes4*,
+                            const Lanes4*, bool, const Lanes4&, double*);
+
+std::array<double, 4> expand_quad(QuadKernel kernel, const ThermosphereQuad& tables, const Harmonics& h,
+                                  const HarmonicsLanes& lanes, const SwitchFactors& sw) {
+  const Lanes4 activity{geomagnetic_activity(tables.tables[0], h, sw), geomagnetic_activity(tables.tables[1], h, sw),
+                        geomagnetic_activity(tables.tables[2], h, sw), geomagnetic_activity(tables.tables[3], h, sw)};
+  std::array<double, 4> out{};
+  kernel(tables, lanes, sw.main.data(), sw.cross_lanes.data(), sw.abs_main_lanes.data(), sw.ap_history, activity,
+         out.data());
+  return out;
 }
 
 }  // namespace
 
 std::array<double, 4> thermosphere_expansion_quad_portable(const ThermosphereQuad& tables, const Harmonics& h,
                                                            const HarmonicsLanes& lanes, const SwitchFactors& sw) {
-  const Lanes4 activity = quad_activity(tables, h, sw);
-  std::array<double, 4> out{};
-  expansion_quad_kernel(tables, lanes, sw.main.data(), sw.cross_lanes.data(), sw.abs_main_lanes.data(), sw.ap_history,
-                        activity, out.data());
-  return out;
+  return expand_quad(&expansion_quad_kernel, tables, h, lanes, sw);
 }
 
 bool thermosphere_expansion_uses_avx2() {
@@ -306,12 +310,8 @@ bool thermosphere_expansion_uses_avx2() {
 
 std::array<double, 4> thermosphere_expansion_quad(const ThermosphereQuad& tables, const Harmonics& h,
                                                   const HarmonicsLanes& lanes, const SwitchFactors& sw) {
-  if (!thermosphere_expansion_uses_avx2()) return thermosphere_expansion_quad_portable(tables, h, lanes, sw);
-  const Lanes4 activity = quad_activity(tables, h, sw);
-  std::array<double, 4> out{};
-  expansion_quad_avx2(tables, lanes, sw.main.data(), sw.cross_lanes.data(), sw.abs_main_lanes.data(), sw.ap_history,
-                      activity, out.data());
-  return out;
+  return expand_quad(thermosphere_expansion_uses_avx2() ? &expansion_quad_avx2 : &expansion_quad_kernel, tables, h,
+                     lanes, sw);
 }
 
 double thermosphere_expansion(const ThermosphereTable& table, const Harmonics& h, const SwitchFactors& sw) {

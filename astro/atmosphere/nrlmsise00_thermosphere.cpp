@@ -107,7 +107,7 @@ ThermosphereResult thermosphere(double z, const ModelContext& ctx, ThermosphereS
   const std::array<double, 2> g_he_o{g_he_o_o2_ar[0], g_he_o_o2_ar[1]};
   const std::array<double, 2> g_o2_ar{g_he_o_o2_ar[2], g_he_o_o2_ar[3]};
   const std::array<double, 2> g_h_n{g_h_n_hot_o[0], g_h_n_hot_o[1]};
-  const std::array<double, 1> g_hot_o{g_h_n_hot_o[2]};
+  const double g_hot_o = g_h_n_hot_o[2];
 
   // Exospheric temperature, T_lb and the gradient at z_lb; the variations of T_inf do not matter below z_a and
   // those of the gradient not below 72.5 km.
@@ -265,7 +265,7 @@ ThermosphereResult thermosphere(double z, const ModelContext& ctx, ThermosphereS
   if (all_species) {
     const double t_hot = kPdm[kPdmHotO][9] * kPdl[0][6];
     const ThermosphereProfile hot(t_hot, t_hot, shape, ctx.gravity, out.nodes, z < bates_junction_km());
-    const double diffusive = hot.density(hot.at(z), n_lb_of(kPdmHotO, kPdHotO, g_hot_o[0]), kMassO, 0.0);
+    const double diffusive = hot.density(hot.at(z), n_lb_of(kPdmHotO, kPdHotO, g_hot_o), kMassO, 0.0);
     const double shape_height = kPdm[kPdmHotO][5];
     const double z_hot = kPdm[kPdmHotO][4];
     const double scale_height = scale_height_km(z_hot, kMassO, t_hot, ctx.gravity);
