@@ -352,18 +352,17 @@ double Epoch::jd_ut1() const { return jd_utc(); }
 double Epoch::julian_centuries_tt() const { return (jd_tt() - 2451545.0) / 36525.0; }
 
 int Epoch::day_of_year_utc() const {
-  // The UTC day number is to_calendar's own (days_from_civil of its date gives it back): only the year is needed.
-  std::int64_t day = 0;
-  to_calendar_fields(TimeScale::kUtc, day);
-  int year = 0, month = 0, day_of_month = 0;
-  civil_from_days(day, year, month, day_of_month);
-  return static_cast<int>(day - days_from_civil(year, 1, 1)) + 1;
+  int day_of_year = 0;
+  double seconds_of_day = 0.0;
+  utc_day_of_year_and_seconds(day_of_year, seconds_of_day);
+  return day_of_year;
 }
 
 void Epoch::utc_day_of_year_and_seconds(int& day_of_year, double& seconds_of_day) const {
   std::int64_t day = 0;
   seconds_of_day = utc_day_and_seconds(day);
-  // The day of year of this thread's last UTC day is kept (day_of_year_utc's arithmetic, once a day).
+  // The UTC day number is to_calendar's own (days_from_civil of its date gives it back): only the year is needed.
+  // The day of year of this thread's last UTC day is kept (the civil-date arithmetic once a day).
   thread_local std::int64_t memo_day = std::numeric_limits<std::int64_t>::min();
   thread_local int memo_day_of_year = 0;
   if (day != memo_day) {
