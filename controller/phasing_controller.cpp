@@ -560,6 +560,23 @@ constexpr double kFreeAccelPriorFraction = 0.1;
 /// priors combined): the data, not the count of pairs, must have narrowed it.
 constexpr double kMeasuredScaleFraction = 0.5;
 
+/// The modelled low-drag drift's effect over the plan's first k steps (Eq. 6's zero-order hold).
+static PlannedEffect modelled_drift(const SatelliteCommandPlan& p, std::size_t k, double step_s) {
+  PlannedEffect d;
+  for (std::size_t j = 0; j < k && j < p.drift_theta_ddot_rad_s2.size(); ++j) {
+    d.theta_rad += p.drift_theta_ddot_rad_s2[j] * step_s * step_s * (static_cast<double>(k - j) - 0.5);
+    d.theta_dot_rad_s += p.drift_theta_ddot_rad_s2[j] * step_s;
+  }
+  return d;
+}
+PlannedEffect commanded_effect_at_model(const SatelliteCommandPlan& p, std::size_t k, double elapsed_s, double step_s,
+                                        double authority_margin) {
+  const double scale = 1.0 / (1.0 - authority_margin);
+  const PlannedEffect d = modelled_drift(p, k, step_s);
+  return {(p.predicted_theta_rad[k] - p.theta_rad - elapsed_s * p.theta_dot_rad_s - d.theta_rad) * scale + d.theta_rad,
+          (p.predicted_theta_dot_rad_s[k] - p.theta_dot_rad_s - d.theta_dot_rad_s) * scale + d.theta_dot_rad_s};
+}
+
 /// The duty row satellite `id` flew under `plan` (its commands, rows in the order of its non-reference satellites),
 /// or nullptr.
 static const std::vector<double>* command_row(const PhasingCyclePlan& plan, const std::string& id) {
@@ -696,28 +713,23 @@ void PhasingController::filter_pairs(Cycle& c) const {
   const double model_r = c.model_authority(c.plan.reference_id).front();  // the authority-scale filter's reference
   for (auto& s : c.plan.estimate.satellites) {
     if (s.id == c.plan.reference_id) continue;
-    const estimator::PairMeasurement z = estimator::measurement_from_od_noise(
-        s.theta_rad, s.theta_dot_rad_s, options_.od_noise_of(s.id, s.od_source), reference_noise, c.reference_mean.a_m);
+    // The OD states' noise and the fit's own leftover of the short-period motion (with_fit_sigmas).
+    const estimator::PairMeasurement z = estimator::with_fit_sigmas(
+        estimator::measurement_from_od_noise(s.theta_rad, s.theta_dot_rad_s, options_.od_noise_of(s.id, s.od_source),
+                                             reference_noise, c.reference_mean.a_m),
+        s.theta_sigma_rad, s.theta_dot_sigma_rad_s);
     estimator::PairEstimate e = estimator::initial_estimate(z);
     std::optional<estimator::AuthorityScaleEstimate> seen;
     const double model_a = c.model_authority(s.id).front();
     const SatelliteCommandPlan* p = previous ? previous->find(s.id) : nullptr;
     if (p && p->filtered && k < p->predicted_theta_rad.size() && k < p->predicted_theta_dot_rad_s.size() &&
         std::abs(elapsed_s - static_cast<double>(k) * previous->step_s) < 1.0) {
-      // The plan predicted with (1 - margin) x the model's authority; Eq. 6 is linear in it.
-      // The modelled drift (not scaled) is taken out of the prediction first.
-      const double scale = 1.0 / (1.0 - options_.authority_margin);
-      double drift_theta = 0.0, drift_rate = 0.0;
       const double ds = previous->step_s;
-      for (std::size_t j = 0; j < k && j < p->drift_theta_ddot_rad_s2.size(); ++j) {
-        drift_theta += p->drift_theta_ddot_rad_s2[j] * ds * ds * (static_cast<double>(k - j) - 0.5);
-        drift_rate += p->drift_theta_ddot_rad_s2[j] * ds;
-      }
+      const PlannedEffect ce = commanded_effect_at_model(*p, k, elapsed_s, ds, options_.authority_margin);
       estimator::PairProcessModel m;
       m.interval_s = elapsed_s;
-      m.commanded_theta_rad =
-          (p->predicted_theta_rad[k] - p->theta_rad - elapsed_s * p->theta_dot_rad_s - drift_theta) * scale + drift_theta;
-      m.commanded_theta_dot_rad_s = (p->predicted_theta_dot_rad_s[k] - p->theta_dot_rad_s - drift_rate) * scale + drift_rate;
+      m.commanded_theta_rad = ce.theta_rad;
+      m.commanded_theta_dot_rad_s = ce.theta_dot_rad_s;
       m.authority_uncertainty = sf.authority_uncertainty;
       m.accel_sigma_rad_s2 = sf.accel_sigma_fraction * model_a;
       e = estimator::filter_pair(*p->filtered, m, z);
@@ -738,8 +750,9 @@ void PhasingController::filter_pairs(Cycle& c) const {
             sm.reference_theta_rad += prior.reference_authority_rad_s2 * u_ref[j] * lever;
             sm.reference_theta_dot_rad_s += prior.reference_authority_rad_s2 * u_ref[j] * ds;
           }
-          sm.drift_theta_rad = drift_theta;
-          sm.drift_theta_dot_rad_s = drift_rate;
+          const PlannedEffect drift = modelled_drift(*p, k, ds);
+          sm.drift_theta_rad = drift.theta_rad;
+          sm.drift_theta_dot_rad_s = drift.theta_dot_rad_s;
           sm.accel_sigma_rad_s2 = m.accel_sigma_rad_s2;
           sm.scale_walk_sigma_per_day = sf.authority_scale_walk_per_day;
           sm.fluctuation_sigma = sf.authority_uncertainty;

@@ -232,6 +232,18 @@ struct FleetAuthorityScale {
 };
 FleetAuthorityScale fleet_authority_scale(const std::vector<estimator::AuthorityScaleEstimate>& pairs);
 
+/// The commanded part of a plan's prediction for one satellite k steps (elapsed_s) after the plan's epoch, at the
+/// model's authority: the plan predicted with (1 - margin) x it, and Eq. 6 is linear in it, so its prediction less
+/// the free motion (theta_0 + T theta_dot_0) and less the modelled drift (not scaled: it is not a command) is scaled
+/// by 1 / (1 - margin) and the drift added back: the pair filter's commanded effect (its process model), since the
+/// margin is the law's deliberate shortfall, not a model error. Needs k < the plan's predicted rows.
+struct PlannedEffect {
+  double theta_rad = 0.0;
+  double theta_dot_rad_s = 0.0;
+};
+PlannedEffect commanded_effect_at_model(const SatelliteCommandPlan& p, std::size_t k, double elapsed_s, double step_s,
+                                        double authority_margin);
+
 /// One option of the phasing-time / altitude trade (issue 21, "the planner can trade phasing time for altitude"):
 /// what the fleet's campaign would cost with the switching-feedback law's base duty d0 set to reference_duty. A
 /// lower d0 brakes with less (the law's backward acceleration is c d0 r) and sinks the whole fleet more slowly (every

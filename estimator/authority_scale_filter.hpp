@@ -8,10 +8,11 @@
 // flies one duty (a family run with a 42 % shortfall kept its BC_H estimate within 10 % of the prior for 300 days,
 // docs/HISTORY.md, session 20). The relative motion itself measures it: over a cycle the pair's angle moves by its
 // free motion plus s_sat times what the satellite's commands should give and less s_ref times the reference's, and
-// with kilometre-level OD theta is still known to 0.01 deg while the commanded effects are degrees. The pair filter
-// (relative_state_filter.hpp) treats the authority error as white from cycle to cycle (Q = u^2 delta delta^T); here
-// the persistent part is a state, as a model bias is. One scale per pair would not do: two satellites flying the
-// same duty cancel in the model (delta = 0) while a 10 % difference of their BCs still moves them apart.
+// with kilometre-level OD theta is still known to a few hundredths of a degree (mean_angle_sigma_m) while the
+// commanded effects are degrees. The pair filter (relative_state_filter.hpp) treats the authority error as white
+// from cycle to cycle (Q = u^2 delta delta^T); here the persistent part is a state, as a model bias is. One scale
+// per pair would not do: two satellites flying the same duty cancel in the model (delta = 0) while a 10 %
+// difference of their BCs still moves them apart.
 //
 // Model over an interval T (Planet's Eq. 6, theta_ddot = a u_sat - r u_ref + d, linear in the authorities):
 //   theta'     = theta + T theta_dot + T^2/2 d + s_sat A - s_ref B + m_theta

@@ -52,4 +52,10 @@ double semi_major_axis_sigma_m(const OdNoiseModel& noise, double a_m) {
   return std::hypot(2.0 * noise.radial_m, 2.0 * v * a_m * a_m * noise.velocity_m_s / mu);
 }
 
+double mean_angle_sigma_m(const OdNoiseModel& noise, double a_m) {
+  if (noise.semi_major_axis_m > 0.0) return noise.along_track_m;
+  const double n = std::sqrt(astro::constants::kMuEarth / (a_m * a_m * a_m));
+  return std::hypot(noise.along_track_m, 2.0 * noise.velocity_m_s / n);
+}
+
 }  // namespace dragfleet::estimator

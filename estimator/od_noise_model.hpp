@@ -48,4 +48,13 @@ OdNoiseModel default_od_noise(OdSource source, const OdNoiseModel& gps);
 /// 1-sigma of the semi-major axis implied by one state with this noise at semi-major axis a [m].
 double semi_major_axis_sigma_m(const OdNoiseModel& noise, double a_m);
 
+/// 1-sigma along-track error [m] of the mean angle (the orbit's centre, what the relative-state fit's line
+/// recovers at the state's epoch) implied by one state with this noise at semi-major axis a [m]. An uncorrelated fix
+/// (semi_major_axis_m 0): hypot(sigma_T, 2 sigma_v / n) - a radial velocity error v_r leaves the position at the
+/// epoch as it is but moves the centre of the relative ellipse by 2 v_r / n along-track (Clohessy-Wiltshire,
+/// y(t) = (2 v_r / n)(cos n t - 1)); a fix's along-track velocity and radial position errors move the rate, not the
+/// angle at the epoch. At 10 m / 1 cm/s and 500 km the velocity term is 18 m, larger than the position's. An
+/// element set (semi_major_axis_m > 0) is one orbit whose velocity follows its position: sigma_T alone.
+double mean_angle_sigma_m(const OdNoiseModel& noise, double a_m);
+
 }  // namespace dragfleet::estimator

@@ -94,7 +94,10 @@ PairMeasurement measurement_from_od_noise(double theta_rad, double theta_dot_rad
   // The rate is the mean motion's, theta_dot = -1.5 n da / a (Kepler's third law), and one state's a carries both
   // its radial position and its along-track velocity error (vis-viva, circular: da = 2 dr + 2 dv / n).
   const double n = std::sqrt(astro::constants::kMuEarth / (a_m * a_m * a_m));
-  return {theta_rad, theta_dot_rad_s, std::sqrt(2.0) * sr / a_m, std::sqrt(2.0) * std::hypot(3.0 * n * sr, 3.0 * sv) / a_m};
+  // The mean angle (mean_angle_sigma_m): the along-track position error and the radial velocity's offset of the
+  // orbit's centre, 2 sigma_v / n (Clohessy-Wiltshire: y(t) = (2 v_r / n)(cos n t - 1) about -2 v_r / n).
+  return {theta_rad, theta_dot_rad_s, std::sqrt(2.0) * std::hypot(sr, 2.0 * sv / n) / a_m,
+          std::sqrt(2.0) * std::hypot(3.0 * n * sr, 3.0 * sv) / a_m};
 }
 
 PairMeasurement measurement_from_od_noise(double theta_rad, double theta_dot_rad_s, const OdNoiseModel& satellite,
@@ -109,8 +112,21 @@ PairMeasurement measurement_from_od_noise(double theta_rad, double theta_dot_rad
   auto rate_sigma = [&](const OdNoiseModel& m) {
     return 1.5 * n * std::max(semi_major_axis_sigma_m(m, a_m), 1e-3) / a_m;
   };
-  return {theta_rad, theta_dot_rad_s, std::hypot(satellite.along_track_m, reference.along_track_m) / a_m,
+  return {theta_rad, theta_dot_rad_s, std::hypot(mean_angle_sigma_m(satellite, a_m), mean_angle_sigma_m(reference, a_m)) / a_m,
           std::hypot(rate_sigma(satellite), rate_sigma(reference))};
+}
+
+PairMeasurement with_fit_sigmas(const PairMeasurement& z, double fit_theta_sigma_rad, double fit_theta_dot_sigma_rad_s) {
+  if (!(fit_theta_sigma_rad >= 0.0) || !(fit_theta_dot_sigma_rad_s >= 0.0) || !std::isfinite(fit_theta_sigma_rad) ||
+      !std::isfinite(fit_theta_dot_sigma_rad_s)) {
+    throw InvalidArgument("relative-state filter: the fit's sigmas must be finite and >= 0 (got " +
+                          std::to_string(fit_theta_sigma_rad) + " rad, " + std::to_string(fit_theta_dot_sigma_rad_s) +
+                          " rad/s)");
+  }
+  PairMeasurement out = z;
+  out.sigma_theta_rad = std::hypot(z.sigma_theta_rad, fit_theta_sigma_rad);
+  out.sigma_theta_dot_rad_s = std::hypot(z.sigma_theta_dot_rad_s, fit_theta_dot_sigma_rad_s);
+  return out;
 }
 
 }  // namespace dragfleet::estimator

@@ -51,19 +51,30 @@ PairEstimate initial_estimate(const PairMeasurement& z);
 PairEstimate filter_pair(const PairEstimate& previous, const PairProcessModel& model, const PairMeasurement& z);
 
 /// Measurement sigmas of a pair from the per-axis OD noise of both satellites (1 sigma, position [m], velocity
-/// [m/s]) at semi-major axis a [m]: sigma_theta = sqrt(2) sigma_r / a, sigma_theta_dot = sqrt(2) 1.5 n sigma_a / a
-/// with sigma_a = hypot(2 sigma_r, 2 sigma_v / n), the semi-major axis one state implies (vis-viva on a circular
-/// orbit: its radial position and along-track velocity errors), i.e. sqrt(2) hypot(3 n sigma_r, 3 sigma_v) / a.
+/// [m/s]) at semi-major axis a [m]: sigma_theta = sqrt(2) hypot(sigma_r, 2 sigma_v / n) / a, the mean angle one
+/// state implies (mean_angle_sigma_m: its along-track position and radial velocity errors), and
+/// sigma_theta_dot = sqrt(2) 1.5 n sigma_a / a with sigma_a = hypot(2 sigma_r, 2 sigma_v / n), the semi-major axis
+/// one state implies (vis-viva on a circular orbit: its radial position and along-track velocity errors), i.e.
+/// sqrt(2) hypot(3 n sigma_r, 3 sigma_v) / a.
 PairMeasurement measurement_from_od_noise(double theta_rad, double theta_dot_rad_s, double sigma_position_m,
                                           double sigma_velocity_m_s, double a_m);
 
 /// Measurement sigmas of a pair whose two satellites have their own OD noise (a GPS satellite against a TLE
-/// reference, ...): sigma_theta^2 = (sigma_T,i^2 + sigma_T,ref^2) / a^2 from the along-track sigmas;
+/// reference, ...): sigma_theta^2 = (sigma_m,i^2 + sigma_m,ref^2) / a^2 with sigma_m each model's mean-angle sigma
+/// (mean_angle_sigma_m: the along-track sigma, and for an uncorrelated fix its radial velocity's 2 sigma_v / n);
 /// sigma_theta_dot_i = 1.5 n sigma_a / a per satellite (the mean motion error, Kepler's third law) with sigma_a its
 /// model's own (a TLE) or else semi_major_axis_sigma_m's from the radial and velocity sigmas, combined in
 /// quadrature. Two equal models without sigma_a and with equal radial and along-track sigmas give exactly the
 /// per-axis form above.
 PairMeasurement measurement_from_od_noise(double theta_rad, double theta_dot_rad_s, const OdNoiseModel& satellite,
                                           const OdNoiseModel& reference, double a_m);
+
+/// The measurement with the relative-state fit's own sigmas added in quadrature (SatelliteRelativeState::
+/// theta_sigma_rad, theta_dot_sigma_rad_s: the line's intercept and slope from its residuals). The fit propagates one
+/// OD state, so its residuals are the pair's short-period motion, not noise, and the line leaves some of it in the
+/// mean angle: with GPS OD at 510 km (flock2p) the intercept's sigma is 1-3e-5 rad, 3-7 x the OD's 4.2e-6, and the
+/// authority-scale filter's mean normalised innovation squared over 50 days was 28 with the OD term alone against
+/// 0.98 with both (2 expected; docs/validation/phasing.md). InvalidArgument for a negative or non-finite sigma.
+PairMeasurement with_fit_sigmas(const PairMeasurement& z, double fit_theta_sigma_rad, double fit_theta_dot_sigma_rad_s);
 
 }  // namespace dragfleet::estimator

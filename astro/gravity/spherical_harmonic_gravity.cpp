@@ -153,17 +153,17 @@ void SphericalHarmonicGravity::accelerate(const Vec3& r_m, VwPair* vw, double ou
     const Pair b = splat(rec_b_[static_cast<std::size_t>(k)] * rho2);
     vw[k] = a * vw[idx(n - 1, m)] - b * vw[idx(n - 2, m)];
   };
-  int m = 0;
-  for (; m + 1 <= mv; m += 2) {
-    int n = m + 2;
+  int col = 0;  // the order m of the columns filled (its own name: the sum below loops over m)
+  for (; col + 1 <= mv; col += 2) {
+    int n = col + 2;
     for (; n + 1 <= nv; ++n) {  // column m at n, column m + 1 at n + 1 (same length, one row lower)
-      column_term(n, m);
-      column_term(n + 1, m + 1);
+      column_term(n, col);
+      column_term(n + 1, col + 1);
     }
-    for (; n <= nv; ++n) column_term(n, m);
+    for (; n <= nv; ++n) column_term(n, col);
   }
-  for (; m <= mv; ++m) {
-    for (int n = m + 2; n <= nv; ++n) column_term(n, m);
+  for (; col <= mv; ++col) {
+    for (int n = col + 2; n <= nv; ++n) column_term(n, col);
   }
 
   // Montenbruck & Gill Eq. 3.33 in normalised form, summed from the highest degree down (small terms first).

@@ -68,8 +68,8 @@ ManeuverOutcome DeterministicManeuverRunner::run(const ManeuverRequest& request,
   for (double t = 0.0; t <= duration_s + 1e-9; t += 60.0) {
     const int tenth = static_cast<int>(10.0 * t / duration_s);
     const double deputy = (tenth % 2 == 0 ? 45.0 : -45.0) * astro::constants::kDegToRad;
-    out.chief_yaw.push_back({request.start + t, 0.0, std::nullopt});
-    out.deputy_yaw.push_back({request.start + t, deputy, std::nullopt});
+    out.chief_yaw.push_back({request.start + t, 0.0, std::nullopt, std::nullopt});
+    out.deputy_yaw.push_back({request.start + t, deputy, std::nullopt, std::nullopt});
   }
   out.iterations = iterations;
   out.status = ManeuverStatus::kPlanned;

@@ -459,3 +459,40 @@ TEST(PhasingController, AvoidCrossingsTakesTheSlotsInTheFleetsOrderAndThePredict
   for (const auto& [key, target] : key_target) EXPECT_EQ(key >= 0.0, target > 0.0);
 }
 
+
+// commanded_effect_at_model: a plan predicted with (1 - margin) x the model's authority, its commanded part taken
+// back to the model's authority. Reference: Eq. 6 integrated step by step at the model's authority itself
+// (zero-order hold: theta += dt theta_dot + dt^2 / 2 g, theta_dot += dt g, g = a u_j + d_j), the drift unscaled.
+TEST(PhasingController, ThePlansCommandedEffectAtTheModelsAuthorityIsEq6FlownAtIt) {
+  const double dt = 3.2 * 3600.0, a = 2.5e-14, margin = 0.2;
+  const std::vector<double> duty{1.0, 1.0, 0.3, 0.0, 0.7, 1.0, 0.5, 0.0};
+  const std::vector<double> drift{1e-15, 1.2e-15, 0.8e-15, 1e-15, 1.1e-15, 0.9e-15, 1e-15, 1e-15};
+  auto fly = [&](double authority, std::vector<double>& th, std::vector<double>& v) {
+    double x = 0.3, xd = -2e-7;
+    th.assign(1, x);
+    v.assign(1, xd);
+    for (std::size_t j = 0; j < duty.size(); ++j) {
+      const double g = authority * duty[j] + drift[j];
+      x += dt * xd + 0.5 * dt * dt * g;
+      xd += dt * g;
+      th.push_back(x);
+      v.push_back(xd);
+    }
+  };
+  SatelliteCommandPlan p;
+  p.theta_rad = 0.3;
+  p.theta_dot_rad_s = -2e-7;
+  p.drift_theta_ddot_rad_s2 = drift;
+  fly((1.0 - margin) * a, p.predicted_theta_rad, p.predicted_theta_dot_rad_s);
+  std::vector<double> th, v;
+  fly(a, th, v);
+  for (std::size_t k = 0; k <= duty.size(); ++k) {
+    const double t = static_cast<double>(k) * dt;
+    const PlannedEffect e = commanded_effect_at_model(p, k, t, dt, margin);
+    EXPECT_NEAR(p.theta_rad + t * p.theta_dot_rad_s + e.theta_rad, th[k], 1e-12) << k;
+    EXPECT_NEAR(p.theta_dot_rad_s + e.theta_dot_rad_s, v[k], 1e-19) << k;
+    // No margin: the plan's own prediction.
+    const PlannedEffect same = commanded_effect_at_model(p, k, t, dt, 0.0);
+    EXPECT_NEAR(p.theta_rad + t * p.theta_dot_rad_s + same.theta_rad, p.predicted_theta_rad[k], 1e-12) << k;
+  }
+}

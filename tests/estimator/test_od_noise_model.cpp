@@ -36,6 +36,10 @@ TEST(OdNoiseModel, SemiMajorAxisSigma) {
   const OdNoiseModel gps{10.0, 10.0, 10.0, 0.01, 0.0};
   EXPECT_NEAR(semi_major_axis_sigma_m(gps, a), std::hypot(20.0, 2.0 * a * 0.01 / v), 1e-9);
   EXPECT_EQ(semi_major_axis_sigma_m({200.0, 1000.0, 200.0, 1.0, 30.0}, a), 30.0);
+  // The mean angle: along-track position and the radial velocity's 2 sigma_v / n (a / v = 1 / n); an element set's
+  // along-track sigma alone.
+  EXPECT_NEAR(mean_angle_sigma_m(gps, a), std::hypot(10.0, 2.0 * a * 0.01 / v), 1e-9);
+  EXPECT_EQ(mean_angle_sigma_m({200.0, 1000.0, 200.0, 1.0, 30.0}, a), 1000.0);
 }
 
 TEST(PairMeasurement, EqualModelsGiveThePerAxisFormExactly) {
@@ -53,15 +57,17 @@ TEST(PairMeasurement, TleSatelliteAgainstGpsReference) {
   const OdNoiseModel gps{10.0, 10.0, 10.0, 0.01, 0.0};
   const OdNoiseModel tle{200.0, 1000.0, 200.0, 1.0, 30.0};
   const PairMeasurement z = measurement_from_od_noise(0.0, 0.0, tle, gps, a);
-  EXPECT_NEAR(z.sigma_theta_rad, std::hypot(1000.0, 10.0) / a, 1e-15);
+  // The TLE's along-track sigma (one orbit: its velocity follows its position); the GPS fix's mean angle adds its
+  // radial velocity's 2 sigma_v / n (mean_angle_sigma_m).
+  EXPECT_NEAR(z.sigma_theta_rad, std::hypot(1000.0, std::hypot(10.0, 2.0 * 0.01 / n)) / a, 1e-15);
   // The TLE's rate from its sigma_a; the GPS fix's from the a its radial position and velocity imply (vis-viva:
   // 2 sigma_r and 2 sigma_v / n), both through Kepler's third law, 1.5 n sigma_a / a.
   EXPECT_NEAR(z.sigma_theta_dot_rad_s, std::hypot(1.5 * n * 30.0 / a, 1.5 * n * std::hypot(2.0 * 10.0, 2.0 * 0.01 / n) / a),
               1e-18);
-  // Symmetric, and the TLE's theta is ~100 x worse than a GPS pair's while its rate is comparable.
+  // Symmetric, and the TLE's theta is ~35 x worse than a GPS pair's (20.9 m each) while its rate is comparable.
   const PairMeasurement swapped = measurement_from_od_noise(0.0, 0.0, gps, tle, a);
   EXPECT_DOUBLE_EQ(swapped.sigma_theta_rad, z.sigma_theta_rad);
   const PairMeasurement both_gps = measurement_from_od_noise(0.0, 0.0, gps, gps, a);
-  EXPECT_GT(z.sigma_theta_rad / both_gps.sigma_theta_rad, 50.0);
+  EXPECT_GT(z.sigma_theta_rad / both_gps.sigma_theta_rad, 30.0);
   EXPECT_LT(z.sigma_theta_dot_rad_s / both_gps.sigma_theta_dot_rad_s, 3.0);
 }

@@ -6,7 +6,9 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
+#include <utility>
 #include <random>
 
 #include "astro/core/constants.hpp"
@@ -21,9 +23,10 @@ constexpr double kA = 6853e3;  // [m] 475 km
 
 TEST(RelativeStateFilter, NoiseModelOfASingleOdState) {
   const PairMeasurement z = measurement_from_od_noise(0.1, 1e-8, 10.0, 0.01, kA);
-  EXPECT_NEAR(z.sigma_theta_rad, std::sqrt(2.0) * 10.0 / kA, 1e-15);
-  // 10 m radial and 1 cm/s along-track per satellite: sqrt(2) hypot(3 n 10 m, 3 x 1 cm/s) / a = 0.047 deg/day.
   const double n = std::sqrt(astro::constants::kMuEarth / (kA * kA * kA));
+  // The mean angle: 10 m along-track and the 1 cm/s radial velocity's 2 sigma_v / n = 18.4 m.
+  EXPECT_NEAR(z.sigma_theta_rad, std::sqrt(2.0) * std::hypot(10.0, 2.0 * 0.01 / n) / kA, 1e-15);
+  // 10 m radial and 1 cm/s along-track per satellite: sqrt(2) hypot(3 n 10 m, 3 x 1 cm/s) / a = 0.047 deg/day.
   EXPECT_NEAR(z.sigma_theta_dot_rad_s, std::sqrt(2.0) * std::hypot(3.0 * n * 10.0, 3.0 * 0.01) / kA, 1e-18);
   EXPECT_GT(z.sigma_theta_dot_rad_s / kDeg * kDay, 0.045);
 }
@@ -55,6 +58,88 @@ TEST(RelativeStateFilter, TheRateSigmaOfOneStateIsTheScatterOfItsVisVivaMeanMoti
   EXPECT_NEAR(scatter / model, 1.0, 0.03);
   RecordProperty("scatter_deg_per_day", std::to_string(scatter / kDeg * kDay));
   RecordProperty("model_deg_per_day", std::to_string(model / kDeg * kDay));
+}
+
+// The mean angle a line fit recovers from one noisy state: two-body RK4 over the estimator's fit (one day from
+// the state's epoch, 60 s samples, theta_osc about the unperturbed circular reference, least-squares line), its
+// intercept's scatter over seeded per-axis (ECI) Gaussian states.
+double fitted_mean_angle_scatter(double sr, double sv, int trials) {
+  const double mu = astro::constants::kMuEarth;
+  const double n = std::sqrt(mu / (kA * kA * kA));
+  std::mt19937_64 rng(2025);
+  std::normal_distribution<double> gauss(0.0, 1.0);
+  auto accel = [mu](const std::array<double, 6>& y) {
+    const double r = std::sqrt(y[0] * y[0] + y[1] * y[1] + y[2] * y[2]);
+    const double k = -mu / (r * r * r);
+    return std::array<double, 6>{y[3], y[4], y[5], k * y[0], k * y[1], k * y[2]};
+  };
+  const double h = 20.0;
+  const int steps_per_sample = 3, samples = 1441;
+  double sum = 0.0, sum2 = 0.0;
+  for (int trial = 0; trial < trials; ++trial) {
+    std::array<double, 6> y{kA + sr * gauss(rng), sr * gauss(rng),  sr * gauss(rng),
+                            sv * gauss(rng),      std::sqrt(mu / kA) + sv * gauss(rng), sv * gauss(rng)};
+    double st = 0.0, sth = 0.0, stt = 0.0, stth = 0.0, previous = 0.0, turns = 0.0;
+    for (int k = 0; k < samples; ++k) {
+      const double t = k * steps_per_sample * h;
+      double th = std::atan2(y[1], y[0]) - n * t;
+      th -= astro::constants::kTwoPi * std::round(th / astro::constants::kTwoPi);
+      if (k > 0) turns += astro::constants::kTwoPi * std::round((previous - th) / astro::constants::kTwoPi);
+      previous = th;
+      th += turns;
+      st += t;
+      sth += th;
+      stt += t * t;
+      stth += t * th;
+      for (int j = 0; j < steps_per_sample; ++j) {
+        const auto k1 = accel(y);
+        std::array<double, 6> y2, y3, y4;
+        for (int i = 0; i < 6; ++i) y2[i] = y[i] + 0.5 * h * k1[i];
+        const auto k2 = accel(y2);
+        for (int i = 0; i < 6; ++i) y3[i] = y[i] + 0.5 * h * k2[i];
+        const auto k3 = accel(y3);
+        for (int i = 0; i < 6; ++i) y4[i] = y[i] + h * k3[i];
+        const auto k4 = accel(y4);
+        for (int i = 0; i < 6; ++i) y[i] += h / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]);
+      }
+    }
+    const double m = samples;
+    const double slope = (m * stth - st * sth) / (m * stt - st * st);
+    const double intercept = (sth - slope * st) / m;
+    sum += intercept;
+    sum2 += intercept * intercept;
+  }
+  const double mean = sum / trials;
+  return std::sqrt(sum2 / trials - mean * mean);
+}
+
+TEST(RelativeStateFilter, TheAngleSigmaOfOneStateIsTheScatterOfItsFittedMeanAngle) {
+  // Independent path (fitted_mean_angle_scatter) against the model's per-satellite sigma (the pair's / sqrt 2), for
+  // a GPS fix (10 m, 1 cm/s: the radial velocity's 2 sigma_v / n = 18 m beside the 10 m of position) and for a
+  // kilometre-level velocity (50 m, 0.9 m/s: 1.6 km, 33 x what the position alone gives - a family draw whose pair
+  // filters, weighing theta at 50 m, saw innovations 10 x their sigma).
+  for (const auto& [sr, sv] : {std::pair{10.0, 0.01}, std::pair{50.0, 0.9}}) {
+    const double scatter = fitted_mean_angle_scatter(sr, sv, 1500);
+    const double model = measurement_from_od_noise(0.0, 0.0, sr, sv, kA).sigma_theta_rad / std::sqrt(2.0);
+    EXPECT_NEAR(scatter / model, 1.0, 0.06) << sr << " m, " << sv << " m/s";
+    EXPECT_GT(scatter / (sr / kA), 1.5);  // the position alone is not the angle's error
+    RecordProperty("scatter_m_" + std::to_string(static_cast<int>(sr)), std::to_string(scatter * kA));
+    RecordProperty("model_m_" + std::to_string(static_cast<int>(sr)), std::to_string(model * kA));
+  }
+}
+
+TEST(RelativeStateFilter, TheFitsSigmasAddInQuadratureAndBadOnesAreRefused) {
+  const PairMeasurement z = measurement_from_od_noise(0.1, 1e-8, 10.0, 0.01, kA);
+  const PairMeasurement w = with_fit_sigmas(z, 3e-5, 4e-10);
+  EXPECT_EQ(w.theta_rad, z.theta_rad);
+  EXPECT_EQ(w.theta_dot_rad_s, z.theta_dot_rad_s);
+  EXPECT_NEAR(w.sigma_theta_rad, std::sqrt(z.sigma_theta_rad * z.sigma_theta_rad + 9e-10), 1e-18);
+  EXPECT_NEAR(w.sigma_theta_dot_rad_s, std::sqrt(z.sigma_theta_dot_rad_s * z.sigma_theta_dot_rad_s + 16e-20), 1e-22);
+  const PairMeasurement same = with_fit_sigmas(z, 0.0, 0.0);  // a noise-free fit leaves the OD's sigmas
+  EXPECT_EQ(same.sigma_theta_rad, z.sigma_theta_rad);
+  EXPECT_EQ(same.sigma_theta_dot_rad_s, z.sigma_theta_dot_rad_s);
+  EXPECT_THROW(with_fit_sigmas(z, -1e-6, 0.0), InvalidArgument);
+  EXPECT_THROW(with_fit_sigmas(z, 0.0, std::nan("")), InvalidArgument);
 }
 
 TEST(RelativeStateFilter, ExactModelAndExactMeasurementsStayExact) {
