@@ -112,11 +112,12 @@ PairMeasurement measurement_from_od_noise(double theta_rad, double theta_dot_rad
   auto rate_sigma = [&](const OdNoiseModel& m) {
     return 1.5 * n * std::max(semi_major_axis_sigma_m(m, a_m), 1e-3) / a_m;
   };
-  return {theta_rad, theta_dot_rad_s, std::hypot(mean_angle_sigma_m(satellite, a_m), mean_angle_sigma_m(reference, a_m)) / a_m,
-          std::hypot(rate_sigma(satellite), rate_sigma(reference))};
+  const double sigma_theta = std::hypot(mean_angle_sigma_m(satellite, a_m), mean_angle_sigma_m(reference, a_m)) / a_m;
+  return {theta_rad, theta_dot_rad_s, sigma_theta, std::hypot(rate_sigma(satellite), rate_sigma(reference))};
 }
 
-PairMeasurement with_fit_sigmas(const PairMeasurement& z, double fit_theta_sigma_rad, double fit_theta_dot_sigma_rad_s) {
+PairMeasurement with_fit_sigmas(const PairMeasurement& z, double fit_theta_sigma_rad,
+                                double fit_theta_dot_sigma_rad_s) {
   if (!(fit_theta_sigma_rad >= 0.0) || !(fit_theta_dot_sigma_rad_s >= 0.0) || !std::isfinite(fit_theta_sigma_rad) ||
       !std::isfinite(fit_theta_dot_sigma_rad_s)) {
     throw InvalidArgument("relative-state filter: the fit's sigmas must be finite and >= 0 (got " +
