@@ -569,12 +569,16 @@ static PlannedEffect modelled_drift(const SatelliteCommandPlan& p, std::size_t k
   }
   return d;
 }
-PlannedEffect commanded_effect_at_model(const SatelliteCommandPlan& p, std::size_t k, double elapsed_s, double step_s,
-                                        double authority_margin) {
+/// commanded_effect_at_model with the plan's modelled drift over the k steps (modelled_drift) given.
+static PlannedEffect commanded_effect_at_model(const SatelliteCommandPlan& p, std::size_t k, double elapsed_s,
+                                               const PlannedEffect& d, double authority_margin) {
   const double scale = 1.0 / (1.0 - authority_margin);
-  const PlannedEffect d = modelled_drift(p, k, step_s);
   return {(p.predicted_theta_rad[k] - p.theta_rad - elapsed_s * p.theta_dot_rad_s - d.theta_rad) * scale + d.theta_rad,
           (p.predicted_theta_dot_rad_s[k] - p.theta_dot_rad_s - d.theta_dot_rad_s) * scale + d.theta_dot_rad_s};
+}
+PlannedEffect commanded_effect_at_model(const SatelliteCommandPlan& p, std::size_t k, double elapsed_s, double step_s,
+                                        double authority_margin) {
+  return commanded_effect_at_model(p, k, elapsed_s, modelled_drift(p, k, step_s), authority_margin);
 }
 
 /// The duty row satellite `id` flew under `plan` (its commands, rows in the order of its non-reference satellites),
@@ -725,7 +729,8 @@ void PhasingController::filter_pairs(Cycle& c) const {
     if (p && p->filtered && k < p->predicted_theta_rad.size() && k < p->predicted_theta_dot_rad_s.size() &&
         std::abs(elapsed_s - static_cast<double>(k) * previous->step_s) < 1.0) {
       const double ds = previous->step_s;
-      const PlannedEffect ce = commanded_effect_at_model(*p, k, elapsed_s, ds, options_.authority_margin);
+      const PlannedEffect drift = modelled_drift(*p, k, ds);  // the pair filter's and the authority-scale filter's
+      const PlannedEffect ce = commanded_effect_at_model(*p, k, elapsed_s, drift, options_.authority_margin);
       estimator::PairProcessModel m;
       m.interval_s = elapsed_s;
       m.commanded_theta_rad = ce.theta_rad;
@@ -750,7 +755,6 @@ void PhasingController::filter_pairs(Cycle& c) const {
             sm.reference_theta_rad += prior.reference_authority_rad_s2 * u_ref[j] * lever;
             sm.reference_theta_dot_rad_s += prior.reference_authority_rad_s2 * u_ref[j] * ds;
           }
-          const PlannedEffect drift = modelled_drift(*p, k, ds);
           sm.drift_theta_rad = drift.theta_rad;
           sm.drift_theta_dot_rad_s = drift.theta_dot_rad_s;
           sm.accel_sigma_rad_s2 = m.accel_sigma_rad_s2;

@@ -1,10 +1,10 @@
 #include "astro/time/epoch.hpp"
 
 #include <algorithm>
-#include <limits>
 #include <charconv>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <span>
 #include <vector>
 
