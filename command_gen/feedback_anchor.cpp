@@ -196,7 +196,8 @@ CoupledDynamics anchor_frame(const CoupledDynamics& dyn) {
 CommandSchedule anchored_feedback_schedule(const CoupledDynamics& dyn, const std::vector<PairState>& initial,
                                            const std::vector<double>& targets_rad, const FeedbackAnchor& anchor,
                                            const SwitchingFeedbackOptions& options,
-                                           std::vector<PairState>* anchor_track, const CoupledDynamics* flown) {
+                                           std::vector<PairState>* anchor_track, const CoupledDynamics* flown,
+                                           const std::vector<double>* forward_curve_scale) {
   if (options.keep_order_gap_rad > 0.0) {
     throw InvalidArgument("anchored_feedback_schedule: keep_order_gap_rad must be 0 (no keep-order guard with the anchor)");
   }
@@ -216,7 +217,13 @@ CommandSchedule anchored_feedback_schedule(const CoupledDynamics& dyn, const std
   x0.push_back({anchor.reference_error_rad, anchor.reference_rate_rad_s});
   std::vector<double> targets = targets_rad;
   targets.push_back(0.0);
-  CommandSchedule in_frame = feedback_schedule(frame, x0, targets, options, flown_frame ? &*flown_frame : nullptr);
+  std::vector<double> scales;
+  if (forward_curve_scale) {
+    scales = *forward_curve_scale;
+    scales.push_back(1.0);  // the reference's own
+  }
+  CommandSchedule in_frame = feedback_schedule(frame, x0, targets, options, flown_frame ? &*flown_frame : nullptr,
+                                               forward_curve_scale ? &scales : nullptr);
   if (anchor_track) *anchor_track = (flown_frame ? *flown_frame : frame).propagate(x0, in_frame).pairs[n];
   CommandSchedule out;
   out.reference = std::move(in_frame.satellites[n]);

@@ -81,11 +81,13 @@ double anchored_time_optimum_s(const PairState& x, double target_rad, const Feed
 /// with the reference's row from its own law; `anchor_track` (if given) receives the reference's state in the
 /// frame at every step boundary (steps + 1 entries, the anchor's memory for the next plan). options.keep_order_gap_rad
 /// must be 0 (the keep-order guard is not defined with the anchor). `flown` (optional): the fleet is stepped through
-/// these dynamics' frame while the law plans with `dynamics` (feedback_schedule's `flown`).
+/// these dynamics' frame while the law plans with `dynamics` (feedback_schedule's `flown`). `forward_curve_scale`
+/// (optional, one per satellite): feedback_schedule's, the reference's own curve unscaled.
 CommandSchedule anchored_feedback_schedule(const CoupledDynamics& dynamics, const std::vector<PairState>& initial,
                                            const std::vector<double>& targets_rad, const FeedbackAnchor& anchor,
                                            const SwitchingFeedbackOptions& options,
                                            std::vector<PairState>* anchor_track = nullptr,
-                                           const CoupledDynamics* flown = nullptr);
+                                           const CoupledDynamics* flown = nullptr,
+                                           const std::vector<double>* forward_curve_scale = nullptr);
 
 }  // namespace dragfleet::command_gen

@@ -303,6 +303,8 @@ PhasingPlan switching_feedback_plan(const PlanInputs& in, std::mt19937_64& rng) 
     }
   }
   FlipFlopBound bound = flip_flop_bound(in, forward, backward);
+  const std::vector<double>* curve_scale =
+      in.problem.forward_curve_scale.empty() ? nullptr : &in.problem.forward_curve_scale;
   if (in.problem.anchor) {
     // Steered against the anchor: each pair's own optimum is its optimum in the anchor frame, and the reference's
     // travel there (authority r_k, no drift) bounds the fleet too.
@@ -319,9 +321,9 @@ PhasingPlan switching_feedback_plan(const PlanInputs& in, std::mt19937_64& rng) 
       if (std::isfinite(t)) bound.lower_bound_s = std::max(bound.lower_bound_s, t);
     }
     plan.commands = anchored_feedback_schedule(in.dynamics, in.initial, in.targets, anchor, in.options.feedback,
-                                               &plan.anchor_track);
+                                               &plan.anchor_track, nullptr, curve_scale);
   } else {
-    plan.commands = feedback_schedule(in.dynamics, in.initial, in.targets, in.options.feedback);
+    plan.commands = feedback_schedule(in.dynamics, in.initial, in.targets, in.options.feedback, nullptr, curve_scale);
   }
   plan.lower_bound_s = bound.lower_bound_s;
   plan.coupled_lower_bound_s = plan.lower_bound_s;  // the pairs do not share commands
@@ -331,8 +333,9 @@ PhasingPlan switching_feedback_plan(const PlanInputs& in, std::mt19937_64& rng) 
     const CoupledDynamics flown = in.dynamics.with_authority_scale(in.problem.flown_authority_scale);
     const CommandSchedule rolled =
         in.problem.anchor ? anchored_feedback_schedule(in.dynamics, in.initial, in.targets, *in.problem.anchor,
-                                                       in.options.feedback, nullptr, &flown)
-                          : feedback_schedule(in.dynamics, in.initial, in.targets, in.options.feedback, &flown);
+                                                       in.options.feedback, nullptr, &flown, curve_scale)
+                          : feedback_schedule(in.dynamics, in.initial, in.targets, in.options.feedback, &flown,
+                                              curve_scale);
     const FleetTrajectory states = flown.propagate(in.initial, rolled);
     for (std::size_t i = 0; i < in.pairs(); ++i) {
       const std::size_t arrival = arrival_step(states.pairs[i], in.targets[i], in.options.station_keeping);
@@ -676,6 +679,16 @@ void validate(const PhasingProblem& problem, const CommandGenOptions& o) {
     if (o.feedback.keep_order_gap_rad > 0.0) throw InvalidArgument("anchor: not with feedback.keep_order_gap_rad");
     if (!std::isfinite(problem.anchor->reference_error_rad) || !std::isfinite(problem.anchor->reference_rate_rad_s)) {
       throw InvalidArgument("anchor: the reference's error and rate must be finite");
+    }
+  }
+  if (!problem.forward_curve_scale.empty()) {
+    if (!o.switching_feedback) throw InvalidArgument("forward_curve_scale: only with switching_feedback");
+    if (problem.forward_curve_scale.size() != problem.satellites.size()) {
+      throw InvalidArgument("forward_curve_scale: " + std::to_string(problem.forward_curve_scale.size()) +
+                            " factors for " + std::to_string(problem.satellites.size()) + " satellites");
+    }
+    for (const double g : problem.forward_curve_scale) {
+      if (!(g > 0.0 && g <= 1.0)) throw InvalidArgument("forward_curve_scale: " + std::to_string(g) + " not in (0, 1]");
     }
   }
   if (problem.reference.id.empty()) {

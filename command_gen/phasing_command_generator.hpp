@@ -81,6 +81,9 @@ struct PhasingProblem {
   /// satellites are expected to get: the closed loop's estimate over the planning authority) - the plan itself
   /// stays on the rows; each satellite's arrival in that rollout is SatellitePlan::closed_loop_time_s.
   double flown_authority_scale = 0.0;
+  /// switching_feedback only: per satellite (empty = all 1), the factor in (0, 1] on the forward acceleration its
+  /// braking curve assumes (the satellite's high drag brakes it).
+  std::vector<double> forward_curve_scale;
 };
 
 enum class InitialSchedule {

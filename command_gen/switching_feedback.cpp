@@ -140,9 +140,18 @@ void keep_order(const std::vector<PairState>& x, const std::vector<double>& targ
 
 CommandSchedule feedback_schedule(const CoupledDynamics& dyn, const std::vector<PairState>& initial,
                                   const std::vector<double>& targets_rad, const SwitchingFeedbackOptions& o,
-                                  const CoupledDynamics* flown) {
+                                  const CoupledDynamics* flown, const std::vector<double>* forward_curve_scale) {
   validate(o);
   const std::size_t n = dyn.satellite_count();
+  if (forward_curve_scale) {
+    if (forward_curve_scale->size() != n) {
+      throw InvalidArgument("feedback_schedule: " + std::to_string(forward_curve_scale->size()) +
+                            " forward curve scales for " + std::to_string(n) + " satellites");
+    }
+    for (const double g : *forward_curve_scale) {
+      if (!(g > 0.0 && g <= 1.0)) throw InvalidArgument("feedback_schedule: forward curve scale " + std::to_string(g) + " not in (0, 1]");
+    }
+  }
   if (flown && (flown->satellite_count() != n || flown->steps() != dyn.steps() || flown->step_s() != dyn.step_s())) {
     throw InvalidArgument("feedback_schedule: the flown dynamics must have the planning dynamics' shape");
   }
@@ -188,6 +197,7 @@ CommandSchedule feedback_schedule(const CoupledDynamics& dyn, const std::vector<
         const auto m = static_cast<std::size_t>(std::clamp(std::ceil(stop_steps), 1.0, 1e6));
         brake = mean(sum, last, k, m);
       }
+      if (ahead && forward_curve_scale) brake *= (*forward_curve_scale)[i];
       PairAuthority curve = acc[i][k];
       (ahead ? curve.forward_rad_s2 : curve.backward_rad_s2) = brake;
       u[i] = feedback_duty(x[i], targets_rad[i], a, r, d, curve, dt, o);

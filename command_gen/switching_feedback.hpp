@@ -79,8 +79,12 @@ double feedback_duty(const PairState& x, double target_rad, double satellite_aut
 /// take (once refined with that mean; the last value held past the horizon).
 /// `flown` (optional, the same shape): the law still draws its curve and duties from `dynamics`, but each pair is
 /// stepped through `flown` - the closed loop flown on an authority other than the one it plans with.
+/// `forward_curve_scale` (optional, one factor in (0, 1] per pair): the forward acceleration pair i's braking curve
+/// assumes (a pair ahead of its target, braked by its own high drag) is that factor times the mean above; the
+/// step's own accelerations still bound the command. InvalidArgument for another count.
 CommandSchedule feedback_schedule(const CoupledDynamics& dynamics, const std::vector<PairState>& initial,
                                   const std::vector<double>& targets_rad, const SwitchingFeedbackOptions& options,
-                                  const CoupledDynamics* flown = nullptr);
+                                  const CoupledDynamics* flown = nullptr,
+                                  const std::vector<double>* forward_curve_scale = nullptr);
 
 }  // namespace dragfleet::command_gen

@@ -581,6 +581,14 @@ PlannedEffect commanded_effect_at_model(const SatelliteCommandPlan& p, std::size
   return commanded_effect_at_model(p, k, elapsed_s, modelled_drift(p, k, step_s), authority_margin);
 }
 
+double forward_curve_scale(const estimator::AuthorityScaleEstimate& seen, double planning_share) {
+  if (!(planning_share > 0.0 && planning_share <= 1.0)) {
+    throw InvalidArgument("forward_curve_scale: planning share " + std::to_string(planning_share) + " not in (0, 1]");
+  }
+  const double low = seen.satellite_scale() - seen.satellite_scale_sigma();
+  return std::clamp(low / planning_share, 0.2, 1.0);
+}
+
 /// The duty row satellite `id` flew under `plan` (its commands, rows in the order of its non-reference satellites),
 /// or nullptr.
 static const std::vector<double>* command_row(const PhasingCyclePlan& plan, const std::string& id) {
@@ -593,11 +601,16 @@ static const std::vector<double>* command_row(const PhasingCyclePlan& plan, cons
   return nullptr;
 }
 
-/// The planning authority: the model's, less the margin, times the satellite's high-drag availability.
+/// The planning authority over the model's: less the margin, times the satellite's high-drag availability.
+double PhasingController::planning_share(const std::string& id) const {
+  const auto share = availability_.find(id);
+  return (1.0 - options_.authority_margin) * (share == availability_.end() ? 1.0 : share->second);
+}
+
+/// The planning authority: the model's times planning_share.
 std::vector<double> PhasingController::planning_authority(const Cycle& c, const std::string& id) const {
   std::vector<double> a = c.model_authority(id);
-  const auto share = availability_.find(id);
-  const double f = (1.0 - options_.authority_margin) * (share == availability_.end() ? 1.0 : share->second);
+  const double f = planning_share(id);
   for (double& x : a) x *= f;
   return a;
 }
@@ -1023,6 +1036,18 @@ std::vector<int> PhasingController::command_problem(Cycle& c, const command_gen:
     if (anchored && moved > 0) {
       pp.anchor = anchor_of(c, cg, false);
       settle_anchor_frame(c, cg);
+    }
+  }
+  // The braking curve never assumes more forward authority than the closed loop has measured for the satellite: the
+  // lower 1-sigma bound of its authority scale (estimator/authority_scale_filter.hpp; true over modelled, from the
+  // duties commanded) against the planning share. A satellite that has not flown high drag yet has the prior's sigma.
+  if (options_.method == PlanningMethod::kSwitchingFeedback && !c.authority_scale.empty()) {
+    pp.forward_curve_scale.assign(pp.satellites.size(), 1.0);
+    for (std::size_t i = 0; i < pp.satellites.size(); ++i) {
+      const auto it = c.authority_scale.find(pp.satellites[i].id);
+      if (it != c.authority_scale.end()) {
+        pp.forward_curve_scale[i] = forward_curve_scale(it->second, planning_share(pp.satellites[i].id));
+      }
     }
   }
   // The rollout for the prediction: the law flown on the authority the closed loop sees, over the planning one -

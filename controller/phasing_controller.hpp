@@ -244,6 +244,18 @@ struct PlannedEffect {
 PlannedEffect commanded_effect_at_model(const SatelliteCommandPlan& p, std::size_t k, double elapsed_s, double step_s,
                                         double authority_margin);
 
+/// The factor on the forward acceleration a satellite's braking curve assumes (command_gen PhasingProblem::
+/// forward_curve_scale): the lower 1-sigma bound of the authority the closed loop has measured for it, s - sigma_s
+/// (its pair's authority-scale filter: true over modelled, from the duties commanded - a high-drag availability
+/// below 1 shows in it), over the planning share (the planning authority over the model's: (1 - margin) x the
+/// availability; in (0, 1], else InvalidArgument), clamped to [0.2, 1]. The
+/// law's curve never assumes more high-drag authority than that bound: a satellite that has not flown high drag yet
+/// has the scale's prior (1 +- authority_uncertainty, 0.3: 0.875 at the 0.2 margin), one measured above its
+/// planning share keeps its curve (1). Why: flock2p seed 2024's sat-12 coasted in low drag for 88 days on a BC_H
+/// pooled from the fleet and modelled 35 % above the reference's authority, started its brake on that curve and
+/// overshot its slot by 27 deg (docs/HISTORY.md, session 26).
+double forward_curve_scale(const estimator::AuthorityScaleEstimate& seen, double planning_share);
+
 /// One option of the phasing-time / altitude trade (issue 21, "the planner can trade phasing time for altitude"):
 /// what the fleet's campaign would cost with the switching-feedback law's base duty d0 set to reference_duty. A
 /// lower d0 brakes with less (the law's backward acceleration is c d0 r) and sinks the whole fleet more slowly (every
@@ -349,6 +361,7 @@ class PhasingController {
  private:
   struct Cycle;  // one cycle's working state (phasing_controller.cpp)
   const PhasingSatelliteConfig& config(const std::string& id) const;
+  double planning_share(const std::string& id) const;
   std::vector<double> planning_authority(const Cycle& c, const std::string& id) const;
   std::vector<double> low_drag_drift(const Cycle& c, const std::string& id) const;
   command_gen::DecayRates decay_rates(const Cycle& c, const std::string& id) const;

@@ -188,6 +188,43 @@ TEST(SwitchingFeedback, ALongBrakeUnderAFallingAuthorityUsesTheMeanAheadAndStill
   EXPECT_LT(std::abs(traj.pairs[0].back().theta_dot_rad_s), 0.05 * kDegPerDay);
 }
 
+// forward_curve_scale: a brake whose authority the closed loop has not measured is drawn at that factor of the forward
+// acceleration. Reference: the same law and truth with the factor 1, which overshoots; the stopping distance of the
+// truth's brake v^2 / (2 f_true), which the scaled curve stays inside.
+TEST(SwitchingFeedback, AForwardCurveScaleBrakesEarlyEnoughForAWeakerTruth) {
+  SwitchingFeedbackOptions o;
+  const std::size_t steps = 900;
+  const CoupledDynamics model(kDay, steps, {std::vector<double>(steps, kA)}, std::vector<double>(steps, kA));
+  const double truth = 0.55;  // the truth's authorities over the model's (flock2p: 40 % below the prior)
+  const CoupledDynamics flown = model.with_authority_scale(truth);
+  const PairState x0{0.0, -4.0 * kDegPerDay};
+  // Far enough for the truth's brake from 4 deg/day: v^2 / (2 x 0.55 (1 - d0) a) = 1140 deg.
+  const double target = -1500.0 * kDeg;
+  auto past_target = [&](const std::vector<double>* scale) {
+    const CommandSchedule u = feedback_schedule(model, {x0}, {target}, o, &flown, scale);
+    const FleetTrajectory traj = flown.propagate({x0}, u);
+    double past = 0.0;
+    for (const PairState& st : traj.pairs[0]) past = std::max(past, target - st.theta_rad);
+    return std::make_pair(past, traj.pairs[0].back());
+  };
+  // The curve at curve_factor 0.8 of the model's forward acceleration assumes more than the truth's 0.55.
+  EXPECT_GT(past_target(nullptr).first, 10.0 * kDeg);
+  // At 0.6 of it (0.48 of the model's), the truth's brake is the stronger: it slides down the curve and stops.
+  const std::vector<double> scale{0.6};
+  const auto [past, end] = past_target(&scale);
+  EXPECT_LT(past, 1.0 * kDeg);
+  EXPECT_LT(std::abs(end.theta_rad - target), 0.5 * kDeg);
+  EXPECT_LT(std::abs(end.theta_dot_rad_s), 0.05 * kDegPerDay);
+  // A factor of 1 is the law without it, to the bit; one factor per pair.
+  const std::vector<double> one{1.0};
+  EXPECT_EQ(feedback_schedule(model, {x0}, {target}, o, nullptr, &one).satellites,
+            feedback_schedule(model, {x0}, {target}, o).satellites);
+  const std::vector<double> two{1.0, 1.0};
+  EXPECT_THROW(feedback_schedule(model, {x0}, {target}, o, nullptr, &two), InvalidArgument);
+  const std::vector<double> bad{1.2};
+  EXPECT_THROW(feedback_schedule(model, {x0}, {target}, o, nullptr, &bad), InvalidArgument);
+}
+
 TEST(SwitchingFeedback, GeneratorPlanHoldsTheReferenceAtTheBaseDutyAndPredictsEveryArrival) {
   PhasingProblem p;
   p.reference = {"ref", {kA}, {}};

@@ -496,3 +496,24 @@ TEST(PhasingController, ThePlansCommandedEffectAtTheModelsAuthorityIsEq6FlownAtI
     EXPECT_NEAR(p.theta_rad + t * p.theta_dot_rad_s + same.theta_rad, p.predicted_theta_rad[k], 1e-12) << k;
   }
 }
+
+// forward_curve_scale: the braking curve's forward factor is the lower 1-sigma bound of the measured authority scale
+// over the planning share (reference: its definition, s - sigma over the share, clamped to [0.2, 1]).
+TEST(PhasingController, TheForwardCurveScaleIsTheMeasuredAuthoritysLowerBoundOverThePlanningShare) {
+  auto seen = [](double scale, double sigma) {
+    estimator::AuthorityScaleEstimate e;
+    e.x[3] = scale;
+    e.p[3 * 5 + 3] = sigma * sigma;
+    return e;
+  };
+  EXPECT_NEAR(forward_curve_scale(seen(1.0, 0.3), 0.8), 0.7 / 0.8, 1e-12);   // the prior: not flown yet
+  EXPECT_NEAR(forward_curve_scale(seen(0.6, 0.05), 0.8), 0.55 / 0.8, 1e-12);  // measured short of the share
+  EXPECT_EQ(forward_curve_scale(seen(1.15, 0.02), 0.8), 1.0);                 // measured above it: the law's own
+  EXPECT_EQ(forward_curve_scale(seen(0.1, 0.05), 0.8), 0.2);                  // the floor
+  EXPECT_NEAR(forward_curve_scale(seen(0.7, 0.0), 1.0), 0.7, 1e-12);          // no margin: the scale itself
+  // A margin of 0.4 and an availability of 0.6 with no margin are the same share (a blackout's share shows in
+  // the measured scale, which is taken from the duties commanded).
+  EXPECT_EQ(forward_curve_scale(seen(0.5, 0.05), 0.6), forward_curve_scale(seen(0.5, 0.05), 1.0 * 0.6));
+  EXPECT_THROW(forward_curve_scale(seen(1.0, 0.3), 0.0), InvalidArgument);
+  EXPECT_THROW(forward_curve_scale(seen(1.0, 0.3), 1.5), InvalidArgument);
+}
