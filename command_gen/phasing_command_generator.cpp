@@ -683,13 +683,7 @@ void validate(const PhasingProblem& problem, const CommandGenOptions& o) {
   }
   if (!problem.forward_curve_scale.empty()) {
     if (!o.switching_feedback) throw InvalidArgument("forward_curve_scale: only with switching_feedback");
-    if (problem.forward_curve_scale.size() != problem.satellites.size()) {
-      throw InvalidArgument("forward_curve_scale: " + std::to_string(problem.forward_curve_scale.size()) +
-                            " factors for " + std::to_string(problem.satellites.size()) + " satellites");
-    }
-    for (const double g : problem.forward_curve_scale) {
-      if (!(g > 0.0 && g <= 1.0)) throw InvalidArgument("forward_curve_scale: " + std::to_string(g) + " not in (0, 1]");
-    }
+    validate_forward_curve_scale(problem.forward_curve_scale, problem.satellites.size(), "forward_curve_scale");
   }
   if (problem.reference.id.empty()) {
     throw InvalidArgument("reference.id is empty");

@@ -138,20 +138,22 @@ void keep_order(const std::vector<PairState>& x, const std::vector<double>& targ
 
 }  // namespace
 
+void validate_forward_curve_scale(const std::vector<double>& scale, std::size_t pairs, const std::string& what) {
+  if (scale.size() != pairs) {
+    throw InvalidArgument(what + ": " + std::to_string(scale.size()) + " forward curve scales for " +
+                          std::to_string(pairs) + " satellites");
+  }
+  for (const double g : scale) {
+    if (!(g > 0.0 && g <= 1.0)) throw InvalidArgument(what + ": forward curve scale " + std::to_string(g) + " not in (0, 1]");
+  }
+}
+
 CommandSchedule feedback_schedule(const CoupledDynamics& dyn, const std::vector<PairState>& initial,
                                   const std::vector<double>& targets_rad, const SwitchingFeedbackOptions& o,
                                   const CoupledDynamics* flown, const std::vector<double>* forward_curve_scale) {
   validate(o);
   const std::size_t n = dyn.satellite_count();
-  if (forward_curve_scale) {
-    if (forward_curve_scale->size() != n) {
-      throw InvalidArgument("feedback_schedule: " + std::to_string(forward_curve_scale->size()) +
-                            " forward curve scales for " + std::to_string(n) + " satellites");
-    }
-    for (const double g : *forward_curve_scale) {
-      if (!(g > 0.0 && g <= 1.0)) throw InvalidArgument("feedback_schedule: forward curve scale " + std::to_string(g) + " not in (0, 1]");
-    }
-  }
+  if (forward_curve_scale) validate_forward_curve_scale(*forward_curve_scale, n, "feedback_schedule");
   if (flown && (flown->satellite_count() != n || flown->steps() != dyn.steps() || flown->step_s() != dyn.step_s())) {
     throw InvalidArgument("feedback_schedule: the flown dynamics must have the planning dynamics' shape");
   }

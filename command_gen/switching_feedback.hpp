@@ -24,6 +24,7 @@
 // The price: the fleet flies the base duty for the whole campaign (about 1 + 2 d0 times the low-drag decay for a
 // Dove with BC_L / BC_H = 3) and the forward authority is (1 - d0) of a satellite's.
 #include <cstddef>
+#include <string>
 #include <vector>
 
 #include "command_gen/coupled_dynamics.hpp"
@@ -49,6 +50,9 @@ struct SwitchingFeedbackOptions {
 
 /// Validates the options (InvalidArgument naming the field).
 void validate(const SwitchingFeedbackOptions& options);
+/// Validates a forward_curve_scale (feedback_schedule): `pairs` factors, each in (0, 1]; InvalidArgument prefixed
+/// with `what` otherwise.
+void validate_forward_curve_scale(const std::vector<double>& scale, std::size_t pairs, const std::string& what);
 
 /// The pair's forward and backward accelerations (>= 0) [rad/s^2] at one step, from the satellite's and the
 /// reference's authorities and the drift; the backward one is floored at 5 % of the forward one (a pair that

@@ -240,6 +240,21 @@ TEST(SwitchingFeedback, GeneratorPlanHoldsTheReferenceAtTheBaseDutyAndPredictsEv
   o.station_keeping.box_half_width_rad = 0.5 * kDeg;
   o.station_keeping.box_rate_rad_s = 0.05 * kDegPerDay;
   std::mt19937_64 rng(3);
+  // A forward curve scale is one factor in (0, 1] per satellite, and only for this planner.
+  for (const std::vector<double>& bad : {std::vector<double>(4, 1.0), std::vector<double>(5, 0.0)}) {
+    PhasingProblem q = p;
+    q.forward_curve_scale = bad;
+    std::mt19937_64 r(3);
+    EXPECT_THROW(generate_phasing_plan(q, o, r), InvalidArgument);
+  }
+  {
+    PhasingProblem q = p;
+    q.forward_curve_scale.assign(5, 1.0);
+    CommandGenOptions coupled = o;
+    coupled.switching_feedback = false;
+    std::mt19937_64 r(3);
+    EXPECT_THROW(generate_phasing_plan(q, coupled, r), InvalidArgument);
+  }
   const PhasingPlan plan = generate_phasing_plan(p, o, rng);
   EXPECT_EQ(plan.status, PlanStatus::kConverged);
   const double slack = std::sqrt(2.0 * 0.5 * kDeg / (o.feedback.reference_duty * kA)) + kDay;
